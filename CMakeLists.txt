@@ -1,0 +1,61 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright the mipkit authors
+cmake_minimum_required(VERSION 3.22)
+project(mipkit VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Texture preparation and testing: filters, resampling, MIP-mapped textures")
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(MIP_TOP_LEVEL ON)
+else()
+  set(MIP_TOP_LEVEL OFF)
+endif()
+option(MIP_BUILD_TOOLS "Build the mipkit command-line tools" ${MIP_TOP_LEVEL})
+option(MIP_BUILD_TESTS "Build the mipkit tests" ${MIP_TOP_LEVEL})
+option(MIP_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# ISO C++ (no GNU extensions): GCC then keeps -ffp-contract=off, so results do not
+# depend on whether the compiler fuses multiply-adds.
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+include(GNUInstallDirs)
+
+find_package(OpenImageIO CONFIG REQUIRED)
+# Debian 12's OpenImageIO target lists /usr/include/opencv4 among its include
+# directories although nothing of OpenCV is needed to use it; drop directories
+# that do not exist rather than make every user install OpenCV's headers.
+include(cmake/DropMissingIncludes.cmake)
+mip_drop_missing_includes(OpenImageIO::OpenImageIO)
+# Debian 12 installs OpenColorIOConfig.cmake in /usr/share/cmake, outside the default search.
+find_package(OpenColorIO CONFIG REQUIRED HINTS /usr/share/cmake)
+# Found there, its computed prefix is "/" and it lists a non-existent "/include".
+mip_drop_missing_includes(OpenColorIO::OpenColorIO)
+find_package(Threads REQUIRED)
+
+add_library(mip_warnings INTERFACE)
+target_compile_options(mip_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wconversion -Wno-sign-conversion -Wswitch-enum
+                       # GCC 12 reports std::string concatenation falsely (GCC bug 105329).
+                       -Wno-restrict)
+if(MIP_SANITIZE)
+  target_compile_options(mip_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(mip_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(libmip)
+
+if(MIP_BUILD_TOOLS)
+  find_package(CLI11 CONFIG REQUIRED)
+  add_subdirectory(tools)
+  install(DIRECTORY man/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 FILES_MATCHING PATTERN "*.1")
+endif()
+
+if(MIP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest CONFIG REQUIRED)
+  add_subdirectory(tests)
+endif()

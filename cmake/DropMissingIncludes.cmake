@@ -1,0 +1,15 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright the mipkit authors
+function(mip_drop_missing_includes target)
+  get_target_property(dirs ${target} INTERFACE_INCLUDE_DIRECTORIES)
+  if(NOT dirs)
+    return()
+  endif()
+  set(kept "")
+  foreach(dir IN LISTS dirs)
+    if(dir MATCHES "^\\$<" OR EXISTS "${dir}")
+      list(APPEND kept "${dir}")
+    endif()
+  endforeach()
+  set_target_properties(${target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${kept}")
+endfunction()

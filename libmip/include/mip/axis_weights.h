@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// Per-axis weight plans for separable resampling, built once per (size, filter,
+// wrap) and applied to every row or column.
+//
+// Semantics of n -> m along one axis: r = n/m, kernel scale s = max(1, r), output
+// pixel i has centre c_i = (i + 0.5) r. For kernel K of radius R, input pixel j
+// takes w_ij = K((j + 0.5 - c_i)/s) where |j + 0.5 - c_i| < R s. Box instead takes
+// the exact overlap length of [j, j+1) with [c_i - s/2, c_i + s/2). Weights are
+// computed and normalised in double over all taps, then indices outside [0, n)
+// are resolved by the wrap mode (black drops the tap without renormalising).
+
+#include "mip/filter.h"
+#include "mip/wrap.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace mip {
+
+// One unwrapped tap: input index j (may lie outside [0, n)) and normalised weight.
+struct KernelTap {
+    int64_t index;
+    double weight;
+};
+
+// The normalised, unwrapped taps of output pixel i for n -> m. Zero-weight taps at
+// the ends are dropped.
+std::vector<KernelTap> kernel_taps(int64_t in_size, int64_t out_size, int64_t i, FilterKind filter);
+
+class AxisWeights {
+public:
+    // The plan for in_size -> out_size. Throws mip::UsageError for empty sizes.
+    AxisWeights(int64_t in_size, int64_t out_size, FilterKind filter, WrapMode wrap);
+    // The identity plan: the axis is left as it is (used for axes that do not
+    // change size, e.g. the 1-wide axis at the top of a non-square pyramid).
+    static AxisWeights identity(int64_t size);
+
+    int64_t in_size() const { return m_in_size; }
+    int64_t out_size() const { return m_out_size; }
+    bool is_identity() const { return m_identity; }
+    int max_taps() const { return m_max_taps; }
+
+    // Taps of output i: [begin(i), end(i)) into indices() and weights().
+    int64_t begin(int64_t i) const { return m_offsets[size_t(i)]; }
+    int64_t end(int64_t i) const { return m_offsets[size_t(i) + 1]; }
+    const int32_t* indices() const { return m_indices.data(); }
+    const float* weights() const { return m_weights.data(); }
+
+private:
+    AxisWeights() = default;
+
+    int64_t m_in_size = 0;
+    int64_t m_out_size = 0;
+    bool m_identity = false;
+    int m_max_taps = 0;
+    std::vector<int64_t> m_offsets;  // out_size + 1
+    std::vector<int32_t> m_indices;  // resolved input index of each tap
+    std::vector<float> m_weights;
+};
+
+}  // namespace mip

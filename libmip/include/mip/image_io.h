@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// Reading images through OpenImageIO, as stored: no colour transform, alpha left
+// as the file has it (readers that would premultiply in encoded values are asked
+// not to), integer codes normalised to [0, 1].
+
+#include "mip/image.h"
+#include "mip/pixel_type.h"
+
+#include <string>
+#include <vector>
+
+namespace mip {
+
+struct LoadedImage {
+    Image pixels;
+    PixelType stored_type = PixelType::Float;  // the file's type, mapped to the nearest
+    std::string colorspace_tag;                 // the file's oiio:ColorSpace, may be empty
+    int alpha_channel = -1;
+    bool alpha_associated = false;  // colour already multiplied by alpha in the file
+    std::vector<std::string> channel_names;
+    std::string format_name;        // OIIO's name of the file format
+};
+
+// The first subimage, level 0. Throws mip::Error("PATH: what went wrong") for a
+// missing, unreadable, truncated or corrupt file.
+LoadedImage read_image(const std::string& path, int threads);
+
+}  // namespace mip

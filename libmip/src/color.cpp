@@ -1,0 +1,401 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "mip/color.h"
+
+#include "internal/builtin_config.h"
+#include "mip/error.h"
+#include "mip/parallel.h"
+
+#include <OpenColorIO/OpenColorIO.h>
+#include <OpenImageIO/half.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <vector>
+
+namespace OCIO = OCIO_NAMESPACE;
+
+namespace mip {
+
+// ---- Exact sRGB ----------------------------------------------------------------
+
+double srgb_to_linear(double v)
+{
+    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+
+double linear_to_srgb(double v)
+{
+    return v <= 0.0031308 ? v * 12.92 : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+}
+
+uint8_t quantize_u8(float value)
+{
+    if (!(value > 0.0f))
+        return 0;
+    if (value >= 1.0f)
+        return 255;
+    return uint8_t(std::floor(double(value) * 255.0 + 0.5));
+}
+
+uint16_t quantize_u16(float value)
+{
+    if (!(value > 0.0f))
+        return 0;
+    if (value >= 1.0f)
+        return 65535;
+    return uint16_t(std::floor(double(value) * 65535.0 + 0.5));
+}
+
+namespace {
+
+// Linear values at which the nearest code steps from k to k+1: the decoded
+// midpoints (k + 0.5)/max. Comparing a linear value against them in double gives
+// round(max * linear_to_srgb(x)) exactly, without a pow per pixel.
+template <int Max>
+const std::vector<double>& srgb_thresholds()
+{
+    static const std::vector<double> table = [] {
+        std::vector<double> t(Max);
+        for (int k = 0; k < Max; ++k)
+            t[size_t(k)] = srgb_to_linear((k + 0.5) / Max);
+        return t;
+    }();
+    return table;
+}
+
+template <int Max>
+int linear_to_srgb_code(float linear)
+{
+    if (!(linear > 0.0f))
+        return 0;
+    const std::vector<double>& t = srgb_thresholds<Max>();
+    return int(std::upper_bound(t.begin(), t.end(), double(linear)) - t.begin());
+}
+
+const std::vector<float>& srgb_decode_table()
+{
+    static const std::vector<float> table = [] {
+        std::vector<float> t(65536);
+        for (int k = 0; k < 65536; ++k)
+            t[size_t(k)] = float(srgb_to_linear(k / 65535.0));
+        return t;
+    }();
+    return table;
+}
+
+// Which channels carry colour: 0..2, except alpha.
+std::vector<int> color_channels(int channels, int alpha_channel)
+{
+    std::vector<int> out;
+    for (int c = 0; c < std::min(channels, 3); ++c)
+        if (c != alpha_channel)
+            out.push_back(c);
+    return out;
+}
+
+// Applies f to every colour value of the image, rows split over threads.
+template <class F>
+void for_each_color_value(ImageView image, int alpha_channel, int threads, F f)
+{
+    const std::vector<int> cc = color_channels(image.channels, alpha_channel);
+    parallel_for(image.height, threads, [&](int64_t y0, int64_t y1) {
+        for (int64_t y = y0; y < y1; ++y) {
+            float* p = image.row(y);
+            for (int64_t x = 0; x < image.width; ++x, p += image.pixel_stride)
+                for (int c : cc)
+                    p[c] = f(p[c]);
+        }
+    });
+}
+
+}  // namespace
+
+uint8_t linear_to_srgb_u8(float linear) { return uint8_t(linear_to_srgb_code<255>(linear)); }
+uint16_t linear_to_srgb_u16(float linear) { return uint16_t(linear_to_srgb_code<65535>(linear)); }
+float srgb_u16_to_linear(uint16_t code) { return srgb_decode_table()[code]; }
+
+// ---- Colour spaces and OCIO ----------------------------------------------------
+
+std::string ColorSpace::tag() const
+{
+    switch (kind) {
+    case TransferKind::SRGB: return "sRGB";
+    case TransferKind::Linear: return name == "linear" ? "linear" : name;
+    case TransferKind::Raw: return name == "raw" ? "Raw" : name;
+    case TransferKind::OCIO: return name;
+    }
+    MIP_UNREACHABLE("unhandled TransferKind");
+}
+
+struct ColorConfig::Impl {
+    OCIO::ConstConfigRcPtr config;
+    std::string source;
+    std::string scene_linear;  // name of the scene_linear role's colour space
+
+    OCIO::ConstCPUProcessorRcPtr processor(const std::string& from, const std::string& to) const
+    {
+        try {
+            return config->getProcessor(from.c_str(), to.c_str())->getDefaultCPUProcessor();
+        } catch (const OCIO::Exception& e) {
+            throw Error((source.empty() ? std::string("built-in OCIO config") : source) +
+                        ": cannot convert " + from + " to " + to + ": " + e.what());
+        }
+    }
+};
+
+namespace {
+
+std::shared_ptr<const ColorConfig::Impl> make_impl(OCIO::ConstConfigRcPtr config, std::string source)
+{
+    auto impl = std::make_shared<ColorConfig::Impl>();
+    impl->config = std::move(config);
+    impl->source = std::move(source);
+    const std::string where = impl->source.empty() ? "built-in OCIO config" : impl->source;
+    auto linear = impl->config->getColorSpace(OCIO::ROLE_SCENE_LINEAR);
+    if (!linear)
+        throw Error(where + ": the config has no scene_linear role");
+    impl->scene_linear = linear->getName();
+    return impl;
+}
+
+// Runs an OCIO processor over the colour channels, in bands of rows.
+void apply_ocio(const OCIO::ConstCPUProcessorRcPtr& proc, ImageView image, int alpha_channel,
+                int threads)
+{
+    const std::vector<int> cc = color_channels(image.channels, alpha_channel);
+    if (cc.empty())
+        return;
+    const bool rgb = cc.size() == 3 && cc[0] == 0 && cc[1] == 1 && cc[2] == 2;
+    parallel_for(image.height, threads, [&](int64_t y0, int64_t y1) {
+        std::vector<float> rgb_row;
+        for (int64_t y = y0; y < y1; ++y) {
+            float* p = image.row(y);
+            if (rgb) {
+                OCIO::PackedImageDesc desc(p, long(image.width), 1, 3, OCIO::BIT_DEPTH_F32,
+                                           sizeof(float), ptrdiff_t(image.pixel_stride * sizeof(float)),
+                                           ptrdiff_t(image.row_stride * sizeof(float)));
+                proc->apply(desc);
+                continue;
+            }
+            // Grey (or two colour channels): run each through OCIO as (v, v, v).
+            rgb_row.assign(size_t(image.width) * 3, 0.0f);
+            for (int c : cc) {
+                for (int64_t x = 0; x < image.width; ++x)
+                    for (int k = 0; k < 3; ++k)
+                        rgb_row[size_t(x * 3 + k)] = p[x * image.pixel_stride + c];
+                OCIO::PackedImageDesc desc(rgb_row.data(), long(image.width), 1, 3);
+                proc->apply(desc);
+                for (int64_t x = 0; x < image.width; ++x)
+                    p[x * image.pixel_stride + c] = rgb_row[size_t(x * 3 + c % 3)];
+            }
+        }
+    });
+}
+
+}  // namespace
+
+ColorConfig::ColorConfig(std::shared_ptr<const Impl> impl) : m_impl(std::move(impl)) {}
+
+ColorConfig::ColorConfig()
+{
+    std::istringstream text(detail::builtin_ocio_config());
+    try {
+        m_impl = make_impl(OCIO::Config::CreateFromStream(text), "");
+    } catch (const OCIO::Exception& e) {
+        throw Error(std::string("built-in OCIO config: ") + e.what());
+    }
+}
+
+ColorConfig ColorConfig::from_file(const std::string& path)
+{
+    try {
+        return ColorConfig(make_impl(OCIO::Config::CreateFromFile(path.c_str()), path));
+    } catch (const OCIO::Exception& e) {
+        std::string what = e.what();
+        throw Error(path + ": not a usable OCIO config: " + what.substr(0, what.find('\n')));
+    }
+}
+
+ColorConfig ColorConfig::load(const std::string& override_path)
+{
+    if (!override_path.empty())
+        return from_file(override_path);
+    if (const char* env = std::getenv("OCIO"); env && *env)
+        return from_file(env);
+    return ColorConfig();
+}
+
+const std::string& ColorConfig::source() const { return m_impl->source; }
+
+ColorSpace ColorConfig::resolve(std::string_view name) const
+{
+    if (name == "srgb")
+        return {TransferKind::SRGB, "srgb"};
+    if (name == "linear")
+        return {TransferKind::Linear, "linear"};
+    if (name == "raw")
+        return {TransferKind::Raw, "raw"};
+    const std::string n(name);
+    auto cs = m_impl->config->getColorSpace(n.c_str());
+    if (!cs)
+        throw UsageError("unknown colour space '" + n + "' (srgb, linear, raw, or a name in " +
+                         (m_impl->source.empty() ? std::string("the built-in OCIO config")
+                                                 : m_impl->source) +
+                         ")");
+    if (cs->isData())
+        return {TransferKind::Raw, cs->getName()};
+    if (cs->getName() == m_impl->scene_linear)
+        return {TransferKind::Linear, cs->getName()};
+    return {TransferKind::OCIO, cs->getName()};
+}
+
+std::optional<ColorSpace> ColorConfig::from_tag(std::string_view tag) const
+{
+    std::string t(tag);
+    std::string lower = t;
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char ch) { return char(std::tolower(ch)); });
+    if (lower == "srgb" || lower == "srgb_texture" || lower == "srgb - texture" || lower == "srgb_tx")
+        return ColorSpace{TransferKind::SRGB, "srgb"};
+    if (lower == "linear" || lower == "scene_linear" || lower == "lin_srgb" || lower == "lin_rec709")
+        return ColorSpace{TransferKind::Linear, "linear"};
+    if (lower == "raw" || lower == "data" || lower == "non-color")
+        return ColorSpace{TransferKind::Raw, "raw"};
+    if (t.empty() || !m_impl->config->getColorSpace(t.c_str()))
+        return std::nullopt;
+    return resolve(t);
+}
+
+void ColorConfig::to_linear(ImageView image, int alpha_channel, const ColorSpace& space,
+                            PixelType source_type, int threads) const
+{
+    switch (space.kind) {
+    case TransferKind::Linear:
+    case TransferKind::Raw: return;
+    case TransferKind::SRGB:
+        if (info(source_type).is_integer) {
+            // Integer codes of up to 16 bits lie exactly on the 16-bit grid.
+            const std::vector<float>& table = srgb_decode_table();
+            for_each_color_value(image, alpha_channel, threads, [&](float v) {
+                const float code = std::clamp(v, 0.0f, 1.0f) * 65535.0f + 0.5f;
+                return table[size_t(code)];
+            });
+        } else {
+            for_each_color_value(image, alpha_channel, threads, [](float v) {
+                return v <= 0.0f ? float(double(v) / 12.92) : float(srgb_to_linear(v));
+            });
+        }
+        return;
+    case TransferKind::OCIO:
+        apply_ocio(m_impl->processor(space.name, m_impl->scene_linear), image, alpha_channel,
+                   threads);
+        return;
+    }
+}
+
+void ColorConfig::from_linear(ImageView image, int alpha_channel, const ColorSpace& space,
+                              int threads) const
+{
+    switch (space.kind) {
+    case TransferKind::Linear:
+    case TransferKind::Raw: return;
+    case TransferKind::SRGB:
+        for_each_color_value(image, alpha_channel, threads, [](float v) {
+            return v <= 0.0f ? float(double(v) * 12.92) : float(linear_to_srgb(v));
+        });
+        return;
+    case TransferKind::OCIO:
+        apply_ocio(m_impl->processor(m_impl->scene_linear, space.name), image, alpha_channel,
+                   threads);
+        return;
+    }
+}
+
+namespace {
+
+template <class T, class Color, class Plain>
+void encode_rows(ConstImageView src, int alpha_channel, T* out, int threads, Color color,
+                 Plain plain)
+{
+    const int channels = src.channels;
+    std::array<bool, 64> is_color{};
+    for (int c : color_channels(channels, alpha_channel))
+        is_color[size_t(c)] = true;
+    parallel_for(src.height, threads, [&](int64_t y0, int64_t y1) {
+        for (int64_t y = y0; y < y1; ++y) {
+            const float* p = src.row(y);
+            T* o = out + y * src.width * channels;
+            for (int64_t x = 0; x < src.width; ++x, p += src.pixel_stride, o += channels)
+                for (int c = 0; c < channels; ++c)
+                    o[c] = (c < 64 && is_color[size_t(c)]) ? color(p[c]) : plain(p[c]);
+        }
+    });
+}
+
+}  // namespace
+
+void ColorConfig::encode(ConstImageView linear, int alpha_channel, const ColorSpace& space,
+                         PixelType out_type, void* out, int threads) const
+{
+    // The exact sRGB-to-integer paths avoid a pow per value; every other case goes
+    // through encoded float.
+    if (space.kind == TransferKind::SRGB && out_type == PixelType::UInt8) {
+        encode_rows(linear, alpha_channel, static_cast<uint8_t*>(out), threads, linear_to_srgb_u8,
+                    quantize_u8);
+        return;
+    }
+    if (space.kind == TransferKind::SRGB && out_type == PixelType::UInt16) {
+        encode_rows(linear, alpha_channel, static_cast<uint16_t*>(out), threads,
+                    linear_to_srgb_u16, quantize_u16);
+        return;
+    }
+    Image encoded;
+    ConstImageView src = linear;
+    if (space.kind == TransferKind::SRGB || space.kind == TransferKind::OCIO) {
+        encoded = Image(linear.width, linear.height, linear.channels);
+        for (int64_t y = 0; y < linear.height; ++y)
+            for (int64_t x = 0; x < linear.width; ++x)
+                std::copy_n(linear.pixel(x, y), linear.channels, encoded.view().pixel(x, y));
+        from_linear(encoded.view(), alpha_channel, space, threads);
+        src = encoded.view();
+    }
+    auto same = [](float v) { return v; };
+    switch (out_type) {
+    case PixelType::UInt8:
+        encode_rows(src, alpha_channel, static_cast<uint8_t*>(out), threads, quantize_u8, quantize_u8);
+        return;
+    case PixelType::UInt16:
+        encode_rows(src, alpha_channel, static_cast<uint16_t*>(out), threads, quantize_u16,
+                    quantize_u16);
+        return;
+    case PixelType::Half: {
+        auto to_half = [](float v) { return half(v); };
+        encode_rows(src, alpha_channel, static_cast<half*>(out), threads, to_half, to_half);
+        return;
+    }
+    case PixelType::Float:
+        encode_rows(src, alpha_channel, static_cast<float*>(out), threads, same, same);
+        return;
+    }
+}
+
+void premultiply(ImageView image, int alpha_channel, int threads)
+{
+    if (alpha_channel < 0 || alpha_channel >= image.channels)
+        return;
+    const std::vector<int> cc = color_channels(image.channels, alpha_channel);
+    parallel_for(image.height, threads, [&](int64_t y0, int64_t y1) {
+        for (int64_t y = y0; y < y1; ++y) {
+            float* p = image.row(y);
+            for (int64_t x = 0; x < image.width; ++x, p += image.pixel_stride)
+                for (int c : cc)
+                    p[c] *= p[alpha_channel];
+        }
+    });
+}
+
+}  // namespace mip

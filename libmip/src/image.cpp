@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "mip/image.h"
+
+#include "mip/error.h"
+
+#include <limits>
+#include <new>
+
+namespace mip {
+
+Image::Image(int64_t width, int64_t height, int channels)
+    : m_width(width), m_height(height), m_channels(channels)
+{
+    if (width <= 0 || height <= 0 || channels <= 0)
+        throw Error("image size " + std::to_string(width) + "x" + std::to_string(height) + "x" +
+                    std::to_string(channels) + " is empty");
+    const int64_t limit = std::numeric_limits<int64_t>::max() / int64_t(sizeof(float));
+    if (width > limit / height || width * height > limit / channels)
+        throw Error("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                    " overflows");
+    try {
+        m_pixels.assign(size_t(width * height * channels), 0.0f);
+    } catch (const std::bad_alloc&) {
+        throw Error("out of memory for a " + std::to_string(width) + "x" + std::to_string(height) +
+                    "x" + std::to_string(channels) + " float image");
+    } catch (const std::length_error&) {
+        throw Error("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                    " overflows");
+    }
+}
+
+ImageView Image::view()
+{
+    return {m_pixels.data(), m_width, m_height, m_channels, m_channels, m_width * m_channels};
+}
+
+ConstImageView Image::view() const
+{
+    return {m_pixels.data(), m_width, m_height, m_channels, m_channels, m_width * m_channels};
+}
+
+}  // namespace mip

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "mip/image_io.h"
+
+#include "mip/error.h"
+#include "mip/parallel.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+namespace mip {
+
+namespace {
+
+std::string first_line(std::string text)
+{
+    const size_t nl = text.find('\n');
+    if (nl != std::string::npos)
+        text.resize(nl);
+    return text.empty() ? "unknown error" : text;
+}
+
+PixelType nearest_pixel_type(OIIO::TypeDesc t)
+{
+    // OIIO's BASETYPE has many members mipkit does not store; wider integers and
+    // doubles become float.
+    if (t.basetype == OIIO::TypeDesc::UINT8 || t.basetype == OIIO::TypeDesc::INT8)
+        return PixelType::UInt8;
+    if (t.basetype == OIIO::TypeDesc::UINT16 || t.basetype == OIIO::TypeDesc::INT16)
+        return PixelType::UInt16;
+    if (t.basetype == OIIO::TypeDesc::HALF)
+        return PixelType::Half;
+    return PixelType::Float;
+}
+
+// Reasons OIIO would report vaguely, said plainly.
+void check_readable(const std::string& path)
+{
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (ec || !fs::exists(st))
+        throw Error(path + ": no such file");
+    if (fs::is_directory(st))
+        throw Error(path + ": is a directory, not an image");
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe)
+        throw Error(path + ": cannot open for reading (permission denied?)");
+    if (fs::file_size(path, ec) == 0 && !ec)
+        throw Error(path + ": file is empty");
+}
+
+}  // namespace
+
+LoadedImage read_image(const std::string& path, int threads)
+{
+    check_readable(path);
+    OIIO::ImageSpec hints;
+    // Keep straight alpha straight: the PNG and TGA readers would otherwise
+    // premultiply in encoded values; mkmip premultiplies in linear light.
+    hints.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path, &hints);
+    if (!in)
+        throw Error(path + ": cannot read as an image: " + first_line(OIIO::geterror()));
+    in->threads(resolve_threads(threads));
+    const OIIO::ImageSpec spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        throw Error(path + ": image has no pixels");
+    if (spec.depth > 1)
+        throw Error(path + ": volume images are not supported");
+
+    LoadedImage out;
+    try {
+        out.pixels = Image(spec.width, spec.height, spec.nchannels);
+    } catch (const Error& e) {
+        throw Error(path + ": " + e.what());
+    }
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out.pixels.data()) ||
+        in->has_error()) {
+        std::string why = in->geterror();
+        throw Error(path + ": cannot read pixels (truncated or corrupt?): " + first_line(why));
+    }
+    in->close();
+
+    out.stored_type = nearest_pixel_type(spec.format);
+    out.colorspace_tag = spec.get_string_attribute("oiio:ColorSpace");
+    out.alpha_channel = spec.alpha_channel;
+    out.alpha_associated = spec.alpha_channel >= 0 &&
+                           spec.get_int_attribute("oiio:UnassociatedAlpha", 0) == 0;
+    out.channel_names = spec.channelnames;
+    out.format_name = in->format_name();
+    return out;
+}
+
+}  // namespace mip

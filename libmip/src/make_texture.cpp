@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "mip/make_texture.h"
+
+#include "mip/color.h"
+#include "mip/error.h"
+#include "mip/image_io.h"
+#include "mip/pyramid.h"
+#include "mip/texture_writer.h"
+
+namespace mip {
+
+namespace {
+
+ColorSpace choose_colorspace(const MakeTextureOptions& options, const ColorConfig& colors,
+                             const LoadedImage& image)
+{
+    if (!options.colorspace.empty())
+        return colors.resolve(options.colorspace);
+    if (std::optional<ColorSpace> tagged = colors.from_tag(image.colorspace_tag))
+        return *tagged;
+    // Untagged: integer files are sRGB-encoded, half and float files linear.
+    return colors.resolve(info(image.stored_type).is_integer ? "srgb" : "linear");
+}
+
+}  // namespace
+
+void validate(const MakeTextureOptions& options)
+{
+    if (options.input.empty())
+        throw UsageError("no input file");
+    if (options.output.empty())
+        throw UsageError("no output file (-o)");
+    check_output(options.output, options.compression, options.tile_width, options.tile_height);
+}
+
+MakeTextureResult make_texture(const MakeTextureOptions& options)
+{
+    validate(options);
+    const ColorConfig colors = ColorConfig::load(options.colorconfig);
+    // An unknown --colorspace is a usage error even before the input is read.
+    if (!options.colorspace.empty())
+        colors.resolve(options.colorspace);
+
+    LoadedImage image = read_image(options.input, options.threads);
+    const ColorSpace space = choose_colorspace(options, colors, image);
+    const int alpha = image.alpha_channel;
+
+    // Decode to linear light, then premultiply there (not in encoded values).
+    colors.to_linear(image.pixels.view(), alpha, space, image.stored_type, options.threads);
+    const bool premultiply_here = alpha >= 0 && !image.alpha_associated &&
+                                  space.kind != TransferKind::Raw;
+    if (premultiply_here)
+        premultiply(image.pixels.view(), alpha, options.threads);
+
+    PyramidOptions pyramid;
+    pyramid.filter = options.filter;
+    pyramid.wrap_s = options.wrap_s;
+    pyramid.wrap_t = options.wrap_t;
+    pyramid.threads = options.threads;
+    pyramid.max_levels = options.mipmap ? 0 : 1;
+    const int channels = image.pixels.channels();
+    std::vector<Image> levels = build_pyramid(std::move(image.pixels), pyramid);
+
+    TextureWriteOptions write;
+    write.data_type = options.data_type.value_or(image.stored_type);
+    write.tile_width = options.tile_width;
+    write.tile_height = options.tile_height;
+    write.compression = options.compression;
+    write.wrap_s = options.wrap_s;
+    write.wrap_t = options.wrap_t;
+    write.colorspace = space;
+    write.alpha_channel = alpha;
+    write.alpha_associated = alpha >= 0 && (image.alpha_associated || premultiply_here);
+    write.channel_names = image.channel_names;
+    write.threads = options.threads;
+    write_texture(options.output, levels, colors, write);
+
+    MakeTextureResult result;
+    for (const Image& level : levels)
+        result.level_sizes.emplace_back(level.width(), level.height());
+    result.channels = channels;
+    result.data_type = write.data_type;
+    result.colorspace = space.name;
+    result.premultiplied = premultiply_here;
+    return result;
+}
+
+}  // namespace mip

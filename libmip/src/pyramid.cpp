@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "mip/pyramid.h"
+
+#include "mip/axis_weights.h"
+#include "mip/error.h"
+#include "mip/resample.h"
+
+#include <algorithm>
+
+namespace mip {
+
+namespace {
+
+int64_t half_size(int64_t n) { return std::max<int64_t>(1, n / 2); }
+
+AxisWeights axis_plan(int64_t n, FilterKind filter, WrapMode wrap)
+{
+    const int64_t m = half_size(n);
+    return m == n ? AxisWeights::identity(n) : AxisWeights(n, m, filter, wrap);
+}
+
+}  // namespace
+
+std::vector<std::pair<int64_t, int64_t>> level_sizes(int64_t width, int64_t height)
+{
+    MIP_ASSERT(width > 0 && height > 0);
+    std::vector<std::pair<int64_t, int64_t>> sizes{{width, height}};
+    while (width > 1 || height > 1) {
+        width = half_size(width);
+        height = half_size(height);
+        sizes.emplace_back(width, height);
+    }
+    return sizes;
+}
+
+Image next_level(ConstImageView level, const PyramidOptions& options)
+{
+    const AxisWeights wx = axis_plan(level.width, options.filter, options.wrap_s);
+    const AxisWeights wy = axis_plan(level.height, options.filter, options.wrap_t);
+    Image out(wx.out_size(), wy.out_size(), level.channels);
+    resample(level, out.view(), wx, wy, options.threads);
+    return out;
+}
+
+std::vector<Image> build_pyramid(Image level0, const PyramidOptions& options)
+{
+    const size_t count = level_sizes(level0.width(), level0.height()).size();
+    const size_t wanted = options.max_levels > 0 ? std::min(count, size_t(options.max_levels)) : count;
+    std::vector<Image> levels;
+    levels.reserve(wanted);
+    levels.push_back(std::move(level0));
+    while (levels.size() < wanted)
+        levels.push_back(next_level(levels.back().view(), options));
+    return levels;
+}
+
+}  // namespace mip

@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "mip/resample.h"
+
+#include "mip/error.h"
+#include "mip/parallel.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace mip {
+
+namespace {
+
+// Horizontal pass over rows [y0, y1) for a channel count known at compile time
+// (C > 0) or at run time (C == 0).
+template <int C>
+void horizontal_rows(ConstImageView src, ImageView dst, const AxisWeights& wx, int64_t y0,
+                     int64_t y1)
+{
+    const int channels = C > 0 ? C : src.channels;
+    const int32_t* index = wx.indices();
+    const float* weight = wx.weights();
+    for (int64_t y = y0; y < y1; ++y) {
+        const float* in = src.row(y);
+        float* out = dst.row(y);
+        for (int64_t x = 0; x < dst.width; ++x, out += channels) {
+            const int64_t b = wx.begin(x), e = wx.end(x);
+            float acc[C > 0 ? C : 1];
+            if constexpr (C > 0) {
+                for (int c = 0; c < C; ++c)
+                    acc[c] = 0.0f;
+                for (int64_t k = b; k < e; ++k) {
+                    const float* p = in + int64_t(index[k]) * C;
+                    const float w = weight[k];
+                    for (int c = 0; c < C; ++c)
+                        acc[c] += w * p[c];
+                }
+                for (int c = 0; c < C; ++c)
+                    out[c] = acc[c];
+            } else {
+                for (int c = 0; c < channels; ++c) {
+                    float sum = 0.0f;
+                    for (int64_t k = b; k < e; ++k)
+                        sum += weight[k] * in[int64_t(index[k]) * channels + c];
+                    out[c] = sum;
+                }
+                (void)acc;
+            }
+        }
+    }
+}
+
+using HorizontalFn = void (*)(ConstImageView, ImageView, const AxisWeights&, int64_t, int64_t);
+
+// Chosen once per call, never per pixel.
+HorizontalFn pick_horizontal(int channels)
+{
+    switch (channels) {
+    case 1: return horizontal_rows<1>;
+    case 2: return horizontal_rows<2>;
+    case 3: return horizontal_rows<3>;
+    case 4: return horizontal_rows<4>;
+    default: return horizontal_rows<0>;
+    }
+}
+
+// Vertical pass over output rows [y0, y1): each output row is a weighted sum of
+// whole input rows, a loop the compiler vectorises.
+void vertical_rows(ConstImageView src, ImageView dst, const AxisWeights& wy, int64_t y0, int64_t y1)
+{
+    const int64_t n = dst.width * dst.channels;
+    const int32_t* index = wy.indices();
+    const float* weight = wy.weights();
+    for (int64_t y = y0; y < y1; ++y) {
+        float* out = dst.row(y);
+        const int64_t b = wy.begin(y), e = wy.end(y);
+        if (b == e) {
+            std::fill(out, out + n, 0.0f);
+            continue;
+        }
+        {
+            const float* in = src.row(index[b]);
+            const float w = weight[b];
+            for (int64_t i = 0; i < n; ++i)
+                out[i] = w * in[i];
+        }
+        for (int64_t k = b + 1; k < e; ++k) {
+            const float* in = src.row(index[k]);
+            const float w = weight[k];
+            for (int64_t i = 0; i < n; ++i)
+                out[i] += w * in[i];
+        }
+    }
+}
+
+}  // namespace
+
+void resample(ConstImageView src, ImageView dst, const AxisWeights& wx, const AxisWeights& wy,
+              int threads)
+{
+    MIP_ASSERT(src.channels == dst.channels && src.channels > 0);
+    MIP_ASSERT(src.pixel_stride == src.channels && dst.pixel_stride == dst.channels);
+    MIP_ASSERT(src.width == wx.in_size() && src.height == wy.in_size());
+    MIP_ASSERT(dst.width == wx.out_size() && dst.height == wy.out_size());
+
+    if (wx.is_identity() && wy.is_identity()) {
+        for (int64_t y = 0; y < src.height; ++y)
+            std::memcpy(dst.row(y), src.row(y), size_t(src.width * src.channels) * sizeof(float));
+        return;
+    }
+    if (wy.is_identity()) {
+        parallel_for(dst.height, threads, [&](int64_t y0, int64_t y1) {
+            pick_horizontal(src.channels)(src, dst, wx, y0, y1);
+        });
+        return;
+    }
+    if (wx.is_identity()) {
+        parallel_for(dst.height, threads,
+                     [&](int64_t y0, int64_t y1) { vertical_rows(src, dst, wy, y0, y1); });
+        return;
+    }
+    Image scratch(dst.width, src.height, src.channels);
+    const ImageView tmp = scratch.view();
+    const HorizontalFn horizontal = pick_horizontal(src.channels);
+    parallel_for(tmp.height, threads,
+                 [&](int64_t y0, int64_t y1) { horizontal(src, tmp, wx, y0, y1); });
+    parallel_for(dst.height, threads,
+                 [&](int64_t y0, int64_t y1) { vertical_rows(tmp, dst, wy, y0, y1); });
+}
+
+Image resample(ConstImageView src, int64_t out_width, int64_t out_height,
+               const ResampleOptions& options)
+{
+    const AxisWeights wx(src.width, out_width, options.filter, options.wrap_x);
+    const AxisWeights wy(src.height, out_height, options.filter, options.wrap_y);
+    Image out(out_width, out_height, src.channels);
+    resample(src, out.view(), wx, wy, options.threads);
+    return out;
+}
+
+}  // namespace mip

@@ -1,0 +1,237 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "mip/texture_writer.h"
+
+#include "internal/enum_table.h"
+#include "mip/error.h"
+#include "mip/parallel.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <system_error>
+#include <unistd.h>
+
+namespace mip {
+
+static_assert(file_format_table.size() == 2, "one row per FileFormat");
+
+const FileFormatInfo& info(FileFormat format)
+{
+    if (const auto* row = detail::find_row(file_format_table, &FileFormatInfo::format, format))
+        return *row;
+    MIP_UNREACHABLE("FileFormat missing from file_format_table");
+}
+
+namespace {
+
+bool word_in(std::string_view list, std::string_view word)
+{
+    std::istringstream in{std::string(list)};
+    std::string w;
+    while (in >> w)
+        if (w == word)
+            return true;
+    return false;
+}
+
+OIIO::TypeDesc oiio_type(PixelType t)
+{
+    switch (t) {
+    case PixelType::UInt8: return OIIO::TypeDesc::UINT8;
+    case PixelType::UInt16: return OIIO::TypeDesc::UINT16;
+    case PixelType::Half: return OIIO::TypeDesc::HALF;
+    case PixelType::Float: return OIIO::TypeDesc::FLOAT;
+    }
+    MIP_UNREACHABLE("unhandled PixelType");
+}
+
+std::vector<std::string> default_channel_names(int channels, int alpha_channel)
+{
+    static const char* rgba[] = {"R", "G", "B", "A"};
+    std::vector<std::string> names;
+    for (int c = 0; c < channels; ++c) {
+        if (c == alpha_channel)
+            names.emplace_back("A");
+        else if (channels <= 2 && c == 0)
+            names.emplace_back("Y");
+        else if (c < 4)
+            names.emplace_back(rgba[c]);
+        else
+            names.emplace_back("channel" + std::to_string(c));
+    }
+    return names;
+}
+
+// The mean of level 0 in linear light, encoded like the stored values, as OIIO's
+// "oiio:AverageColor" string. Averaging the encoded values instead (maketx) gives
+// a colour the texture does not average to.
+std::string average_color(const Image& level0, const ColorConfig& colors,
+                          const TextureWriteOptions& options)
+{
+    const int channels = level0.channels();
+    std::vector<double> sum(size_t(channels), 0.0);
+    for (int64_t y = 0; y < level0.height(); ++y) {
+        std::vector<double> row(size_t(channels), 0.0);
+        const float* p = level0.row(y);
+        for (int64_t x = 0; x < level0.width(); ++x)
+            for (int c = 0; c < channels; ++c)
+                row[size_t(c)] += p[x * channels + c];
+        for (int c = 0; c < channels; ++c)
+            sum[size_t(c)] += row[size_t(c)];
+    }
+    Image mean(1, 1, channels);
+    const double n = double(level0.width()) * double(level0.height());
+    for (int c = 0; c < channels; ++c)
+        mean.at(0, 0, c) = float(sum[size_t(c)] / n);
+    colors.from_linear(mean.view(), options.alpha_channel, options.colorspace, 1);
+    std::string out;
+    for (int c = 0; c < channels; ++c) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%s%.9g", c ? "," : "", double(mean.at(0, 0, c)));
+        out += buf;
+    }
+    return out;
+}
+
+std::string temp_path_for(const std::string& path)
+{
+    namespace fs = std::filesystem;
+    static std::atomic<unsigned> counter{0};
+    const fs::path p(path);
+    const fs::path dir = p.parent_path();
+    const std::string name = "." + p.filename().string() + ".mipkit-" + std::to_string(getpid()) +
+                             "-" + std::to_string(counter++) + ".tmp";
+    return (dir / name).string();
+}
+
+}  // namespace
+
+std::optional<FileFormat> format_for_path(const std::string& path)
+{
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char ch) { return char(std::tolower(ch)); });
+    if (ext.empty())
+        return std::nullopt;
+    for (const FileFormatInfo& f : file_format_table)
+        if (word_in(f.extensions, ext))
+            return f.format;
+    return std::nullopt;
+}
+
+bool supports_compression(FileFormat format, std::string_view compression)
+{
+    return word_in(info(format).compressions, compression);
+}
+
+FileFormat check_output(const std::string& path, const std::string& compression, int tile_width,
+                        int tile_height)
+{
+    const std::optional<FileFormat> format = format_for_path(path);
+    if (!format)
+        throw UsageError(path + ": unknown output format (use .tx, .tif, .tiff or .exr)");
+    const FileFormatInfo& fmt = info(*format);
+    if (!supports_compression(*format, compression))
+        throw UsageError(path + ": " + std::string(fmt.name) + " has no compression '" +
+                         compression + "' (" + std::string(fmt.compressions) + ")");
+    if (tile_width <= 0 || tile_height <= 0 || tile_width % fmt.tile_multiple ||
+        tile_height % fmt.tile_multiple)
+        throw UsageError(path + ": tile size " + std::to_string(tile_width) + "x" +
+                         std::to_string(tile_height) + " is not possible in " +
+                         std::string(fmt.name) + " (positive multiples of " +
+                         std::to_string(fmt.tile_multiple) + ")");
+    return *format;
+}
+
+void write_texture(const std::string& path, const std::vector<Image>& levels,
+                   const ColorConfig& colors, const TextureWriteOptions& options)
+{
+    MIP_ASSERT(!levels.empty());
+    const FileFormat format = check_output(path, options.compression, options.tile_width,
+                                           options.tile_height);
+    const FileFormatInfo& fmt = info(format);
+
+    const std::string temp = temp_path_for(path);
+    auto out = OIIO::ImageOutput::create(std::string(fmt.oiio_name));
+    if (!out)
+        throw Error(path + ": OpenImageIO cannot write " + std::string(fmt.name) + " files");
+    // OIIO's TIFF writer does not claim supports("mipmap"): its MIP levels are
+    // further directories (subimages), which its reader takes as MIP levels of a
+    // "Plain Texture". OpenEXR has real MIP levels.
+    const auto append_mode = out->supports("mipmap") ? OIIO::ImageOutput::AppendMIPLevel
+                                                     : OIIO::ImageOutput::AppendSubimage;
+    out->threads(resolve_threads(options.threads));
+
+    const int channels = levels[0].channels();
+    const std::vector<std::string> names =
+        options.channel_names.size() == size_t(channels)
+            ? options.channel_names
+            : default_channel_names(channels, options.alpha_channel);
+    const std::string wrapmodes =
+        std::string(to_string(options.wrap_s)) + "," + std::string(to_string(options.wrap_t));
+    const std::string average = average_color(levels[0], colors, options);
+
+    auto fail = [&](const std::string& what) {
+        std::string why = out->geterror();
+        out.reset();
+        std::error_code ec;
+        std::filesystem::remove(temp, ec);
+        const size_t nl = why.find('\n');
+        throw Error(path + ": " + what + (why.empty() ? "" : ": " + why.substr(0, nl)));
+    };
+
+    const size_t value_bytes = info(options.data_type).bytes;
+    std::vector<unsigned char> buffer;
+    for (size_t level = 0; level < levels.size(); ++level) {
+        const Image& image = levels[level];
+        OIIO::ImageSpec spec(int(image.width()), int(image.height()), channels,
+                             oiio_type(options.data_type));
+        spec.tile_width = options.tile_width;
+        spec.tile_height = options.tile_height;
+        spec.tile_depth = 1;
+        spec.channelnames = names;
+        spec.alpha_channel = options.alpha_channel;
+        spec.attribute("compression", options.compression);
+        spec.attribute("planarconfig", "contig");
+        spec.attribute("textureformat", "Plain Texture");
+        spec.attribute("wrapmodes", wrapmodes);
+        spec.attribute("oiio:ColorSpace", options.colorspace.tag());
+        if (out->supports("arbitrary_metadata"))
+            spec.attribute("oiio:AverageColor", average);
+        else  // TIFF: OIIO's reader recovers oiio:* hints from the description
+            spec.attribute("ImageDescription", "oiio:AverageColor=" + average);
+        if (options.alpha_channel >= 0)
+            spec.attribute("oiio:UnassociatedAlpha", options.alpha_associated ? 0 : 1);
+        if (format == FileFormat::OpenEXR) {
+            spec.attribute("openexr:levelmode", levels.size() > 1 ? 1 : 0);  // MIPMAP_LEVELS
+            spec.attribute("openexr:roundingmode", 0);                       // ROUND_DOWN
+        }
+        const auto mode = level == 0 ? OIIO::ImageOutput::Create : append_mode;
+        if (!out->open(temp, spec, mode))
+            fail(level == 0 ? "cannot create output" : "cannot add MIP level " + std::to_string(level));
+
+        buffer.resize(size_t(image.width() * image.height() * channels) * value_bytes);
+        colors.encode(image.view(), options.alpha_channel, options.colorspace, options.data_type,
+                      buffer.data(), options.threads);
+        if (!out->write_image(oiio_type(options.data_type), buffer.data()))
+            fail("cannot write MIP level " + std::to_string(level));
+    }
+    if (!out->close())
+        fail("cannot finish writing");
+    out.reset();
+
+    std::error_code ec;
+    std::filesystem::rename(temp, path, ec);
+    if (ec) {
+        std::filesystem::remove(temp, ec);
+        throw Error(path + ": cannot move the finished file into place: " + ec.message());
+    }
+}
+
+}  // namespace mip
