@@ -31,7 +31,11 @@ void validate(const MakeTextureOptions& options)
         throw UsageError("no input file");
     if (options.output.empty())
         throw UsageError("no output file (-o)");
-    check_output(options.output, options.compression, options.tile_width, options.tile_height);
+    const FileFormat format =
+        check_output(options.output, options.compression, options.tile_width, options.tile_height);
+    if (options.data_type && storable_type(format, *options.data_type) != *options.data_type)
+        throw UsageError(options.output + ": " + std::string(info(format).name) + " cannot store " +
+                         std::string(to_string(*options.data_type)) + " (use half or float)");
 }
 
 MakeTextureResult make_texture(const MakeTextureOptions& options)
@@ -63,7 +67,8 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
     std::vector<Image> levels = build_pyramid(std::move(image.pixels), pyramid);
 
     TextureWriteOptions write;
-    write.data_type = options.data_type.value_or(image.stored_type);
+    write.data_type = options.data_type.value_or(
+        storable_type(*format_for_path(options.output), image.stored_type));
     write.tile_width = options.tile_width;
     write.tile_height = options.tile_height;
     write.compression = options.compression;

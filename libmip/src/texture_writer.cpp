@@ -130,6 +130,11 @@ bool supports_compression(FileFormat format, std::string_view compression)
     return word_in(info(format).compressions, compression);
 }
 
+PixelType storable_type(FileFormat format, PixelType wanted)
+{
+    return info(wanted).is_integer && !info(format).integer_types ? PixelType::Half : wanted;
+}
+
 FileFormat check_output(const std::string& path, const std::string& compression, int tile_width,
                         int tile_height)
 {
@@ -156,6 +161,9 @@ void write_texture(const std::string& path, const std::vector<Image>& levels,
     const FileFormat format = check_output(path, options.compression, options.tile_width,
                                            options.tile_height);
     const FileFormatInfo& fmt = info(format);
+    if (info(options.data_type).is_integer && !fmt.integer_types)
+        throw UsageError(path + ": " + std::string(fmt.name) + " cannot store " +
+                         std::string(to_string(options.data_type)) + " (use half or float)");
 
     const std::string temp = temp_path_for(path);
     auto out = OIIO::ImageOutput::create(std::string(fmt.oiio_name));

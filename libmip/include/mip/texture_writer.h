@@ -33,18 +33,22 @@ struct FileFormatInfo {
     std::string_view extensions;   // space-separated, with dots
     std::string_view compressions; // space-separated; the first is the default
     int tile_multiple;             // tile sizes must be multiples of this
+    bool integer_types;            // can store uint8 and uint16
 };
 
 inline constexpr std::array<FileFormatInfo, 2> file_format_table{{
-    {FileFormat::Tiff, "tiff", "tiff", ".tx .tif .tiff", "zip none lzw packbits", 16},
+    {FileFormat::Tiff, "tiff", "tiff", ".tx .tif .tiff", "zip none lzw packbits", 16, true},
     {FileFormat::OpenEXR, "exr", "openexr", ".exr",
-     "zip none zips rle piz pxr24 b44 b44a dwaa dwab", 1},
+     "zip none zips rle piz pxr24 b44 b44a dwaa dwab", 1, false},
 }};
 
 const FileFormatInfo& info(FileFormat format);
 // From the path's extension (case-insensitive); nullopt if none matches.
 std::optional<FileFormat> format_for_path(const std::string& path);
 bool supports_compression(FileFormat format, std::string_view compression);
+// The type a file of this format gets when the caller asked for none: `wanted`
+// if the format stores it, else half (OpenEXR has no 8/16-bit integers).
+PixelType storable_type(FileFormat format, PixelType wanted);
 
 // The format of path, after checking that it can take the compression and tile
 // size; throws mip::UsageError otherwise.

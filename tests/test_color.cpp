@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "mip/color.h"
+
+#include "mip/error.h"
+#include "reference.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+using namespace mip;
+
+TEST(Color, SrgbCurveMatchesTheStandard)
+{
+    for (double v = 0; v <= 1.0; v += 1.0 / 1024) {
+        EXPECT_NEAR(srgb_to_linear(v), ref::srgb_decode(v), 1e-15);
+        EXPECT_NEAR(linear_to_srgb(srgb_to_linear(v)), v, 1e-12);
+    }
+    EXPECT_NEAR(srgb_to_linear(0.5), 0.21404114048223255, 1e-15);
+    EXPECT_NEAR(linear_to_srgb(0.5), 0.7353569830524495, 1e-15);
+    EXPECT_EQ(srgb_to_linear(0.0), 0.0);
+    EXPECT_NEAR(srgb_to_linear(1.0), 1.0, 1e-15);
+}
+
+TEST(Color, EveryEightBitCodeRoundTrips)
+{
+    for (int k = 0; k < 256; ++k) {
+        const float lin = srgb_u16_to_linear(uint16_t(k * 257));
+        EXPECT_EQ(linear_to_srgb_u8(lin), k);
+        EXPECT_FLOAT_EQ(lin, float(ref::srgb_decode(k / 255.0)));
+    }
+}
+
+TEST(Color, EverySixteenBitCodeRoundTrips)
+{
+    for (int k = 0; k < 65536; ++k)
+        ASSERT_EQ(linear_to_srgb_u16(srgb_u16_to_linear(uint16_t(k))), k) << k;
+}
+
+TEST(Color, EncodingRoundsToTheNearestCode)
+{
+    for (double lin = 0; lin <= 1.0; lin += 0.000731) {
+        const int expect = int(std::floor(255.0 * ref::srgb_encode(float(lin)) + 0.5));
+        EXPECT_EQ(linear_to_srgb_u8(float(lin)), expect) << lin;
+    }
+    EXPECT_EQ(linear_to_srgb_u8(-1.0f), 0);
+    EXPECT_EQ(linear_to_srgb_u8(2.0f), 255);
+    EXPECT_EQ(linear_to_srgb_u8(std::nanf("")), 0);
+    EXPECT_EQ(quantize_u8(0.5f), 128);  // 127.5 rounds up
+    EXPECT_EQ(quantize_u16(1.0f / 65535.0f), 1);
+}
+
+TEST(Color, CheckerboardAveragesTo188)
+{
+    // Black and white averaged in linear light: 0.5 linear is sRGB 187.5 -> 188.
+    const float mean = 0.5f * (srgb_u16_to_linear(0) + srgb_u16_to_linear(65535));
+    EXPECT_EQ(linear_to_srgb_u8(mean), 188);
+}
+
+TEST(Color, BuiltInConfigResolvesNames)
+{
+    const ColorConfig colors;
+    EXPECT_TRUE(colors.source().empty());
+    EXPECT_EQ(colors.resolve("srgb").kind, TransferKind::SRGB);
+    EXPECT_EQ(colors.resolve("linear").kind, TransferKind::Linear);
+    EXPECT_EQ(colors.resolve("raw").kind, TransferKind::Raw);
+    EXPECT_EQ(colors.resolve("Raw").kind, TransferKind::Raw);
+    EXPECT_EQ(colors.resolve("lin_rec709").kind, TransferKind::Linear);
+    EXPECT_EQ(colors.resolve("srgb_tx").kind, TransferKind::OCIO);
+    EXPECT_EQ(colors.resolve("ACEScg").kind, TransferKind::OCIO);
+    EXPECT_THROW(colors.resolve("no-such-space"), UsageError);
+    EXPECT_EQ(colors.from_tag("sRGB")->kind, TransferKind::SRGB);
+    EXPECT_EQ(colors.from_tag("Linear")->kind, TransferKind::Linear);
+    EXPECT_FALSE(colors.from_tag("GammaCorrected9.9"));
+}
+
+TEST(Color, OcioSrgbAgreesWithTheExactCurve)
+{
+    const ColorConfig colors;
+    Image img(256, 1, 3);
+    for (int k = 0; k < 256; ++k)
+        for (int c = 0; c < 3; ++c)
+            img.at(k, 0, c) = float(k) / 255.0f;
+    colors.to_linear(img.view(), -1, colors.resolve("srgb_texture"), PixelType::Float, 1);
+    for (int k = 0; k < 256; ++k)
+        EXPECT_NEAR(img.at(k, 0, 1), ref::srgb_decode(k / 255.0), 2e-6) << k;
+    colors.from_linear(img.view(), -1, colors.resolve("srgb_texture"), 1);
+    for (int k = 0; k < 256; ++k)
+        EXPECT_NEAR(img.at(k, 0, 2), k / 255.0, 2e-6) << k;
+}
+
+TEST(Color, OcioGammaAndMatrixSpaces)
+{
+    const ColorConfig colors;
+    Image grey(1, 1, 2);  // grey + alpha: alpha must not be touched
+    grey.at(0, 0, 0) = 0.5f;
+    grey.at(0, 0, 1) = 0.5f;
+    colors.to_linear(grey.view(), 1, colors.resolve("gamma22"), PixelType::Float, 1);
+    EXPECT_NEAR(grey.at(0, 0, 0), std::pow(0.5, 2.2), 1e-6);
+    EXPECT_EQ(grey.at(0, 0, 1), 0.5f);
+    // ACEScg white stays white (rows of the matrix sum to one).
+    Image white(1, 1, 3);
+    for (int c = 0; c < 3; ++c)
+        white.at(0, 0, c) = 1.0f;
+    colors.to_linear(white.view(), -1, colors.resolve("ACEScg"), PixelType::Float, 1);
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(white.at(0, 0, c), 1.0, 1e-4);
+}
+
+TEST(Color, AlphaIsNeverEncodedAndPremultiplyIsLinear)
+{
+    const ColorConfig colors;
+    Image img(1, 1, 4);
+    img.at(0, 0, 0) = 1.0f;
+    img.at(0, 0, 1) = 0.5f;
+    img.at(0, 0, 2) = 0.0f;
+    img.at(0, 0, 3) = 0.5f;
+    premultiply(img.view(), 3, 1);
+    EXPECT_FLOAT_EQ(img.at(0, 0, 0), 0.5f);
+    EXPECT_FLOAT_EQ(img.at(0, 0, 1), 0.25f);
+    uint8_t out[4];
+    colors.encode(img.view(), 3, colors.resolve("srgb"), PixelType::UInt8, out, 1);
+    EXPECT_EQ(out[0], 188);
+    EXPECT_EQ(out[3], 128);  // alpha 0.5 quantised, not encoded (which would give 188)
+}
+
+TEST(Color, MissingConfigFileIsAnError)
+{
+    EXPECT_THROW(ColorConfig::from_file("/nonexistent/config.ocio"), Error);
+}

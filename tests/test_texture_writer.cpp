@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+//
+// Round trips through the real libraries: what mkmip writes, OpenImageIO reads
+// as a tiled MIP-mapped texture, and its TextureSystem samples.
+
+#include "mip/error.h"
+#include "mip/make_texture.h"
+#include "mip/pyramid.h"
+#include "mip/texture_writer.h"
+#include "test_util.h"
+
+#include <OpenImageIO/imageio.h>
+#include <OpenImageIO/texture.h>
+#include <OpenImageIO/ustring.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using namespace mip;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string scratch(const std::string& name)
+{
+    fs::create_directories(testutil::scratch_dir());
+    return testutil::scratch_dir() + "/" + name;
+}
+
+}  // namespace
+
+TEST(TextureWriter, FormatTable)
+{
+    EXPECT_EQ(format_for_path("a/b.tx"), FileFormat::Tiff);
+    EXPECT_EQ(format_for_path("b.TIF"), FileFormat::Tiff);
+    EXPECT_EQ(format_for_path("b.exr"), FileFormat::OpenEXR);
+    EXPECT_FALSE(format_for_path("b.png"));
+    EXPECT_FALSE(format_for_path("noext"));
+    EXPECT_TRUE(supports_compression(FileFormat::Tiff, "zip"));
+    EXPECT_FALSE(supports_compression(FileFormat::Tiff, "piz"));
+    EXPECT_TRUE(supports_compression(FileFormat::OpenEXR, "dwaa"));
+}
+
+TEST(TextureWriter, OiioReadsLevelsTilesAndMetadata)
+{
+    for (const char* name : {"rt.tx", "rt.exr"}) {
+        MakeTextureOptions job;
+        job.input = testutil::data_dir() + "/cutout_301x203.png";
+        job.output = scratch(name);
+        job.wrap_s = WrapMode::Periodic;
+        job.wrap_t = WrapMode::Mirror;
+        job.tile_width = 32;
+        job.tile_height = 16;
+        if (std::string(name) == "rt.tx")
+            job.data_type = PixelType::UInt16;
+        make_texture(job);
+
+        auto in = OIIO::ImageInput::open(job.output);
+        ASSERT_TRUE(in) << OIIO::geterror();
+        const auto sizes = level_sizes(301, 203);
+        int levels = 0;
+        while (in->seek_subimage(0, levels)) {
+            const OIIO::ImageSpec& s = in->spec();
+            EXPECT_EQ(s.width, sizes[size_t(levels)].first) << name;
+            EXPECT_EQ(s.height, sizes[size_t(levels)].second) << name;
+            EXPECT_EQ(s.tile_width, 32);
+            EXPECT_EQ(s.tile_height, 16);
+            EXPECT_EQ(s.nchannels, 4);
+            EXPECT_EQ(s.alpha_channel, 3);
+            // OpenEXR has no 16-bit integers: mkmip refuses -d uint16 for .exr, so
+            // this job asks for uint16 only in TIFF.
+            EXPECT_EQ(s.format, std::string(name) == "rt.tx" ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::HALF);
+            ++levels;
+        }
+        EXPECT_EQ(size_t(levels), sizes.size()) << name;
+        in->seek_subimage(0, 0);
+        const OIIO::ImageSpec& s0 = in->spec();
+        EXPECT_EQ(s0.get_string_attribute("textureformat"), "Plain Texture");
+        EXPECT_EQ(s0.get_string_attribute("wrapmodes"), "periodic,mirror");
+        EXPECT_EQ(s0.get_string_attribute("compression"), "zip");
+        EXPECT_EQ(s0.get_int_attribute("oiio:UnassociatedAlpha", 0), 0);  // associated
+        EXPECT_FALSE(s0.get_string_attribute("oiio:AverageColor").empty()) << name;
+        if (std::string(name) == "rt.tx")
+            EXPECT_EQ(s0.get_string_attribute("oiio:ColorSpace"), "sRGB");
+        else
+            EXPECT_EQ(s0.get_int_attribute("openexr:roundingmode", -1), 0);
+    }
+}
+
+TEST(TextureWriter, TextureSystemSamplesTheFile)
+{
+    // A 64x32 texture with a known gradient; TextureSystem must find level 0 texels
+    // with closest lookups and the 1x1 average for a footprint covering it all.
+    const std::string input = scratch("ts_in.exr");
+    const int w = 64, h = 32;
+    std::vector<float> px(size_t(w * h));
+    double sum = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            px[size_t(y * w + x)] = float(x + 100 * y) / 4000.0f;
+            sum += px[size_t(y * w + x)];
+        }
+    {
+        auto out = OIIO::ImageOutput::create(input);
+        ASSERT_TRUE(out->open(input, OIIO::ImageSpec(w, h, 1, OIIO::TypeDesc::FLOAT)));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
+        out->close();
+    }
+    for (const char* name : {"ts.tx", "ts.exr"}) {
+        MakeTextureOptions job;
+        job.input = input;
+        job.output = scratch(name);
+        make_texture(job);
+
+        OIIO::TextureSystem* ts = OIIO::TextureSystem::create(false);
+        const OIIO::ustring file(job.output);
+        OIIO::TextureOpt opt;
+        opt.interpmode = OIIO::TextureOpt::InterpClosest;
+        opt.mipmode = OIIO::TextureOpt::MipModeNoMIP;
+        for (auto [x, y] : std::vector<std::pair<int, int>>{{0, 0}, {10, 5}, {63, 31}, {33, 17}}) {
+            float r = -1;
+            ASSERT_TRUE(ts->texture(file, opt, (float(x) + 0.5f) / float(w), (float(y) + 0.5f) / float(h), 0, 0, 0, 0, 1, &r)) << ts->geterror();
+            EXPECT_FLOAT_EQ(r, px[size_t(y * w + x)]) << name << " " << x << "," << y;
+        }
+        // A footprint as big as the texture selects the 1x1 level: the mean.
+        OIIO::TextureOpt wide;
+        wide.mipmode = OIIO::TextureOpt::MipModeOneLevel;
+        float mean = -1;
+        ASSERT_TRUE(ts->texture(file, wide, 0.5f, 0.5f, 4.0f, 0, 0, 4.0f, 1, &mean));
+        EXPECT_NEAR(mean, sum / (w * h), 1e-5) << name;
+        float average[4] = {-1, -1, -1, -1};
+        ASSERT_TRUE(ts->get_texture_info(file, 0, OIIO::ustring("averagecolor"), OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 1), average));
+        EXPECT_NEAR(average[0], sum / (w * h), 1e-6) << name;
+        OIIO::TextureSystem::destroy(ts);
+    }
+}
+
+TEST(TextureWriter, ExrTakesOnlyHalfAndFloat)
+{
+    MakeTextureOptions job;
+    job.input = testutil::data_dir() + "/photo_500.png";
+    job.output = scratch("int.exr");
+    job.data_type = PixelType::UInt8;
+    EXPECT_THROW(make_texture(job), UsageError);
+    EXPECT_FALSE(fs::exists(job.output));
+    // An 8-bit input without -d becomes half.
+    job.data_type.reset();
+    EXPECT_EQ(make_texture(job).data_type, PixelType::Half);
+}
+
+TEST(TextureWriter, FailureLeavesAnExistingOutputUntouched)
+{
+    const std::string out = scratch("keep.tx");
+    {
+        std::ofstream f(out);
+        f << "precious";
+    }
+    MakeTextureOptions job;
+    job.input = scratch("does-not-exist.png");
+    job.output = out;
+    EXPECT_THROW(make_texture(job), Error);
+    std::ifstream f(out);
+    std::string text;
+    f >> text;
+    EXPECT_EQ(text, "precious");
+
+    // An unwritable directory: an Error naming the output, and no temporary left.
+    MakeTextureOptions bad;
+    bad.input = testutil::data_dir() + "/photo_500.png";
+    bad.output = "/proc/mipkit-cannot-write-here.tx";
+    EXPECT_THROW(make_texture(bad), Error);
+}

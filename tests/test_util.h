@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// Small helpers shared by the tests.
+
+#include "mip/image.h"
+#include "reference.h"
+
+#include <cstdint>
+#include <random>
+#include <string>
+
+namespace testutil {
+
+inline mip::Image random_image(int64_t w, int64_t h, int channels, uint32_t seed, float lo = 0.0f,
+                               float hi = 1.0f)
+{
+    mip::Image img(w, h, channels);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> dist(lo, hi);
+    for (size_t i = 0; i < img.size(); ++i)
+        img.data()[i] = dist(rng);
+    return img;
+}
+
+inline ref::Image to_ref(const mip::Image& img)
+{
+    ref::Image out{img.width(), img.height(), img.channels(), {}};
+    out.px.assign(img.data(), img.data() + img.size());
+    return out;
+}
+
+// Where the data/ folder of the source tree is (set by CMake).
+inline std::string data_dir() { return MIP_TEST_DATA_DIR; }
+inline std::string scratch_dir() { return MIP_TEST_SCRATCH_DIR; }
+
+}  // namespace testutil
