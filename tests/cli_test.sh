@@ -1,1 +1,110 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Copyright the mipkit authors
+#
+# mkmip's command line as a user meets it: exit status, the one-line error on
+# stderr, nothing on stdout for errors, no output file after a failure, an
+# existing output left untouched, byte-identical output for any thread count.
+# Usage: cli_test.sh MKMIP DATA_DIR SCRATCH_DIR
+set -u
+mkmip=$1 data=$2 dir=$3
+rm -rf "$dir" && mkdir -p "$dir"
+pass=0 fail=0
 
+check() {  # check NAME WANT_STATUS STDERR_REGEX -- ARGS...
+  local name=$1 want=$2 regex=$3; shift 4
+  "$mkmip" "$@" >"$dir/out.txt" 2>"$dir/err.txt"
+  local got=$? lines
+  lines=$(wc -l <"$dir/err.txt")
+  if [ "$got" != "$want" ]; then
+    echo "FAIL $name: exit $got, wanted $want"; cat "$dir/err.txt"; fail=$((fail+1)); return
+  fi
+  if [ -n "$regex" ] && ! grep -Eq -- "$regex" "$dir/err.txt"; then
+    echo "FAIL $name: stderr does not match /$regex/:"; cat "$dir/err.txt"; fail=$((fail+1)); return
+  fi
+  if [ "$want" != 0 ] && { [ "$lines" != 1 ] || [ -s "$dir/out.txt" ]; }; then
+    echo "FAIL $name: wanted one line on stderr and nothing on stdout, got $lines line(s):"
+    cat "$dir/err.txt" "$dir/out.txt"; fail=$((fail+1)); return
+  fi
+  pass=$((pass+1))
+}
+
+absent() {  # absent NAME FILE: no output and no temporary left
+  if [ -e "$2" ] || ls -a "$(dirname "$2")" | grep -q '\.mipkit-.*\.tmp$'; then
+    echo "FAIL $1: $2 or a temporary file was left behind"; fail=$((fail+1))
+  else
+    pass=$((pass+1))
+  fi
+}
+
+good=$data/photo_500.png
+out=$dir/t.tx
+
+# Usage errors: exit 2.
+check no-arguments 2 '^mkmip: ' --
+check no-output 2 '^mkmip: .*output' -- "$good"
+check unknown-option 2 '^mkmip: .*--bogus' -- "$good" -o "$out" --bogus
+check unknown-filter 2 "^mkmip: .*unknown filter 'sinc'.*lanczos3" -- "$good" -o "$out" --filter sinc
+check unknown-wrap 2 "^mkmip: .*unknown wrap mode 'repeat'" -- "$good" -o "$out" --wrap repeat
+check unknown-type 2 "^mkmip: .*unknown data type 'int7'" -- "$good" -o "$out" -d int7
+check bad-tile 2 '^mkmip: .*tile' -- "$good" -o "$out" --tile 60 64
+check bad-threads 2 '^mkmip: ' -- "$good" -o "$out" --threads -3
+check unknown-colorspace 2 "^mkmip: unknown colour space 'zz'" -- "$good" -o "$out" --colorspace zz
+check unknown-compression 2 "^mkmip: .*no compression 'piz'" -- "$good" -o "$out" --compression piz
+check unknown-extension 2 '^mkmip: .*out.jpg: unknown output format' -- "$good" -o "$dir/out.jpg"
+check exr-uint8 2 '^mkmip: .*cannot store uint8' -- "$good" -o "$dir/t.exr" -d uint8
+absent usage-errors "$out"
+
+# Failed jobs: exit 1, "mkmip: FILE: what went wrong".
+check missing-input 1 "^mkmip: $dir/nope.png: no such file" -- "$dir/nope.png" -o "$out"
+check directory-input 1 "^mkmip: $dir: is a directory" -- "$dir" -o "$out"
+: >"$dir/empty.png"
+check empty-input 1 "^mkmip: $dir/empty.png: file is empty" -- "$dir/empty.png" -o "$out"
+head -c 3000 "$good" >"$dir/truncated.png"
+check truncated-input 1 "^mkmip: $dir/truncated.png: " -- "$dir/truncated.png" -o "$out"
+head -c 20000 /dev/urandom >"$dir/noise.png"
+check corrupt-input 1 "^mkmip: $dir/noise.png: " -- "$dir/noise.png" -o "$out"
+cp "$good" "$dir/unreadable.png" && chmod 000 "$dir/unreadable.png"
+if [ "$(id -u)" != 0 ]; then
+  check unreadable-input 1 "^mkmip: $dir/unreadable.png: cannot open" -- "$dir/unreadable.png" -o "$out"
+fi
+check unwritable-output 1 "^mkmip: $dir/no/such/dir/t.tx: " -- "$good" -o "$dir/no/such/dir/t.tx"
+check bad-colorconfig 1 "^mkmip: $dir/noise.png: not a usable OCIO config" -- "$good" -o "$out" --colorconfig "$dir/noise.png"
+absent failed-jobs "$out"
+
+# An existing output survives a failed job untouched.
+echo precious >"$out"
+check keeps-existing 1 "^mkmip: " -- "$dir/truncated.png" -o "$out"
+if [ "$(cat "$out")" = precious ]; then pass=$((pass+1)); else echo "FAIL keeps-existing: output clobbered"; fail=$((fail+1)); fi
+rm -f "$out"
+
+# Success, and what -v says.
+check verbose 0 "^mkmip: wrote $out: 500x500, 9 levels, 3 channels, uint8, srgb, box filter" -- "$good" -o "$out" -v --threads 1
+check help 0 '' -- --help
+grep -q -- '--filter' "$dir/out.txt" && grep -q 'lanczos3 (radius 3)' "$dir/out.txt" && pass=$((pass+1)) || { echo "FAIL help text"; fail=$((fail+1)); }
+check version 0 '' -- --version
+grep -Eq '^mkmip \(mipkit\) [0-9]+\.[0-9]+\.[0-9]+$' "$dir/out.txt" && pass=$((pass+1)) || { echo "FAIL version text"; fail=$((fail+1)); }
+
+# Byte-identical for any thread count, for both formats.
+for ext in tx exr; do
+  "$mkmip" "$data/cutout_301x203.png" -o "$dir/a.$ext" --threads 1 --filter lanczos3 &&
+  "$mkmip" "$data/cutout_301x203.png" -o "$dir/b.$ext" --threads 2 --filter lanczos3 &&
+  "$mkmip" "$data/cutout_301x203.png" -o "$dir/c.$ext" --threads 0 --filter lanczos3
+  if cmp -s "$dir/a.$ext" "$dir/b.$ext" && cmp -s "$dir/a.$ext" "$dir/c.$ext"; then
+    pass=$((pass+1))
+  else
+    echo "FAIL deterministic-$ext: outputs differ between thread counts"; fail=$((fail+1))
+  fi
+done
+
+# OpenImageIO's own tools read the result as a MIP-mapped texture (when installed).
+if command -v iinfo >/dev/null; then
+  if iinfo -v "$out" | grep -q 'MIP-map levels: 500x500 250x250 125x125 62x62 31x31 15x15 7x7 3x3 1x1'; then
+    pass=$((pass+1))
+  else
+    echo "FAIL iinfo levels"; iinfo -v "$out"; fail=$((fail+1))
+  fi
+fi
+
+echo "$pass passed, $fail failed"
+[ "$fail" = 0 ]

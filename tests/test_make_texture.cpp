@@ -214,6 +214,7 @@ TEST(MakeTexture, CheckerboardLevelOneIs188)
 TEST(MakeTexture, BadInputsThrowAndLeaveNoFile)
 {
     const std::string dir = testutil::scratch_dir() + "/bad";
+    fs::remove_all(dir);
     fs::create_directories(dir);
     MakeTextureOptions job;
     job.input = dir + "/missing.png";

@@ -143,6 +143,7 @@ TEST(TextureWriter, ExrTakesOnlyHalfAndFloat)
     MakeTextureOptions job;
     job.input = testutil::data_dir() + "/photo_500.png";
     job.output = scratch("int.exr");
+    fs::remove(job.output);
     job.data_type = PixelType::UInt8;
     EXPECT_THROW(make_texture(job), UsageError);
     EXPECT_FALSE(fs::exists(job.output));

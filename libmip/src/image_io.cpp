@@ -7,7 +7,10 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cstdio>
+#include <fcntl.h>
 #include <filesystem>
+#include <unistd.h>
 #include <fstream>
 #include <system_error>
 
@@ -53,11 +56,48 @@ void check_readable(const std::string& path)
         throw Error(path + ": file is empty");
 }
 
+// Points stderr at /dev/null for its lifetime.
+class SilencedStderr {
+public:
+    explicit SilencedStderr(bool active)
+    {
+        if (!active)
+            return;
+        std::fflush(stderr);
+        m_saved = dup(STDERR_FILENO);
+        const int null = open("/dev/null", O_WRONLY);
+        if (m_saved < 0 || null < 0 || dup2(null, STDERR_FILENO) < 0) {
+            if (null >= 0)
+                close(null);
+            if (m_saved >= 0)
+                close(m_saved);
+            m_saved = -1;
+            return;
+        }
+        close(null);
+    }
+    ~SilencedStderr()
+    {
+        if (m_saved < 0)
+            return;
+        std::fflush(stderr);
+        dup2(m_saved, STDERR_FILENO);
+        close(m_saved);
+    }
+    SilencedStderr(const SilencedStderr&) = delete;
+    SilencedStderr& operator=(const SilencedStderr&) = delete;
+
+private:
+    int m_saved = -1;
+};
+
 }  // namespace
 
-LoadedImage read_image(const std::string& path, int threads)
+LoadedImage read_image(const std::string& path, const ReadOptions& options)
 {
+    const int threads = options.threads;
     check_readable(path);
+    const SilencedStderr quiet(options.silence_codec_messages);
     OIIO::ImageSpec hints;
     // Keep straight alpha straight: the PNG and TGA readers would otherwise
     // premultiply in encoded values; mkmip premultiplies in linear light.

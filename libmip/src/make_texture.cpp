@@ -46,7 +46,8 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
     if (!options.colorspace.empty())
         colors.resolve(options.colorspace);
 
-    LoadedImage image = read_image(options.input, options.threads);
+    LoadedImage image =
+        read_image(options.input, {options.threads, options.silence_codec_messages});
     const ColorSpace space = choose_colorspace(options, colors, image);
     const int alpha = image.alpha_channel;
 

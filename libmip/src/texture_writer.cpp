@@ -12,6 +12,8 @@
 #include <atomic>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <sstream>
 #include <system_error>
@@ -99,6 +101,58 @@ std::string average_color(const Image& level0, const ColorConfig& colors,
     return out;
 }
 
+// Writes one level tile by tile. Tiles that reach past the level's edge are
+// copied into a zeroed tile first: OIIO would otherwise compress whatever its own
+// buffer held in the padding, and the same input would not give the same bytes.
+bool write_level_tiles(OIIO::ImageOutput& out, const unsigned char* pixels, int64_t width,
+                       int64_t height, size_t pixel_bytes, const TextureWriteOptions& options)
+{
+    const int64_t tw = options.tile_width, th = options.tile_height;
+    const OIIO::TypeDesc type = oiio_type(options.data_type);
+    const OIIO::stride_t xstride = OIIO::stride_t(pixel_bytes);
+    const OIIO::stride_t ystride = OIIO::stride_t(size_t(width) * pixel_bytes);
+    std::vector<unsigned char> edge(size_t(tw * th) * pixel_bytes);
+    for (int64_t y0 = 0; y0 < height; y0 += th)
+        for (int64_t x0 = 0; x0 < width; x0 += tw) {
+            const unsigned char* first = pixels + size_t(y0 * width + x0) * pixel_bytes;
+            const int64_t w = std::min(tw, width - x0), h = std::min(th, height - y0);
+            bool ok;
+            if (w == tw && h == th) {
+                ok = out.write_tile(int(x0), int(y0), 0, type, first, xstride, ystride);
+            } else {
+                std::fill(edge.begin(), edge.end(), 0);
+                for (int64_t y = 0; y < h; ++y)
+                    std::copy_n(first + size_t(y) * size_t(ystride), size_t(w) * pixel_bytes,
+                                edge.data() + size_t(y * tw) * pixel_bytes);
+                ok = out.write_tile(int(x0), int(y0), 0, type, edge.data(), xstride,
+                                    OIIO::stride_t(size_t(tw) * pixel_bytes));
+            }
+            if (!ok)
+                return false;
+        }
+    return true;
+}
+
+// OIIO stamps the current time into every file unless told otherwise; an empty
+// DateTime leaves it out, so the same input gives the same bytes. Reproducible
+// builds that want a date set SOURCE_DATE_EPOCH.
+std::string date_time()
+{
+    const char* epoch = std::getenv("SOURCE_DATE_EPOCH");
+    if (!epoch || !*epoch)
+        return "";
+    char* end = nullptr;
+    const long long seconds = std::strtoll(epoch, &end, 10);
+    if (*end != '\0' || seconds < 0)
+        return "";
+    const std::time_t t = std::time_t(seconds);
+    std::tm utc{};
+    gmtime_r(&t, &utc);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y:%m:%d %H:%M:%S", &utc);
+    return buf;
+}
+
 std::string temp_path_for(const std::string& path)
 {
     namespace fs = std::filesystem;
@@ -184,6 +238,7 @@ void write_texture(const std::string& path, const std::vector<Image>& levels,
     const std::string wrapmodes =
         std::string(to_string(options.wrap_s)) + "," + std::string(to_string(options.wrap_t));
     const std::string average = average_color(levels[0], colors, options);
+    const std::string stamp = date_time();
 
     auto fail = [&](const std::string& what) {
         std::string why = out->geterror();
@@ -208,6 +263,7 @@ void write_texture(const std::string& path, const std::vector<Image>& levels,
         spec.attribute("compression", options.compression);
         spec.attribute("planarconfig", "contig");
         spec.attribute("textureformat", "Plain Texture");
+        spec.attribute("DateTime", stamp);
         spec.attribute("wrapmodes", wrapmodes);
         spec.attribute("oiio:ColorSpace", options.colorspace.tag());
         if (out->supports("arbitrary_metadata"))
@@ -227,7 +283,8 @@ void write_texture(const std::string& path, const std::vector<Image>& levels,
         buffer.resize(size_t(image.width() * image.height() * channels) * value_bytes);
         colors.encode(image.view(), options.alpha_channel, options.colorspace, options.data_type,
                       buffer.data(), options.threads);
-        if (!out->write_image(oiio_type(options.data_type), buffer.data()))
+        if (!write_level_tiles(*out, buffer.data(), image.width(), image.height(),
+                               channels * value_bytes, options))
             fail("cannot write MIP level " + std::to_string(level));
     }
     if (!out->close())

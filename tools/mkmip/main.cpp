@@ -82,7 +82,8 @@ void add_options(CLI::App& app, Options& o)
         ->expected(2)
         ->check(CLI::PositiveNumber);
     app.add_option("-d,--data-type", o.data_type,
-                   "Output data type: " + mip::pixel_type_names() + " (default: the input's)")
+                   "Output data type: " + mip::pixel_type_names() +
+                       " (default: the input's; half for .exr from 8/16-bit input)")
         ->check(table_check(mip::parse_pixel_type, mip::pixel_type_names(), "data type"));
     std::string compressions;
     for (const mip::FileFormatInfo& f : mip::file_format_table)
@@ -122,6 +123,7 @@ int run(const Options& o)
     job.colorconfig = o.colorconfig;
     job.mipmap = !o.nomipmap;
     job.threads = o.threads;
+    job.silence_codec_messages = true;  // errors are ours to report, in one line
 
     const mip::MakeTextureResult r = mip::make_texture(job);
     if (o.verbose) {

@@ -24,8 +24,17 @@ struct LoadedImage {
     std::string format_name;        // OIIO's name of the file format
 };
 
+struct ReadOptions {
+    int threads = 0;
+    // Some codecs (libpng) print their own complaints on stderr besides the error
+    // OIIO returns. A command-line tool that reports errors in one line sets this
+    // to drop them; it redirects the process's stderr while reading, so a library
+    // user with other threads printing should leave it off.
+    bool silence_codec_messages = false;
+};
+
 // The first subimage, level 0. Throws mip::Error("PATH: what went wrong") for a
 // missing, unreadable, truncated or corrupt file.
-LoadedImage read_image(const std::string& path, int threads);
+LoadedImage read_image(const std::string& path, const ReadOptions& options = {});
 
 }  // namespace mip

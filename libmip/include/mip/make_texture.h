@@ -32,6 +32,7 @@ struct MakeTextureOptions {
     std::string colorconfig;  // OCIO config file; empty: $OCIO, else built-in
     bool mipmap = true;
     int threads = 0;
+    bool silence_codec_messages = false;  // see ReadOptions
 };
 
 struct MakeTextureResult {

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Copyright the mipkit authors
+#
+# One entry point that does its own set-up on a fresh Debian 12 machine:
+#   ./dev.sh demo    install packages, build, run mkmip on a sample in data/
+#   ./dev.sh test    install packages, build, run the whole test suite
+#   ./dev.sh build   install packages and build only
+# The build goes to ./build (override with BUILD_DIR).
+set -euo pipefail
+cd "$(dirname "$0")"
+build=${BUILD_DIR:-build}
+
+packages=(cmake ninja-build g++ pkg-config
+          libopenimageio-dev libopencolorio-dev libopenexr-dev libimath-dev
+          libcli11-dev libgtest-dev openimageio-tools groff-base)
+
+install_packages() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+  done
+  [ ${#missing[@]} = 0 ] && return
+  echo "dev.sh: installing ${missing[*]}" >&2
+  local sudo=()
+  [ "$(id -u)" = 0 ] || sudo=(sudo)
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+}
+
+build() {
+  install_packages
+  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DMIP_BUILD_TESTS=ON -DMIP_BUILD_TOOLS=ON >/dev/null
+  cmake --build "$build" -j "$(nproc)"
+}
+
+case "${1:-}" in
+  build) build ;;
+  demo)
+    build
+    mkdir -p out
+    "$build/tools/mkmip/mkmip" data/photo_500.png -o out/photo_500.tx --filter lanczos3 -v
+    iinfo -v out/photo_500.tx | sed -n '1,4p'
+    ;;
+  test)
+    build
+    ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+    ;;
+  *)
+    echo "usage: ./dev.sh demo|test|build" >&2
+    exit 2
+    ;;
+esac
