@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -50,6 +51,22 @@ TEST(Color, EncodingRoundsToTheNearestCode)
     EXPECT_EQ(linear_to_srgb_u8(std::nanf("")), 0);
     EXPECT_EQ(quantize_u8(0.5f), 128);  // 127.5 rounds up
     EXPECT_EQ(quantize_u16(1.0f / 65535.0f), 1);
+}
+
+TEST(Color, FastEightBitEncoderIsExactEverywhere)
+{
+    // Around every decision threshold, and on a dense sweep, the table-driven
+    // encoder gives round(255 * encode(x)) computed in double.
+    auto exact = [](float x) {
+        return int(std::floor(255.0 * ref::srgb_encode(std::clamp(double(x), 0.0, 1.0)) + 0.5));
+    };
+    for (int k = 0; k < 255; ++k) {
+        const float t = float(ref::srgb_decode((k + 0.5) / 255.0));
+        for (float x : {std::nextafter(t, 0.0f), t, std::nextafter(t, 2.0f)})
+            ASSERT_EQ(linear_to_srgb_u8(x), exact(x)) << x;
+    }
+    for (float x = 1e-9f; x < 1.0f; x *= 1.0007f)
+        ASSERT_EQ(linear_to_srgb_u8(x), exact(x)) << x;
 }
 
 TEST(Color, CheckerboardAveragesTo188)

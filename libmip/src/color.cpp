@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 #include <vector>
 
@@ -112,9 +113,56 @@ void for_each_color_value(ImageView image, int alpha_channel, int threads, F f)
     });
 }
 
+// The 8-bit encoder is on the hot path of every sRGB texture, so it avoids the
+// binary search: the float's top bits (exponent and 7 mantissa bits, buckets
+// less than 1% wide) index the code of the bucket's smallest value, and the
+// exact thresholds then step it up, at most once or twice. Same results as
+// linear_to_srgb_code<255>, checked for all codes by the tests.
+class Srgb8Encoder {
+public:
+    Srgb8Encoder()
+    {
+        const std::vector<double>& t = srgb_thresholds<255>();
+        std::copy(t.begin(), t.end(), m_thresholds.begin());
+        m_start.resize(size_t(one_bits >> shift) + 1);
+        for (size_t b = 0; b < m_start.size(); ++b) {
+            const uint32_t bits = uint32_t(b) << shift;
+            float lowest;
+            std::memcpy(&lowest, &bits, sizeof lowest);
+            m_start[b] = uint8_t(linear_to_srgb_code<255>(lowest));
+        }
+    }
+
+    uint8_t operator()(float x) const
+    {
+        if (!(x > 0.0f))
+            return 0;
+        if (x >= 1.0f)
+            return 255;
+        uint32_t bits;
+        std::memcpy(&bits, &x, sizeof bits);
+        unsigned code = m_start[bits >> shift];
+        while (code < 255 && double(x) >= m_thresholds[code])
+            ++code;
+        return uint8_t(code);
+    }
+
+private:
+    static constexpr uint32_t one_bits = 0x3f800000u;  // 1.0f
+    static constexpr int shift = 16;                   // keep 8 exponent + 7 mantissa bits
+    std::array<double, 255> m_thresholds{};
+    std::vector<uint8_t> m_start;
+};
+
+const Srgb8Encoder& srgb8_encoder()
+{
+    static const Srgb8Encoder encoder;
+    return encoder;
+}
+
 }  // namespace
 
-uint8_t linear_to_srgb_u8(float linear) { return uint8_t(linear_to_srgb_code<255>(linear)); }
+uint8_t linear_to_srgb_u8(float linear) { return srgb8_encoder()(linear); }
 uint16_t linear_to_srgb_u16(float linear) { return uint16_t(linear_to_srgb_code<65535>(linear)); }
 float srgb_u16_to_linear(uint16_t code) { return srgb_decode_table()[code]; }
 
@@ -344,8 +392,9 @@ void ColorConfig::encode(ConstImageView linear, int alpha_channel, const ColorSp
     // The exact sRGB-to-integer paths avoid a pow per value; every other case goes
     // through encoded float.
     if (space.kind == TransferKind::SRGB && out_type == PixelType::UInt8) {
-        encode_rows(linear, alpha_channel, static_cast<uint8_t*>(out), threads, linear_to_srgb_u8,
-                    quantize_u8);
+        const Srgb8Encoder& encoder = srgb8_encoder();
+        encode_rows(linear, alpha_channel, static_cast<uint8_t*>(out), threads,
+                    [&encoder](float v) { return encoder(v); }, quantize_u8);
         return;
     }
     if (space.kind == TransferKind::SRGB && out_type == PixelType::UInt16) {
