@@ -23,6 +23,8 @@ add_library(mip
   src/image_io.cpp
   src/texture_writer.cpp
   src/make_texture.cpp
+  src/memory.cpp
+  src/json.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp)
 add_library(mip::mip ALIAS mip)
 target_include_directories(mip PUBLIC

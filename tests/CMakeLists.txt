@@ -8,7 +8,9 @@ add_executable(mip_tests
   test_color.cpp
   test_pyramid.cpp
   test_texture_writer.cpp
-  test_make_texture.cpp)
+  test_make_texture.cpp
+  test_memory.cpp
+  test_json.cpp)
 target_compile_definitions(mip_tests PRIVATE
   MIP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   MIP_TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
@@ -17,13 +19,20 @@ include(GoogleTest)
 gtest_discover_tests(mip_tests DISCOVERY_TIMEOUT 60)
 
 if(MIP_BUILD_TOOLS)
-  # The command line, as a user runs it.
-  add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mkmip>
-           ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli_scratch)
-  add_test(NAME mkmip_help COMMAND mkmip --help)
-  set_tests_properties(mkmip_help PROPERTIES PASS_REGULAR_EXPRESSION "--filter.*lanczos3.*--colorspace")
-  add_test(NAME mkmip_version COMMAND mkmip --version)
-  set_tests_properties(mkmip_version PROPERTIES PASS_REGULAR_EXPRESSION "^mkmip \\(mipkit\\) ${PROJECT_VERSION}")
-  add_test(NAME man_pages COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/man_check.sh ${PROJECT_SOURCE_DIR}/man
-           $<TARGET_FILE:mkmip>)
+  # The command lines, as a user runs them.
+  set(MIP_TOOLS mkmip mipmem)
+  foreach(tool IN LISTS MIP_TOOLS)
+    add_test(NAME ${tool}_help COMMAND ${tool} --help)
+    set_tests_properties(${tool}_help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: ${tool} ")
+    add_test(NAME ${tool}_version COMMAND ${tool} --version)
+    set_tests_properties(${tool}_version PROPERTIES
+                         PASS_REGULAR_EXPRESSION "^${tool} \\(mipkit\\) ${PROJECT_VERSION}")
+    add_test(NAME ${tool}_man COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/man_check.sh
+             ${PROJECT_SOURCE_DIR}/man $<TARGET_FILE:${tool}>)
+  endforeach()
+  add_test(NAME mkmip_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mkmip_cli_test.sh $<TARGET_FILE:mkmip>
+           ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/mkmip_cli)
+  add_test(NAME mipmem_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mipmem_cli_test.sh $<TARGET_FILE:mipmem>
+           $<TARGET_FILE:mkmip> ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/man
+           ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/mipmem_cli)
 endif()

@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <fcntl.h>
+#include <algorithm>
 #include <filesystem>
 #include <unistd.h>
 #include <fstream>
@@ -133,6 +134,34 @@ LoadedImage read_image(const std::string& path, const ReadOptions& options)
     out.channel_names = spec.channelnames;
     out.format_name = in->format_name();
     return out;
+}
+
+TextureHeader read_texture_header(const std::string& path)
+{
+    check_readable(path);
+    auto in = OIIO::ImageInput::open(path);
+    if (!in)
+        throw Error(path + ": not an image or texture OIIO can read: " + first_line(OIIO::geterror()));
+    TextureHeader h;
+    h.format_name = in->format_name();
+    for (int level = 0; in->seek_subimage(0, level); ++level) {
+        const OIIO::ImageSpec& s = in->spec();
+        if (s.width <= 0 || s.height <= 0)
+            throw Error(path + ": level " + std::to_string(level) + " has no pixels");
+        if (level == 0) {
+            h.channels = s.nchannels;
+            h.pixel_bytes = uint64_t(s.pixel_bytes(true));
+            h.data_type = s.format.c_str();
+            h.tile_width = uint64_t(std::max(0, s.tile_width));
+            h.tile_height = uint64_t(std::max(0, s.tile_height));
+        }
+        h.level_sizes.emplace_back(uint64_t(s.width), uint64_t(s.height));
+    }
+    if (h.level_sizes.empty())
+        throw Error(path + ": has no image");
+    std::error_code ec;
+    h.file_bytes = std::filesystem::file_size(path, ec);
+    return h;
 }
 
 }  // namespace mip

@@ -9,7 +9,9 @@
 #include "mip/image.h"
 #include "mip/pixel_type.h"
 
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mip {
@@ -36,5 +38,20 @@ struct ReadOptions {
 // The first subimage, level 0. Throws mip::Error("PATH: what went wrong") for a
 // missing, unreadable, truncated or corrupt file.
 LoadedImage read_image(const std::string& path, const ReadOptions& options = {});
+
+// What a texture file's header says, without decoding pixels.
+struct TextureHeader {
+    std::string format_name;
+    int channels = 0;
+    uint64_t pixel_bytes = 0;  // bytes per texel, all channels, as stored
+    std::string data_type;     // OIIO's name of the stored type
+    uint64_t tile_width = 0;   // 0: scanline file
+    uint64_t tile_height = 0;
+    std::vector<std::pair<uint64_t, uint64_t>> level_sizes;  // subimage 0, every MIP level
+    uint64_t file_bytes = 0;
+};
+
+// Throws mip::Error("PATH: ...") for a file OIIO cannot read as an image.
+TextureHeader read_texture_header(const std::string& path);
 
 }  // namespace mip

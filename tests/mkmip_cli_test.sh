@@ -8,32 +8,14 @@
 # Usage: cli_test.sh MKMIP DATA_DIR SCRATCH_DIR
 set -u
 mkmip=$1 data=$2 dir=$3
+tool=$mkmip
+. "$(dirname "$0")/cli_lib.sh"
 rm -rf "$dir" && mkdir -p "$dir"
-pass=0 fail=0
-
-check() {  # check NAME WANT_STATUS STDERR_REGEX -- ARGS...
-  local name=$1 want=$2 regex=$3; shift 4
-  "$mkmip" "$@" >"$dir/out.txt" 2>"$dir/err.txt"
-  local got=$? lines
-  lines=$(wc -l <"$dir/err.txt")
-  if [ "$got" != "$want" ]; then
-    echo "FAIL $name: exit $got, wanted $want"; cat "$dir/err.txt"; fail=$((fail+1)); return
-  fi
-  if [ -n "$regex" ] && ! grep -Eq -- "$regex" "$dir/err.txt"; then
-    echo "FAIL $name: stderr does not match /$regex/:"; cat "$dir/err.txt"; fail=$((fail+1)); return
-  fi
-  if [ "$want" != 0 ] && { [ "$lines" != 1 ] || [ -s "$dir/out.txt" ]; }; then
-    echo "FAIL $name: wanted one line on stderr and nothing on stdout, got $lines line(s):"
-    cat "$dir/err.txt" "$dir/out.txt"; fail=$((fail+1)); return
-  fi
-  pass=$((pass+1))
-}
-
 absent() {  # absent NAME FILE: no output and no temporary left
   if [ -e "$2" ] || ls -a "$(dirname "$2")" | grep -q '\.mipkit-.*\.tmp$'; then
-    echo "FAIL $1: $2 or a temporary file was left behind"; fail=$((fail+1))
+    bad "$1: $2 or a temporary file was left behind"
   else
-    pass=$((pass+1))
+    ok
   fi
 }
 
@@ -75,15 +57,15 @@ absent failed-jobs "$out"
 # An existing output survives a failed job untouched.
 echo precious >"$out"
 check keeps-existing 1 "^mkmip: " -- "$dir/truncated.png" -o "$out"
-if [ "$(cat "$out")" = precious ]; then pass=$((pass+1)); else echo "FAIL keeps-existing: output clobbered"; fail=$((fail+1)); fi
+if [ "$(cat "$out")" = precious ]; then ok; else bad "keeps-existing: output clobbered"; fi
 rm -f "$out"
 
 # Success, and what -v says.
 check verbose 0 "^mkmip: wrote $out: 500x500, 9 levels, 3 channels, uint8, srgb, box filter" -- "$good" -o "$out" -v --threads 1
 check help 0 '' -- --help
-grep -q -- '--filter' "$dir/out.txt" && grep -q 'lanczos3 (radius 3)' "$dir/out.txt" && pass=$((pass+1)) || { echo "FAIL help text"; fail=$((fail+1)); }
+stdout_has help-filters 'lanczos3 \(radius 3\)' 
 check version 0 '' -- --version
-grep -Eq '^mkmip \(mipkit\) [0-9]+\.[0-9]+\.[0-9]+$' "$dir/out.txt" && pass=$((pass+1)) || { echo "FAIL version text"; fail=$((fail+1)); }
+stdout_has version-text '^mkmip \(mipkit\) [0-9]+\.[0-9]+\.[0-9]+$' 
 
 # Byte-identical for any thread count, for both formats.
 for ext in tx exr; do
@@ -91,20 +73,19 @@ for ext in tx exr; do
   "$mkmip" "$data/cutout_301x203.png" -o "$dir/b.$ext" --threads 2 --filter lanczos3 &&
   "$mkmip" "$data/cutout_301x203.png" -o "$dir/c.$ext" --threads 0 --filter lanczos3
   if cmp -s "$dir/a.$ext" "$dir/b.$ext" && cmp -s "$dir/a.$ext" "$dir/c.$ext"; then
-    pass=$((pass+1))
+    ok
   else
-    echo "FAIL deterministic-$ext: outputs differ between thread counts"; fail=$((fail+1))
+    bad "deterministic-$ext: outputs differ between thread counts"
   fi
 done
 
 # OpenImageIO's own tools read the result as a MIP-mapped texture (when installed).
 if command -v iinfo >/dev/null; then
   if iinfo -v "$out" | grep -q 'MIP-map levels: 500x500 250x250 125x125 62x62 31x31 15x15 7x7 3x3 1x1'; then
-    pass=$((pass+1))
+    ok
   else
-    echo "FAIL iinfo levels"; iinfo -v "$out"; fail=$((fail+1))
+    bad "iinfo levels"; iinfo -v "$out"
   fi
 fi
 
-echo "$pass passed, $fail failed"
-[ "$fail" = 0 ]
+finish

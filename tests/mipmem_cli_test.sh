@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Copyright the mipkit authors
+#
+# mipmem's command line: closed forms, hand counts, files written by mkmip, the
+# man page's table, JSON, --touched, and the errors.
+# Usage: mipmem_cli_test.sh MIPMEM MKMIP DATA_DIR MAN_DIR FIXTURES_DIR SCRATCH_DIR
+set -u
+mipmem=$1 mkmip=$2 data=$3 man=$4 fixtures=$5 dir=$6
+tool=$mipmem
+. "$(dirname "$0")/cli_lib.sh"
+rm -rf "$dir" && mkdir -p "$dir"
+
+json_get() {  # json_get KEY: integer value of a top-level key in out.txt
+  python3 -c "import json,sys; print(json.load(open('$dir/out.txt'))$1)"
+}
+
+# Closed forms: (4^13-1)/3 texels for 4096^2; (2^13-1)^2 for its ripmap.
+check plain 0 '' -- --size 4096x4096 --channels 1 --data-type uint8
+stdout_has plain-total '^total +22369621 +22369621 +0 +22369621$'
+check ripmap 0 '' -- --size 4096x4096 --channels 1 --ripmap
+stdout_has ripmap-total '^total +67092481 '
+# Hand counts: 65x65 in 64x64 tiles is four tiles; BC1 2x2 costs a block.
+check tiles 0 '' -- --size 65x65 --channels 1 --tile 64 64 --levels 1
+stdout_has tiles-row '^0 +65x65 +4225 +4225 +4 +16384 '
+check block 0 '' -- --size 2x2 --block bc1 --levels 1
+stdout_has block-row '^0 +2x2 +4 +2 +0 +8 '
+check json 0 '' -- --size 6x3 --channels 2 --data-type half --json
+if [ "$(json_get "['total_bytes']")" = $(( (18 + 3 + 1) * 4 )) ] && [ "$(json_get "['levels'][1]['width']")" = 3 ]; then ok; else bad "json totals"; fi
+
+# The man page's example table is mipmem's own output.
+row() {  # row LABEL ARGS...
+  local label=$1; shift
+  "$mipmem" --size 4096x4096 --channels 4 --data-type uint8 "$@" --json >"$dir/out.txt"
+  local want
+  want=$(python3 -c "
+import json; j = json.load(open('$dir/out.txt'))
+print('%s\t%d\t%d\t%d\t%.4f%%' % ('$label', j['level0_bytes'], j['total_bytes'], j['total_padded_bytes'], 100 * (j['total_padded_bytes'] / j['level0_bytes'] - 1)))")
+  if grep -qF -- "$want" "$man/mipmem.1"; then ok; else bad "man page row: $want"; fi
+}
+row plain
+row tiles-64 --tile 64 64
+row bc7 --block bc7
+row ripmap --ripmap
+
+# Files written by mkmip: the levels, tiles and bytes on disk.
+"$mkmip" "$data/photo_500.png" -o "$dir/t.tx" --tile 64 32
+check file 0 '' -- "$dir/t.tx"
+stdout_has file-header "^$dir/t.tx: tiff, 3 channels uint8, 9 levels, 64x32 tiles; $(stat -c %s "$dir/t.tx") bytes on disk"
+stdout_has file-total '^total +333214 +999642 +175 +1075200$'
+check file-json 0 '' -- "$dir/t.tx" "$dir/t.tx" --json
+if [ "$(json_get "[1]['total_tiles']")" = 175 ] && [ "$(json_get "[0]['file_bytes']")" = "$(stat -c %s "$dir/t.tx")" ]; then ok; else bad "file json"; fi
+
+# --touched: a texstrip report (fixture in the documented shape).
+sed "s|@TEXTURE@|$dir/t.tx|" "$fixtures/strip_report.json" >"$dir/strip.json"
+check touched 0 '' -- --touched "$dir/strip.json"
+stdout_has touched-tiles 'tiles touched +37 of 175 \(21.14%\)'
+stdout_has touched-set "working set +$((37 * 64 * 32 * 3)) bytes"
+check touched-json 0 '' -- --touched "$dir/strip.json" --json
+if [ "$(json_get "['resident_bytes']")" = $((37 * 64 * 32 * 3)) ] && [ "$(json_get "['full_pyramid_bytes']")" = 1075200 ]; then ok; else bad "touched json"; fi
+
+# Errors.
+check overflow 1 '^mipmem: 4294967296x4294967296: .*overflows 64 bits' -- --size 4294967296x4294967296 --data-type float
+check zero 2 "^mipmem: width '0' is zero" -- --size 0x16
+check negative 2 '^mipmem: ' -- --size -4x16
+check malformed 2 "^mipmem: --size '4096': expected WxH" -- --size 4096
+check huge-number 1 '^mipmem: .*overflows 64 bits' -- --size 99999999999999999999x2
+check bad-type 2 "^mipmem: unknown data type 'double'" -- --size 8x8 --data-type double
+check bad-block 2 "^mipmem: unknown block format 'bc9'" -- --size 8x8 --block bc9
+check no-mode 2 '^mipmem: give exactly one of' --
+check two-modes 2 '^mipmem: give exactly one of' -- --size 8x8 "$dir/t.tx"
+check ripmap-file 2 '^mipmem: --ripmap goes with --size' -- "$dir/t.tx" --ripmap
+check block-tiles 2 'do not hold whole 4x4 blocks' -- --size 8x8 --block bc1 --tile 6 8
+check missing-file 1 "^mipmem: $dir/nope.tx: no such file" -- "$dir/nope.tx"
+check not-a-texture 1 "^mipmem: $data/README.md: not an image" -- "$data/README.md"
+echo '{"tile_cache": 3}' >"$dir/bad.json"
+check touched-bad 1 "^mipmem: $dir/bad.json: not a texstrip" -- --touched "$dir/bad.json"
+echo '{"tile_cache": ' >"$dir/broken.json"
+check touched-broken 1 "^mipmem: $dir/broken.json: JSON: " -- --touched "$dir/broken.json"
+check version 0 '' -- --version
+stdout_has version-text '^mipmem \(mipkit\) [0-9]+\.[0-9]+\.[0-9]+$'
+finish

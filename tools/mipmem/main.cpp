@@ -1,0 +1,300 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+//
+// mipmem: the exact memory cost of MIP pyramids, ripmaps, tiles and block
+// formats, for a size or for existing texture files, and of the tiles a texstrip
+// render touched. The accounting is in libmip (mip/memory.h).
+
+#include "mip/error.h"
+#include "mip/image_io.h"
+#include "mip/json.h"
+#include "mip/memory.h"
+#include "mip/pixel_type.h"
+#include "mip/version.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Options {
+    std::vector<std::string> files;
+    std::string size;  // WxH
+    int channels = 4;
+    std::string data_type = "uint8";
+    std::vector<int64_t> tile;
+    bool ripmap = false;
+    int levels = 0;
+    std::string block = "none";
+    std::string touched;
+    bool json = false;
+};
+
+void add_options(CLI::App& app, Options& o)
+{
+    app.add_option("files", o.files, "Texture files to account for (headers only; pixels are not decoded)");
+    app.add_option("--size", o.size, "Account for a WxH texture instead of files, e.g. 4096x4096");
+    app.add_option("--channels", o.channels, "Channels per texel with --size (default 4)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--data-type", o.data_type,
+                   "Channel type with --size: " + mip::pixel_type_names() + " (default uint8)");
+    app.add_option("--tile", o.tile, "Tile width and height (default: untiled for --size, the file's tiles for files)")
+        ->expected(2);
+    app.add_flag("--ripmap", o.ripmap, "Every pair of per-axis levels (w>>i, h>>j) instead of a MIP pyramid (--size only)");
+    app.add_option("--levels", o.levels, "At most N levels (per axis for a ripmap; default: down to 1x1)")
+        ->check(CLI::PositiveNumber);
+    std::string blocks;
+    for (const mip::BlockFormatInfo& b : mip::block_format_table)
+        blocks += std::string(blocks.empty() ? "" : ", ") + std::string(b.name) +
+                  (b.block_bytes ? " (" + std::to_string(b.block_bytes) + " B/4x4)" : "");
+    app.add_option("--block", o.block, "Block compression: " + blocks + " (default none)");
+    app.add_option("--touched", o.touched,
+                   "A texstrip --json report: print the tiles and bytes the render touched next to the full pyramid");
+    app.add_flag("--json", o.json, "Print JSON on stdout instead of the table");
+}
+
+struct Size {
+    uint64_t width, height;
+};
+
+uint64_t parse_count(const std::string& text, const std::string& what)
+{
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+        throw mip::UsageError(what + " '" + text + "' is not a positive whole number");
+    errno = 0;
+    char* end = nullptr;
+    const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+    if (errno == ERANGE)
+        throw mip::Error(what + " '" + text + "' overflows 64 bits");
+    if (v == 0)
+        throw mip::UsageError(what + " '" + text + "' is zero");
+    return v;
+}
+
+Size parse_size(const std::string& text)
+{
+    const size_t x = text.find_first_of("xX");
+    if (x == std::string::npos)
+        throw mip::UsageError("--size '" + text + "': expected WxH");
+    return {parse_count(text.substr(0, x), "width"), parse_count(text.substr(x + 1), "height")};
+}
+
+mip::StorageOptions storage_for(const Options& o, uint64_t pixel_bytes, uint64_t tw, uint64_t th)
+{
+    mip::StorageOptions s;
+    s.pixel_bytes = pixel_bytes;
+    s.tile_width = tw;
+    s.tile_height = th;
+    s.block = *mip::parse_block_format(o.block);
+    if (!o.tile.empty()) {
+        if (o.tile[0] < 0 || o.tile[1] < 0)
+            throw mip::UsageError("--tile " + std::to_string(o.tile[0]) + " " + std::to_string(o.tile[1]) +
+                                  ": tile sizes must be positive (0 0 for untiled)");
+        s.tile_width = uint64_t(o.tile[0]);
+        s.tile_height = uint64_t(o.tile[1]);
+    }
+    return s;
+}
+
+std::string read_text(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw mip::Error(path + ": cannot open");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+std::vector<mip::LevelShape> shapes_of(const mip::TextureHeader& h)
+{
+    std::vector<mip::LevelShape> shapes;
+    for (size_t i = 0; i < h.level_sizes.size(); ++i)
+        shapes.push_back({h.level_sizes[i].first, h.level_sizes[i].second, int(i), int(i)});
+    return shapes;
+}
+
+int run_size(const Options& o)
+{
+    const Size size = parse_size(o.size);
+    const auto type = mip::parse_pixel_type(o.data_type);
+    if (!type)
+        throw mip::UsageError("unknown data type '" + o.data_type + "' (" + mip::pixel_type_names() + ")");
+    const uint64_t pixel_bytes = mip::checked_mul(uint64_t(o.channels), mip::info(*type).bytes);
+    mip::MemoryReport r;
+    try {
+        r = mip::account(mip::pyramid_shapes(size.width, size.height, o.ripmap, o.levels),
+                         storage_for(o, pixel_bytes, 0, 0));
+    } catch (const mip::UsageError&) {
+        throw;
+    } catch (const mip::Error& e) {
+        throw mip::Error(o.size + ": " + e.what());
+    }
+    if (o.json)
+        std::printf("%s\n", mip::to_json(r, o.ripmap).dump().c_str());
+    else
+        std::printf("%s", mip::format_table(r, o.ripmap).c_str());
+    return 0;
+}
+
+int run_files(const Options& o)
+{
+    mip::Json all = mip::Json::array();
+    for (const std::string& file : o.files) {
+        const mip::TextureHeader h = mip::read_texture_header(file);
+        std::vector<mip::LevelShape> shapes = shapes_of(h);
+        if (o.levels > 0 && shapes.size() > size_t(o.levels))
+            shapes.resize(size_t(o.levels));
+        mip::MemoryReport r;
+        try {
+            r = mip::account(shapes, storage_for(o, h.pixel_bytes, h.tile_width, h.tile_height));
+        } catch (const mip::UsageError& e) {
+            throw mip::UsageError(file + ": " + e.what());
+        } catch (const mip::Error& e) {
+            throw mip::Error(file + ": " + e.what());
+        }
+        if (o.json) {
+            mip::Json j = mip::to_json(r, false);
+            mip::Json entry = mip::Json::object();
+            entry.set("file", file);
+            entry.set("file_bytes", h.file_bytes);
+            entry.set("channels", h.channels);
+            entry.set("data_type", h.data_type);
+            entry.set("tile_width", h.tile_width);
+            entry.set("tile_height", h.tile_height);
+            for (const auto& [k, v] : j.as_object())
+                entry.set(k, v);
+            all.push_back(std::move(entry));
+        } else {
+            std::printf("%s: %s, %d channel%s %s, %zu level%s, %s; %llu bytes on disk\n", file.c_str(),
+                        h.format_name.c_str(), h.channels, h.channels == 1 ? "" : "s", h.data_type.c_str(),
+                        h.level_sizes.size(), h.level_sizes.size() == 1 ? "" : "s",
+                        h.tile_width ? (std::to_string(h.tile_width) + "x" + std::to_string(h.tile_height) + " tiles").c_str()
+                                     : "scanlines",
+                        (unsigned long long)h.file_bytes);
+            std::printf("%s\n", mip::format_table(r, false).c_str());
+        }
+    }
+    if (o.json)
+        std::printf("%s\n", all.dump().c_str());
+    return 0;
+}
+
+// texstrip --json carries {"tile_cache": {"file", "tiles_read", "tiles_in_file",
+// "bytes_read", "tile_bytes"}}: the working set the render needed resident.
+int run_touched(const Options& o)
+{
+    const mip::Json strip = [&] {
+        try {
+            return mip::Json::parse(read_text(o.touched));
+        } catch (const mip::Error& e) {
+            const std::string what = e.what();
+            throw mip::Error(what.rfind(o.touched, 0) == 0 ? what : o.touched + ": " + what);
+        }
+    }();
+    const mip::Json* cache = strip.find("tile_cache");
+    if (!cache || !cache->is_object())
+        throw mip::Error(o.touched + ": not a texstrip --json report (no \"tile_cache\" object)");
+    uint64_t tiles_read = 0, tiles_in_file = 0, bytes_read = 0;
+    std::string file;
+    try {
+        file = cache->at("file").as_string();
+        tiles_read = uint64_t(cache->at("tiles_read").as_int());
+        tiles_in_file = uint64_t(cache->at("tiles_in_file").as_int());
+        bytes_read = uint64_t(cache->at("bytes_read").as_int());
+    } catch (const mip::Error& e) {
+        throw mip::Error(o.touched + ": " + e.what());
+    }
+    // The full pyramid, from the texture's own header when it is at hand.
+    mip::Json out = mip::Json::object();
+    out.set("file", file);
+    out.set("tiles_read", tiles_read);
+    out.set("tiles_in_file", tiles_in_file);
+    out.set("bytes_read", bytes_read);
+    out.set("tile_fraction", tiles_in_file ? double(tiles_read) / double(tiles_in_file) : 0.0);
+    uint64_t resident = 0, full = 0, file_bytes = 0;
+    bool have_header = false;
+    try {
+        const mip::TextureHeader h = mip::read_texture_header(file);
+        const mip::MemoryReport r = mip::account(shapes_of(h), storage_for(o, h.pixel_bytes, h.tile_width, h.tile_height));
+        if (h.tile_width && h.tile_height)
+            resident = mip::checked_mul(tiles_read, mip::checked_mul(mip::checked_mul(h.tile_width, h.tile_height), h.pixel_bytes));
+        full = r.total_padded_bytes;
+        file_bytes = h.file_bytes;
+        have_header = true;
+        out.set("resident_bytes", resident);
+        out.set("full_pyramid_bytes", full);
+        out.set("file_bytes", file_bytes);
+    } catch (const mip::Error&) {
+        // The texture is not at hand (another machine's report): tiles and bytes read only.
+    }
+    if (o.json) {
+        std::printf("%s\n", out.dump().c_str());
+        return 0;
+    }
+    std::printf("%s\n", file.c_str());
+    std::printf("  tiles touched   %llu of %llu (%.2f%%)\n", (unsigned long long)tiles_read,
+                (unsigned long long)tiles_in_file, tiles_in_file ? 100.0 * double(tiles_read) / double(tiles_in_file) : 0.0);
+    std::printf("  bytes read      %llu (from disk, as stored)\n", (unsigned long long)bytes_read);
+    if (have_header) {
+        std::printf("  working set     %llu bytes decoded (touched tiles)\n", (unsigned long long)resident);
+        std::printf("  full pyramid    %llu bytes decoded (every tile of every level); %llu on disk\n",
+                    (unsigned long long)full, (unsigned long long)file_bytes);
+        std::printf("  resident share  %.2f%%\n", full ? 100.0 * double(resident) / double(full) : 0.0);
+    } else {
+        std::printf("  (texture file not found here: no full-pyramid figures)\n");
+    }
+    return 0;
+}
+
+int run(const Options& o)
+{
+    if (!mip::parse_block_format(o.block))
+        throw mip::UsageError("unknown block format '" + o.block + "'");
+    if (!o.tile.empty() && o.tile.size() != 2)
+        throw mip::UsageError("--tile takes a width and a height");
+    const int modes = int(!o.size.empty()) + int(!o.files.empty()) + int(!o.touched.empty());
+    if (modes != 1)
+        throw mip::UsageError("give exactly one of --size WxH, texture files, or --touched STRIP.json");
+    if (o.ripmap && o.size.empty())
+        throw mip::UsageError("--ripmap goes with --size (files have the levels they have)");
+    if (!o.size.empty())
+        return run_size(o);
+    if (!o.touched.empty())
+        return run_touched(o);
+    return run_files(o);
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    CLI::App app("mipmem: the exact memory cost of MIP pyramids, ripmaps, tiles and block formats.", "mipmem");
+    app.set_version_flag("--version", "mipmem (mipkit) " MIP_VERSION_STRING);
+    Options options;
+    add_options(app, options);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "mipmem: %s (see mipmem --help)\n", e.what());
+        return 2;
+    }
+    try {
+        return run(options);
+    } catch (const mip::UsageError& e) {
+        std::fprintf(stderr, "mipmem: %s\n", e.what());
+        return 2;
+    } catch (const mip::Error& e) {
+        std::fprintf(stderr, "mipmem: %s\n", e.what());
+        return 1;
+    }
+}
