@@ -25,6 +25,9 @@ add_library(mip
   src/make_texture.cpp
   src/memory.cpp
   src/json.cpp
+  src/temp_file.cpp
+  src/resize.cpp
+  src/compare.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp)
 add_library(mip::mip ALIAS mip)
 target_include_directories(mip PUBLIC

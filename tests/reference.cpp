@@ -159,6 +159,45 @@ std::vector<Image> pyramid(const Image& level0, const std::string& filter, const
     return levels;
 }
 
+Image supersample(const Image& in, int64_t out_w, int64_t out_h, int n, const std::string& wrap_s,
+                  const std::string& wrap_t)
+{
+    const double rx = double(in.width) / double(out_w), ry = double(in.height) / double(out_h);
+    auto texel = [&](int64_t x, int64_t y, int c) {
+        const int64_t wx = wrap(wrap_s, x, in.width), wy = wrap(wrap_t, y, in.height);
+        return wx < 0 || wy < 0 ? 0.0 : in.at(wx, wy, c);
+    };
+    Image out{out_w, out_h, in.channels, std::vector<double>(size_t(out_w * out_h * in.channels))};
+    for (int64_t k = 0; k < out_h; ++k)
+        for (int64_t i = 0; i < out_w; ++i)
+            for (int c = 0; c < in.channels; ++c) {
+                double acc = 0;
+                for (int b = 0; b < n; ++b)
+                    for (int a = 0; a < n; ++a) {
+                        const double x = (i + (a + 0.5) / n) * rx - 0.5, y = (k + (b + 0.5) / n) * ry - 0.5;
+                        const int64_t x0 = int64_t(std::floor(x)), y0 = int64_t(std::floor(y));
+                        const double fx = x - double(x0), fy = y - double(y0);
+                        acc += (1 - fx) * (1 - fy) * texel(x0, y0, c) + fx * (1 - fy) * texel(x0 + 1, y0, c) +
+                               (1 - fx) * fy * texel(x0, y0 + 1, c) + fx * fy * texel(x0 + 1, y0 + 1, c);
+                    }
+                out.at(i, k, c) = acc / (n * n);
+            }
+    return out;
+}
+
+Image point(const Image& in, int64_t out_w, int64_t out_h)
+{
+    Image out{out_w, out_h, in.channels, std::vector<double>(size_t(out_w * out_h * in.channels))};
+    for (int64_t k = 0; k < out_h; ++k)
+        for (int64_t i = 0; i < out_w; ++i)
+            for (int c = 0; c < in.channels; ++c) {
+                const auto x = int64_t(std::floor((i + 0.5) * double(in.width) / double(out_w)));
+                const auto y = int64_t(std::floor((k + 0.5) * double(in.height) / double(out_h)));
+                out.at(i, k, c) = in.at(x, y, c);
+            }
+    return out;
+}
+
 double srgb_decode(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
 double srgb_encode(double v) { return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055; }
 

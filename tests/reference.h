@@ -36,6 +36,14 @@ Image resample(const Image& in, int64_t out_w, int64_t out_h, const std::string&
 std::vector<Image> pyramid(const Image& level0, const std::string& filter, const std::string& wrap_s,
                            const std::string& wrap_t);
 
+// Supersampling straight from its definition: output pixel (i, k) is the mean of
+// N x N samples at ((i + (a+0.5)/N) rx, (k + (b+0.5)/N) ry), each bilinear
+// between texel centres j + 0.5, indices by the wrap mode (black reads zero).
+Image supersample(const Image& in, int64_t out_w, int64_t out_h, int n, const std::string& wrap_s,
+                  const std::string& wrap_t);
+// Nearest neighbour: the input pixel containing the output centre.
+Image point(const Image& in, int64_t out_w, int64_t out_h);
+
 double srgb_decode(double v);
 double srgb_encode(double v);
 

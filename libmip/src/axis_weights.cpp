@@ -67,7 +67,45 @@ std::vector<KernelTap> kernel_taps(int64_t in_size, int64_t out_size, int64_t i,
     return taps;
 }
 
+std::vector<KernelTap> point_taps(int64_t in_size, int64_t out_size, int64_t i)
+{
+    MIP_ASSERT(in_size > 0 && out_size > 0 && i >= 0 && i < out_size);
+    // floor((i + 0.5) n / m) in integers: exact, and always inside [0, n).
+    const int64_t j = ((2 * i + 1) * in_size) / (2 * out_size);
+    return {{j, 1.0}};
+}
+
+std::vector<KernelTap> supersample_taps(int64_t in_size, int64_t out_size, int64_t i, int samples)
+{
+    MIP_ASSERT(in_size > 0 && out_size > 0 && i >= 0 && i < out_size && samples > 0);
+    const double r = double(in_size) / double(out_size);
+    std::vector<KernelTap> taps;
+    for (int a = 0; a < samples; ++a) {
+        const double x = (double(i) + (a + 0.5) / samples) * r - 0.5;  // in texel-centre units
+        const double j0 = std::floor(x);
+        const double f = x - j0;
+        for (const KernelTap& t : {KernelTap{int64_t(j0), 1.0 - f}, KernelTap{int64_t(j0) + 1, f}}) {
+            if (t.weight == 0.0)
+                continue;
+            auto same = std::find_if(taps.begin(), taps.end(),
+                                     [&](const KernelTap& k) { return k.index == t.index; });
+            if (same != taps.end())
+                same->weight += t.weight / samples;
+            else
+                taps.push_back({t.index, t.weight / samples});
+        }
+    }
+    std::sort(taps.begin(), taps.end(),
+              [](const KernelTap& a, const KernelTap& b) { return a.index < b.index; });
+    return taps;
+}
+
 AxisWeights::AxisWeights(int64_t in_size, int64_t out_size, FilterKind filter, WrapMode wrap)
+    : AxisWeights(in_size, out_size, wrap, [&](int64_t i) { return kernel_taps(in_size, out_size, i, filter); })
+{
+}
+
+AxisWeights::AxisWeights(int64_t in_size, int64_t out_size, WrapMode wrap, const TapRule& rule)
     : m_in_size(in_size), m_out_size(out_size)
 {
     if (in_size <= 0 || out_size <= 0)
@@ -79,7 +117,7 @@ AxisWeights::AxisWeights(int64_t in_size, int64_t out_size, FilterKind filter, W
     m_offsets.push_back(0);
     for (int64_t i = 0; i < out_size; ++i) {
         int taps = 0;
-        for (const KernelTap& t : kernel_taps(in_size, out_size, i, filter)) {
+        for (const KernelTap& t : rule(i)) {
             const int64_t j = wrap_index(wrap, t.index, in_size);
             if (j < 0)
                 continue;  // black: the tap reads zero

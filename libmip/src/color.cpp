@@ -447,4 +447,53 @@ void premultiply(ImageView image, int alpha_channel, int threads)
     });
 }
 
+void unpremultiply(ImageView image, int alpha_channel, int threads)
+{
+    if (alpha_channel < 0 || alpha_channel >= image.channels)
+        return;
+    const std::vector<int> cc = color_channels(image.channels, alpha_channel);
+    parallel_for(image.height, threads, [&](int64_t y0, int64_t y1) {
+        for (int64_t y = y0; y < y1; ++y) {
+            float* p = image.row(y);
+            for (int64_t x = 0; x < image.width; ++x, p += image.pixel_stride) {
+                const float a = p[alpha_channel];
+                for (int c : cc)
+                    p[c] = a > 0.0f ? p[c] / a : 0.0f;
+            }
+        }
+    });
+}
+
+uint64_t clamp_to_color_range(ImageView image, int alpha_channel, int threads)
+{
+    const std::vector<int> cc = color_channels(image.channels, alpha_channel);
+    // One count per row band, summed in band order: the same total for any thread count.
+    std::vector<uint64_t> counts(size_t(image.height), 0);
+    parallel_for(image.height, threads, [&](int64_t y0, int64_t y1) {
+        for (int64_t y = y0; y < y1; ++y) {
+            float* p = image.row(y);
+            uint64_t n = 0;
+            for (int64_t x = 0; x < image.width; ++x, p += image.pixel_stride) {
+                for (int c : cc)
+                    if (p[c] < 0.0f) {
+                        p[c] = 0.0f;
+                        ++n;
+                    }
+                if (alpha_channel >= 0 && alpha_channel < image.channels) {
+                    float& a = p[alpha_channel];
+                    if (a < 0.0f || a > 1.0f) {
+                        a = std::clamp(a, 0.0f, 1.0f);
+                        ++n;
+                    }
+                }
+            }
+            counts[size_t(y)] = n;
+        }
+    });
+    uint64_t total = 0;
+    for (uint64_t n : counts)
+        total += n;
+    return total;
+}
+
 }  // namespace mip

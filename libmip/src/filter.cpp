@@ -6,6 +6,7 @@
 #include "mip/error.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace mip {
@@ -32,6 +33,17 @@ std::optional<FilterKind> parse_filter(std::string_view name)
 std::string filter_names(std::string_view separator)
 {
     return detail::join_names(filter_table, separator);
+}
+
+std::string filter_list_text()
+{
+    std::string text;
+    for (const FilterInfo& f : filter_table) {
+        char radius[16];
+        std::snprintf(radius, sizeof radius, "%g", f.radius);
+        text += "\n  " + std::string(f.name) + " (radius " + radius + "): " + std::string(f.formula);
+    }
+    return text;
 }
 
 double sinc(double x)

@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "mip/image_io.h"
 
+#include "internal/temp_file.h"
 #include "mip/error.h"
 #include "mip/parallel.h"
 
@@ -10,9 +11,13 @@
 #include <cstdio>
 #include <fcntl.h>
 #include <algorithm>
+#include <array>
+#include <cctype>
+#include <sstream>
 #include <filesystem>
 #include <unistd.h>
 #include <fstream>
+#include <iostream>
 #include <system_error>
 
 namespace mip {
@@ -92,9 +97,49 @@ private:
     int m_saved = -1;
 };
 
+// Standard input copied to a private temporary file (OIIO recognises the format
+// from the content), removed when done.
+class StdinCopy {
+public:
+    StdinCopy() : m_path(detail::private_temp_file(""))
+    {
+        std::ofstream out(m_path, std::ios::binary);
+        out << std::cin.rdbuf();
+        if (!out)
+            throw Error("-: cannot copy standard input to " + m_path);
+    }
+    ~StdinCopy() { detail::remove_quietly(m_path); }
+    StdinCopy(const StdinCopy&) = delete;
+    StdinCopy& operator=(const StdinCopy&) = delete;
+    const std::string& path() const { return m_path; }
+
+private:
+    std::string m_path;
+};
+
+LoadedImage read_file(const std::string& path, const ReadOptions& options);
+
 }  // namespace
 
 LoadedImage read_image(const std::string& path, const ReadOptions& options)
+{
+    if (path != "-")
+        return read_file(path, options);
+    const StdinCopy copy;
+    try {
+        return read_file(copy.path(), options);
+    } catch (const Error& e) {
+        // Name the input as the user did.
+        std::string what = e.what();
+        if (what.rfind(copy.path(), 0) == 0)
+            what = "-" + what.substr(copy.path().size());
+        throw Error(what);
+    }
+}
+
+namespace {
+
+LoadedImage read_file(const std::string& path, const ReadOptions& options)
 {
     const int threads = options.threads;
     check_readable(path);
@@ -134,6 +179,138 @@ LoadedImage read_image(const std::string& path, const ReadOptions& options)
     out.channel_names = spec.channelnames;
     out.format_name = in->format_name();
     return out;
+}
+
+}  // namespace
+
+namespace {
+
+struct OutputFormat {
+    std::string_view name;  // as given to --format
+    std::string_view extensions;
+    bool integers;  // stores uint8/uint16
+    bool floats;    // stores half/float
+    PixelType fallback;  // written when the wanted type cannot be stored
+    bool associated;     // the format's alpha convention: premultiplied or straight
+};
+
+constexpr std::array<OutputFormat, 5> output_formats{{
+    {"png", ".png", true, false, PixelType::UInt16, false},
+    {"tif", ".tif .tiff .tx", true, true, PixelType::UInt16, true},
+    {"exr", ".exr", false, true, PixelType::Half, true},
+    {"jpg", ".jpg .jpeg", true, false, PixelType::UInt8, false},
+    {"hdr", ".hdr", false, true, PixelType::Float, false},
+}};
+
+const OutputFormat* find_output_format(const std::string& path, const std::string& format)
+{
+    std::string ext;
+    if (!format.empty()) {
+        ext = "." + format;
+    } else {
+        ext = std::filesystem::path(path).extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    }
+    for (const OutputFormat& f : output_formats) {
+        if ("." + std::string(f.name) == ext)
+            return &f;
+        std::istringstream words{std::string(f.extensions)};
+        std::string w;
+        while (words >> w)
+            if (w == ext)
+                return &f;
+    }
+    return nullptr;
+}
+
+}  // namespace
+
+std::string output_format_names()
+{
+    std::string out;
+    for (const OutputFormat& f : output_formats)
+        out += std::string(out.empty() ? "" : ", ") + std::string(f.name);
+    return out;
+}
+
+PixelType storable_image_type(const std::string& path, const std::string& format, PixelType wanted)
+{
+    const OutputFormat* f = find_output_format(path, format);
+    if (!f)
+        throw UsageError((format.empty() ? path : format) + ": unknown output format (" +
+                         output_format_names() + ")");
+    const bool integer = info(wanted).is_integer;
+    return (integer ? f->integers : f->floats) ? wanted : f->fallback;
+}
+
+bool output_alpha_associated(const std::string& path, const std::string& format)
+{
+    const OutputFormat* f = find_output_format(path, format);
+    return f && f->associated;
+}
+
+void write_image(const std::string& path, ConstImageView linear, const ColorConfig& colors,
+                 const ImageWriteOptions& options)
+{
+    const OutputFormat* f = find_output_format(path, options.format);
+    if (path == "-" && options.format.empty())
+        throw UsageError("-o -: give the format of standard output with --format (" + output_format_names() + ")");
+    if (!f)
+        throw UsageError((options.format.empty() ? path : options.format) + ": unknown output format (" +
+                         output_format_names() + ")");
+    const bool integer = info(options.data_type).is_integer;
+    if ((integer && !f->integers) || (!integer && !f->floats))
+        throw UsageError(std::string(path == "-" ? "-" : path) + ": " + std::string(f->name) + " cannot store " +
+                         std::string(to_string(options.data_type)));
+
+    const std::string ext = "." + std::string(f->name);
+    const std::string temp = path == "-" ? detail::private_temp_file(ext) : detail::sibling_temp_path(path);
+    const std::string shown = path == "-" ? std::string("-") : path;
+    auto out = OIIO::ImageOutput::create("x" + ext);
+    if (!out) {
+        detail::remove_quietly(temp);
+        throw Error(shown + ": OpenImageIO cannot write " + std::string(f->name));
+    }
+    const int channels = linear.channels;
+    OIIO::ImageSpec spec(int(linear.width), int(linear.height), channels, [&] {
+        switch (options.data_type) {
+        case PixelType::UInt8: return OIIO::TypeDesc::UINT8;
+        case PixelType::UInt16: return OIIO::TypeDesc::UINT16;
+        case PixelType::Half: return OIIO::TypeDesc::HALF;
+        case PixelType::Float: return OIIO::TypeDesc::FLOAT;
+        }
+        MIP_UNREACHABLE("unhandled PixelType");
+    }());
+    if (options.channel_names.size() == size_t(channels))
+        spec.channelnames = options.channel_names;
+    spec.alpha_channel = options.alpha_channel;
+    spec.attribute("oiio:ColorSpace", options.colorspace.tag());
+    spec.attribute("DateTime", "");  // no wall-clock time: same input, same bytes
+    if (options.alpha_channel >= 0)
+        spec.attribute("oiio:UnassociatedAlpha", options.alpha_associated ? 0 : 1);
+
+    std::vector<unsigned char> buffer(size_t(linear.width * linear.height * channels) * info(options.data_type).bytes);
+    colors.encode(linear, options.alpha_channel, options.colorspace, options.data_type, buffer.data(),
+                  options.threads);
+    if (!out->open(temp, spec) || !out->write_image(spec.format, buffer.data()) || !out->close()) {
+        std::string why = out->geterror();
+        out.reset();
+        detail::remove_quietly(temp);
+        throw Error(shown + ": cannot write: " + first_line(why));
+    }
+    out.reset();
+    if (path != "-") {
+        detail::commit_temp(temp, path);
+        return;
+    }
+    // Standard output: only a finished file is copied out.
+    std::ifstream in(temp, std::ios::binary);
+    std::cout << in.rdbuf();
+    std::cout.flush();
+    in.close();
+    detail::remove_quietly(temp);
+    if (!std::cout)
+        throw Error("-: cannot write to standard output");
 }
 
 TextureHeader read_texture_header(const std::string& path)

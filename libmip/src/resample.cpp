@@ -129,11 +129,28 @@ void resample(ConstImageView src, ImageView dst, const AxisWeights& wx, const Ax
                  [&](int64_t y0, int64_t y1) { vertical_rows(tmp, dst, wy, y0, y1); });
 }
 
+AxisWeights axis_plan(int64_t in_size, int64_t out_size, WrapMode wrap, const ResampleOptions& options)
+{
+    switch (options.method) {
+    case ResampleMethod::Filter: return AxisWeights(in_size, out_size, options.filter, wrap);
+    case ResampleMethod::Point:
+        return AxisWeights(in_size, out_size, wrap,
+                           [&](int64_t i) { return point_taps(in_size, out_size, i); });
+    case ResampleMethod::Supersample:
+        if (options.samples < 1)
+            throw UsageError("supersampling needs at least one sample per axis");
+        return AxisWeights(in_size, out_size, wrap, [&](int64_t i) {
+            return supersample_taps(in_size, out_size, i, options.samples);
+        });
+    }
+    MIP_UNREACHABLE("unhandled ResampleMethod");
+}
+
 Image resample(ConstImageView src, int64_t out_width, int64_t out_height,
                const ResampleOptions& options)
 {
-    const AxisWeights wx(src.width, out_width, options.filter, options.wrap_x);
-    const AxisWeights wy(src.height, out_height, options.filter, options.wrap_y);
+    const AxisWeights wx = axis_plan(src.width, out_width, options.wrap_x, options);
+    const AxisWeights wy = axis_plan(src.height, out_height, options.wrap_y, options);
     Image out(out_width, out_height, src.channels);
     resample(src, out.view(), wx, wy, options.threads);
     return out;

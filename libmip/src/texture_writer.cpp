@@ -3,13 +3,13 @@
 #include "mip/texture_writer.h"
 
 #include "internal/enum_table.h"
+#include "internal/temp_file.h"
 #include "mip/error.h"
 #include "mip/parallel.h"
 
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -17,7 +17,6 @@
 #include <filesystem>
 #include <sstream>
 #include <system_error>
-#include <unistd.h>
 
 namespace mip {
 
@@ -153,16 +152,6 @@ std::string date_time()
     return buf;
 }
 
-std::string temp_path_for(const std::string& path)
-{
-    namespace fs = std::filesystem;
-    static std::atomic<unsigned> counter{0};
-    const fs::path p(path);
-    const fs::path dir = p.parent_path();
-    const std::string name = "." + p.filename().string() + ".mipkit-" + std::to_string(getpid()) +
-                             "-" + std::to_string(counter++) + ".tmp";
-    return (dir / name).string();
-}
 
 }  // namespace
 
@@ -219,7 +208,7 @@ void write_texture(const std::string& path, const std::vector<Image>& levels,
         throw UsageError(path + ": " + std::string(fmt.name) + " cannot store " +
                          std::string(to_string(options.data_type)) + " (use half or float)");
 
-    const std::string temp = temp_path_for(path);
+    const std::string temp = detail::sibling_temp_path(path);
     auto out = OIIO::ImageOutput::create(std::string(fmt.oiio_name));
     if (!out)
         throw Error(path + ": OpenImageIO cannot write " + std::string(fmt.name) + " files");
@@ -243,8 +232,7 @@ void write_texture(const std::string& path, const std::vector<Image>& levels,
     auto fail = [&](const std::string& what) {
         std::string why = out->geterror();
         out.reset();
-        std::error_code ec;
-        std::filesystem::remove(temp, ec);
+        detail::remove_quietly(temp);
         const size_t nl = why.find('\n');
         throw Error(path + ": " + what + (why.empty() ? "" : ": " + why.substr(0, nl)));
     };
@@ -291,12 +279,7 @@ void write_texture(const std::string& path, const std::vector<Image>& levels,
         fail("cannot finish writing");
     out.reset();
 
-    std::error_code ec;
-    std::filesystem::rename(temp, path, ec);
-    if (ec) {
-        std::filesystem::remove(temp, ec);
-        throw Error(path + ": cannot move the finished file into place: " + ec.message());
-    }
+    detail::commit_temp(temp, path);
 }
 
 }  // namespace mip

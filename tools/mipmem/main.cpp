@@ -12,6 +12,8 @@
 #include "mip/pixel_type.h"
 #include "mip/version.h"
 
+#include "common/cli.h"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -278,23 +280,5 @@ int main(int argc, char** argv)
     app.set_version_flag("--version", "mipmem (mipkit) " MIP_VERSION_STRING);
     Options options;
     add_options(app, options);
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "mipmem: %s (see mipmem --help)\n", e.what());
-        return 2;
-    }
-    try {
-        return run(options);
-    } catch (const mip::UsageError& e) {
-        std::fprintf(stderr, "mipmem: %s\n", e.what());
-        return 2;
-    } catch (const mip::Error& e) {
-        std::fprintf(stderr, "mipmem: %s\n", e.what());
-        return 1;
-    }
+    return mip::cli::main(app, argc, argv, [&] { return run(options); });
 }

@@ -12,6 +12,8 @@
 #include "mip/version.h"
 #include "mip/wrap.h"
 
+#include "common/cli.h"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -37,39 +39,22 @@ struct Options {
     bool verbose = false;
 };
 
-// A CLI11 check backed by one of libmip's enum tables.
-template <class Parse>
-CLI::Validator table_check(Parse parse, std::string names, std::string what)
-{
-    return CLI::Validator(
-        [parse, names, what](std::string& value) -> std::string {
-            if (parse(value))
-                return {};
-            return "unknown " + what + " '" + value + "' (one of: " + names + ")";
-        },
-        "", what);
-}
 
 std::string filter_help()
 {
-    std::string text = "Downsampling filter (default box):";
-    for (const mip::FilterInfo& f : mip::filter_table) {
-        char radius[16];
-        std::snprintf(radius, sizeof radius, "%g", f.radius);
-        text += "\n  " + std::string(f.name) + " (radius " + radius + "): " + std::string(f.formula);
-    }
+    std::string text = "Downsampling filter (default box):" + mip::filter_list_text();
     return text;
 }
 
 void add_options(CLI::App& app, Options& o)
 {
-    const auto wraps = table_check(mip::parse_wrap, mip::wrap_names(), "wrap mode");
+    const auto wraps = mip::cli::table_check(mip::parse_wrap, mip::wrap_names(), "wrap mode");
     app.add_option("input", o.input, "Input image (any format OpenImageIO reads)")->required();
     app.add_option("-o,--output", o.output,
                    "Output texture: .tx/.tif/.tiff (tiled TIFF) or .exr (tiled OpenEXR)")
         ->required();
     app.add_option("--filter", o.filter, filter_help())
-        ->check(table_check(mip::parse_filter, mip::filter_names(), "filter"));
+        ->check(mip::cli::table_check(mip::parse_filter, mip::filter_names(), "filter"));
     app.add_option("--wrap", o.wrap,
                    "Wrap mode of both axes, used when filtering and recorded in the file: " +
                        mip::wrap_names() + " (default clamp)")
@@ -84,7 +69,7 @@ void add_options(CLI::App& app, Options& o)
     app.add_option("-d,--data-type", o.data_type,
                    "Output data type: " + mip::pixel_type_names() +
                        " (default: the input's; half for .exr from 8/16-bit input)")
-        ->check(table_check(mip::parse_pixel_type, mip::pixel_type_names(), "data type"));
+        ->check(mip::cli::table_check(mip::parse_pixel_type, mip::pixel_type_names(), "data type"));
     std::string compressions;
     for (const mip::FileFormatInfo& f : mip::file_format_table)
         compressions += "\n  " + std::string(f.name) + ": " + std::string(f.compressions);
@@ -147,26 +132,5 @@ int main(int argc, char** argv)
     app.set_version_flag("--version", "mkmip (mipkit) " MIP_VERSION_STRING);
     Options options;
     add_options(app, options);
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "mkmip: %s (see mkmip --help)\n", e.what());
-        return 2;
-    }
-    try {
-        return run(options);
-    } catch (const mip::UsageError& e) {
-        std::fprintf(stderr, "mkmip: %s\n", e.what());
-        return 2;
-    } catch (const mip::Error& e) {
-        std::fprintf(stderr, "mkmip: %s\n", e.what());
-        return 1;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "mkmip: %s: %s\n", options.input.c_str(), e.what());
-        return 1;
-    }
+    return mip::cli::main(app, argc, argv, [&] { return run(options); });
 }

@@ -16,6 +16,7 @@
 #include "mip/wrap.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace mip {
@@ -30,10 +31,24 @@ struct KernelTap {
 // the ends are dropped.
 std::vector<KernelTap> kernel_taps(int64_t in_size, int64_t out_size, int64_t i, FilterKind filter);
 
+// Nearest neighbour: the input pixel under c_i = (i + 0.5) r, i.e. floor(c_i).
+std::vector<KernelTap> point_taps(int64_t in_size, int64_t out_size, int64_t i);
+
+// Supersampling by N point samples per axis inside output pixel i's footprint:
+// sample a at x_a = (i + (a + 0.5)/N) r, each reconstructed bilinearly (texel
+// centres at j + 0.5), averaged. The mean of bilinear samples is itself a set of
+// per-axis weights, so an N x N grid is exactly this plan applied separably.
+std::vector<KernelTap> supersample_taps(int64_t in_size, int64_t out_size, int64_t i, int samples);
+
+// Taps of output i, unwrapped and normalised.
+using TapRule = std::function<std::vector<KernelTap>(int64_t i)>;
+
 class AxisWeights {
 public:
     // The plan for in_size -> out_size. Throws mip::UsageError for empty sizes.
     AxisWeights(int64_t in_size, int64_t out_size, FilterKind filter, WrapMode wrap);
+    // The plan from any rule (point sampling, supersampling).
+    AxisWeights(int64_t in_size, int64_t out_size, WrapMode wrap, const TapRule& rule);
     // The identity plan: the axis is left as it is (used for axes that do not
     // change size, e.g. the 1-wide axis at the top of a non-square pyramid).
     static AxisWeights identity(int64_t size);

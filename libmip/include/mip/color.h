@@ -88,5 +88,11 @@ private:
 
 // Colour channels times alpha, in place (linear values).
 void premultiply(ImageView image, int alpha_channel, int threads);
+// The inverse: colour divided by alpha where alpha > 0, zero where it is not.
+void unpremultiply(ImageView image, int alpha_channel, int threads);
+
+// After a filter with negative lobes: colour below 0 set to 0 and alpha clamped
+// to [0, 1], in place. Returns how many values changed. Not for data ("raw").
+uint64_t clamp_to_color_range(ImageView image, int alpha_channel, int threads);
 
 }  // namespace mip

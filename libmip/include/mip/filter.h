@@ -55,6 +55,9 @@ double radius(FilterKind kind);
 std::optional<FilterKind> parse_filter(std::string_view name);
 std::string filter_names(std::string_view separator = ", ");
 
+// One line per filter, "  name (radius R): formula", for --help texts.
+std::string filter_list_text();
+
 // K(x) in double precision. For box this is 1 for |x| < 1/2, else 0.
 double eval(FilterKind kind, double x);
 

@@ -6,6 +6,7 @@
 // as the file has it (readers that would premultiply in encoded values are asked
 // not to), integer codes normalised to [0, 1].
 
+#include "mip/color.h"
 #include "mip/image.h"
 #include "mip/pixel_type.h"
 
@@ -36,8 +37,36 @@ struct ReadOptions {
 };
 
 // The first subimage, level 0. Throws mip::Error("PATH: what went wrong") for a
-// missing, unreadable, truncated or corrupt file.
+// missing, unreadable, truncated or corrupt file. "-" reads standard input (the
+// format is recognised from the content).
 LoadedImage read_image(const std::string& path, const ReadOptions& options = {});
+
+struct ImageWriteOptions {
+    PixelType data_type = PixelType::UInt8;
+    ColorSpace colorspace;           // the encoding of the stored values
+    int alpha_channel = -1;
+    bool alpha_associated = false;   // how the values handed in relate to alpha
+    std::vector<std::string> channel_names;
+    std::string format;              // "png", "tif", "exr", "jpg"...; empty: from the path
+    int threads = 0;
+};
+
+// Writes a plain (scanline) image: encodes the linear values and writes them
+// through OIIO under a temporary name renamed into place when complete. "-"
+// writes to standard output (options.format is then required). Throws
+// mip::UsageError for a format or type the file cannot take, mip::Error for I/O.
+void write_image(const std::string& path, ConstImageView linear, const ColorConfig& colors,
+                 const ImageWriteOptions& options);
+
+// "png, tif, exr, jpg, hdr"
+std::string output_format_names();
+// The type to write when the caller asked for none: `wanted` if the format
+// (from `format`, else from the path's extension) stores it, else the nearest it
+// does. Throws mip::UsageError for an unknown format.
+PixelType storable_image_type(const std::string& path, const std::string& format, PixelType wanted);
+// Whether that format stores premultiplied (associated) alpha: TIFF and OpenEXR
+// do, PNG and JPEG store straight alpha.
+bool output_alpha_associated(const std::string& path, const std::string& format);
 
 // What a texture file's header says, without decoding pixels.
 struct TextureHeader {

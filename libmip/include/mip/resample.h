@@ -17,12 +17,21 @@
 
 namespace mip {
 
+// How output pixels take their input: a kernel of filter_table, the nearest input
+// pixel, or the mean of N x N bilinear point samples (axis_weights.h).
+enum class ResampleMethod { Filter, Point, Supersample };
+
 struct ResampleOptions {
     FilterKind filter = FilterKind::Box;
     WrapMode wrap_x = WrapMode::Clamp;
     WrapMode wrap_y = WrapMode::Clamp;
     int threads = 0;  // 0: all hardware threads
+    ResampleMethod method = ResampleMethod::Filter;
+    int samples = 1;  // per axis, for Supersample
 };
+
+// The plan of one axis for these options.
+AxisWeights axis_plan(int64_t in_size, int64_t out_size, WrapMode wrap, const ResampleOptions& options);
 
 // dst must be wx.out_size() x wy.out_size() with src's channel count; src must be
 // wx.in_size() x wy.in_size().

@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Copyright the mipkit authors
+#
+# resample's command line: pipes, sizes, compare mode, and the errors.
+# Usage: resample_cli_test.sh RESAMPLE DATA_DIR SCRATCH_DIR
+set -u
+tool=$1 data=$2 dir=$3
+. "$(dirname "$0")/cli_lib.sh"
+rm -rf "$dir" && mkdir -p "$dir"
+good=$data/photo_500.png
+size_of() { python3 - "$1" <<'PY'
+import struct, sys
+b = open(sys.argv[1], 'rb').read(24)
+print('%dx%d' % struct.unpack('>II', b[16:24]))
+PY
+}
+
+# Sizes.
+check scale 0 '' -- "$good" -o "$dir/a.png" --scale 0.5
+[ "$(size_of "$dir/a.png")" = 250x250 ] && ok || bad "scale size $(size_of "$dir/a.png")"
+check scale-xy 0 '' -- "$good" -o "$dir/b.png" --scale 0.5x2
+[ "$(size_of "$dir/b.png")" = 250x1000 ] && ok || bad "scale-xy size"
+check width 0 '' -- "$data/cutout_301x203.png" -o "$dir/c.png" --width 100
+[ "$(size_of "$dir/c.png")" = 100x67 ] && ok || bad "width keeps aspect: $(size_of "$dir/c.png")"
+check size-up 0 'wrote .*500x500 -> 777x333' -- "$good" -o "$dir/d.png" --size 777x333 -v
+check supersample 0 'supersample 4' -- "$good" -o "$dir/e.png" --scale 0.25 --supersample 4 -v
+check point 0 '' -- "$good" -o "$dir/f.png" --scale 0.3 --filter point
+check quiet 0 '' -- "$good" -o "$dir/g.png" --scale 0.3 -q
+[ -s "$dir/err.txt" ] && bad "quiet printed" || ok
+
+# Pipes: stdin in, stdout out, same bytes as files.
+if cat "$good" | "$tool" - -o - --format png --scale 0.5 >"$dir/pipe.png" 2>"$dir/err.txt" && cmp -s "$dir/pipe.png" "$dir/a.png"; then ok; else bad "pipe png"; cat "$dir/err.txt"; fi
+if cat "$good" | "$tool" - -o - --format exr --scale 0.5 | "$tool" - -o "$dir/back.png" --scale 2 -d uint8 2>"$dir/err.txt"; then
+  [ "$(size_of "$dir/back.png")" = 500x500 ] && ok || bad "pipe chain size"
+else
+  bad "pipe chain"; cat "$dir/err.txt"
+fi
+# Deterministic for any thread count.
+"$tool" "$good" -o "$dir/t1.exr" --scale 0.37 --threads 1 && "$tool" "$good" -o "$dir/t2.exr" --scale 0.37 --threads 2
+cmp -s "$dir/t1.exr" "$dir/t2.exr" && ok || bad "thread counts differ"
+
+# Compare mode.
+check compare 0 '' -- "$good" --compare --scale 0.25
+stdout_has compare-table '^lanczos3 +[0-9.]+ +[0-9.e+-]+ +[0-9.]+$'
+stdout_has compare-supersample '^supersample 8 '
+check compare-json 0 '' -- "$good" --compare --size 64x64 --json
+if python3 - "$dir/out.txt" <<'PY'
+import json, math, sys
+j = json.load(open(sys.argv[1]))
+names = [f["filter"] for f in j["filters"]]
+want = ["box", "triangle", "gaussian", "bspline", "mitchell", "catmull-rom", "lanczos2", "lanczos3", "kaiser",
+        "point", "supersample 1", "supersample 2", "supersample 4", "supersample 8"]
+assert names == want, names
+for f in j["filters"]:
+    assert set(f) == {"filter", "ms", "rmse", "psnr"}, f
+    assert f["ms"] >= 0 and f["rmse"] >= 0
+    assert abs(f["psnr"] + 20 * math.log10(f["rmse"])) < 1e-6
+PY
+then ok; else bad "compare json"; cat "$dir/out.txt"; fi
+
+# Errors: exit 2 for usage, 1 for a failed job; nothing written, nothing on stdout.
+check no-size 2 '^resample: no output size' -- "$good" -o "$dir/x.png"
+check zero-size 2 "^resample: --size: width is zero" -- "$good" -o "$dir/x.png" --size 0x10
+check negative-width 2 '^resample: --width and --height must be positive' -- "$good" -o "$dir/x.png" --width -3
+check scale-to-zero 2 '^resample: scale .* round to zero' -- "$good" -o "$dir/x.png" --scale 0.0001
+check bad-scale 2 "^resample: --scale 'abc'" -- "$good" -o "$dir/x.png" --scale abc
+check two-sizes 2 '^resample: give one of' -- "$good" -o "$dir/x.png" --scale 0.5 --size 4x4
+check bad-filter 2 "unknown filter 'sinc'" -- "$good" -o "$dir/x.png" --scale 0.5 --filter sinc
+check bad-format 2 'unknown output format' -- "$good" -o "$dir/x.bmpx" --scale 0.5
+check stdout-no-format 2 'give the format of standard output' -- "$good" -o - --scale 0.5
+check png-float 2 'cannot store float' -- "$good" -o "$dir/x.png" --scale 0.5 -d float
+check bad-colorspace 2 "unknown colour space 'zz'" -- "$good" -o "$dir/x.png" --scale 0.5 --colorspace zz
+check json-alone 2 '^resample: --json goes with --compare' -- "$good" -o "$dir/x.png" --scale 0.5 --json
+check missing 1 "^resample: $dir/nope.png: no such file" -- "$dir/nope.png" -o "$dir/x.png" --scale 0.5
+head -c 2000 "$good" >"$dir/trunc.png"
+check truncated 1 "^resample: $dir/trunc.png: " -- "$dir/trunc.png" -o "$dir/x.png" --scale 0.5
+printf 'not an image' >"$dir/junk"
+if "$tool" - -o - --format png --scale 0.5 <"$dir/junk" >"$dir/out.txt" 2>"$dir/err.txt"; then bad "junk on stdin accepted"
+else
+  [ $? = 1 ] && [ ! -s "$dir/out.txt" ] && grep -q '^resample: -: ' "$dir/err.txt" && ok || { bad "junk on stdin"; cat "$dir/err.txt"; }
+fi
+check unwritable 1 "^resample: $dir/no/dir/x.png: " -- "$good" -o "$dir/no/dir/x.png" --scale 0.5
+[ -e "$dir/x.png" ] && bad "x.png written by a failed job" || ok
+ls -a "$dir" | grep -q '\.mipkit-.*\.tmp$' && bad "temporary left" || ok
+echo keep >"$dir/keep.png"
+check keeps-existing 1 '' -- "$dir/trunc.png" -o "$dir/keep.png" --scale 0.5
+[ "$(cat "$dir/keep.png")" = keep ] && ok || bad "existing output clobbered"
+finish

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// What every mipkit tool's command line shares: CLI11 checks backed by libmip's
+// enum tables, and one main loop that maps errors to exit statuses (0 ok, 1 a
+// failed job, 2 a usage error) with one line "tool: message" on stderr.
+
+#include "mip/error.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <string>
+
+namespace mip::cli {
+
+// Accepts a value when parse(value) is true (a std::optional or a bool).
+template <class Parse>
+CLI::Validator table_check(Parse parse, std::string names, std::string what)
+{
+    return CLI::Validator(
+        [parse, names, what](std::string& value) -> std::string {
+            if (parse(value))
+                return {};
+            return "unknown " + what + " '" + value + "' (one of: " + names + ")";
+        },
+        "", what);
+}
+
+// Parses argv into the options already added to app, then calls run().
+template <class Run>
+int main(CLI::App& app, int argc, char** argv, Run run)
+{
+    const std::string tool = app.get_name();
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "%s: %s (see %s --help)\n", tool.c_str(), e.what(), tool.c_str());
+        return 2;
+    }
+    try {
+        return run();
+    } catch (const mip::UsageError& e) {
+        std::fprintf(stderr, "%s: %s\n", tool.c_str(), e.what());
+        return 2;
+    } catch (const mip::Error& e) {
+        std::fprintf(stderr, "%s: %s\n", tool.c_str(), e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: %s\n", tool.c_str(), e.what());
+        return 1;
+    }
+}
+
+}  // namespace mip::cli

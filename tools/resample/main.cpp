@@ -1,0 +1,248 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+//
+// resample: filtered resizing and supersampling in linear light, for shell
+// pipelines, with mipkit's exact filter semantics. The work is in libmip
+// (mip/resize.h, mip/compare.h); this file is the command line.
+
+#include "mip/color.h"
+#include "mip/compare.h"
+#include "mip/error.h"
+#include "mip/filter.h"
+#include "mip/image_io.h"
+#include "mip/json.h"
+#include "mip/pixel_type.h"
+#include "mip/resize.h"
+#include "mip/version.h"
+#include "mip/wrap.h"
+
+#include "common/cli.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace {
+
+struct Options {
+    std::string input;
+    std::string output;
+    std::string size;   // WxH
+    std::string scale;  // F or FxG
+    int64_t width = 0;
+    int64_t height = 0;
+    std::string filter = "lanczos3";
+    int supersample = 0;
+    std::string wrap = "clamp";
+    std::string colorspace;
+    std::string colorconfig;
+    std::string data_type;
+    std::string format;
+    int threads = 0;
+    bool compare = false;
+    bool json = false;
+    bool verbose = false;
+    bool quiet = false;
+};
+
+
+bool is_method(const std::string& name) { return name == "point" || mip::parse_filter(name).has_value(); }
+
+std::string filter_help()
+{
+    std::string text = "Filter (default lanczos3):" + mip::filter_list_text();
+    text += "\n  point: nearest neighbour, the input pixel under each output centre";
+    return text;
+}
+
+void add_options(CLI::App& app, Options& o)
+{
+    app.add_option("input", o.input, "Input image, or - for standard input")->required();
+    app.add_option("-o,--output", o.output, "Output image, or - for standard output (with --format)");
+    app.add_option("--size", o.size, "Output size WxH");
+    app.add_option("--scale", o.scale, "Scale factor F, or FxG per axis (output = round(input x F))");
+    app.add_option("--width", o.width, "Output width; the height keeps the aspect");
+    app.add_option("--height", o.height, "Output height; the width keeps the aspect");
+    app.add_option("--filter", o.filter, filter_help())
+        ->check(mip::cli::table_check(is_method, mip::filter_names() + ", point", "filter"));
+    app.add_option("--supersample", o.supersample,
+                   "Instead of a filter: the mean of NxN bilinear point samples inside each output pixel")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--wrap", o.wrap, "Edges: " + mip::wrap_names() + " (default clamp)")
+        ->check(mip::cli::table_check(mip::parse_wrap, mip::wrap_names(), "wrap mode"));
+    app.add_option("--colorspace", o.colorspace,
+                   "Colour space of the input: srgb, linear, raw, or a name in the OCIO config "
+                   "(default: the file's tag; else srgb for 8/16-bit, linear for half/float)");
+    app.add_option("--colorconfig", o.colorconfig, "OpenColorIO config file (default: $OCIO, else built-in)");
+    app.add_option("-d,--data-type", o.data_type,
+                   "Output data type: " + mip::pixel_type_names() + " (default: the input's, if the format stores it)")
+        ->check(mip::cli::table_check(mip::parse_pixel_type, mip::pixel_type_names(), "data type"));
+    app.add_option("--format", o.format,
+                   "Output format: " + mip::output_format_names() + " (default: from the output's extension; required for -o -)");
+    app.add_option("--threads", o.threads, "Worker threads, 0 = all cores (default 0)")->check(CLI::NonNegativeNumber);
+    app.add_flag("--compare", o.compare,
+                 "Resize with every filter, point sampling and supersampling at N = 1, 2, 4, 8, and print each one's "
+                 "time and error against a Kaiser-windowed sinc reference (no -o needed)");
+    app.add_flag("--json", o.json, "With --compare: print JSON on stdout");
+    app.add_flag("-v,--verbose", o.verbose, "Say what was written");
+    app.add_flag("-q,--quiet", o.quiet, "Print nothing but errors");
+}
+
+double parse_factor(const std::string& text)
+{
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !(v > 0) || !std::isfinite(v))
+        throw mip::UsageError("--scale '" + text + "': expected a positive number");
+    return v;
+}
+
+int64_t parse_dimension(const std::string& text, const std::string& what)
+{
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+        throw mip::UsageError("--size: " + what + " '" + text + "' is not a positive whole number");
+    const long long v = std::atoll(text.c_str());
+    if (v <= 0)
+        throw mip::UsageError("--size: " + what + " is zero");
+    return v;
+}
+
+mip::SizeRequest size_request(const Options& o)
+{
+    mip::SizeRequest r;
+    const int given = int(!o.size.empty()) + int(!o.scale.empty()) + int(o.width != 0 || o.height != 0);
+    if (given > 1)
+        throw mip::UsageError("give one of --size, --scale, or --width/--height");
+    if (o.width < 0 || o.height < 0)
+        throw mip::UsageError("--width and --height must be positive");
+    if (!o.size.empty()) {
+        const size_t x = o.size.find_first_of("xX");
+        if (x == std::string::npos)
+            throw mip::UsageError("--size '" + o.size + "': expected WxH");
+        r.width = parse_dimension(o.size.substr(0, x), "width");
+        r.height = parse_dimension(o.size.substr(x + 1), "height");
+    } else if (!o.scale.empty()) {
+        const size_t x = o.scale.find_first_of("xX");
+        r.scale_x = parse_factor(o.scale.substr(0, x));
+        r.scale_y = x == std::string::npos ? r.scale_x : parse_factor(o.scale.substr(x + 1));
+    } else {
+        if (o.width > 0 && o.height > 0)
+            throw mip::UsageError("--width and --height together: use --size WxH");
+        r.width = o.width;
+        r.height = o.height;
+    }
+    return r;
+}
+
+mip::ResampleOptions resample_options(const Options& o)
+{
+    mip::ResampleOptions r;
+    r.wrap_x = r.wrap_y = *mip::parse_wrap(o.wrap);
+    r.threads = o.threads;
+    if (o.supersample > 0) {
+        r.method = mip::ResampleMethod::Supersample;
+        r.samples = o.supersample;
+    } else if (o.filter == "point") {
+        r.method = mip::ResampleMethod::Point;
+    } else {
+        r.filter = *mip::parse_filter(o.filter);
+    }
+    return r;
+}
+
+int run_compare(const Options& o)
+{
+    const mip::SizeRequest request = size_request(o);
+    const mip::ColorConfig colors = mip::ColorConfig::load(o.colorconfig);
+    if (!o.colorspace.empty())
+        colors.resolve(o.colorspace);
+    mip::LoadedImage image = mip::read_image(o.input, {o.threads, true});
+    const auto [w, h] = mip::target_size(image.pixels.width(), image.pixels.height(), request);
+    mip::ColorSpace space;
+    if (!o.colorspace.empty())
+        space = colors.resolve(o.colorspace);
+    else if (auto tagged = colors.from_tag(image.colorspace_tag))
+        space = *tagged;
+    else
+        space = colors.resolve(mip::info(image.stored_type).is_integer ? "srgb" : "linear");
+    colors.to_linear(image.pixels.view(), image.alpha_channel, space, image.stored_type, o.threads);
+    if (image.alpha_channel >= 0 && !image.alpha_associated && space.kind != mip::TransferKind::Raw)
+        mip::premultiply(image.pixels.view(), image.alpha_channel, o.threads);
+    mip::CompareOptions options;
+    options.wrap_x = options.wrap_y = *mip::parse_wrap(o.wrap);
+    options.threads = o.threads;
+    const auto rows = mip::compare_methods(image.pixels.view(), w, h, image.alpha_channel, space, colors, options);
+    if (o.json) {
+        mip::Json out = mip::Json::object();
+        out.set("input", o.input);
+        out.set("width", image.pixels.width());
+        out.set("height", image.pixels.height());
+        out.set("out_width", w);
+        out.set("out_height", h);
+        out.set("colorspace", space.name);
+        out.set("reference", "kaiser-windowed sinc, radius 8, beta 8, double precision");
+        mip::Json list = mip::Json::array();
+        for (const mip::CompareRow& r : rows) {
+            mip::Json row = mip::Json::object();
+            row.set("filter", r.method);
+            row.set("ms", r.ms);
+            row.set("rmse", r.rmse);
+            row.set("psnr", std::isfinite(r.psnr) ? mip::Json(r.psnr) : mip::Json());
+            list.push_back(std::move(row));
+        }
+        out.set("filters", std::move(list));
+        std::printf("%s\n", out.dump().c_str());
+        return 0;
+    }
+    std::printf("%s %lldx%lld -> %lldx%lld (%s), against a Kaiser-windowed sinc (radius 8, beta 8) in double\n",
+                o.input.c_str(), (long long)image.pixels.width(), (long long)image.pixels.height(), (long long)w,
+                (long long)h, space.name.c_str());
+    std::printf("%-16s %10s %12s %10s\n", "method", "ms", "rmse", "psnr_db");
+    for (const mip::CompareRow& r : rows)
+        std::printf("%-16s %10.2f %12.3e %10.2f\n", r.method.c_str(), r.ms, r.rmse, r.psnr);
+    return 0;
+}
+
+int run(const Options& o)
+{
+    if (o.json && !o.compare)
+        throw mip::UsageError("--json goes with --compare");
+    if (o.compare)
+        return run_compare(o);
+    mip::ResizeOptions job;
+    job.input = o.input;
+    job.output = o.output;
+    job.size = size_request(o);
+    job.resample = resample_options(o);
+    job.colorspace = o.colorspace;
+    job.colorconfig = o.colorconfig;
+    if (!o.data_type.empty())
+        job.data_type = mip::parse_pixel_type(o.data_type);
+    job.format = o.format;
+    job.silence_codec_messages = true;
+    const mip::ResizeResult r = mip::resize_file(job);
+    if (r.clamped && !o.quiet && o.verbose)
+        std::fprintf(stderr, "resample: %llu value%s clamped into the colour range after filtering\n",
+                     (unsigned long long)r.clamped, r.clamped == 1 ? "" : "s");
+    if (o.verbose && !o.quiet)
+        std::fprintf(stderr, "resample: wrote %s: %lldx%lld -> %lldx%lld, %d channel%s, %s, %s, %s\n",
+                     o.output.c_str(), (long long)r.in_width, (long long)r.in_height, (long long)r.out_width,
+                     (long long)r.out_height, r.channels, r.channels == 1 ? "" : "s",
+                     std::string(mip::to_string(r.data_type)).c_str(), r.colorspace.c_str(),
+                     o.supersample ? ("supersample " + std::to_string(o.supersample)).c_str() : o.filter.c_str());
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    CLI::App app("resample: resize images with exact filters in linear light; supersampling; compare filters.",
+                 "resample");
+    app.set_version_flag("--version", "resample (mipkit) " MIP_VERSION_STRING);
+    Options options;
+    add_options(app, options);
+    return mip::cli::main(app, argc, argv, [&] { return run(options); });
+}
