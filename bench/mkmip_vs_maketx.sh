@@ -11,15 +11,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${RUNS:-5}
-need=()
-for p in openimageio-tools time plasma-workspace-wallpapers; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || need+=("$p")
-done
-if [ ${#need[@]} -gt 0 ]; then
-  sudo=(); [ "$(id -u)" = 0 ] || sudo=(sudo)
-  "${sudo[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${need[@]}" >&2
-fi
+. bench/lib.sh
+bench_install openimageio-tools time plasma-workspace-wallpapers
 ./dev.sh build >/dev/null
 mkmip=$PWD/build/tools/mkmip/mkmip
 work=${BENCH_DIR:-/tmp/mipkit-bench}
@@ -32,16 +25,6 @@ cp -f "$photo" "$work/photo5k.png"
 # Warm the page cache.
 cat "$work/photo5k.png" "$work/photo4k.tif" >/dev/null
 
-# run_one TOOL OUT-FILE ARGS...: prints "seconds peak_kb"
-run_one() {
-  local out=$2; shift 2
-  rm -f "$out"
-  /usr/bin/time -f "%e %M" -o "$work/time.txt" "$@" >/dev/null 2>"$work/err.txt" || { cat "$work/err.txt" >&2; exit 1; }
-  cat "$work/time.txt"
-}
-
-median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
-
 printf '%-26s %10s %10s %8s %12s %12s\n' job mkmip_s maketx_s ratio mkmip_MB maketx_MB
 json='{"runs": '$runs', "jobs": ['
 first=1
@@ -49,16 +32,16 @@ for input in photo5k.png photo4k.tif; do
   for filter in box lanczos3; do
     : >"$work/m.txt"; : >"$work/x.txt"
     for ((i = 0; i < runs; i++)); do
-      run_one mkmip "$work/m.tx" "$mkmip" "$work/$input" -o "$work/m.tx" --filter "$filter" -d uint8 --tile 64 64 --compression zip >>"$work/m.txt"
-      run_one maketx "$work/x.tx" maketx "$work/$input" -o "$work/x.tx" --filter "$filter" -d uint8 --tile 64 64 --compression zip >>"$work/x.txt"
+      run_timed "$work/m.tx" "$mkmip" "$work/$input" -o "$work/m.tx" --filter "$filter" -d uint8 --tile 64 64 --compression zip >>"$work/m.txt"
+      run_timed "$work/x.tx" maketx "$work/$input" -o "$work/x.tx" --filter "$filter" -d uint8 --tile 64 64 --compression zip >>"$work/x.txt"
     done
     mt=$(cut -d' ' -f1 "$work/m.txt" | median); xt=$(cut -d' ' -f1 "$work/x.txt" | median)
     mm=$(cut -d' ' -f2 "$work/m.txt" | median); xm=$(cut -d' ' -f2 "$work/x.txt" | median)
-    ratio=$(awk -v a="$mt" -v b="$xt" 'BEGIN {printf "%.2f", a / b}')
-    printf '%-26s %10.2f %10.2f %8s %12.0f %12.0f\n' "$input $filter" "$mt" "$xt" "$ratio" "$(awk -v k="$mm" 'BEGIN{print k/1024}')" "$(awk -v k="$xm" 'BEGIN{print k/1024}')"
+    r=$(ratio "$mt" "$xt")
+    printf '%-26s %10.2f %10.2f %8s %12.0f %12.0f\n' "$input $filter" "$mt" "$xt" "$r" "$(awk -v k="$mm" 'BEGIN{print k/1024}')" "$(awk -v k="$xm" 'BEGIN{print k/1024}')"
     [ $first = 1 ] || json+=', '
     first=0
-    json+='{"input": "'$input'", "filter": "'$filter'", "mkmip_s": '$mt', "maketx_s": '$xt', "ratio": '$ratio', "mkmip_peak_kb": '$mm', "maketx_peak_kb": '$xm'}'
+    json+='{"input": "'$input'", "filter": "'$filter'", "mkmip_s": '$mt', "maketx_s": '$xt', "ratio": '$r', "mkmip_peak_kb": '$mm', "maketx_peak_kb": '$xm'}'
   done
 done
 json+=']}'

@@ -70,6 +70,10 @@ check bad-filter 2 "unknown filter 'sinc'" -- "$good" -o "$dir/x.png" --scale 0.
 check bad-format 2 'unknown output format' -- "$good" -o "$dir/x.bmpx" --scale 0.5
 check stdout-no-format 2 'give the format of standard output' -- "$good" -o - --scale 0.5
 check png-float 2 'cannot store float' -- "$good" -o "$dir/x.png" --scale 0.5 -d float
+check bad-compression 2 "compression 'piz'" -- "$good" -o "$dir/x.tif" --scale 0.5 --compression piz
+check png-compression 2 "only tif and exr" -- "$good" -o "$dir/x.png" --scale 0.5 --compression zip
+check compression-none 0 '' -- "$good" -o "$dir/n.tif" --scale 0.5 --compression none
+command -v iinfo >/dev/null && { iinfo -v "$dir/n.tif" | grep -q 'compression: "none"' && ok || bad "compression none not written"; }
 check bad-colorspace 2 "unknown colour space 'zz'" -- "$good" -o "$dir/x.png" --scale 0.5 --colorspace zz
 check json-alone 2 '^resample: --json goes with --compare' -- "$good" -o "$dir/x.png" --scale 0.5 --json
 check missing 1 "^resample: $dir/nope.png: no such file" -- "$dir/nope.png" -o "$dir/x.png" --scale 0.5

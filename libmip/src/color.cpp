@@ -345,6 +345,50 @@ void ColorConfig::to_linear(ImageView image, int alpha_channel, const ColorSpace
     }
 }
 
+namespace {
+
+// Codes of type T (max code Max) to float, colour channels through `color`.
+template <class T>
+void decode_rows(const T* codes, ImageView out, const std::array<bool, 64>& is_color, const float* color,
+                 float scale, int threads)
+{
+    const int channels = out.channels;
+    parallel_for(out.height, threads, [&](int64_t y0, int64_t y1) {
+        for (int64_t y = y0; y < y1; ++y) {
+            const T* in = codes + size_t(y * out.width * channels);
+            float* p = out.row(y);
+            for (int64_t x = 0; x < out.width; ++x, in += channels, p += out.pixel_stride)
+                for (int c = 0; c < channels; ++c)
+                    p[c] = (c < 64 && is_color[size_t(c)]) ? color[in[c]] : float(in[c]) / scale;
+        }
+    });
+}
+
+}  // namespace
+
+void ColorConfig::decode_codes(const void* codes, int bits, ImageView out, int alpha_channel,
+                               const ColorSpace& space, int threads) const
+{
+    MIP_ASSERT(bits == 8 || bits == 16);
+    std::array<bool, 64> srgb{};
+    if (space.kind == TransferKind::SRGB)
+        for (int c : color_channels(out.channels, alpha_channel))
+            if (c < 64)
+                srgb[size_t(c)] = true;
+    const std::vector<float>& table16 = srgb_decode_table();
+    if (bits == 8) {
+        // Code k of 8 bits is 257 k of 16: the same exact values.
+        std::array<float, 256> table8;
+        for (int k = 0; k < 256; ++k)
+            table8[size_t(k)] = table16[size_t(k * 257)];
+        decode_rows(static_cast<const uint8_t*>(codes), out, srgb, table8.data(), 255.0f, threads);
+    } else {
+        decode_rows(static_cast<const uint16_t*>(codes), out, srgb, table16.data(), 65535.0f, threads);
+    }
+    if (space.kind == TransferKind::OCIO)
+        apply_ocio(m_impl->processor(space.name, m_impl->scene_linear), out, alpha_channel, threads);
+}
+
 void ColorConfig::from_linear(ImageView image, int alpha_channel, const ColorSpace& space,
                               int threads) const
 {

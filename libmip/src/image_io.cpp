@@ -15,6 +15,7 @@
 #include <cctype>
 #include <sstream>
 #include <filesystem>
+#include <optional>
 #include <unistd.h>
 #include <fstream>
 #include <iostream>
@@ -159,19 +160,34 @@ LoadedImage read_file(const std::string& path, const ReadOptions& options)
         throw Error(path + ": volume images are not supported");
 
     LoadedImage out;
+    out.stored_type = nearest_pixel_type(spec.format);
+    const bool codes = options.integer_codes && info(out.stored_type).is_integer;
+    bool ok = false;
     try {
-        out.pixels = Image(spec.width, spec.height, spec.nchannels);
+        if (codes) {
+            // The file's own width: OIIO converts between integer widths through float.
+            const bool eight = out.stored_type == PixelType::UInt8;
+            out.code_bits = eight ? 8 : 16;
+            out.codes.resize(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels) * (eight ? 1 : 2));
+            ok = in->read_image(0, 0, 0, spec.nchannels, eight ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16,
+                                out.codes.data());
+        } else {
+            out.pixels = Image(spec.width, spec.height, spec.nchannels);
+            ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out.pixels.data());
+        }
     } catch (const Error& e) {
         throw Error(path + ": " + e.what());
+    } catch (const std::bad_alloc&) {
+        throw Error(path + ": out of memory for " + std::to_string(spec.width) + "x" + std::to_string(spec.height));
     }
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out.pixels.data()) ||
-        in->has_error()) {
+    if (!ok || in->has_error()) {
         std::string why = in->geterror();
         throw Error(path + ": cannot read pixels (truncated or corrupt?): " + first_line(why));
     }
     in->close();
-
-    out.stored_type = nearest_pixel_type(spec.format);
+    out.width = spec.width;
+    out.height = spec.height;
+    out.channels = spec.nchannels;
     out.colorspace_tag = spec.get_string_attribute("oiio:ColorSpace");
     out.alpha_channel = spec.alpha_channel;
     out.alpha_associated = spec.alpha_channel >= 0 &&
@@ -286,6 +302,8 @@ void write_image(const std::string& path, ConstImageView linear, const ColorConf
     spec.alpha_channel = options.alpha_channel;
     spec.attribute("oiio:ColorSpace", options.colorspace.tag());
     spec.attribute("DateTime", "");  // no wall-clock time: same input, same bytes
+    if (!options.compression.empty())
+        spec.attribute("compression", options.compression);
     if (options.alpha_channel >= 0)
         spec.attribute("oiio:UnassociatedAlpha", options.alpha_associated ? 0 : 1);
 
@@ -311,6 +329,46 @@ void write_image(const std::string& path, ConstImageView linear, const ColorConf
     detail::remove_quietly(temp);
     if (!std::cout)
         throw Error("-: cannot write to standard output");
+}
+
+LinearImage load_linear(const std::string& path, const ColorConfig& colors, const std::string& colorspace,
+                        const ReadOptions& options)
+{
+    // An unknown name is a usage error even before the input is read.
+    std::optional<ColorSpace> given;
+    if (!colorspace.empty())
+        given = colors.resolve(colorspace);
+    ReadOptions read = options;
+    read.integer_codes = true;
+    LoadedImage file = read_image(path, read);
+
+    LinearImage out;
+    if (given)
+        out.space = *given;
+    else if (std::optional<ColorSpace> tagged = colors.from_tag(file.colorspace_tag))
+        out.space = *tagged;
+    else  // untagged: integer files are sRGB-encoded, half and float files linear
+        out.space = colors.resolve(info(file.stored_type).is_integer ? "srgb" : "linear");
+    out.stored_type = file.stored_type;
+    out.alpha_channel = file.alpha_channel;
+    out.was_associated = file.alpha_associated;
+    out.channel_names = file.channel_names;
+    if (!file.codes.empty()) {
+        out.pixels = Image(file.width, file.height, file.channels);
+        colors.decode_codes(file.codes.data(), file.code_bits, out.pixels.view(), out.alpha_channel, out.space,
+                            options.threads);
+        std::vector<unsigned char>().swap(file.codes);
+    } else {
+        out.pixels = std::move(file.pixels);
+        colors.to_linear(out.pixels.view(), out.alpha_channel, out.space, out.stored_type, options.threads);
+    }
+    const bool data = out.space.kind == TransferKind::Raw;
+    if (out.alpha_channel >= 0 && !data) {
+        if (!file.alpha_associated)
+            premultiply(out.pixels.view(), out.alpha_channel, options.threads);
+        out.premultiplied = true;
+    }
+    return out;
 }
 
 TextureHeader read_texture_header(const std::string& path)

@@ -10,21 +10,6 @@
 
 namespace mip {
 
-namespace {
-
-ColorSpace choose_colorspace(const MakeTextureOptions& options, const ColorConfig& colors,
-                             const LoadedImage& image)
-{
-    if (!options.colorspace.empty())
-        return colors.resolve(options.colorspace);
-    if (std::optional<ColorSpace> tagged = colors.from_tag(image.colorspace_tag))
-        return *tagged;
-    // Untagged: integer files are sRGB-encoded, half and float files linear.
-    return colors.resolve(info(image.stored_type).is_integer ? "srgb" : "linear");
-}
-
-}  // namespace
-
 void validate(const MakeTextureOptions& options)
 {
     if (options.input.empty())
@@ -42,21 +27,10 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
 {
     validate(options);
     const ColorConfig colors = ColorConfig::load(options.colorconfig);
-    // An unknown --colorspace is a usage error even before the input is read.
-    if (!options.colorspace.empty())
-        colors.resolve(options.colorspace);
-
-    LoadedImage image =
-        read_image(options.input, {options.threads, options.silence_codec_messages});
-    const ColorSpace space = choose_colorspace(options, colors, image);
+    LinearImage image = load_linear(options.input, colors, options.colorspace,
+                                    {options.threads, options.silence_codec_messages});
+    const ColorSpace& space = image.space;
     const int alpha = image.alpha_channel;
-
-    // Decode to linear light, then premultiply there (not in encoded values).
-    colors.to_linear(image.pixels.view(), alpha, space, image.stored_type, options.threads);
-    const bool premultiply_here = alpha >= 0 && !image.alpha_associated &&
-                                  space.kind != TransferKind::Raw;
-    if (premultiply_here)
-        premultiply(image.pixels.view(), alpha, options.threads);
 
     PyramidOptions pyramid;
     pyramid.filter = options.filter;
@@ -77,7 +51,7 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
     write.wrap_t = options.wrap_t;
     write.colorspace = space;
     write.alpha_channel = alpha;
-    write.alpha_associated = alpha >= 0 && (image.alpha_associated || premultiply_here);
+    write.alpha_associated = image.premultiplied;
     write.channel_names = image.channel_names;
     write.threads = options.threads;
     write_texture(options.output, levels, colors, write);
@@ -88,7 +62,7 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
     result.channels = channels;
     result.data_type = write.data_type;
     result.colorspace = space.name;
-    result.premultiplied = premultiply_here;
+    result.premultiplied = image.premultiplied && !image.was_associated;
     return result;
 }
 

@@ -120,13 +120,29 @@ void resample(ConstImageView src, ImageView dst, const AxisWeights& wx, const Ax
                      [&](int64_t y0, int64_t y1) { vertical_rows(src, dst, wy, y0, y1); });
         return;
     }
-    Image scratch(dst.width, src.height, src.channels);
-    const ImageView tmp = scratch.view();
+    // Both axes change. The vertical pass sums whole rows (contiguous, vectorised)
+    // and costs about a quarter of the horizontal pass per tap, so the order that
+    // puts the larger amount of work in the vertical pass wins. The choice
+    // depends on the sizes and plans only, never on the thread count.
+    const double taps_x = double(wx.end(wx.out_size() - 1)) / double(wx.out_size());
+    const double taps_y = double(wy.end(wy.out_size() - 1)) / double(wy.out_size());
+    const double vertical_cost = 0.25;
+    const double h_first = double(src.height) * double(dst.width) * taps_x +
+                           vertical_cost * double(dst.height) * double(dst.width) * taps_y;
+    const double v_first = vertical_cost * double(dst.height) * double(src.width) * taps_y +
+                           double(dst.height) * double(dst.width) * taps_x;
     const HorizontalFn horizontal = pick_horizontal(src.channels);
-    parallel_for(tmp.height, threads,
-                 [&](int64_t y0, int64_t y1) { horizontal(src, tmp, wx, y0, y1); });
-    parallel_for(dst.height, threads,
-                 [&](int64_t y0, int64_t y1) { vertical_rows(tmp, dst, wy, y0, y1); });
+    if (h_first <= v_first) {
+        Image scratch(dst.width, src.height, src.channels);
+        const ImageView tmp = scratch.view();
+        parallel_for(tmp.height, threads, [&](int64_t y0, int64_t y1) { horizontal(src, tmp, wx, y0, y1); });
+        parallel_for(dst.height, threads, [&](int64_t y0, int64_t y1) { vertical_rows(tmp, dst, wy, y0, y1); });
+    } else {
+        Image scratch(src.width, dst.height, src.channels);
+        const ImageView tmp = scratch.view();
+        parallel_for(tmp.height, threads, [&](int64_t y0, int64_t y1) { vertical_rows(src, tmp, wy, y0, y1); });
+        parallel_for(dst.height, threads, [&](int64_t y0, int64_t y1) { horizontal(tmp, dst, wx, y0, y1); });
+    }
 }
 
 AxisWeights axis_plan(int64_t in_size, int64_t out_size, WrapMode wrap, const ResampleOptions& options)

@@ -4,6 +4,7 @@
 
 #include "mip/error.h"
 #include "mip/image_io.h"
+#include "mip/texture_writer.h"
 
 #include <cmath>
 #include <limits>
@@ -70,45 +71,43 @@ ResizeResult resize_file(const ResizeOptions& options)
     if (options.data_type && storable_image_type(options.output, options.format, probe) != probe)
         throw UsageError(options.output + ": cannot store " + std::string(to_string(probe)) + " in that format");
     storable_image_type(options.output, options.format, probe);  // unknown format -> UsageError
+    if (!options.compression.empty()) {
+        // The tiled-texture formats' compressions apply to plain files as well.
+        const std::string name = options.format.empty() ? options.output : "x." + options.format;
+        const std::optional<FileFormat> f = format_for_path(name);
+        if (!f || !supports_compression(*f, options.compression))
+            throw UsageError(options.output + ": compression '" + options.compression +
+                             "' is not one of that format's" +
+                             (f ? " (" + std::string(info(*f).compressions) + ")" : " (only tif and exr take one)"));
+    }
     const ColorConfig colors = ColorConfig::load(options.colorconfig);
-    if (!options.colorspace.empty())
-        colors.resolve(options.colorspace);
     if (options.size.width == 0 && options.size.height == 0 && options.size.scale_x == 0 &&
         options.size.scale_y == 0)
         throw UsageError("no output size (--size, --scale, --width or --height)");
 
-    LoadedImage image = read_image(options.input, {options.resample.threads, options.silence_codec_messages});
+    LinearImage image = load_linear(options.input, colors, options.colorspace,
+                                    {options.resample.threads, options.silence_codec_messages});
     const auto [out_w, out_h] = target_size(image.pixels.width(), image.pixels.height(), options.size);
-    ColorSpace space;
-    if (!options.colorspace.empty())
-        space = colors.resolve(options.colorspace);
-    else if (auto tagged = colors.from_tag(image.colorspace_tag))
-        space = *tagged;
-    else
-        space = colors.resolve(info(image.stored_type).is_integer ? "srgb" : "linear");
     const int alpha = image.alpha_channel;
-    const bool data = space.kind == TransferKind::Raw;
+    const bool data = image.space.kind == TransferKind::Raw;
 
-    colors.to_linear(image.pixels.view(), alpha, space, image.stored_type, options.resample.threads);
-    // Filter premultiplied (data is filtered as it is), then store in the output
-    // format's own alpha convention.
-    const bool premultiplied_input = alpha >= 0 && !data;
-    if (premultiplied_input && !image.alpha_associated)
-        premultiply(image.pixels.view(), alpha, options.resample.threads);
+    // Filtered premultiplied (data as it is), then stored in the output format's
+    // own alpha convention.
     Image out(out_w, out_h, image.pixels.channels());
     ResizeResult result;
     result.clamped = resample_linear(image.pixels.view(), out.view(), alpha, data, options.resample);
     const bool store_associated = output_alpha_associated(options.output, options.format);
-    if (premultiplied_input && !store_associated)
+    if (image.premultiplied && !store_associated)
         unpremultiply(out.view(), alpha, options.resample.threads);
 
     ImageWriteOptions write;
     write.data_type = options.data_type.value_or(storable_image_type(options.output, options.format, image.stored_type));
-    write.colorspace = space;
+    write.colorspace = image.space;
     write.alpha_channel = alpha;
-    write.alpha_associated = premultiplied_input ? store_associated : image.alpha_associated;
+    write.alpha_associated = image.premultiplied ? store_associated : image.was_associated;
     write.channel_names = image.channel_names;
     write.format = options.format;
+    write.compression = options.compression;
     write.threads = options.resample.threads;
     write_image(options.output, out.view(), colors, write);
 
@@ -118,7 +117,7 @@ ResizeResult resize_file(const ResizeOptions& options)
     result.out_height = out_h;
     result.channels = out.channels();
     result.data_type = write.data_type;
-    result.colorspace = space.name;
+    result.colorspace = image.space.name;
     return result;
 }
 

@@ -40,6 +40,7 @@ struct Options {
     std::string colorconfig;
     std::string data_type;
     std::string format;
+    std::string compression;
     int threads = 0;
     bool compare = false;
     bool json = false;
@@ -81,6 +82,8 @@ void add_options(CLI::App& app, Options& o)
         ->check(mip::cli::table_check(mip::parse_pixel_type, mip::pixel_type_names(), "data type"));
     app.add_option("--format", o.format,
                    "Output format: " + mip::output_format_names() + " (default: from the output's extension; required for -o -)");
+    app.add_option("--compression", o.compression,
+                   "TIFF or OpenEXR compression, e.g. none, zip, lzw, piz (default: the format's own, zip)");
     app.add_option("--threads", o.threads, "Worker threads, 0 = all cores (default 0)")->check(CLI::NonNegativeNumber);
     app.add_flag("--compare", o.compare,
                  "Resize with every filter, point sampling and supersampling at N = 1, 2, 4, 8, and print each one's "
@@ -156,20 +159,9 @@ int run_compare(const Options& o)
 {
     const mip::SizeRequest request = size_request(o);
     const mip::ColorConfig colors = mip::ColorConfig::load(o.colorconfig);
-    if (!o.colorspace.empty())
-        colors.resolve(o.colorspace);
-    mip::LoadedImage image = mip::read_image(o.input, {o.threads, true});
+    mip::LinearImage image = mip::load_linear(o.input, colors, o.colorspace, {o.threads, true});
     const auto [w, h] = mip::target_size(image.pixels.width(), image.pixels.height(), request);
-    mip::ColorSpace space;
-    if (!o.colorspace.empty())
-        space = colors.resolve(o.colorspace);
-    else if (auto tagged = colors.from_tag(image.colorspace_tag))
-        space = *tagged;
-    else
-        space = colors.resolve(mip::info(image.stored_type).is_integer ? "srgb" : "linear");
-    colors.to_linear(image.pixels.view(), image.alpha_channel, space, image.stored_type, o.threads);
-    if (image.alpha_channel >= 0 && !image.alpha_associated && space.kind != mip::TransferKind::Raw)
-        mip::premultiply(image.pixels.view(), image.alpha_channel, o.threads);
+    const mip::ColorSpace& space = image.space;
     mip::CompareOptions options;
     options.wrap_x = options.wrap_y = *mip::parse_wrap(o.wrap);
     options.threads = o.threads;
@@ -221,6 +213,7 @@ int run(const Options& o)
     if (!o.data_type.empty())
         job.data_type = mip::parse_pixel_type(o.data_type);
     job.format = o.format;
+    job.compression = o.compression;
     job.silence_codec_messages = true;
     const mip::ResizeResult r = mip::resize_file(job);
     if (r.clamped && !o.quiet && o.verbose)

@@ -71,6 +71,10 @@ public:
     // decoded through exact tables.
     void to_linear(ImageView image, int alpha_channel, const ColorSpace& space,
                    PixelType source_type, int threads) const;
+    // From integer codes (uint8 for bits == 8, uint16 for 16), interleaved like
+    // `out`, into linear float `out`, through exact tables.
+    void decode_codes(const void* codes, int bits, ImageView out, int alpha_channel, const ColorSpace& space,
+                      int threads) const;
     // In place, to encoded float values.
     void from_linear(ImageView image, int alpha_channel, const ColorSpace& space,
                      int threads) const;

@@ -18,13 +18,19 @@
 namespace mip {
 
 struct LoadedImage {
-    Image pixels;
+    Image pixels;                 // empty when codes are kept instead (ReadOptions)
+    // Integer files read with ReadOptions::integer_codes: the stored codes, as
+    // uint8 (code_bits 8) or uint16 (code_bits 16) values, interleaved.
+    std::vector<unsigned char> codes;
+    int code_bits = 0;
     PixelType stored_type = PixelType::Float;  // the file's type, mapped to the nearest
     std::string colorspace_tag;                 // the file's oiio:ColorSpace, may be empty
     int alpha_channel = -1;
     bool alpha_associated = false;  // colour already multiplied by alpha in the file
     std::vector<std::string> channel_names;
     std::string format_name;        // OIIO's name of the file format
+    int64_t width = 0, height = 0;
+    int channels = 0;
 };
 
 struct ReadOptions {
@@ -34,12 +40,34 @@ struct ReadOptions {
     // to drop them; it redirects the process's stderr while reading, so a library
     // user with other threads printing should leave it off.
     bool silence_codec_messages = false;
+    // 8- and 16-bit files: keep the integer codes instead of converting to
+    // float, so decoding can go through exact tables.
+    bool integer_codes = false;
 };
 
 // The first subimage, level 0. Throws mip::Error("PATH: what went wrong") for a
 // missing, unreadable, truncated or corrupt file. "-" reads standard input (the
 // format is recognised from the content).
 LoadedImage read_image(const std::string& path, const ReadOptions& options = {});
+
+// An image decoded to linear light, colour premultiplied by alpha (except data).
+struct LinearImage {
+    Image pixels;
+    ColorSpace space;               // what the stored values were encoded in
+    PixelType stored_type = PixelType::Float;
+    int alpha_channel = -1;
+    bool premultiplied = false;     // colour is premultiplied by alpha now
+    bool was_associated = false;    // the file stored premultiplied colour
+    std::vector<std::string> channel_names;
+};
+
+// read_image, then choose the colour space (colorspace if not empty, else the
+// file's tag if known, else srgb for integer files and linear for float ones),
+// decode to linear and premultiply straight alpha in linear light ("raw" data is
+// neither decoded nor premultiplied). Throws mip::UsageError for an unknown
+// colour space, mip::Error for a bad file.
+LinearImage load_linear(const std::string& path, const ColorConfig& colors, const std::string& colorspace,
+                        const ReadOptions& options);
 
 struct ImageWriteOptions {
     PixelType data_type = PixelType::UInt8;
@@ -48,6 +76,7 @@ struct ImageWriteOptions {
     bool alpha_associated = false;   // how the values handed in relate to alpha
     std::vector<std::string> channel_names;
     std::string format;              // "png", "tif", "exr", "jpg"...; empty: from the path
+    std::string compression;         // passed to OIIO; empty: the format's default
     int threads = 0;
 };
 

@@ -2,9 +2,10 @@
 // Copyright the mipkit authors
 #pragma once
 
-// Separable resampling of float images: a horizontal pass into a scratch image of
-// out_width x in_height, then a vertical pass, each parallel over output rows with
-// a fixed partition, so the result is bit-identical for any thread count. Weight
+// Separable resampling of float images: two passes through a scratch image, in
+// the order that costs less for the sizes at hand (chosen from the sizes alone),
+// each parallel over output rows with a fixed partition, so the result is
+// bit-identical for any thread count. Weight
 // semantics are those of axis_weights.h. Views must have pixel_stride == channels
 // (rows may be strided).
 

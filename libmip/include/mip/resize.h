@@ -40,6 +40,7 @@ struct ResizeOptions {
     std::string colorconfig;  // empty: $OCIO, else built-in
     std::optional<PixelType> data_type;  // empty: the input's, if the format stores it
     std::string format;       // output format name; empty: from the output's extension
+    std::string compression;  // TIFF or OpenEXR compression; empty: the format's default
     bool silence_codec_messages = false;
 };
 
