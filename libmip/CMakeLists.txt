@@ -26,6 +26,11 @@ add_library(mip
   src/memory.cpp
   src/json.cpp
   src/temp_file.cpp
+  src/hash.cpp
+  src/nonfinite.cpp
+  src/alpha_coverage.cpp
+  src/normal_map.cpp
+  src/detect.cpp
   src/resize.cpp
   src/compare.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp)

@@ -79,6 +79,65 @@ for ext in tx exr; do
   fi
 done
 
+# Update mode: decided by the recorded hash, never by file times.
+cp "$good" "$dir/u.png"
+"$mkmip" "$dir/u.png" -o "$dir/u.tx" -u
+check update-same 0 "^mkmip: $dir/u.tx: up to date$" -- "$dir/u.png" -o "$dir/u.tx" -u -v
+touch "$dir/u.png"
+check update-touched 0 "up to date" -- "$dir/u.png" -o "$dir/u.tx" -u -v
+check update-option 0 "^mkmip: wrote $dir/u.tx" -- "$dir/u.png" -o "$dir/u.tx" -u -v --filter mitchell
+check update-option-same 0 "up to date" -- "$dir/u.png" -o "$dir/u.tx" -u -v --filter mitchell
+# One pixel changed, the time stamp put back: rebuilt.
+touch -r "$dir/u.png" "$dir/stamp"
+oiiotool "$dir/u.png" --fill:color=1,0,0 1x1+7+7 -o "$dir/u2.png" && mv "$dir/u2.png" "$dir/u.png" && touch -r "$dir/stamp" "$dir/u.png"
+check update-pixel 0 "^mkmip: wrote $dir/u.tx" -- "$dir/u.png" -o "$dir/u.tx" -u -v --filter mitchell
+before=$(stat -c %Y.%N "$dir/u.tx" 2>/dev/null; md5sum <"$dir/u.tx")
+"$mkmip" "$dir/u.png" -o "$dir/u.tx" -u --filter mitchell
+[ "$before" = "$(stat -c %Y.%N "$dir/u.tx" 2>/dev/null; md5sum <"$dir/u.tx")" ] && ok || bad "update rewrote an up-to-date output"
+
+# Dependency file.
+check depfile 0 '' -- "$good" -o "$dir/d.tx" --depfile "$dir/d.d"
+[ "$(cat "$dir/d.d")" = "$dir/d.tx: $good" ] && ok || bad "depfile: $(cat "$dir/d.d")"
+
+# Batch into a directory: a bad input fails the run, the others are written.
+mkdir -p "$dir/out"
+cp "$good" "$dir/b1.png"; cp "$data/cutout_301x203.png" "$dir/b2.png"
+check batch 1 "^mkmip: $dir/nope.png: no such file" -- "$dir/b1.png" "$dir/nope.png" "$dir/b2.png" -o "$dir/out/"
+[ -f "$dir/out/b1.tx" ] && [ -f "$dir/out/b2.tx" ] && [ ! -e "$dir/out/nope.tx" ] && ok || bad "batch outputs: $(ls "$dir/out")"
+"$mkmip" "$dir/b1.png" -o "$dir/solo.tx" --threads 1
+cmp -s "$dir/solo.tx" "$dir/out/b1.tx" && ok || bad "batch output differs from a single job's"
+check batch-exr 0 '' -- "$dir/b1.png" "$dir/b2.png" -o "$dir/out" --format exr
+[ -f "$dir/out/b1.exr" ] && [ -f "$dir/out/b2.exr" ] && ok || bad "batch --format exr"
+check batch-not-dir 2 'not a directory' -- "$dir/b1.png" "$dir/b2.png" -o "$dir/nodir"
+check batch-clash 2 'two inputs would write the same output' -- "$dir/b1.png" "$dir/b1.png" -o "$dir/out/"
+check format-single 2 '^mkmip: --format names batch outputs' -- "$good" -o "$dir/x.tx" --format exr
+
+# JSON on stdout, messages on stderr.
+"$mkmip" "$dir/b1.png" "$dir/nope.png" -o "$dir/out/" --json >"$dir/j.json" 2>"$dir/j.err"
+if python3 - "$dir/j.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["failed"] == 1
+good, badf = j["files"]
+for k in ["input", "output", "levels", "data_type", "colorspace", "filter", "hash", "skipped", "seconds",
+          "peak_memory_bytes", "clamped", "nonfinite"]:
+    assert k in good, k
+assert good["levels"][0] == [500, 500] and good["levels"][-1] == [1, 1]
+assert set(good["seconds"]) == {"read", "filter", "write"}
+assert len(good["hash"]) == 32 and good["skipped"] is False
+assert "error" in badf
+PY
+then ok; else bad "json document"; cat "$dir/j.json"; fi
+grep -q 'no such file' "$dir/j.err" && ok || bad "json run: error not on stderr"
+
+# NaN policy from the command line; no progress line when stderr is not a terminal.
+oiiotool --pattern constant:color=0.5,0.5,0.5 8x8 3 -d float -o "$dir/f.exr"
+check nan-none 0 '' -- "$dir/f.exr" -o "$dir/f.tx" --nan error
+grep -q $'\r' "$dir/err.txt" && bad "progress line written to a non-terminal" || ok
+check bad-nan 2 "unknown NaN policy 'zero'" -- "$dir/f.exr" -o "$dir/f.tx" --nan zero
+check bad-coverage 2 '^mkmip: --alpha-coverage' -- "$dir/f.exr" -o "$dir/f.tx" --alpha-coverage 2
+check normal-colorspace 2 'normal-map' -- "$good" -o "$dir/f.tx" --normal-map --colorspace srgb
+
 # OpenImageIO's own tools read the result as a MIP-mapped texture (when installed).
 if command -v iinfo >/dev/null; then
   if iinfo -v "$out" | grep -q 'MIP-map levels: 500x500 250x250 125x125 62x62 31x31 15x15 7x7 3x3 1x1'; then

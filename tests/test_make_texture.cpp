@@ -13,6 +13,7 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -128,7 +129,10 @@ TEST(MakeTexture, EveryLevelOfRealPhotosMatchesTheReference)
                         for (int64_t x = 0; x < e.width; ++x)
                             for (int c = 0; c < e.channels; ++c) {
                                 const bool color = c != alpha && c < 3;
-                                const double want = encoded(e.at(x, y, c), color);
+                                // Stored values are clamped: colour >= 0, alpha in [0, 1].
+                                double v = e.at(x, y, c);
+                                v = color ? std::max(0.0, v) : (c == alpha ? std::clamp(v, 0.0, 1.0) : v);
+                                const double want = encoded(v, color);
                                 const size_t i = size_t((y * e.width + x) * e.channels + c);
                                 const int diff = std::abs(int(std::lround(got8[l].px[i] * 255.0)) - code8(want));
                                 worst_code = std::max(worst_code, diff);
@@ -173,7 +177,8 @@ TEST(MakeTexture, HdrLinearFloatMatchesTheReference)
             ASSERT_EQ(got.size(), expect.size());
             for (size_t l = 0; l < expect.size(); ++l)
                 for (size_t i = 0; i < expect[l].px.size(); ++i) {
-                    const double want = expect[l].px[i];
+                    // Colour (channels 0..2) is stored clamped at 0; channel 3 is data.
+                    const double want = i % 4 < 3 ? std::max(0.0, expect[l].px[i]) : expect[l].px[i];
                     ASSERT_LE(std::abs(got[l].px[i] - want), 1e-5 * std::max(1.0, std::abs(want)))
                         << f.name << " " << w.name << " level " << l << " value " << want;
                 }

@@ -279,6 +279,8 @@ ColorConfig ColorConfig::load(const std::string& override_path)
 
 const std::string& ColorConfig::source() const { return m_impl->source; }
 
+std::string ColorConfig::cache_id() const { return m_impl->config->getCacheID(); }
+
 ColorSpace ColorConfig::resolve(std::string_view name) const
 {
     if (name == "srgb")

@@ -15,6 +15,7 @@
 #include <cctype>
 #include <sstream>
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <unistd.h>
 #include <fstream>
@@ -63,39 +64,60 @@ void check_readable(const std::string& path)
         throw Error(path + ": file is empty");
 }
 
-// Points stderr at /dev/null for its lifetime.
+// Points stderr at /dev/null while any instance lives. Concurrent reads (batch
+// jobs) share one redirection: the first in saves stderr, the last out restores it.
 class SilencedStderr {
 public:
-    explicit SilencedStderr(bool active)
+    explicit SilencedStderr(bool active) : m_active(active)
     {
-        if (!active)
+        if (!m_active)
+            return;
+        std::lock_guard lock(mutex());
+        if (users()++ > 0)
             return;
         std::fflush(stderr);
-        m_saved = dup(STDERR_FILENO);
+        saved() = dup(STDERR_FILENO);
         const int null = open("/dev/null", O_WRONLY);
-        if (m_saved < 0 || null < 0 || dup2(null, STDERR_FILENO) < 0) {
-            if (null >= 0)
-                close(null);
-            if (m_saved >= 0)
-                close(m_saved);
-            m_saved = -1;
-            return;
+        if (saved() < 0 || null < 0 || dup2(null, STDERR_FILENO) < 0) {
+            if (saved() >= 0)
+                close(saved());
+            saved() = -1;
         }
-        close(null);
+        if (null >= 0)
+            close(null);
     }
     ~SilencedStderr()
     {
-        if (m_saved < 0)
+        if (!m_active)
+            return;
+        std::lock_guard lock(mutex());
+        if (--users() > 0 || saved() < 0)
             return;
         std::fflush(stderr);
-        dup2(m_saved, STDERR_FILENO);
-        close(m_saved);
+        dup2(saved(), STDERR_FILENO);
+        close(saved());
+        saved() = -1;
     }
     SilencedStderr(const SilencedStderr&) = delete;
     SilencedStderr& operator=(const SilencedStderr&) = delete;
 
 private:
-    int m_saved = -1;
+    static std::mutex& mutex()
+    {
+        static std::mutex m;
+        return m;
+    }
+    static int& users()
+    {
+        static int n = 0;
+        return n;
+    }
+    static int& saved()
+    {
+        static int fd = -1;
+        return fd;
+    }
+    bool m_active;
 };
 
 // Standard input copied to a private temporary file (OIIO recognises the format
@@ -349,6 +371,16 @@ LinearImage load_linear(const std::string& path, const ColorConfig& colors, cons
         out.space = *tagged;
     else  // untagged: integer files are sRGB-encoded, half and float files linear
         out.space = colors.resolve(info(file.stored_type).is_integer ? "srgb" : "linear");
+    {
+        // The content key: the stored values and what they mean (shape, type).
+        const void* data = file.codes.empty() ? static_cast<const void*>(file.pixels.data()) : file.codes.data();
+        const size_t bytes = file.codes.empty() ? file.pixels.size() * sizeof(float) : file.codes.size();
+        const Digest values = digest(data, bytes, options.threads);
+        out.content = digest(values.hex() + " " + std::to_string(file.width) + "x" + std::to_string(file.height) +
+                             "x" + std::to_string(file.channels) + " " + std::string(to_string(file.stored_type)) +
+                             " alpha=" + std::to_string(file.alpha_channel) +
+                             (file.alpha_associated ? " associated" : " straight") + " tag=" + file.colorspace_tag);
+    }
     out.stored_type = file.stored_type;
     out.alpha_channel = file.alpha_channel;
     out.was_associated = file.alpha_associated;

@@ -2,13 +2,71 @@
 // Copyright the mipkit authors
 #include "mip/make_texture.h"
 
+#include "internal/temp_file.h"
+#include "mip/alpha_coverage.h"
 #include "mip/color.h"
+#include "mip/detect.h"
 #include "mip/error.h"
+#include "mip/hash.h"
 #include "mip/image_io.h"
+#include "mip/normal_map.h"
+#include "mip/parallel.h"
 #include "mip/pyramid.h"
-#include "mip/texture_writer.h"
+#include "mip/version.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <thread>
 
 namespace mip {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Every option that changes the output file, in one canonical string (no
+// spaces: TIFF keeps it in the ImageDescription). Threads, verbosity and update
+// mode do not change the file and are left out.
+std::string options_string(const MakeTextureOptions& o, const ColorSpace& space, PixelType type)
+{
+    char coverage[32] = "none";
+    if (o.alpha_coverage)
+        std::snprintf(coverage, sizeof coverage, "%.9g", double(*o.alpha_coverage));
+    std::string s = "filter=" + std::string(to_string(o.filter)) + ",swrap=" + std::string(to_string(o.wrap_s)) +
+                    ",twrap=" + std::string(to_string(o.wrap_t)) + ",tile=" + std::to_string(o.tile_width) + "x" +
+                    std::to_string(o.tile_height) + ",type=" + std::string(to_string(type)) +
+                    ",compression=" + o.compression + ",colorspace=" + space.name + ",mipmap=" + (o.mipmap ? "1" : "0") +
+                    ",nan=" + std::string(nan_policy_table[size_t(o.nan)].name) + ",coverage=" + coverage +
+                    ",normal=" + (o.normal_map ? "1" : "0") + ",detect=" + (o.constant_detect ? "c" : "") +
+                    (o.opaque_detect ? "o" : "") + (o.monochrome_detect ? "m" : "");
+    std::replace(s.begin(), s.end(), ' ', '_');
+    return s;
+}
+
+std::string values_string(const std::vector<float>& v)
+{
+    std::string out;
+    for (size_t i = 0; i < v.size(); ++i) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%s%.9g", i ? "," : "", double(v[i]));
+        out += buf;
+    }
+    return out;
+}
+
+void report(const MakeTextureOptions& o, double fraction, std::string_view phase)
+{
+    if (o.progress)
+        o.progress(fraction, phase);
+}
+
+}  // namespace
 
 void validate(const MakeTextureOptions& options)
 {
@@ -21,49 +79,240 @@ void validate(const MakeTextureOptions& options)
     if (options.data_type && storable_type(format, *options.data_type) != *options.data_type)
         throw UsageError(options.output + ": " + std::string(info(format).name) + " cannot store " +
                          std::string(to_string(*options.data_type)) + " (use half or float)");
+    if (options.alpha_coverage && !(*options.alpha_coverage > 0.0f && *options.alpha_coverage <= 1.0f))
+        throw UsageError("--alpha-coverage takes a threshold in (0, 1]");
+    if (options.normal_map && !options.colorspace.empty() && options.colorspace != "raw")
+        throw UsageError("--normal-map stores vectors, not colour: no --colorspace but raw");
 }
 
 MakeTextureResult make_texture(const MakeTextureOptions& options)
 {
     validate(options);
+    const Clock::time_point start = Clock::now();
     const ColorConfig colors = ColorConfig::load(options.colorconfig);
-    LinearImage image = load_linear(options.input, colors, options.colorspace,
-                                    {options.threads, options.silence_codec_messages});
-    const ColorSpace& space = image.space;
-    const int alpha = image.alpha_channel;
+    MakeTextureResult result;
+    result.input = options.input;
+    result.output = options.output;
+    result.filter = std::string(to_string(options.filter));
 
+    // Read and decode.
+    LinearImage image = load_linear(options.input, colors, options.normal_map ? "raw" : options.colorspace,
+                                    {options.threads, options.silence_codec_messages});
+    const FileFormat format = *format_for_path(options.output);
+    const PixelType type = options.data_type.value_or(storable_type(format, image.stored_type));
+    result.colorspace = options.normal_map ? "normal" : image.space.name;
+    result.data_type = type;
+    result.dependencies.push_back(options.input);
+    if (image.space.kind == TransferKind::OCIO && !colors.source().empty())
+        result.dependencies.push_back(colors.source());
+
+    // The cache key: input pixels + everything that shapes the file + version.
+    result.options = options_string(options, image.space, type);
+    std::string key_text = image.content.hex() + " " + result.options + " mipkit-" MIP_VERSION_STRING;
+    if (image.space.kind == TransferKind::OCIO)
+        key_text += " ocio=" + colors.cache_id();
+    result.hash = digest(key_text).hex();
+    if (options.update && std::filesystem::exists(options.output) &&
+        read_recorded(options.output, "mipkit:hash") == result.hash) {
+        result.skipped = true;
+        result.seconds_read = seconds_since(start);
+        return result;
+    }
+
+    // Non-finite values.
+    const NonFiniteScan scan = scan_nonfinite(image.pixels.view(), options.threads);
+    result.nonfinite = scan.count;
+    if (scan.count && options.nan == NanPolicy::Error)
+        throw Error(options.input + ": " + std::to_string(scan.count) + " non-finite value" +
+                    (scan.count == 1 ? "" : "s") + " (NaN or Inf), the first at x=" + std::to_string(scan.first_x) +
+                    " y=" + std::to_string(scan.first_y) + " channel " + std::to_string(scan.first_channel) +
+                    " (--nan black or --nan fill replaces them)");
+    if (scan.count)
+        result.replaced = replace_nonfinite(image.pixels.view(), options.nan, options.threads);
+    result.seconds_read = seconds_since(start);
+    report(options, 0.25, "read");
+
+    // Detection, on the decoded values.
+    int alpha = image.alpha_channel;
+    std::vector<std::string> names = image.channel_names;
+    auto drop_to = [&](const std::vector<int>& keep) {
+        image.pixels = keep_channels(image.pixels.view(), keep);
+        std::vector<std::string> kept;
+        for (int c : keep)
+            kept.push_back(size_t(c) < names.size() ? names[size_t(c)] : "");
+        names = kept;
+    };
+    if (options.opaque_detect && is_opaque(image.pixels.view(), alpha)) {
+        std::vector<int> keep;
+        for (int c = 0; c < image.pixels.channels(); ++c)
+            if (c != alpha)
+                keep.push_back(c);
+        drop_to(keep);
+        alpha = -1;
+        result.detected.push_back("opaque");
+    }
+    if (options.monochrome_detect && !options.normal_map && is_monochrome(image.pixels.view(), alpha)) {
+        std::vector<int> keep{0};
+        for (int c = 3; c < image.pixels.channels(); ++c)
+            keep.push_back(c);
+        drop_to(keep);
+        if (alpha >= 3)
+            alpha -= 2;
+        names[0] = "Y";
+        result.detected.push_back("monochrome");
+    }
+    std::vector<float> constant;
+    if (options.constant_detect && is_constant(image.pixels.view(), &constant)) {
+        // One small level, one tile at most, and the colour in the metadata.
+        const int64_t w = std::min<int64_t>(image.pixels.width(), options.tile_width);
+        const int64_t h = std::min<int64_t>(image.pixels.height(), options.tile_height);
+        Image small(w, h, image.pixels.channels());
+        for (int64_t y = 0; y < h; ++y)
+            for (int64_t x = 0; x < w; ++x)
+                std::copy(constant.begin(), constant.end(), small.view().pixel(x, y));
+        image.pixels = std::move(small);
+        result.detected.push_back("constant");
+    }
+    const bool single_level = !options.mipmap || !constant.empty();
+
+    // The pyramid.
+    const Clock::time_point filter_start = Clock::now();
+    const bool integer_source = info(image.stored_type).is_integer;
+    if (options.normal_map)
+        decode_normals(image.pixels.view(), integer_source, options.threads);
     PyramidOptions pyramid;
     pyramid.filter = options.filter;
     pyramid.wrap_s = options.wrap_s;
     pyramid.wrap_t = options.wrap_t;
     pyramid.threads = options.threads;
-    pyramid.max_levels = options.mipmap ? 0 : 1;
+    pyramid.max_levels = single_level ? 1 : 0;
+    const size_t level_count = level_sizes(image.pixels.width(), image.pixels.height()).size();
+    pyramid.after_level = [&](ImageView level, int index) {
+        if (options.normal_map)
+            renormalize(level, options.threads);
+        report(options, 0.25 + 0.35 * double(index + 1) / double(level_count), "filter");
+    };
     const int channels = image.pixels.channels();
     std::vector<Image> levels = build_pyramid(std::move(image.pixels), pyramid);
+    if (options.alpha_coverage && alpha >= 0) {
+        const double target = alpha_coverage(levels[0].view(), alpha, *options.alpha_coverage);
+        for (size_t l = 1; l < levels.size(); ++l)
+            preserve_alpha_coverage(levels[l].view(), alpha, *options.alpha_coverage, target);
+    }
+    if (options.normal_map)
+        for (Image& level : levels)
+            encode_normals(level.view(), info(type).is_integer, options.threads);
+    result.seconds_filter = seconds_since(filter_start);
 
+    // Encode and write.
+    const Clock::time_point write_start = Clock::now();
     TextureWriteOptions write;
-    write.data_type = options.data_type.value_or(
-        storable_type(*format_for_path(options.output), image.stored_type));
+    write.data_type = type;
     write.tile_width = options.tile_width;
     write.tile_height = options.tile_height;
     write.compression = options.compression;
     write.wrap_s = options.wrap_s;
     write.wrap_t = options.wrap_t;
-    write.colorspace = space;
+    write.colorspace = image.space;
     write.alpha_channel = alpha;
     write.alpha_associated = image.premultiplied;
-    write.channel_names = image.channel_names;
+    write.channel_names = names;
     write.threads = options.threads;
-    write_texture(options.output, levels, colors, write);
+    write.clamp_to_range = image.space.kind != TransferKind::Raw && !options.normal_map;
+    if (!constant.empty()) {
+        Image one(1, 1, channels);
+        std::copy(constant.begin(), constant.begin() + std::min<size_t>(constant.size(), size_t(channels)),
+                  one.data());
+        if (write.clamp_to_range)
+            clamp_to_color_range(one.view(), alpha, 1);
+        colors.from_linear(one.view(), alpha, image.space, 1);
+        write.constant_color = values_string(std::vector<float>(one.data(), one.data() + one.size()));
+    }
+    write.metadata = {{"mipkit:version", MIP_VERSION_STRING},
+                      {"mipkit:hash", result.hash},
+                      {"mipkit:input", image.content.hex()},
+                      {"mipkit:options", result.options}};
+    result.clamped = write_texture(options.output, levels, colors, write).clamped;
+    result.seconds_write = seconds_since(write_start);
+    report(options, 1.0, "write");
 
-    MakeTextureResult result;
     for (const Image& level : levels)
         result.level_sizes.emplace_back(level.width(), level.height());
     result.channels = channels;
-    result.data_type = write.data_type;
-    result.colorspace = space.name;
     result.premultiplied = image.premultiplied && !image.was_associated;
     return result;
+}
+
+BatchResult make_textures(const std::vector<MakeTextureOptions>& jobs, int threads)
+{
+    BatchResult batch;
+    batch.results.resize(jobs.size());
+    batch.errors.resize(jobs.size());
+    const int total = resolve_threads(threads);
+    const int workers = int(std::min<size_t>(size_t(total), std::max<size_t>(jobs.size(), 1)));
+    const int per_job = std::max(1, total / std::max(workers, 1));
+    std::mutex next_mutex;
+    size_t next = 0;
+    auto worker = [&] {
+        while (true) {
+            size_t i;
+            {
+                std::lock_guard lock(next_mutex);
+                if (next >= jobs.size())
+                    return;
+                i = next++;
+            }
+            MakeTextureOptions job = jobs[i];
+            job.threads = per_job;
+            try {
+                batch.results[i] = make_texture(job);
+            } catch (const std::exception& e) {
+                batch.errors[i] = e.what();
+                if (batch.errors[i].empty())
+                    batch.errors[i] = "failed";
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int k = 1; k < workers; ++k)
+        pool.emplace_back(worker);
+    worker();
+    for (std::thread& t : pool)
+        t.join();
+    return batch;
+}
+
+void write_depfile(const std::string& path,
+                   const std::vector<std::pair<std::string, std::vector<std::string>>>& rules)
+{
+    auto escape = [](const std::string& s) {
+        std::string out;
+        for (char c : s) {
+            if (c == ' ' || c == '#' || c == '\\')
+                out += '\\';
+            else if (c == '$')
+                out += '$';
+            out += c;
+        }
+        return out;
+    };
+    std::string text;
+    for (const auto& [target, dependencies] : rules) {
+        text += escape(target) + ":";
+        for (const std::string& d : dependencies)
+            text += " " + escape(d);
+        text += "\n";
+    }
+    const std::string temp = detail::sibling_temp_path(path);
+    {
+        std::ofstream out(temp, std::ios::binary);
+        out << text;
+        if (!out) {
+            detail::remove_quietly(temp);
+            throw Error(path + ": cannot write the dependency file");
+        }
+    }
+    detail::commit_temp(temp, path);
 }
 
 }  // namespace mip

@@ -50,8 +50,13 @@ std::vector<Image> build_pyramid(Image level0, const PyramidOptions& options)
     std::vector<Image> levels;
     levels.reserve(wanted);
     levels.push_back(std::move(level0));
-    while (levels.size() < wanted)
+    if (options.after_level)
+        options.after_level(levels.back().view(), 0);
+    while (levels.size() < wanted) {
         levels.push_back(next_level(levels.back().view(), options));
+        if (options.after_level)
+            options.after_level(levels.back().view(), int(levels.size()) - 1);
+    }
     return levels;
 }
 

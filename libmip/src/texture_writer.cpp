@@ -197,8 +197,71 @@ FileFormat check_output(const std::string& path, const std::string& compression,
     return *format;
 }
 
-void write_texture(const std::string& path, const std::vector<Image>& levels,
-                   const ColorConfig& colors, const TextureWriteOptions& options)
+namespace {
+
+// Half's largest finite value.
+constexpr float half_max = 65504.0f;
+
+uint64_t clamp_half_range(ImageView band)
+{
+    uint64_t n = 0;
+    for (int64_t y = 0; y < band.height; ++y) {
+        float* p = band.row(y);
+        for (int64_t i = 0; i < band.width * band.channels; ++i)
+            if (p[i] > half_max || p[i] < -half_max) {
+                p[i] = std::clamp(p[i], -half_max, half_max);
+                ++n;
+            }
+    }
+    return n;
+}
+
+// Encodes one level into `out`, a band of tile rows at a time: the band is copied,
+// clamped (counted) and encoded, so no full-size copy of the level is made.
+uint64_t encode_level(const Image& level, const ColorConfig& colors, const TextureWriteOptions& options,
+                      unsigned char* out)
+{
+    const int64_t band_rows = std::max<int64_t>(options.tile_height, 16);
+    const size_t row_bytes = size_t(level.width() * level.channels()) * info(options.data_type).bytes;
+    uint64_t clamped = 0;
+    Image band(level.width(), std::min(band_rows, level.height()), level.channels());
+    for (int64_t y0 = 0; y0 < level.height(); y0 += band_rows) {
+        const int64_t rows = std::min(band_rows, level.height() - y0);
+        std::copy_n(level.row(y0), size_t(rows * level.width() * level.channels()), band.data());
+        ImageView view = band.view();
+        view.height = rows;
+        if (options.clamp_to_range)
+            clamped += clamp_to_color_range(view, options.alpha_channel, options.threads);
+        if (options.data_type == PixelType::Half)
+            clamped += clamp_half_range(view);
+        colors.encode(view, options.alpha_channel, options.colorspace, options.data_type,
+                      out + size_t(y0) * row_bytes, options.threads);
+    }
+    return clamped;
+}
+
+}  // namespace
+
+std::string read_recorded(const std::string& path, const std::string& key)
+{
+    auto in = OIIO::ImageInput::open(path);
+    if (!in)
+        return "";
+    const OIIO::ImageSpec& spec = in->spec();
+    std::string value = spec.get_string_attribute(key);
+    if (!value.empty())
+        return value;
+    std::istringstream words(spec.get_string_attribute("ImageDescription"));
+    std::string word;
+    const std::string prefix = key + "=";
+    while (words >> word)
+        if (word.rfind(prefix, 0) == 0)
+            return word.substr(prefix.size());
+    return "";
+}
+
+TextureWriteStats write_texture(const std::string& path, const std::vector<Image>& levels,
+                                const ColorConfig& colors, const TextureWriteOptions& options)
 {
     MIP_ASSERT(!levels.empty());
     const FileFormat format = check_output(path, options.compression, options.tile_width,
@@ -239,6 +302,7 @@ void write_texture(const std::string& path, const std::vector<Image>& levels,
 
     const size_t value_bytes = info(options.data_type).bytes;
     std::vector<unsigned char> buffer;
+    TextureWriteStats stats;
     for (size_t level = 0; level < levels.size(); ++level) {
         const Image& image = levels[level];
         OIIO::ImageSpec spec(int(image.width()), int(image.height()), channels,
@@ -254,10 +318,19 @@ void write_texture(const std::string& path, const std::vector<Image>& levels,
         spec.attribute("DateTime", stamp);
         spec.attribute("wrapmodes", wrapmodes);
         spec.attribute("oiio:ColorSpace", options.colorspace.tag());
-        if (out->supports("arbitrary_metadata"))
-            spec.attribute("oiio:AverageColor", average);
-        else  // TIFF: OIIO's reader recovers oiio:* hints from the description
-            spec.attribute("ImageDescription", "oiio:AverageColor=" + average);
+        std::vector<std::pair<std::string, std::string>> attributes{{"oiio:AverageColor", average}};
+        if (!options.constant_color.empty())
+            attributes.emplace_back("oiio:ConstantColor", options.constant_color);
+        attributes.insert(attributes.end(), options.metadata.begin(), options.metadata.end());
+        if (out->supports("arbitrary_metadata")) {
+            for (const auto& [key, value] : attributes)
+                spec.attribute(key, value);
+        } else {  // TIFF: OIIO's reader recovers oiio:* hints from the description
+            std::string description;
+            for (const auto& [key, value] : attributes)
+                description += (description.empty() ? "" : " ") + key + "=" + value;
+            spec.attribute("ImageDescription", description);
+        }
         if (options.alpha_channel >= 0)
             spec.attribute("oiio:UnassociatedAlpha", options.alpha_associated ? 0 : 1);
         if (format == FileFormat::OpenEXR) {
@@ -269,8 +342,7 @@ void write_texture(const std::string& path, const std::vector<Image>& levels,
             fail(level == 0 ? "cannot create output" : "cannot add MIP level " + std::to_string(level));
 
         buffer.resize(size_t(image.width() * image.height() * channels) * value_bytes);
-        colors.encode(image.view(), options.alpha_channel, options.colorspace, options.data_type,
-                      buffer.data(), options.threads);
+        stats.clamped += encode_level(image, colors, options, buffer.data());
         if (!write_level_tiles(*out, buffer.data(), image.width(), image.height(),
                                channels * value_bytes, options))
             fail("cannot write MIP level " + std::to_string(level));
@@ -280,6 +352,7 @@ void write_texture(const std::string& path, const std::vector<Image>& levels,
     out.reset();
 
     detail::commit_temp(temp, path);
+    return stats;
 }
 
 }  // namespace mip

@@ -10,21 +10,30 @@
 #include "mip/pixel_type.h"
 #include "mip/texture_writer.h"
 #include "mip/version.h"
+#include "mip/json.h"
+#include "mip/nonfinite.h"
 #include "mip/wrap.h"
 
 #include "common/cli.h"
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <set>
+#include <sys/resource.h>
+#include <unistd.h>
 #include <string>
 #include <vector>
 
 namespace {
 
 struct Options {
-    std::string input;
+    std::vector<std::string> inputs;
     std::string output;
+    std::string format;  // batch: tx or exr
     std::string filter = "box";
     std::string wrap;  // both axes; --swrap/--twrap override
     std::string swrap;
@@ -35,10 +44,19 @@ struct Options {
     std::string colorspace;
     std::string colorconfig;
     bool nomipmap = false;
+    std::string nan = "error";
+    float alpha_coverage = -1;
+    bool normal_map = false;
+    bool constant_detect = false;
+    bool opaque_detect = false;
+    bool monochrome_detect = false;
+    bool update = false;
+    std::string depfile;
+    bool json = false;
     int threads = 0;
     bool verbose = false;
+    bool quiet = false;
 };
-
 
 std::string filter_help()
 {
@@ -49,20 +67,21 @@ std::string filter_help()
 void add_options(CLI::App& app, Options& o)
 {
     const auto wraps = mip::cli::table_check(mip::parse_wrap, mip::wrap_names(), "wrap mode");
-    app.add_option("input", o.input, "Input image (any format OpenImageIO reads)")->required();
+    app.add_option("inputs", o.inputs, "Input image(s), any format OpenImageIO reads")->required();
     app.add_option("-o,--output", o.output,
-                   "Output texture: .tx/.tif/.tiff (tiled TIFF) or .exr (tiled OpenEXR)")
+                   "Output texture: .tx/.tif/.tiff (tiled TIFF) or .exr (tiled OpenEXR); with several inputs, "
+                   "or ending in /, a directory that gets one NAME.tx (or NAME.exr) per input")
         ->required();
+    app.add_option("--format", o.format, "Batch outputs: tx or exr (default tx)")
+        ->check(CLI::IsMember({"tx", "exr"}));
     app.add_option("--filter", o.filter, filter_help())
         ->check(mip::cli::table_check(mip::parse_filter, mip::filter_names(), "filter"));
     app.add_option("--wrap", o.wrap,
                    "Wrap mode of both axes, used when filtering and recorded in the file: " +
                        mip::wrap_names() + " (default clamp)")
         ->check(wraps);
-    app.add_option("--swrap", o.swrap, "Wrap mode of the horizontal axis (default: --wrap)")
-        ->check(wraps);
-    app.add_option("--twrap", o.twrap, "Wrap mode of the vertical axis (default: --wrap)")
-        ->check(wraps);
+    app.add_option("--swrap", o.swrap, "Wrap mode of the horizontal axis (default: --wrap)")->check(wraps);
+    app.add_option("--twrap", o.twrap, "Wrap mode of the vertical axis (default: --wrap)")->check(wraps);
     app.add_option("--tile", o.tile, "Tile width and height (default 64 64)")
         ->expected(2)
         ->check(CLI::PositiveNumber);
@@ -80,9 +99,32 @@ void add_options(CLI::App& app, Options& o)
     app.add_option("--colorconfig", o.colorconfig,
                    "OpenColorIO config file (default: $OCIO, else mipkit's built-in config)");
     app.add_flag("--nomipmap", o.nomipmap, "Write level 0 only (tiled, no MIP levels)");
+    std::string nans;
+    for (const mip::NanPolicyInfo& n : mip::nan_policy_table)
+        nans += "\n  " + std::string(n.name) + ": " + std::string(n.description);
+    app.add_option("--nan", o.nan, "NaN and Inf in the input (default error):" + nans)
+        ->check(mip::cli::table_check(mip::parse_nan_policy, mip::nan_policy_names(), "NaN policy"));
+    app.add_option("--alpha-coverage", o.alpha_coverage,
+                   "Scale each level's alpha so the fraction of texels with alpha >= T matches level 0's "
+                   "(alpha-tested foliage and fences keep their density)")
+        ->check(CLI::Range(0.0f, 1.0f));
+    app.add_flag("--normal-map", o.normal_map,
+                 "RGB are unit vectors ((n+1)/2 in integer files, signed in float files): filtered as vectors "
+                 "and renormalised in every level; no colour transfer");
+    app.add_flag("--constant-detect", o.constant_detect,
+                 "A constant image becomes one small level with oiio:ConstantColor");
+    app.add_flag("--opaque-detect", o.opaque_detect, "Drop an alpha channel that is 1 everywhere");
+    app.add_flag("--monochrome-detect", o.monochrome_detect, "Write an image whose R = G = B as one channel");
+    app.add_flag("-u,--update", o.update,
+                 "Skip a conversion whose output records the same hash of input pixels, options and "
+                 "mipkit version (file times are never compared or touched)");
+    app.add_option("--depfile", o.depfile,
+                   "Write a make-syntax dependency file: the output and the files it depends on");
+    app.add_flag("--json", o.json, "Describe every file as one JSON document on stdout");
     app.add_option("--threads", o.threads, "Worker threads, 0 = all cores (default 0)")
         ->check(CLI::NonNegativeNumber);
-    app.add_flag("-v,--verbose", o.verbose, "Say what was written");
+    app.add_flag("-v,--verbose", o.verbose, "Say what was written or found up to date");
+    app.add_flag("-q,--quiet", o.quiet, "No progress line and no messages but errors");
 }
 
 mip::WrapMode wrap_of(const std::string& axis, const std::string& both)
@@ -91,11 +133,9 @@ mip::WrapMode wrap_of(const std::string& axis, const std::string& both)
     return name.empty() ? mip::WrapMode::Clamp : *mip::parse_wrap(name);
 }
 
-int run(const Options& o)
+mip::MakeTextureOptions job_options(const Options& o)
 {
     mip::MakeTextureOptions job;
-    job.input = o.input;
-    job.output = o.output;
     job.filter = *mip::parse_filter(o.filter);
     job.wrap_s = wrap_of(o.swrap, o.wrap);
     job.wrap_t = wrap_of(o.twrap, o.wrap);
@@ -107,19 +147,207 @@ int run(const Options& o)
     job.colorspace = o.colorspace;
     job.colorconfig = o.colorconfig;
     job.mipmap = !o.nomipmap;
+    job.nan = *mip::parse_nan_policy(o.nan);
+    if (o.alpha_coverage >= 0)
+        job.alpha_coverage = o.alpha_coverage;
+    job.normal_map = o.normal_map;
+    job.constant_detect = o.constant_detect;
+    job.opaque_detect = o.opaque_detect;
+    job.monochrome_detect = o.monochrome_detect;
+    job.update = o.update;
     job.threads = o.threads;
     job.silence_codec_messages = true;  // errors are ours to report, in one line
+    return job;
+}
 
-    const mip::MakeTextureResult r = mip::make_texture(job);
-    if (o.verbose) {
-        const auto& [w, h] = r.level_sizes.front();
-        std::fprintf(stderr, "mkmip: wrote %s: %lldx%lld, %zu level%s, %d channel%s, %s, %s, %s filter\n",
-                     o.output.c_str(), (long long)w, (long long)h, r.level_sizes.size(),
-                     r.level_sizes.size() == 1 ? "" : "s", r.channels, r.channels == 1 ? "" : "s",
-                     std::string(mip::to_string(r.data_type)).c_str(), r.colorspace.c_str(),
-                     o.filter.c_str());
+// One job per input; with several inputs (or -o DIR/) the outputs are DIR/NAME.tx.
+std::vector<mip::MakeTextureOptions> plan_jobs(const Options& o)
+{
+    namespace fs = std::filesystem;
+    const bool batch = o.inputs.size() > 1 || (!o.output.empty() && o.output.back() == '/') ||
+                       fs::is_directory(o.output);
+    if (!batch && !o.format.empty())
+        throw mip::UsageError("--format names batch outputs; a single output's extension gives its format");
+    std::vector<mip::MakeTextureOptions> jobs;
+    std::set<std::string> outputs;
+    for (const std::string& input : o.inputs) {
+        mip::MakeTextureOptions job = job_options(o);
+        job.input = input;
+        if (batch) {
+            if (!fs::is_directory(o.output))
+                throw mip::UsageError(o.output + ": not a directory (several inputs need -o DIR/)");
+            const std::string stem = fs::path(input).stem().string();
+            job.output = (fs::path(o.output) / (stem + (o.format == "exr" ? ".exr" : ".tx"))).string();
+        } else {
+            job.output = o.output;
+        }
+        if (!outputs.insert(job.output).second)
+            throw mip::UsageError(job.output + ": two inputs would write the same output");
+        mip::validate(job);
+        jobs.push_back(job);
     }
-    return 0;
+    return jobs;
+}
+
+// A progress line on a terminal, for work that takes more than about a second.
+class Progress {
+public:
+    explicit Progress(bool enabled) : m_enabled(enabled && isatty(STDERR_FILENO)) {}
+    ~Progress() { clear(); }
+    void update(double fraction, std::string_view what)
+    {
+        if (!m_enabled)
+            return;
+        std::lock_guard lock(m_mutex);
+        const double elapsed = std::chrono::duration<double>(Clock::now() - m_start).count();
+        if (elapsed < 1.0)
+            return;
+        std::fprintf(stderr, "\rmkmip: %3d%% %-30.30s", int(100 * fraction), std::string(what).c_str());
+        std::fflush(stderr);
+        m_shown = true;
+    }
+    void clear()
+    {
+        std::lock_guard lock(m_mutex);
+        if (m_shown) {
+            std::fprintf(stderr, "\r%50s\r", "");
+            m_shown = false;
+        }
+    }
+
+private:
+    using Clock = std::chrono::steady_clock;
+    bool m_enabled;
+    bool m_shown = false;
+    Clock::time_point m_start = Clock::now();
+    std::mutex m_mutex;
+};
+
+uint64_t peak_memory_bytes()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return uint64_t(usage.ru_maxrss) * 1024;  // Linux reports KiB
+}
+
+mip::Json describe(const mip::MakeTextureResult& r)
+{
+    mip::Json j = mip::Json::object();
+    j.set("input", r.input);
+    j.set("output", r.output);
+    mip::Json levels = mip::Json::array();
+    for (auto [w, h] : r.level_sizes)
+        levels.push_back(mip::Json::Array{mip::Json(w), mip::Json(h)});
+    j.set("levels", std::move(levels));
+    j.set("channels", r.channels);
+    j.set("data_type", std::string(mip::to_string(r.data_type)));
+    j.set("colorspace", r.colorspace);
+    j.set("filter", r.filter);
+    j.set("hash", r.hash);
+    j.set("options", r.options);
+    j.set("skipped", r.skipped);
+    mip::Json seconds = mip::Json::object();
+    seconds.set("read", r.seconds_read);
+    seconds.set("filter", r.seconds_filter);
+    seconds.set("write", r.seconds_write);
+    j.set("seconds", std::move(seconds));
+    j.set("clamped", r.clamped);
+    j.set("nonfinite", r.nonfinite);
+    j.set("replaced", r.replaced);
+    mip::Json detected = mip::Json::array();
+    for (const std::string& d : r.detected)
+        detected.push_back(d);
+    j.set("detected", std::move(detected));
+    return j;
+}
+
+std::string summary(const mip::MakeTextureResult& r)
+{
+    const auto& [w, h] = r.level_sizes.front();
+    char line[512];
+    std::snprintf(line, sizeof line, "%lldx%lld, %zu level%s, %d channel%s, %s, %s, %s filter", (long long)w,
+                  (long long)h, r.level_sizes.size(), r.level_sizes.size() == 1 ? "" : "s", r.channels,
+                  r.channels == 1 ? "" : "s", std::string(mip::to_string(r.data_type)).c_str(), r.colorspace.c_str(),
+                  r.filter.c_str());
+    std::string text = line;
+    if (r.replaced)
+        text += ", " + std::to_string(r.replaced) + " non-finite value" + (r.replaced == 1 ? "" : "s") + " replaced";
+    if (r.clamped)
+        text += ", " + std::to_string(r.clamped) + " value" + (r.clamped == 1 ? "" : "s") + " clamped";
+    for (const std::string& d : r.detected)
+        text += ", " + d;
+    return text;
+}
+
+int run(const Options& o)
+{
+    std::vector<mip::MakeTextureOptions> jobs = plan_jobs(o);
+    Progress progress(!o.quiet);
+    std::vector<double> done(jobs.size(), 0.0);
+    std::mutex done_mutex;
+    for (size_t i = 0; i < jobs.size(); ++i)
+        jobs[i].progress = [&, i](double fraction, std::string_view phase) {
+            double total = 0;
+            {
+                std::lock_guard lock(done_mutex);
+                done[i] = fraction;
+                for (double d : done)
+                    total += d;
+            }
+            progress.update(total / double(done.size()),
+                            jobs.size() == 1 ? std::string(phase) : std::to_string(jobs.size()) + " files");
+        };
+    const mip::BatchResult batch = jobs.size() == 1 ? [&] {
+        mip::BatchResult one;
+        one.results.resize(1);
+        one.errors.resize(1);
+        try {
+            one.results[0] = mip::make_texture(jobs[0]);
+        } catch (const mip::UsageError&) {
+            throw;
+        } catch (const mip::Error& e) {
+            one.errors[0] = e.what();
+        }
+        return one;
+    }() : mip::make_textures(jobs, o.threads);
+    progress.clear();
+
+    int failed = 0;
+    mip::Json files = mip::Json::array();
+    std::vector<std::pair<std::string, std::vector<std::string>>> rules;
+    for (size_t i = 0; i < jobs.size(); ++i) {
+        if (!batch.errors[i].empty()) {
+            ++failed;
+            std::fprintf(stderr, "mkmip: %s\n", batch.errors[i].c_str());
+            mip::Json j = mip::Json::object();
+            j.set("input", jobs[i].input);
+            j.set("output", jobs[i].output);
+            j.set("error", batch.errors[i]);
+            files.push_back(std::move(j));
+            continue;
+        }
+        const mip::MakeTextureResult& r = batch.results[i];
+        if (o.verbose && !o.quiet) {
+            if (r.skipped)
+                std::fprintf(stderr, "mkmip: %s: up to date\n", r.output.c_str());
+            else
+                std::fprintf(stderr, "mkmip: wrote %s: %s\n", r.output.c_str(), summary(r).c_str());
+        }
+        rules.emplace_back(r.output, r.dependencies);
+        mip::Json j = describe(r);
+        j.set("peak_memory_bytes", peak_memory_bytes());
+        files.push_back(std::move(j));
+    }
+    if (!o.depfile.empty() && !rules.empty())
+        mip::write_depfile(o.depfile, rules);
+    if (o.json) {
+        mip::Json doc = mip::Json::object();
+        doc.set("files", std::move(files));
+        doc.set("failed", failed);
+        doc.set("peak_memory_bytes", peak_memory_bytes());
+        std::printf("%s\n", doc.dump().c_str());
+    }
+    return failed ? 1 : 0;
 }
 
 }  // namespace

@@ -60,6 +60,8 @@ public:
 
     // The file the config came from; empty for the built-in one.
     const std::string& source() const;
+    // OCIO's identifier of the config's content (changes when the config does).
+    std::string cache_id() const;
 
     // srgb, linear and raw are built in; anything else must name a colour space
     // (or alias) of the config. Throws mip::UsageError for an unknown name.

@@ -7,6 +7,7 @@
 // not to), integer codes normalised to [0, 1].
 
 #include "mip/color.h"
+#include "mip/hash.h"
 #include "mip/image.h"
 #include "mip/pixel_type.h"
 
@@ -59,6 +60,7 @@ struct LinearImage {
     bool premultiplied = false;     // colour is premultiplied by alpha now
     bool was_associated = false;    // the file stored premultiplied colour
     std::vector<std::string> channel_names;
+    Digest content;                 // of the stored pixel values, their type and shape
 };
 
 // read_image, then choose the colour space (colorspace if not empty, else the

@@ -13,6 +13,7 @@
 #include "mip/wrap.h"
 
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct PyramidOptions {
     WrapMode wrap_t = WrapMode::Clamp;  // vertical
     int threads = 0;
     int max_levels = 0;  // 0: down to 1x1
+    // Called on every level (level 0 first) once it is complete and before the
+    // next is computed from it, e.g. to renormalise normal vectors.
+    std::function<void(ImageView level, int index)> after_level;
 };
 
 // Sizes of every level of a w x h pyramid, level 0 first.

@@ -67,12 +67,29 @@ struct TextureWriteOptions {
     bool alpha_associated = true;       // stored colour is premultiplied by alpha
     std::vector<std::string> channel_names;
     int threads = 0;
+    // Clamp colour to >= 0 and alpha to [0, 1] in the stored values (never the
+    // float levels), as needed after negative-lobe filters; off for data.
+    bool clamp_to_range = true;
+    std::string constant_color;  // written as oiio:ConstantColor when not empty
+    // Further string attributes (mipkit:hash, mipkit:options...). OpenEXR stores
+    // them as header attributes; TIFF, which has no free-form tags, in the
+    // ImageDescription as space-separated key=value words (values must not
+    // contain spaces), where OIIO also looks for its oiio:* hints.
+    std::vector<std::pair<std::string, std::string>> metadata;
 };
+
+struct TextureWriteStats {
+    uint64_t clamped = 0;  // stored values clamped: colour < 0, alpha outside [0, 1], |half| > 65504
+};
+
+// The value of a mipkit metadata key recorded in an existing texture (either
+// storage), or empty when absent or the file is not readable.
+std::string read_recorded(const std::string& path, const std::string& key);
 
 // Encodes every level (linear float) into options.data_type and writes them all.
 // Throws mip::UsageError for options the format cannot take, mip::Error naming
 // the path for I/O failures.
-void write_texture(const std::string& path, const std::vector<Image>& levels,
-                   const ColorConfig& colors, const TextureWriteOptions& options);
+TextureWriteStats write_texture(const std::string& path, const std::vector<Image>& levels,
+                                const ColorConfig& colors, const TextureWriteOptions& options);
 
 }  // namespace mip

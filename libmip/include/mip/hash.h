@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// 128-bit content digests for cache keys: farmhash's Fingerprint128 (as shipped
+// in OpenImageIO), whose values are fixed across platforms and releases. Large
+// buffers are cut into 1 MiB chunks fingerprinted in parallel, then the ordered
+// chunk digests are fingerprinted together: the same bytes give the same digest
+// for any thread count.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace mip {
+
+struct Digest {
+    uint64_t high = 0;
+    uint64_t low = 0;
+    std::string hex() const;  // 32 lowercase hex digits
+    bool operator==(const Digest&) const = default;
+};
+
+Digest digest(const void* data, size_t bytes, int threads = 1);
+Digest digest(std::string_view text);
+
+}  // namespace mip
