@@ -6,11 +6,13 @@
 #include "mip/error.h"
 #include "mip/parallel.h"
 
+#include <OpenImageIO/half.h>
 #include <OpenImageIO/imageio.h>
 
 #include <cstdio>
 #include <fcntl.h>
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <cctype>
 #include <sstream>
@@ -183,16 +185,17 @@ LoadedImage read_file(const std::string& path, const ReadOptions& options)
 
     LoadedImage out;
     out.stored_type = nearest_pixel_type(spec.format);
-    const bool codes = options.integer_codes && info(out.stored_type).is_integer;
+    const bool keep = options.keep_stored && out.stored_type != PixelType::Float;
     bool ok = false;
     try {
-        if (codes) {
-            // The file's own width: OIIO converts between integer widths through float.
-            const bool eight = out.stored_type == PixelType::UInt8;
-            out.code_bits = eight ? 8 : 16;
-            out.codes.resize(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels) * (eight ? 1 : 2));
-            ok = in->read_image(0, 0, 0, spec.nchannels, eight ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16,
-                                out.codes.data());
+        if (keep) {
+            // The file's own type: OIIO converts between integer widths through float.
+            const OIIO::TypeDesc type = out.stored_type == PixelType::UInt8    ? OIIO::TypeDesc::UINT8
+                                        : out.stored_type == PixelType::UInt16 ? OIIO::TypeDesc::UINT16
+                                                                               : OIIO::TypeDesc::HALF;
+            out.stored.resize(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels) *
+                              info(out.stored_type).bytes);
+            ok = in->read_image(0, 0, 0, spec.nchannels, type, out.stored.data());
         } else {
             out.pixels = Image(spec.width, spec.height, spec.nchannels);
             ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out.pixels.data());
@@ -353,53 +356,100 @@ void write_image(const std::string& path, ConstImageView linear, const ColorConf
         throw Error("-: cannot write to standard output");
 }
 
+RowDecoder::RowDecoder(const LoadedImage& image, const ColorConfig& colors, const ColorSpace& space, bool premultiply,
+                       bool zero_nonfinite)
+    : m_image(image), m_colors(colors), m_space(space), m_premultiply(premultiply), m_zero_nonfinite(zero_nonfinite)
+{
+}
+
+int64_t RowDecoder::width() const { return m_image.width; }
+int64_t RowDecoder::height() const { return m_image.height; }
+int RowDecoder::channels() const { return m_image.channels; }
+
+void RowDecoder::decode(int64_t y0, ImageView out, int threads) const
+{
+    MIP_ASSERT(out.width == m_image.width && out.channels == m_image.channels && out.pixel_stride == out.channels);
+    MIP_ASSERT(y0 >= 0 && y0 + out.height <= m_image.height);
+    const int alpha = m_image.alpha_channel;
+    const size_t row_values = size_t(m_image.width) * size_t(m_image.channels);
+    if (m_image.stored.empty()) {
+        for (int64_t y = 0; y < out.height; ++y)
+            std::copy_n(m_image.pixels.row(y0 + y), row_values, out.row(y));
+        m_colors.to_linear(out, alpha, m_space, m_image.stored_type, threads);
+    } else if (m_image.stored_type == PixelType::Half) {
+        const half* in = reinterpret_cast<const half*>(m_image.stored.data()) + size_t(y0) * row_values;
+        parallel_for(out.height, threads, [&](int64_t a, int64_t b) {
+            for (int64_t y = a; y < b; ++y) {
+                const half* r = in + size_t(y) * row_values;
+                float* o = out.row(y);
+                for (size_t i = 0; i < row_values; ++i)
+                    o[i] = float(r[i]);
+            }
+        });
+        m_colors.to_linear(out, alpha, m_space, m_image.stored_type, threads);
+    } else {
+        const int bits = m_image.stored_type == PixelType::UInt8 ? 8 : 16;
+        const unsigned char* in = m_image.stored.data() + size_t(y0) * row_values * size_t(bits / 8);
+        m_colors.decode_codes(in, bits, out, alpha, m_space, threads);
+    }
+    if (m_zero_nonfinite)
+        parallel_for(out.height, threads, [&](int64_t a, int64_t b) {
+            for (int64_t y = a; y < b; ++y) {
+                float* o = out.row(y);
+                for (size_t i = 0; i < row_values; ++i)
+                    if (!std::isfinite(o[i]))
+                        o[i] = 0.0f;
+            }
+        });
+    if (m_premultiply)
+        premultiply(out, alpha, threads);
+}
+
+LoadedImage load_stored(const std::string& path, const ReadOptions& options)
+{
+    ReadOptions read = options;
+    read.keep_stored = true;
+    LoadedImage file = read_image(path, read);
+    // The content key: the stored values and what they mean (shape, type).
+    const void* data = file.stored.empty() ? static_cast<const void*>(file.pixels.data()) : file.stored.data();
+    const size_t bytes = file.stored.empty() ? file.pixels.size() * sizeof(float) : file.stored.size();
+    const Digest values = digest(data, bytes, options.threads);
+    file.content = digest(values.hex() + " " + std::to_string(file.width) + "x" + std::to_string(file.height) + "x" +
+                          std::to_string(file.channels) + " " + std::string(to_string(file.stored_type)) +
+                          " alpha=" + std::to_string(file.alpha_channel) +
+                          (file.alpha_associated ? " associated" : " straight") + " tag=" + file.colorspace_tag);
+    return file;
+}
+
+ColorSpace choose_colorspace(const LoadedImage& file, const ColorConfig& colors, const std::string& colorspace)
+{
+    if (!colorspace.empty())
+        return colors.resolve(colorspace);
+    if (std::optional<ColorSpace> tagged = colors.from_tag(file.colorspace_tag))
+        return *tagged;
+    // Untagged: integer files are sRGB-encoded, half and float files linear.
+    return colors.resolve(info(file.stored_type).is_integer ? "srgb" : "linear");
+}
+
 LinearImage load_linear(const std::string& path, const ColorConfig& colors, const std::string& colorspace,
                         const ReadOptions& options)
 {
     // An unknown name is a usage error even before the input is read.
-    std::optional<ColorSpace> given;
     if (!colorspace.empty())
-        given = colors.resolve(colorspace);
-    ReadOptions read = options;
-    read.integer_codes = true;
-    LoadedImage file = read_image(path, read);
-
+        colors.resolve(colorspace);
+    LoadedImage file = load_stored(path, options);
     LinearImage out;
-    if (given)
-        out.space = *given;
-    else if (std::optional<ColorSpace> tagged = colors.from_tag(file.colorspace_tag))
-        out.space = *tagged;
-    else  // untagged: integer files are sRGB-encoded, half and float files linear
-        out.space = colors.resolve(info(file.stored_type).is_integer ? "srgb" : "linear");
-    {
-        // The content key: the stored values and what they mean (shape, type).
-        const void* data = file.codes.empty() ? static_cast<const void*>(file.pixels.data()) : file.codes.data();
-        const size_t bytes = file.codes.empty() ? file.pixels.size() * sizeof(float) : file.codes.size();
-        const Digest values = digest(data, bytes, options.threads);
-        out.content = digest(values.hex() + " " + std::to_string(file.width) + "x" + std::to_string(file.height) +
-                             "x" + std::to_string(file.channels) + " " + std::string(to_string(file.stored_type)) +
-                             " alpha=" + std::to_string(file.alpha_channel) +
-                             (file.alpha_associated ? " associated" : " straight") + " tag=" + file.colorspace_tag);
-    }
+    out.space = choose_colorspace(file, colors, colorspace);
     out.stored_type = file.stored_type;
     out.alpha_channel = file.alpha_channel;
     out.was_associated = file.alpha_associated;
     out.channel_names = file.channel_names;
-    if (!file.codes.empty()) {
-        out.pixels = Image(file.width, file.height, file.channels);
-        colors.decode_codes(file.codes.data(), file.code_bits, out.pixels.view(), out.alpha_channel, out.space,
-                            options.threads);
-        std::vector<unsigned char>().swap(file.codes);
-    } else {
-        out.pixels = std::move(file.pixels);
-        colors.to_linear(out.pixels.view(), out.alpha_channel, out.space, out.stored_type, options.threads);
-    }
+    out.content = file.content;
     const bool data = out.space.kind == TransferKind::Raw;
-    if (out.alpha_channel >= 0 && !data) {
-        if (!file.alpha_associated)
-            premultiply(out.pixels.view(), out.alpha_channel, options.threads);
-        out.premultiplied = true;
-    }
+    out.premultiplied = out.alpha_channel >= 0 && !data;
+    const RowDecoder decoder(file, colors, out.space, out.premultiplied && !file.alpha_associated, false);
+    out.pixels = Image(file.width, file.height, file.channels);
+    decoder.decode(0, out.pixels.view(), options.threads);
     return out;
 }
 

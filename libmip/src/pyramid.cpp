@@ -39,7 +39,7 @@ Image next_level(ConstImageView level, const PyramidOptions& options)
     const AxisWeights wx = axis_plan(level.width, options.filter, options.wrap_s);
     const AxisWeights wy = axis_plan(level.height, options.filter, options.wrap_t);
     Image out(wx.out_size(), wy.out_size(), level.channels);
-    resample(level, out.view(), wx, wy, options.threads);
+    resample(level, out.view(), wx, wy, options.threads, PassOrder::VerticalFirst);
     return out;
 }
 

@@ -97,7 +97,7 @@ void vertical_rows(ConstImageView src, ImageView dst, const AxisWeights& wy, int
 }  // namespace
 
 void resample(ConstImageView src, ImageView dst, const AxisWeights& wx, const AxisWeights& wy,
-              int threads)
+              int threads, PassOrder order)
 {
     MIP_ASSERT(src.channels == dst.channels && src.channels > 0);
     MIP_ASSERT(src.pixel_stride == src.channels && dst.pixel_stride == dst.channels);
@@ -132,7 +132,7 @@ void resample(ConstImageView src, ImageView dst, const AxisWeights& wx, const Ax
     const double v_first = vertical_cost * double(dst.height) * double(src.width) * taps_y +
                            double(dst.height) * double(dst.width) * taps_x;
     const HorizontalFn horizontal = pick_horizontal(src.channels);
-    if (h_first <= v_first) {
+    if (order == PassOrder::Cheapest && h_first <= v_first) {
         Image scratch(dst.width, src.height, src.channels);
         const ImageView tmp = scratch.view();
         parallel_for(tmp.height, threads, [&](int64_t y0, int64_t y1) { horizontal(src, tmp, wx, y0, y1); });
@@ -142,6 +142,85 @@ void resample(ConstImageView src, ImageView dst, const AxisWeights& wx, const Ax
         const ImageView tmp = scratch.view();
         parallel_for(tmp.height, threads, [&](int64_t y0, int64_t y1) { vertical_rows(src, tmp, wy, y0, y1); });
         parallel_for(dst.height, threads, [&](int64_t y0, int64_t y1) { horizontal(tmp, dst, wx, y0, y1); });
+    }
+}
+
+void resample_rows(int64_t src_width, int64_t src_height, int channels, const RowSource& source, ImageView dst,
+                   const AxisWeights& wx, const AxisWeights& wy, int threads)
+{
+    MIP_ASSERT(src_width == wx.in_size() && src_height == wy.in_size());
+    MIP_ASSERT(dst.width == wx.out_size() && dst.height == wy.out_size() && dst.channels == channels);
+    // Output rows in bands; each band fetches the input rows its taps need (as
+    // runs of consecutive rows), then runs the same passes as resample().
+    const int64_t band = std::max<int64_t>(1, std::min<int64_t>(dst.height, (int64_t(8) << 20) /
+                                                                            std::max<int64_t>(1, src_width * channels * 4 * 2)));
+    const HorizontalFn horizontal = pick_horizontal(channels);
+    for (int64_t y0 = 0; y0 < dst.height; y0 += band) {
+        const int64_t y1 = std::min(dst.height, y0 + band);
+        std::vector<int32_t> needed;
+        for (int64_t y = y0; y < y1; ++y)
+            for (int64_t k = wy.begin(y); k < wy.end(y); ++k)
+                needed.push_back(wy.indices()[k]);
+        std::sort(needed.begin(), needed.end());
+        needed.erase(std::unique(needed.begin(), needed.end()), needed.end());
+        Image rows(src_width, int64_t(std::max<size_t>(needed.size(), 1)), channels);
+        for (size_t i = 0; i < needed.size();) {
+            size_t j = i + 1;
+            while (j < needed.size() && needed[j] == needed[j - 1] + 1)
+                ++j;
+            ImageView run = rows.view();
+            run.data = rows.row(int64_t(i));
+            run.height = int64_t(j - i);
+            source(needed[i], run);
+            i = j;
+        }
+        auto compact = [&](int32_t index) {
+            return int64_t(std::lower_bound(needed.begin(), needed.end(), index) - needed.begin());
+        };
+        ImageView out = dst;
+        out.data = dst.row(y0);
+        out.height = y1 - y0;
+        if (wy.is_identity()) {
+            // Rows map to themselves: horizontal pass only (or a copy).
+            ImageView in = rows.view();
+            in.height = out.height;
+            if (wx.is_identity()) {
+                for (int64_t y = 0; y < out.height; ++y)
+                    std::memcpy(out.row(y), in.row(y), size_t(src_width * channels) * sizeof(float));
+            } else {
+                parallel_for(out.height, threads, [&](int64_t a, int64_t b) { horizontal(in, out, wx, a, b); });
+            }
+            continue;
+        }
+        // Vertical pass from the compact rows, output row by output row.
+        Image tmp_image(src_width, out.height, channels);
+        ImageView tmp = wx.is_identity() ? out : tmp_image.view();
+        const int64_t n = src_width * channels;
+        parallel_for(out.height, threads, [&](int64_t a, int64_t b) {
+            for (int64_t r = a; r < b; ++r) {
+                const int64_t y = y0 + r;
+                float* o = tmp.row(r);
+                const int64_t kb = wy.begin(y), ke = wy.end(y);
+                if (kb == ke) {
+                    std::fill(o, o + n, 0.0f);
+                    continue;
+                }
+                {
+                    const float* in = rows.row(compact(wy.indices()[kb]));
+                    const float w = wy.weights()[kb];
+                    for (int64_t i = 0; i < n; ++i)
+                        o[i] = w * in[i];
+                }
+                for (int64_t k = kb + 1; k < ke; ++k) {
+                    const float* in = rows.row(compact(wy.indices()[k]));
+                    const float w = wy.weights()[k];
+                    for (int64_t i = 0; i < n; ++i)
+                        o[i] += w * in[i];
+                }
+            }
+        });
+        if (!wx.is_identity())
+            parallel_for(out.height, threads, [&](int64_t a, int64_t b) { horizontal(tmp, out, wx, a, b); });
     }
 }
 

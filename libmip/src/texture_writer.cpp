@@ -69,66 +69,34 @@ std::vector<std::string> default_channel_names(int channels, int alpha_channel)
     return names;
 }
 
-// The mean of level 0 in linear light, encoded like the stored values, as OIIO's
-// "oiio:AverageColor" string. Averaging the encoded values instead (maketx) gives
-// a colour the texture does not average to.
-std::string average_color(const Image& level0, const ColorConfig& colors,
-                          const TextureWriteOptions& options)
-{
-    const int channels = level0.channels();
-    std::vector<double> sum(size_t(channels), 0.0);
-    for (int64_t y = 0; y < level0.height(); ++y) {
-        std::vector<double> row(size_t(channels), 0.0);
-        const float* p = level0.row(y);
-        for (int64_t x = 0; x < level0.width(); ++x)
-            for (int c = 0; c < channels; ++c)
-                row[size_t(c)] += p[x * channels + c];
-        for (int c = 0; c < channels; ++c)
-            sum[size_t(c)] += row[size_t(c)];
-    }
-    Image mean(1, 1, channels);
-    const double n = double(level0.width()) * double(level0.height());
-    for (int c = 0; c < channels; ++c)
-        mean.at(0, 0, c) = float(sum[size_t(c)] / n);
-    colors.from_linear(mean.view(), options.alpha_channel, options.colorspace, 1);
-    std::string out;
-    for (int c = 0; c < channels; ++c) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%s%.9g", c ? "," : "", double(mean.at(0, 0, c)));
-        out += buf;
-    }
-    return out;
-}
-
-// Writes one level tile by tile. Tiles that reach past the level's edge are
-// copied into a zeroed tile first: OIIO would otherwise compress whatever its own
-// buffer held in the padding, and the same input would not give the same bytes.
-bool write_level_tiles(OIIO::ImageOutput& out, const unsigned char* pixels, int64_t width,
-                       int64_t height, size_t pixel_bytes, const TextureWriteOptions& options)
+// Writes one band of tile rows [y0, y0 + rows) of a level, tile by tile, from
+// the encoded band `pixels` (rows x width). Tiles that reach past the level's
+// right or bottom edge are copied into a zeroed tile first: OIIO would pad them
+// with whatever its buffer held, and the same input would not give the same bytes.
+bool write_band_tiles(OIIO::ImageOutput& out, const unsigned char* pixels, int64_t width, int64_t y0, int64_t rows,
+                      size_t pixel_bytes, const TextureWriteOptions& options, std::vector<unsigned char>& edge)
 {
     const int64_t tw = options.tile_width, th = options.tile_height;
     const OIIO::TypeDesc type = oiio_type(options.data_type);
     const OIIO::stride_t xstride = OIIO::stride_t(pixel_bytes);
     const OIIO::stride_t ystride = OIIO::stride_t(size_t(width) * pixel_bytes);
-    std::vector<unsigned char> edge(size_t(tw * th) * pixel_bytes);
-    for (int64_t y0 = 0; y0 < height; y0 += th)
-        for (int64_t x0 = 0; x0 < width; x0 += tw) {
-            const unsigned char* first = pixels + size_t(y0 * width + x0) * pixel_bytes;
-            const int64_t w = std::min(tw, width - x0), h = std::min(th, height - y0);
-            bool ok;
-            if (w == tw && h == th) {
-                ok = out.write_tile(int(x0), int(y0), 0, type, first, xstride, ystride);
-            } else {
-                std::fill(edge.begin(), edge.end(), 0);
-                for (int64_t y = 0; y < h; ++y)
-                    std::copy_n(first + size_t(y) * size_t(ystride), size_t(w) * pixel_bytes,
-                                edge.data() + size_t(y * tw) * pixel_bytes);
-                ok = out.write_tile(int(x0), int(y0), 0, type, edge.data(), xstride,
-                                    OIIO::stride_t(size_t(tw) * pixel_bytes));
-            }
-            if (!ok)
-                return false;
+    edge.resize(size_t(tw * th) * pixel_bytes);
+    for (int64_t x0 = 0; x0 < width; x0 += tw) {
+        const unsigned char* first = pixels + size_t(x0) * pixel_bytes;
+        const int64_t w = std::min(tw, width - x0);
+        bool ok;
+        if (w == tw && rows == th) {
+            ok = out.write_tile(int(x0), int(y0), 0, type, first, xstride, ystride);
+        } else {
+            std::fill(edge.begin(), edge.end(), 0);
+            for (int64_t y = 0; y < rows; ++y)
+                std::copy_n(first + size_t(y) * size_t(ystride), size_t(w) * pixel_bytes,
+                            edge.data() + size_t(y * tw) * pixel_bytes);
+            ok = out.write_tile(int(x0), int(y0), 0, type, edge.data(), xstride, OIIO::stride_t(size_t(tw) * pixel_bytes));
         }
+        if (!ok)
+            return false;
+    }
     return true;
 }
 
@@ -216,30 +184,6 @@ uint64_t clamp_half_range(ImageView band)
     return n;
 }
 
-// Encodes one level into `out`, a band of tile rows at a time: the band is copied,
-// clamped (counted) and encoded, so no full-size copy of the level is made.
-uint64_t encode_level(const Image& level, const ColorConfig& colors, const TextureWriteOptions& options,
-                      unsigned char* out)
-{
-    const int64_t band_rows = std::max<int64_t>(options.tile_height, 16);
-    const size_t row_bytes = size_t(level.width() * level.channels()) * info(options.data_type).bytes;
-    uint64_t clamped = 0;
-    Image band(level.width(), std::min(band_rows, level.height()), level.channels());
-    for (int64_t y0 = 0; y0 < level.height(); y0 += band_rows) {
-        const int64_t rows = std::min(band_rows, level.height() - y0);
-        std::copy_n(level.row(y0), size_t(rows * level.width() * level.channels()), band.data());
-        ImageView view = band.view();
-        view.height = rows;
-        if (options.clamp_to_range)
-            clamped += clamp_to_color_range(view, options.alpha_channel, options.threads);
-        if (options.data_type == PixelType::Half)
-            clamped += clamp_half_range(view);
-        colors.encode(view, options.alpha_channel, options.colorspace, options.data_type,
-                      out + size_t(y0) * row_bytes, options.threads);
-    }
-    return clamped;
-}
-
 }  // namespace
 
 std::string read_recorded(const std::string& path, const std::string& key)
@@ -260,53 +204,56 @@ std::string read_recorded(const std::string& path, const std::string& key)
     return "";
 }
 
-TextureWriteStats write_texture(const std::string& path, const std::vector<Image>& levels,
-                                const ColorConfig& colors, const TextureWriteOptions& options)
+std::vector<double> mean_linear(ConstImageView image)
 {
-    MIP_ASSERT(!levels.empty());
-    const FileFormat format = check_output(path, options.compression, options.tile_width,
-                                           options.tile_height);
-    const FileFormatInfo& fmt = info(format);
-    if (info(options.data_type).is_integer && !fmt.integer_types)
-        throw UsageError(path + ": " + std::string(fmt.name) + " cannot store " +
-                         std::string(to_string(options.data_type)) + " (use half or float)");
+    std::vector<double> sum(size_t(image.channels), 0.0);
+    std::vector<double> row(size_t(image.channels));
+    for (int64_t y = 0; y < image.height; ++y) {
+        std::fill(row.begin(), row.end(), 0.0);
+        const float* p = image.row(y);
+        for (int64_t x = 0; x < image.width; ++x, p += image.pixel_stride)
+            for (int c = 0; c < image.channels; ++c)
+                row[size_t(c)] += p[c];
+        for (int c = 0; c < image.channels; ++c)
+            sum[size_t(c)] += row[size_t(c)];
+    }
+    for (double& v : sum)
+        v /= double(image.width) * double(image.height);
+    return sum;
+}
 
-    const std::string temp = detail::sibling_temp_path(path);
-    auto out = OIIO::ImageOutput::create(std::string(fmt.oiio_name));
-    if (!out)
-        throw Error(path + ": OpenImageIO cannot write " + std::string(fmt.name) + " files");
-    // OIIO's TIFF writer does not claim supports("mipmap"): its MIP levels are
-    // further directories (subimages), which its reader takes as MIP levels of a
-    // "Plain Texture". OpenEXR has real MIP levels.
-    const auto append_mode = out->supports("mipmap") ? OIIO::ImageOutput::AppendMIPLevel
-                                                     : OIIO::ImageOutput::AppendSubimage;
-    out->threads(resolve_threads(options.threads));
+struct TextureFile::Impl {
+    std::string path;
+    const ColorConfig& colors;
+    TextureWriteOptions options;
+    FileFormat format;
+    int channels;
+    bool mipmapped;
+    std::string temp;
+    std::unique_ptr<OIIO::ImageOutput> out;
+    OIIO::ImageOutput::OpenMode append_mode = OIIO::ImageOutput::AppendSubimage;
+    std::vector<std::string> names;
+    std::string average;
+    std::string stamp;
+    int level = 0;
+    bool finished = false;
+    TextureWriteStats stats;
 
-    const int channels = levels[0].channels();
-    const std::vector<std::string> names =
-        options.channel_names.size() == size_t(channels)
-            ? options.channel_names
-            : default_channel_names(channels, options.alpha_channel);
-    const std::string wrapmodes =
-        std::string(to_string(options.wrap_s)) + "," + std::string(to_string(options.wrap_t));
-    const std::string average = average_color(levels[0], colors, options);
-    const std::string stamp = date_time();
+    Impl(const std::string& p, const ColorConfig& c, const TextureWriteOptions& o) : path(p), colors(c), options(o) {}
 
-    auto fail = [&](const std::string& what) {
-        std::string why = out->geterror();
+    [[noreturn]] void fail(const std::string& what)
+    {
+        std::string why = out ? out->geterror() : std::string();
         out.reset();
         detail::remove_quietly(temp);
+        finished = true;
         const size_t nl = why.find('\n');
         throw Error(path + ": " + what + (why.empty() ? "" : ": " + why.substr(0, nl)));
-    };
+    }
 
-    const size_t value_bytes = info(options.data_type).bytes;
-    std::vector<unsigned char> buffer;
-    TextureWriteStats stats;
-    for (size_t level = 0; level < levels.size(); ++level) {
-        const Image& image = levels[level];
-        OIIO::ImageSpec spec(int(image.width()), int(image.height()), channels,
-                             oiio_type(options.data_type));
+    OIIO::ImageSpec spec_for(int64_t width, int64_t height) const
+    {
+        OIIO::ImageSpec spec(int(width), int(height), channels, oiio_type(options.data_type));
         spec.tile_width = options.tile_width;
         spec.tile_height = options.tile_height;
         spec.tile_depth = 1;
@@ -316,7 +263,7 @@ TextureWriteStats write_texture(const std::string& path, const std::vector<Image
         spec.attribute("planarconfig", "contig");
         spec.attribute("textureformat", "Plain Texture");
         spec.attribute("DateTime", stamp);
-        spec.attribute("wrapmodes", wrapmodes);
+        spec.attribute("wrapmodes", std::string(to_string(options.wrap_s)) + "," + std::string(to_string(options.wrap_t)));
         spec.attribute("oiio:ColorSpace", options.colorspace.tag());
         std::vector<std::pair<std::string, std::string>> attributes{{"oiio:AverageColor", average}};
         if (!options.constant_color.empty())
@@ -334,25 +281,114 @@ TextureWriteStats write_texture(const std::string& path, const std::vector<Image
         if (options.alpha_channel >= 0)
             spec.attribute("oiio:UnassociatedAlpha", options.alpha_associated ? 0 : 1);
         if (format == FileFormat::OpenEXR) {
-            spec.attribute("openexr:levelmode", levels.size() > 1 ? 1 : 0);  // MIPMAP_LEVELS
-            spec.attribute("openexr:roundingmode", 0);                       // ROUND_DOWN
+            spec.attribute("openexr:levelmode", mipmapped ? 1 : 0);  // MIPMAP_LEVELS
+            spec.attribute("openexr:roundingmode", 0);                // ROUND_DOWN
         }
-        const auto mode = level == 0 ? OIIO::ImageOutput::Create : append_mode;
-        if (!out->open(temp, spec, mode))
-            fail(level == 0 ? "cannot create output" : "cannot add MIP level " + std::to_string(level));
-
-        buffer.resize(size_t(image.width() * image.height() * channels) * value_bytes);
-        stats.clamped += encode_level(image, colors, options, buffer.data());
-        if (!write_level_tiles(*out, buffer.data(), image.width(), image.height(),
-                               channels * value_bytes, options))
-            fail("cannot write MIP level " + std::to_string(level));
+        return spec;
     }
-    if (!out->close())
-        fail("cannot finish writing");
-    out.reset();
+};
 
-    detail::commit_temp(temp, path);
-    return stats;
+TextureFile::TextureFile(const std::string& path, const ColorConfig& colors, const TextureWriteOptions& options,
+                         int channels, const std::vector<double>& level0_mean, bool mipmapped)
+    : m(std::make_unique<Impl>(path, colors, options))
+{
+    m->format = check_output(path, options.compression, options.tile_width, options.tile_height);
+    const FileFormatInfo& fmt = info(m->format);
+    if (info(options.data_type).is_integer && !fmt.integer_types)
+        throw UsageError(path + ": " + std::string(fmt.name) + " cannot store " +
+                         std::string(to_string(options.data_type)) + " (use half or float)");
+    m->channels = channels;
+    m->mipmapped = mipmapped;
+    m->out = OIIO::ImageOutput::create(std::string(fmt.oiio_name));
+    if (!m->out)
+        throw Error(path + ": OpenImageIO cannot write " + std::string(fmt.name) + " files");
+    // OIIO's TIFF writer does not claim supports("mipmap"): its MIP levels are
+    // further directories (subimages), which its reader takes as MIP levels of a
+    // "Plain Texture". OpenEXR has real MIP levels.
+    m->append_mode = m->out->supports("mipmap") ? OIIO::ImageOutput::AppendMIPLevel : OIIO::ImageOutput::AppendSubimage;
+    m->out->threads(resolve_threads(options.threads));
+    m->names = options.channel_names.size() == size_t(channels) ? options.channel_names
+                                                                : default_channel_names(channels, options.alpha_channel);
+    // oiio:AverageColor: the mean of level 0 in linear light, encoded like the
+    // stored values. Averaging encoded values instead (maketx) gives a colour the
+    // texture does not average to.
+    Image mean(1, 1, channels);
+    for (int c = 0; c < channels && size_t(c) < level0_mean.size(); ++c)
+        mean.at(0, 0, c) = float(level0_mean[size_t(c)]);
+    colors.from_linear(mean.view(), options.alpha_channel, options.colorspace, 1);
+    for (int c = 0; c < channels; ++c) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%s%.9g", c ? "," : "", double(mean.at(0, 0, c)));
+        m->average += buf;
+    }
+    m->stamp = date_time();
+    m->temp = detail::sibling_temp_path(path);
+}
+
+TextureFile::~TextureFile()
+{
+    if (m && !m->finished) {
+        m->out.reset();
+        detail::remove_quietly(m->temp);
+    }
+}
+
+void TextureFile::write_level(ConstImageView level)
+{
+    write_level(level.width, level.height, [&](int64_t y0, ImageView rows) {
+        for (int64_t y = 0; y < rows.height; ++y)
+            std::copy_n(level.row(y0 + y), size_t(level.width * level.channels), rows.row(y));
+    });
+}
+
+void TextureFile::write_level(int64_t width, int64_t height, const RowSource& source)
+{
+    MIP_ASSERT(!m->finished);
+    const auto mode = m->level == 0 ? OIIO::ImageOutput::Create : m->append_mode;
+    if (!m->out->open(m->temp, m->spec_for(width, height), mode))
+        m->fail(m->level == 0 ? "cannot create output" : "cannot add MIP level " + std::to_string(m->level));
+    // A band of tile rows at a time: decoded, clamped (counted), encoded, written.
+    const TextureWriteOptions& o = m->options;
+    const int64_t th = o.tile_height;
+    const size_t pixel_bytes = size_t(m->channels) * info(o.data_type).bytes;
+    Image band(width, std::min(th, height), m->channels);
+    std::vector<unsigned char> encoded(size_t(width) * size_t(band.height()) * pixel_bytes);
+    std::vector<unsigned char> edge;
+    for (int64_t y0 = 0; y0 < height; y0 += th) {
+        const int64_t rows = std::min(th, height - y0);
+        ImageView view = band.view();
+        view.height = rows;
+        source(y0, view);
+        if (o.clamp_to_range)
+            m->stats.clamped += clamp_to_color_range(view, o.alpha_channel, o.threads);
+        if (o.data_type == PixelType::Half)
+            m->stats.clamped += clamp_half_range(view);
+        m->colors.encode(view, o.alpha_channel, o.colorspace, o.data_type, encoded.data(), o.threads);
+        if (!write_band_tiles(*m->out, encoded.data(), width, y0, rows, pixel_bytes, o, edge))
+            m->fail("cannot write MIP level " + std::to_string(m->level));
+    }
+    ++m->level;
+}
+
+TextureWriteStats TextureFile::finish()
+{
+    MIP_ASSERT(!m->finished);
+    if (!m->out->close())
+        m->fail("cannot finish writing");
+    m->out.reset();
+    m->finished = true;
+    detail::commit_temp(m->temp, m->path);
+    return m->stats;
+}
+
+TextureWriteStats write_texture(const std::string& path, const std::vector<Image>& levels,
+                                const ColorConfig& colors, const TextureWriteOptions& options)
+{
+    MIP_ASSERT(!levels.empty());
+    TextureFile file(path, colors, options, levels[0].channels(), mean_linear(levels[0].view()), levels.size() > 1);
+    for (const Image& level : levels)
+        file.write_level(level.view());
+    return file.finish();
 }
 
 }  // namespace mip

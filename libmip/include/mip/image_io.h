@@ -19,11 +19,10 @@
 namespace mip {
 
 struct LoadedImage {
-    Image pixels;                 // empty when codes are kept instead (ReadOptions)
-    // Integer files read with ReadOptions::integer_codes: the stored codes, as
-    // uint8 (code_bits 8) or uint16 (code_bits 16) values, interleaved.
-    std::vector<unsigned char> codes;
-    int code_bits = 0;
+    Image pixels;  // empty when the stored values are kept instead (ReadOptions)
+    // Files read with ReadOptions::keep_stored, except float ones: the values as
+    // the file stores them (uint8, uint16 or half, per stored_type), interleaved.
+    std::vector<unsigned char> stored;
     PixelType stored_type = PixelType::Float;  // the file's type, mapped to the nearest
     std::string colorspace_tag;                 // the file's oiio:ColorSpace, may be empty
     int alpha_channel = -1;
@@ -32,6 +31,7 @@ struct LoadedImage {
     std::string format_name;        // OIIO's name of the file format
     int64_t width = 0, height = 0;
     int channels = 0;
+    Digest content;  // set by load_stored: of the stored values, their type and shape
 };
 
 struct ReadOptions {
@@ -41,15 +41,43 @@ struct ReadOptions {
     // to drop them; it redirects the process's stderr while reading, so a library
     // user with other threads printing should leave it off.
     bool silence_codec_messages = false;
-    // 8- and 16-bit files: keep the integer codes instead of converting to
-    // float, so decoding can go through exact tables.
-    bool integer_codes = false;
+    // Keep 8-bit, 16-bit and half files in their own type instead of float (a
+    // quarter to a half of the memory), for RowDecoder to decode a band at a
+    // time through exact tables.
+    bool keep_stored = false;
 };
 
 // The first subimage, level 0. Throws mip::Error("PATH: what went wrong") for a
 // missing, unreadable, truncated or corrupt file. "-" reads standard input (the
 // format is recognised from the content).
 LoadedImage read_image(const std::string& path, const ReadOptions& options = {});
+
+// Decodes bands of rows of a loaded image (kept stored or float) to linear
+// light, colour premultiplied by alpha when asked, non-finite values replaced by
+// zero when asked. Used for whole images and for streaming large ones.
+class RowDecoder {
+public:
+    RowDecoder(const LoadedImage& image, const ColorConfig& colors, const ColorSpace& space, bool premultiply,
+               bool zero_nonfinite);
+    int64_t width() const;
+    int64_t height() const;
+    int channels() const;
+    // Rows [y0, y0 + out.height) into out (width x rows).
+    void decode(int64_t y0, ImageView out, int threads) const;
+
+private:
+    const LoadedImage& m_image;
+    const ColorConfig& m_colors;
+    ColorSpace m_space;
+    bool m_premultiply;
+    bool m_zero_nonfinite;
+};
+
+// read_image keeping the stored values, plus the content digest.
+LoadedImage load_stored(const std::string& path, const ReadOptions& options);
+// The colour space of a loaded file: colorspace if not empty, else its tag if
+// known, else srgb for integer files and linear for half and float ones.
+ColorSpace choose_colorspace(const LoadedImage& file, const ColorConfig& colors, const std::string& colorspace);
 
 // An image decoded to linear light, colour premultiplied by alpha (except data).
 struct LinearImage {

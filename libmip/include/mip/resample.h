@@ -15,6 +15,7 @@
 #include "mip/wrap.h"
 
 #include <cstdint>
+#include <functional>
 
 namespace mip {
 
@@ -34,10 +35,24 @@ struct ResampleOptions {
 // The plan of one axis for these options.
 AxisWeights axis_plan(int64_t in_size, int64_t out_size, WrapMode wrap, const ResampleOptions& options);
 
+// Which pass goes first when both axes change. Cheapest picks from the sizes and
+// tap counts; VerticalFirst is what the pyramid uses, so that a level computed
+// from a streamed source (resample_rows) is bit-identical to one computed in memory.
+enum class PassOrder { Cheapest, VerticalFirst };
+
 // dst must be wx.out_size() x wy.out_size() with src's channel count; src must be
 // wx.in_size() x wy.in_size().
 void resample(ConstImageView src, ImageView dst, const AxisWeights& wx, const AxisWeights& wy,
-              int threads);
+              int threads, PassOrder order = PassOrder::Cheapest);
+
+// Fills out (src width x out.height rows) with source rows [y0, y0 + out.height).
+using RowSource = std::function<void(int64_t y0, ImageView out)>;
+
+// The same result as resample(..., PassOrder::VerticalFirst) on the whole source,
+// but reading the source a band of rows at a time, so the source never has to
+// exist as one float image.
+void resample_rows(int64_t src_width, int64_t src_height, int channels, const RowSource& source, ImageView dst,
+                   const AxisWeights& wx, const AxisWeights& wy, int threads);
 
 // Convenience: builds the plans and returns a new image.
 Image resample(ConstImageView src, int64_t out_width, int64_t out_height,

@@ -14,9 +14,11 @@
 #include "mip/color.h"
 #include "mip/image.h"
 #include "mip/pixel_type.h"
+#include "mip/resample.h"
 #include "mip/wrap.h"
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -85,6 +87,31 @@ struct TextureWriteStats {
 // The value of a mipkit metadata key recorded in an existing texture (either
 // storage), or empty when absent or the file is not readable.
 std::string read_recorded(const std::string& path, const std::string& key);
+
+// The mean of every channel, in double.
+std::vector<double> mean_linear(ConstImageView image);
+
+// A texture written one level at a time (level 0 first), each either from memory
+// or from a row source read a band of tile rows at a time, so a huge level 0
+// never has to exist as one float image. Nothing is created before the first
+// level; finish() renames the complete file into place, and a TextureFile
+// destroyed unfinished removes its temporary file.
+class TextureFile {
+public:
+    TextureFile(const std::string& path, const ColorConfig& colors, const TextureWriteOptions& options, int channels,
+                const std::vector<double>& level0_mean_linear, bool mipmapped);
+    ~TextureFile();
+    TextureFile(const TextureFile&) = delete;
+    TextureFile& operator=(const TextureFile&) = delete;
+
+    void write_level(ConstImageView level);
+    void write_level(int64_t width, int64_t height, const RowSource& rows);
+    TextureWriteStats finish();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m;
+};
 
 // Encodes every level (linear float) into options.data_type and writes them all.
 // Throws mip::UsageError for options the format cannot take, mip::Error naming
