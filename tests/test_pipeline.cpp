@@ -438,3 +438,78 @@ TEST(Pipeline, TinyAndSkinnyInputs)
     ASSERT_EQ(sizes.size(), 6u);  // 37 18 9 4 2 1
     EXPECT_EQ(sizes.back(), std::make_pair(int64_t(1), int64_t(1)));
 }
+
+namespace {
+
+std::string file_bytes(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+}  // namespace
+
+TEST(Pipeline, StreamingLevelZeroWritesTheSameBytes)
+{
+    // A half RGBA EXR with HDR values and straight-alpha PNGs of odd sizes.
+    const int w = 97, h = 61;
+    std::vector<float> px(size_t(w * h * 4));
+    std::mt19937 rng(12);
+    std::uniform_real_distribution<float> u(0.0f, 3.0f);
+    for (size_t i = 0; i < px.size(); ++i)
+        px[i] = (i % 4 == 3) ? std::min(1.0f, u(rng) / 2) : u(rng);
+    px[777] = std::numeric_limits<float>::quiet_NaN();
+    const std::string hdr = scratch("stream.exr");
+    write_image(hdr, w, h, 4, px, OIIO::TypeDesc::HALF, 3);
+    const std::vector<std::string> inputs{testutil::data_dir() + "/photo_500.png",
+                                          testutil::data_dir() + "/cutout_301x203.png", hdr};
+    int compared = 0;
+    for (const std::string& input : inputs)
+        for (FilterKind f : {FilterKind::Box, FilterKind::Lanczos3, FilterKind::Kaiser})
+            for (WrapMode wrap : {WrapMode::Periodic, WrapMode::Black, WrapMode::Mirror})
+                for (const char* ext : {".tx", ".exr"}) {
+                    MakeTextureOptions job;
+                    job.input = input;
+                    job.filter = f;
+                    job.wrap_s = wrap;
+                    job.wrap_t = WrapMode::Clamp;
+                    job.nan = NanPolicy::Black;
+                    job.tile_width = 32;
+                    job.tile_height = 16;
+                    job.output = scratch(std::string("mem") + ext);
+                    job.stream_above_bytes = -1;
+                    const MakeTextureResult mem = make_texture(job);
+                    job.output = scratch(std::string("str") + ext);
+                    job.stream_above_bytes = 0;
+                    const MakeTextureResult str = make_texture(job);
+                    ASSERT_EQ(file_bytes(scratch(std::string("mem") + ext)), file_bytes(job.output))
+                        << input << " " << to_string(f) << " " << to_string(wrap) << " " << ext;
+                    EXPECT_EQ(mem.level_sizes, str.level_sizes);
+                    EXPECT_EQ(mem.clamped, str.clamped);
+                    EXPECT_EQ(mem.replaced, str.replaced);
+                    ++compared;
+                }
+    EXPECT_EQ(compared, 54);
+    // Streaming fails on NaN like the in-memory path, naming the same position.
+    MakeTextureOptions strict;
+    strict.input = hdr;
+    strict.output = scratch("strict.exr");
+    strict.stream_above_bytes = 0;
+    std::string streamed, in_memory;
+    try {
+        make_texture(strict);
+    } catch (const Error& e) {
+        streamed = e.what();
+    }
+    strict.stream_above_bytes = -1;
+    try {
+        make_texture(strict);
+    } catch (const Error& e) {
+        in_memory = e.what();
+    }
+    EXPECT_FALSE(streamed.empty());
+    EXPECT_EQ(streamed, in_memory);
+    EXPECT_FALSE(fs::exists(strict.output));
+}

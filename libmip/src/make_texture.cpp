@@ -60,10 +60,116 @@ std::string values_string(const std::vector<float>& v)
     return out;
 }
 
+TextureWriteOptions write_options(const MakeTextureOptions& options, const ColorSpace& space, PixelType type,
+                                  int alpha, bool premultiplied, const std::vector<std::string>& names,
+                                  const MakeTextureResult& result, const std::string& input_hash)
+{
+    TextureWriteOptions write;
+    write.data_type = type;
+    write.tile_width = options.tile_width;
+    write.tile_height = options.tile_height;
+    write.compression = options.compression;
+    write.wrap_s = options.wrap_s;
+    write.wrap_t = options.wrap_t;
+    write.colorspace = space;
+    write.alpha_channel = alpha;
+    write.alpha_associated = premultiplied;
+    write.channel_names = names;
+    write.threads = options.threads;
+    write.clamp_to_range = space.kind != TransferKind::Raw && !options.normal_map;
+    write.metadata = {{"mipkit:version", MIP_VERSION_STRING},
+                      {"mipkit:hash", result.hash},
+                      {"mipkit:input", input_hash},
+                      {"mipkit:options", result.options}};
+    return write;
+}
+
 void report(const MakeTextureOptions& o, double fraction, std::string_view phase)
 {
     if (o.progress)
         o.progress(fraction, phase);
+}
+
+// Large inputs: level 0 stays in its stored type and is decoded a band of rows
+// at a time, once to scan it (non-finite values, the average colour), once to
+// write it, once to compute level 1; only level 1 and below are held as float.
+// Every byte written is the same as the in-memory path's.
+MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorConfig& colors, LoadedImage& file,
+                                 const ColorSpace& space, PixelType type, bool premultiplied,
+                                 MakeTextureResult result, Clock::time_point start)
+{
+    const int64_t w = file.width, h = file.height;
+    const int channels = file.channels;
+    const bool was_associated = file.alpha_associated;
+    const int64_t band_rows = std::max<int64_t>(options.tile_height, 64);
+    const bool zero = options.nan == NanPolicy::Black;
+    const RowDecoder raw(file, colors, space, premultiplied && !file.alpha_associated, false);
+    const RowDecoder decoder(file, colors, space, premultiplied && !file.alpha_associated, zero);
+
+    // Scan: non-finite values and the sums for the average colour.
+    ChannelSums sums;
+    NonFiniteScan found;
+    {
+        Image band(w, std::min(band_rows, h), channels);
+        for (int64_t y0 = 0; y0 < h; y0 += band_rows) {
+            ImageView view = band.view();
+            view.height = std::min(band_rows, h - y0);
+            raw.decode(y0, view, options.threads);
+            const NonFiniteScan s = scan_nonfinite(view, options.threads);
+            if (s.count && !found.count) {
+                found.first_x = s.first_x;
+                found.first_y = s.first_y + y0;
+                found.first_channel = s.first_channel;
+            }
+            found.count += s.count;
+            if (zero)
+                replace_nonfinite(view, NanPolicy::Black, options.threads);
+            sums.add(view);
+        }
+    }
+    result.nonfinite = found.count;
+    if (found.count && options.nan == NanPolicy::Error)
+        throw Error(options.input + ": " + std::to_string(found.count) + " non-finite value" +
+                    (found.count == 1 ? "" : "s") + " (NaN or Inf), the first at x=" + std::to_string(found.first_x) +
+                    " y=" + std::to_string(found.first_y) + " channel " + std::to_string(found.first_channel) +
+                    " (--nan black or --nan fill replaces them)");
+    result.replaced = zero ? found.count : 0;
+    result.seconds_read = seconds_since(start);
+    report(options, 0.25, "read");
+
+    const RowSource rows = [&](int64_t y0, ImageView out) { decoder.decode(y0, out, options.threads); };
+    const TextureWriteOptions write = write_options(options, space, type, file.alpha_channel, premultiplied,
+                                                    file.channel_names, result, file.content.hex());
+    TextureFile texture(options.output, colors, write, channels, sums.mean(), options.mipmap);
+    const Clock::time_point write_start = Clock::now();
+    texture.write_level(w, h, rows);
+    result.level_sizes.emplace_back(w, h);
+    result.seconds_write += seconds_since(write_start);
+    report(options, 0.5, "write");
+
+    if (options.mipmap && (w > 1 || h > 1)) {
+        PyramidOptions pyramid;
+        pyramid.filter = options.filter;
+        pyramid.wrap_s = options.wrap_s;
+        pyramid.wrap_t = options.wrap_t;
+        pyramid.threads = options.threads;
+        const Clock::time_point filter_start = Clock::now();
+        Image level1 = next_level(w, h, channels, rows, pyramid);
+        file = LoadedImage();  // level 0 is written and filtered: release it
+        std::vector<Image> levels = build_pyramid(std::move(level1), pyramid);
+        result.seconds_filter = seconds_since(filter_start);
+        const Clock::time_point rest_start = Clock::now();
+        for (const Image& level : levels) {
+            texture.write_level(level.view());
+            result.level_sizes.emplace_back(level.width(), level.height());
+        }
+        result.seconds_write += seconds_since(rest_start);
+    }
+    result.clamped = texture.finish().clamped;
+    result.channels = channels;
+    result.premultiplied = premultiplied && !was_associated;
+    report(options, 1.0, "write");
+    return result;
 }
 
 }  // namespace
@@ -95,21 +201,24 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
     result.output = options.output;
     result.filter = std::string(to_string(options.filter));
 
-    // Read and decode.
-    LinearImage image = load_linear(options.input, colors, options.normal_map ? "raw" : options.colorspace,
-                                    {options.threads, options.silence_codec_messages});
+    // Read, keeping the stored values (a quarter to a half of float's memory).
+    if (!options.colorspace.empty())
+        colors.resolve(options.colorspace);  // a usage error before any reading
+    LoadedImage file = load_stored(options.input, {options.threads, options.silence_codec_messages});
+    const ColorSpace space =
+        options.normal_map ? colors.resolve("raw") : choose_colorspace(file, colors, options.colorspace);
     const FileFormat format = *format_for_path(options.output);
-    const PixelType type = options.data_type.value_or(storable_type(format, image.stored_type));
-    result.colorspace = options.normal_map ? "normal" : image.space.name;
+    const PixelType type = options.data_type.value_or(storable_type(format, file.stored_type));
+    result.colorspace = options.normal_map ? "normal" : space.name;
     result.data_type = type;
     result.dependencies.push_back(options.input);
-    if (image.space.kind == TransferKind::OCIO && !colors.source().empty())
+    if (space.kind == TransferKind::OCIO && !colors.source().empty())
         result.dependencies.push_back(colors.source());
 
     // The cache key: input pixels + everything that shapes the file + version.
-    result.options = options_string(options, image.space, type);
-    std::string key_text = image.content.hex() + " " + result.options + " mipkit-" MIP_VERSION_STRING;
-    if (image.space.kind == TransferKind::OCIO)
+    result.options = options_string(options, space, type);
+    std::string key_text = file.content.hex() + " " + result.options + " mipkit-" MIP_VERSION_STRING;
+    if (space.kind == TransferKind::OCIO)
         key_text += " ocio=" + colors.cache_id();
     result.hash = digest(key_text).hex();
     if (options.update && std::filesystem::exists(options.output) &&
@@ -117,6 +226,29 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
         result.skipped = true;
         result.seconds_read = seconds_since(start);
         return result;
+    }
+
+    const std::string input_hash = file.content.hex();
+    const bool data = space.kind == TransferKind::Raw;
+    const bool premultiplied = file.alpha_channel >= 0 && !data;
+    const double float_bytes = double(file.width) * double(file.height) * file.channels * sizeof(float);
+    const bool plain = !options.normal_map && !options.constant_detect && !options.opaque_detect &&
+                       !options.monochrome_detect && !options.alpha_coverage && options.nan != NanPolicy::Fill;
+    if (plain && options.stream_above_bytes >= 0 && float_bytes > double(options.stream_above_bytes))
+        return stream_texture(options, colors, file, space, type, premultiplied, std::move(result), start);
+
+    LinearImage image;
+    image.space = space;
+    image.stored_type = file.stored_type;
+    image.alpha_channel = file.alpha_channel;
+    image.was_associated = file.alpha_associated;
+    image.channel_names = file.channel_names;
+    image.premultiplied = premultiplied;
+    {
+        const RowDecoder decoder(file, colors, space, premultiplied && !file.alpha_associated, false);
+        image.pixels = Image(file.width, file.height, file.channels);
+        decoder.decode(0, image.pixels.view(), options.threads);
+        file = LoadedImage();  // release the stored copy
     }
 
     // Non-finite values.
@@ -206,19 +338,8 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
 
     // Encode and write.
     const Clock::time_point write_start = Clock::now();
-    TextureWriteOptions write;
-    write.data_type = type;
-    write.tile_width = options.tile_width;
-    write.tile_height = options.tile_height;
-    write.compression = options.compression;
-    write.wrap_s = options.wrap_s;
-    write.wrap_t = options.wrap_t;
-    write.colorspace = image.space;
-    write.alpha_channel = alpha;
-    write.alpha_associated = image.premultiplied;
-    write.channel_names = names;
-    write.threads = options.threads;
-    write.clamp_to_range = image.space.kind != TransferKind::Raw && !options.normal_map;
+    TextureWriteOptions write =
+        write_options(options, image.space, type, alpha, image.premultiplied, names, result, input_hash);
     if (!constant.empty()) {
         Image one(1, 1, channels);
         std::copy(constant.begin(), constant.begin() + std::min<size_t>(constant.size(), size_t(channels)),
@@ -228,10 +349,6 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
         colors.from_linear(one.view(), alpha, image.space, 1);
         write.constant_color = values_string(std::vector<float>(one.data(), one.data() + one.size()));
     }
-    write.metadata = {{"mipkit:version", MIP_VERSION_STRING},
-                      {"mipkit:hash", result.hash},
-                      {"mipkit:input", image.content.hex()},
-                      {"mipkit:options", result.options}};
     result.clamped = write_texture(options.output, levels, colors, write).clamped;
     result.seconds_write = seconds_since(write_start);
     report(options, 1.0, "write");

@@ -43,6 +43,15 @@ Image next_level(ConstImageView level, const PyramidOptions& options)
     return out;
 }
 
+Image next_level(int64_t width, int64_t height, int channels, const RowSource& rows, const PyramidOptions& options)
+{
+    const AxisWeights wx = axis_plan(width, options.filter, options.wrap_s);
+    const AxisWeights wy = axis_plan(height, options.filter, options.wrap_t);
+    Image out(wx.out_size(), wy.out_size(), channels);
+    resample_rows(width, height, channels, rows, out.view(), wx, wy, options.threads);
+    return out;
+}
+
 std::vector<Image> build_pyramid(Image level0, const PyramidOptions& options)
 {
     const size_t count = level_sizes(level0.width(), level0.height()).size();

@@ -204,22 +204,36 @@ std::string read_recorded(const std::string& path, const std::string& key)
     return "";
 }
 
-std::vector<double> mean_linear(ConstImageView image)
+void ChannelSums::add(ConstImageView rows)
 {
-    std::vector<double> sum(size_t(image.channels), 0.0);
-    std::vector<double> row(size_t(image.channels));
-    for (int64_t y = 0; y < image.height; ++y) {
+    if (sum.empty())
+        sum.assign(size_t(rows.channels), 0.0);
+    std::vector<double> row(size_t(rows.channels));
+    for (int64_t y = 0; y < rows.height; ++y) {
         std::fill(row.begin(), row.end(), 0.0);
-        const float* p = image.row(y);
-        for (int64_t x = 0; x < image.width; ++x, p += image.pixel_stride)
-            for (int c = 0; c < image.channels; ++c)
+        const float* p = rows.row(y);
+        for (int64_t x = 0; x < rows.width; ++x, p += rows.pixel_stride)
+            for (int c = 0; c < rows.channels; ++c)
                 row[size_t(c)] += p[c];
-        for (int c = 0; c < image.channels; ++c)
+        for (int c = 0; c < rows.channels; ++c)
             sum[size_t(c)] += row[size_t(c)];
     }
-    for (double& v : sum)
-        v /= double(image.width) * double(image.height);
-    return sum;
+    texels += uint64_t(rows.width) * uint64_t(rows.height);
+}
+
+std::vector<double> ChannelSums::mean() const
+{
+    std::vector<double> m = sum;
+    for (double& v : m)
+        v /= double(texels);
+    return m;
+}
+
+std::vector<double> mean_linear(ConstImageView image)
+{
+    ChannelSums sums;
+    sums.add(image);
+    return sums.mean();
 }
 
 struct TextureFile::Impl {

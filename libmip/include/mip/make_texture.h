@@ -49,6 +49,10 @@ struct MakeTextureOptions {
     bool opaque_detect = false;
     bool monochrome_detect = false;
     bool update = false;  // skip when the output records the same hash
+    // Inputs whose float copy would exceed this many bytes stream level 0 from
+    // its stored values instead (0: always, -1: never). Detection, normal maps,
+    // alpha coverage and --nan fill need the whole float image and never stream.
+    int64_t stream_above_bytes = int64_t(1) << 30;
     int threads = 0;
     bool silence_codec_messages = false;  // see ReadOptions
     // Called with the fraction done and the phase ("read", "filter", "write").

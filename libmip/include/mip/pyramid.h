@@ -10,6 +10,7 @@
 
 #include "mip/filter.h"
 #include "mip/image.h"
+#include "mip/resample.h"
 #include "mip/wrap.h"
 
 #include <cstdint>
@@ -38,5 +39,8 @@ std::vector<Image> build_pyramid(Image level0, const PyramidOptions& options);
 
 // One step: the next level of `level`.
 Image next_level(ConstImageView level, const PyramidOptions& options);
+// The same step from a level read a band of rows at a time (resample.h
+// RowSource): bit-identical to next_level on the whole level.
+Image next_level(int64_t width, int64_t height, int channels, const RowSource& rows, const PyramidOptions& options);
 
 }  // namespace mip

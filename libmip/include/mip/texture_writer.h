@@ -88,7 +88,15 @@ struct TextureWriteStats {
 // storage), or empty when absent or the file is not readable.
 std::string read_recorded(const std::string& path, const std::string& key);
 
-// The mean of every channel, in double.
+// Sums of every channel over rows, in double, row by row: the same totals
+// whether the rows come all at once or in bands.
+struct ChannelSums {
+    std::vector<double> sum;
+    uint64_t texels = 0;
+    void add(ConstImageView rows);
+    std::vector<double> mean() const;
+};
+// The mean of every channel.
 std::vector<double> mean_linear(ConstImageView image);
 
 // A texture written one level at a time (level 0 first), each either from memory
