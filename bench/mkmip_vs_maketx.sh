@@ -44,6 +44,23 @@ for input in photo5k.png photo4k.tif; do
     json+='{"input": "'$input'", "filter": "'$filter'", "mkmip_s": '$mt', "maketx_s": '$xt', "ratio": '$r', "mkmip_peak_kb": '$mm', "maketx_peak_kb": '$xm'}'
   done
 done
+# Large input: a generated 16384x16384 RGBA half OpenEXR to a MIP-mapped EXR, box,
+# peak memory of both (mkmip streams level 0; its float copy alone would be 4 GiB).
+# BIG_RUNS (default 1; 0 skips) runs each, about a minute apiece.
+big_runs=${BIG_RUNS:-1}
+if [ "$big_runs" -gt 0 ]; then
+  [ -f "$work/big16k.exr" ] || oiiotool --pattern fill:topleft=0,0,0,1:topright=1,0,0,1:bottomleft=0,1,0,0.5:bottomright=2,2,4,0 \
+    16384x16384 4 -d half --compression zip -o "$work/big16k.exr"
+  : >"$work/bm.txt"; : >"$work/bx.txt"
+  for ((i = 0; i < big_runs; i++)); do
+    run_timed "$work/bm.exr" "$mkmip" "$work/big16k.exr" -o "$work/bm.exr" --filter box -d half --tile 64 64 --compression zip >>"$work/bm.txt"
+    run_timed "$work/bx.exr" maketx "$work/big16k.exr" -o "$work/bx.exr" --filter box -d half --tile 64 64 --compression zip >>"$work/bx.txt"
+  done
+  mt=$(cut -d' ' -f1 "$work/bm.txt" | median); xt=$(cut -d' ' -f1 "$work/bx.txt" | median)
+  mm=$(cut -d' ' -f2 "$work/bm.txt" | median); xm=$(cut -d' ' -f2 "$work/bx.txt" | median)
+  printf '%-26s %10.2f %10.2f %8s %12.0f %12.0f\n' "big16k.exr box" "$mt" "$xt" "$(ratio "$mt" "$xt")" "$(awk -v k="$mm" 'BEGIN{print k/1024}')" "$(awk -v k="$xm" 'BEGIN{print k/1024}')"
+  json+=', {"input": "big16k.exr", "filter": "box", "mkmip_s": '$mt', "maketx_s": '$xt', "ratio": '$(ratio "$mt" "$xt")', "mkmip_peak_kb": '$mm', "maketx_peak_kb": '$xm'}'
+fi
 json+=']}'
 echo "$json" >out/bench-mkmip.json
 echo "bench: medians of $runs alternating runs; ratio < 1 means mkmip is faster; JSON in out/bench-mkmip.json"

@@ -138,6 +138,24 @@ check bad-nan 2 "unknown NaN policy 'zero'" -- "$dir/f.exr" -o "$dir/f.tx" --nan
 check bad-coverage 2 '^mkmip: --alpha-coverage' -- "$dir/f.exr" -o "$dir/f.tx" --alpha-coverage 2
 check normal-colorspace 2 'normal-map' -- "$good" -o "$dir/f.tx" --normal-map --colorspace srgb
 
+# Time stamps: none by default, SOURCE_DATE_EPOCH when set; no paths recorded.
+if command -v iinfo >/dev/null; then
+  iinfo -v "$dir/d.tx" | grep -q DateTime && bad "a DateTime was written" || ok
+  SOURCE_DATE_EPOCH=86400 "$mkmip" "$good" -o "$dir/e.tx"
+  iinfo -v "$dir/e.tx" | grep -q 'DateTime: "1970:01:02 00:00:00"' && ok || bad "SOURCE_DATE_EPOCH not used"
+  iinfo -v "$dir/d.tx" | tail -n +2 | grep -qF "$dir" && bad "a path was recorded in the file" || ok
+  iinfo -v "$dir/d.tx" | grep -q 'mipkit:hash=[0-9a-f]\{32\}' && ok || bad "mipkit:hash not recorded"
+fi
+
+# A progress line on a terminal for work over a second (script gives a terminal).
+if command -v script >/dev/null && command -v oiiotool >/dev/null; then
+  oiiotool --pattern noise:type=uniform 4096x4096 3 -d uint8 -o "$dir/slow.tif"
+  script -qec "$mkmip $dir/slow.tif -o $dir/slow.tx --filter kaiser --threads 1" /dev/null >"$dir/tty.txt" 2>&1
+  grep -q 'mkmip: .*%' "$dir/tty.txt" && ok || bad "no progress line on a terminal"
+  script -qec "$mkmip $dir/slow.tif -o $dir/slow.tx --filter kaiser --threads 1 -q" /dev/null >"$dir/tty.txt" 2>&1
+  grep -q 'mkmip: .*%' "$dir/tty.txt" && bad "progress line despite -q" || ok
+fi
+
 # OpenImageIO's own tools read the result as a MIP-mapped texture (when installed).
 if command -v iinfo >/dev/null; then
   if iinfo -v "$out" | grep -q 'MIP-map levels: 500x500 250x250 125x125 62x62 31x31 15x15 7x7 3x3 1x1'; then
