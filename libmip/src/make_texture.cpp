@@ -61,8 +61,9 @@ std::string values_string(const std::vector<float>& v)
 }
 
 TextureWriteOptions write_options(const MakeTextureOptions& options, const ColorSpace& space, PixelType type,
-                                  int alpha, bool premultiplied, const std::vector<std::string>& names,
-                                  const MakeTextureResult& result, const std::string& input_hash)
+                                  PixelType input_type, int alpha, bool premultiplied,
+                                  const std::vector<std::string>& names, const MakeTextureResult& result,
+                                  const std::string& input_hash)
 {
     TextureWriteOptions write;
     write.data_type = type;
@@ -76,7 +77,10 @@ TextureWriteOptions write_options(const MakeTextureOptions& options, const Color
     write.alpha_associated = premultiplied;
     write.channel_names = names;
     write.threads = options.threads;
-    write.clamp_to_range = space.kind != TransferKind::Raw && !options.normal_map;
+    // Integer inputs filtered without negative lobes stay inside [0, 1] (colour
+    // premultiplied by alpha <= 1): nothing to clamp, and no pass to pay for it.
+    write.clamp_to_range = space.kind != TransferKind::Raw && !options.normal_map &&
+                           (info(options.filter).negative_lobes || !info(input_type).is_integer);
     write.metadata = {{"mipkit:version", MIP_VERSION_STRING},
                       {"mipkit:hash", result.hash},
                       {"mipkit:input", input_hash},
@@ -138,8 +142,8 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
     report(options, 0.25, "read");
 
     const RowSource rows = [&](int64_t y0, ImageView out) { decoder.decode(y0, out, options.threads); };
-    const TextureWriteOptions write = write_options(options, space, type, file.alpha_channel, premultiplied,
-                                                    file.channel_names, result, file.content.hex());
+    const TextureWriteOptions write = write_options(options, space, type, file.stored_type, file.alpha_channel,
+                                                    premultiplied, file.channel_names, result, file.content.hex());
     TextureFile texture(options.output, colors, write, channels, sums.mean(), options.mipmap);
     const Clock::time_point write_start = Clock::now();
     texture.write_level(w, h, rows);
@@ -251,8 +255,9 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
         file = LoadedImage();  // release the stored copy
     }
 
-    // Non-finite values.
-    const NonFiniteScan scan = scan_nonfinite(image.pixels.view(), options.threads);
+    // Non-finite values (integer files cannot hold any).
+    const NonFiniteScan scan = info(image.stored_type).is_integer ? NonFiniteScan{}
+                                                                  : scan_nonfinite(image.pixels.view(), options.threads);
     result.nonfinite = scan.count;
     if (scan.count && options.nan == NanPolicy::Error)
         throw Error(options.input + ": " + std::to_string(scan.count) + " non-finite value" +
@@ -339,7 +344,8 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
     // Encode and write.
     const Clock::time_point write_start = Clock::now();
     TextureWriteOptions write =
-        write_options(options, image.space, type, alpha, image.premultiplied, names, result, input_hash);
+        write_options(options, image.space, type, image.stored_type, alpha, image.premultiplied, names, result,
+                      input_hash);
     if (!constant.empty()) {
         Image one(1, 1, channels);
         std::copy(constant.begin(), constant.begin() + std::min<size_t>(constant.size(), size_t(channels)),
