@@ -19,15 +19,10 @@
 #include <filesystem>
 
 using namespace mip;
+using testutil::scratch;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string scratch(const std::string& name)
-{
-    fs::create_directories(testutil::scratch_dir());
-    return testutil::scratch_dir() + "/" + name;
-}
 
 void write_float_exr(const std::string& path, const Image& img, std::vector<std::string> names)
 {

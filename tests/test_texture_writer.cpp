@@ -20,17 +20,8 @@
 #include <fstream>
 
 using namespace mip;
+using testutil::scratch;
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string scratch(const std::string& name)
-{
-    fs::create_directories(testutil::scratch_dir());
-    return testutil::scratch_dir() + "/" + name;
-}
-
-}  // namespace
 
 TEST(TextureWriter, FormatTable)
 {

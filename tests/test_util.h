@@ -8,6 +8,7 @@
 #include "reference.h"
 
 #include <cstdint>
+#include <filesystem>
 #include <random>
 #include <string>
 
@@ -34,5 +35,12 @@ inline ref::Image to_ref(const mip::Image& img)
 // Where the data/ folder of the source tree is (set by CMake).
 inline std::string data_dir() { return MIP_TEST_DATA_DIR; }
 inline std::string scratch_dir() { return MIP_TEST_SCRATCH_DIR; }
+
+// A path in the scratch directory (created on first use).
+inline std::string scratch(const std::string& name)
+{
+    std::filesystem::create_directories(scratch_dir());
+    return scratch_dir() + "/" + name;
+}
 
 }  // namespace testutil

@@ -431,6 +431,23 @@ ColorSpace choose_colorspace(const LoadedImage& file, const ColorConfig& colors,
     return colors.resolve(info(file.stored_type).is_integer ? "srgb" : "linear");
 }
 
+LinearImage decode_linear(LoadedImage&& file, const ColorConfig& colors, const ColorSpace& space, int threads)
+{
+    LinearImage out;
+    out.space = space;
+    out.stored_type = file.stored_type;
+    out.alpha_channel = file.alpha_channel;
+    out.was_associated = file.alpha_associated;
+    out.channel_names = file.channel_names;
+    out.content = file.content;
+    out.premultiplied = out.alpha_channel >= 0 && space.kind != TransferKind::Raw;
+    const RowDecoder decoder(file, colors, space, out.premultiplied && !file.alpha_associated, false);
+    out.pixels = Image(file.width, file.height, file.channels);
+    decoder.decode(0, out.pixels.view(), threads);
+    file = LoadedImage();  // release the stored copy
+    return out;
+}
+
 LinearImage load_linear(const std::string& path, const ColorConfig& colors, const std::string& colorspace,
                         const ReadOptions& options)
 {
@@ -438,19 +455,8 @@ LinearImage load_linear(const std::string& path, const ColorConfig& colors, cons
     if (!colorspace.empty())
         colors.resolve(colorspace);
     LoadedImage file = load_stored(path, options);
-    LinearImage out;
-    out.space = choose_colorspace(file, colors, colorspace);
-    out.stored_type = file.stored_type;
-    out.alpha_channel = file.alpha_channel;
-    out.was_associated = file.alpha_associated;
-    out.channel_names = file.channel_names;
-    out.content = file.content;
-    const bool data = out.space.kind == TransferKind::Raw;
-    out.premultiplied = out.alpha_channel >= 0 && !data;
-    const RowDecoder decoder(file, colors, out.space, out.premultiplied && !file.alpha_associated, false);
-    out.pixels = Image(file.width, file.height, file.channels);
-    decoder.decode(0, out.pixels.view(), options.threads);
-    return out;
+    const ColorSpace space = choose_colorspace(file, colors, colorspace);
+    return decode_linear(std::move(file), colors, space, options.threads);
 }
 
 TextureHeader read_texture_header(const std::string& path)

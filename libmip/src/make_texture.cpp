@@ -88,6 +88,14 @@ TextureWriteOptions write_options(const MakeTextureOptions& options, const Color
     return write;
 }
 
+Error nonfinite_error(const std::string& input, const NonFiniteScan& scan)
+{
+    return Error(input + ": " + std::to_string(scan.count) + " non-finite value" + (scan.count == 1 ? "" : "s") +
+                 " (NaN or Inf), the first at x=" + std::to_string(scan.first_x) + " y=" +
+                 std::to_string(scan.first_y) + " channel " + std::to_string(scan.first_channel) +
+                 " (--nan black or --nan fill replaces them)");
+}
+
 void report(const MakeTextureOptions& o, double fraction, std::string_view phase)
 {
     if (o.progress)
@@ -133,10 +141,7 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
     }
     result.nonfinite = found.count;
     if (found.count && options.nan == NanPolicy::Error)
-        throw Error(options.input + ": " + std::to_string(found.count) + " non-finite value" +
-                    (found.count == 1 ? "" : "s") + " (NaN or Inf), the first at x=" + std::to_string(found.first_x) +
-                    " y=" + std::to_string(found.first_y) + " channel " + std::to_string(found.first_channel) +
-                    " (--nan black or --nan fill replaces them)");
+        throw nonfinite_error(options.input, found);
     result.replaced = zero ? found.count : 0;
     result.seconds_read = seconds_since(start);
     report(options, 0.25, "read");
@@ -241,29 +246,14 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
     if (plain && options.stream_above_bytes >= 0 && float_bytes > double(options.stream_above_bytes))
         return stream_texture(options, colors, file, space, type, premultiplied, std::move(result), start);
 
-    LinearImage image;
-    image.space = space;
-    image.stored_type = file.stored_type;
-    image.alpha_channel = file.alpha_channel;
-    image.was_associated = file.alpha_associated;
-    image.channel_names = file.channel_names;
-    image.premultiplied = premultiplied;
-    {
-        const RowDecoder decoder(file, colors, space, premultiplied && !file.alpha_associated, false);
-        image.pixels = Image(file.width, file.height, file.channels);
-        decoder.decode(0, image.pixels.view(), options.threads);
-        file = LoadedImage();  // release the stored copy
-    }
+    LinearImage image = decode_linear(std::move(file), colors, space, options.threads);
 
     // Non-finite values (integer files cannot hold any).
     const NonFiniteScan scan = info(image.stored_type).is_integer ? NonFiniteScan{}
                                                                   : scan_nonfinite(image.pixels.view(), options.threads);
     result.nonfinite = scan.count;
     if (scan.count && options.nan == NanPolicy::Error)
-        throw Error(options.input + ": " + std::to_string(scan.count) + " non-finite value" +
-                    (scan.count == 1 ? "" : "s") + " (NaN or Inf), the first at x=" + std::to_string(scan.first_x) +
-                    " y=" + std::to_string(scan.first_y) + " channel " + std::to_string(scan.first_channel) +
-                    " (--nan black or --nan fill replaces them)");
+        throw nonfinite_error(options.input, scan);
     if (scan.count)
         result.replaced = replace_nonfinite(image.pixels.view(), options.nan, options.threads);
     result.seconds_read = seconds_since(start);

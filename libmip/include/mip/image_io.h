@@ -98,6 +98,9 @@ struct LinearImage {
 // colour space, mip::Error for a bad file.
 LinearImage load_linear(const std::string& path, const ColorConfig& colors, const std::string& colorspace,
                         const ReadOptions& options);
+// The decoding half of load_linear, for a file already loaded (its stored copy
+// is released).
+LinearImage decode_linear(LoadedImage&& file, const ColorConfig& colors, const ColorSpace& space, int threads);
 
 struct ImageWriteOptions {
     PixelType data_type = PixelType::UInt8;
