@@ -31,6 +31,7 @@ add_library(mip
   src/alpha_coverage.cpp
   src/normal_map.cpp
   src/detect.cpp
+  src/sampler.cpp
   src/resize.cpp
   src/compare.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp)

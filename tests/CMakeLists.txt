@@ -12,7 +12,8 @@ add_executable(mip_tests
   test_memory.cpp
   test_json.cpp
   test_resize.cpp
-  test_pipeline.cpp)
+  test_pipeline.cpp
+  test_sampler.cpp)
 target_compile_definitions(mip_tests PRIVATE
   MIP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   MIP_TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
