@@ -35,6 +35,11 @@ find_package(OpenColorIO CONFIG REQUIRED HINTS /usr/share/cmake)
 # Found there, its computed prefix is "/" and it lists a non-existent "/include".
 mip_drop_missing_includes(OpenColorIO::OpenColorIO)
 find_package(Threads REQUIRED)
+# Tiled TIFF textures are written with libtiff and libdeflate directly, so tiles
+# compress in parallel (OIIO's writer compresses them one at a time).
+find_package(TIFF REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET GLOBAL libdeflate)
 
 add_library(mip_warnings INTERFACE)
 target_compile_options(mip_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

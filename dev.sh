@@ -13,7 +13,7 @@ build=${BUILD_DIR:-build}
 
 packages=(cmake ninja-build g++ pkg-config
           libopenimageio-dev libopencolorio-dev libopenexr-dev libimath-dev
-          libcli11-dev libgtest-dev openimageio-tools groff-base python3)
+          libcli11-dev libgtest-dev libtiff-dev libdeflate-dev openimageio-tools groff-base python3)
 
 install_packages() {
   local missing=()

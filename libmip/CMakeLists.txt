@@ -32,6 +32,7 @@ add_library(mip
   src/normal_map.cpp
   src/detect.cpp
   src/sampler.cpp
+  src/tiff_writer.cpp
   src/resize.cpp
   src/compare.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp)
@@ -42,7 +43,7 @@ target_include_directories(mip PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(mip PRIVATE src)
 target_link_libraries(mip PRIVATE OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
-                      Threads::Threads $<BUILD_INTERFACE:mip_warnings>)
+                      TIFF::TIFF PkgConfig::DEFLATE Threads::Threads $<BUILD_INTERFACE:mip_warnings>)
 set_target_properties(mip PROPERTIES EXPORT_NAME mip POSITION_INDEPENDENT_CODE ON)
 
 include(CMakePackageConfigHelpers)

@@ -4,6 +4,7 @@
 
 #include "internal/enum_table.h"
 #include "internal/temp_file.h"
+#include "internal/tiff_writer.h"
 #include "mip/error.h"
 #include "mip/parallel.h"
 
@@ -244,7 +245,8 @@ struct TextureFile::Impl {
     int channels;
     bool mipmapped;
     std::string temp;
-    std::unique_ptr<OIIO::ImageOutput> out;
+    std::unique_ptr<OIIO::ImageOutput> out;             // OpenEXR, and TIFF with lzw/packbits
+    std::unique_ptr<detail::TiffTextureWriter> tiff;    // TIFF, zip or none: parallel tiles
     OIIO::ImageOutput::OpenMode append_mode = OIIO::ImageOutput::AppendSubimage;
     std::vector<std::string> names;
     std::string average;
@@ -259,10 +261,56 @@ struct TextureFile::Impl {
     {
         std::string why = out ? out->geterror() : std::string();
         out.reset();
+        tiff.reset();
         detail::remove_quietly(temp);
         finished = true;
         const size_t nl = why.find('\n');
         throw Error(path + ": " + what + (why.empty() ? "" : ": " + why.substr(0, nl)));
+    }
+
+    bool own_tiff = false;
+
+    // Created with level 0, whose size decides between classic TIFF and BigTIFF.
+    void open_tiff(int64_t width, int64_t height)
+    {
+        detail::TiffTextureOptions t;
+        t.data_type = options.data_type;
+        t.channels = channels;
+        t.alpha_channel = options.alpha_channel;
+        t.alpha_associated = options.alpha_associated;
+        t.tile_width = options.tile_width;
+        t.tile_height = options.tile_height;
+        t.compress = options.compression == "zip";
+        t.description = description();
+        // As OIIO's own writer does: sRGB is Exif ColorSpace 1 (OIIO's TIFF files
+        // record no other colour space; mipkit:options names it).
+        t.exif_srgb = options.colorspace.tag() == "sRGB";
+        t.date_time = stamp;
+        t.wrap_modes = std::string(to_string(options.wrap_s)) + "," + std::string(to_string(options.wrap_t));
+        t.threads = options.threads;
+        // BigTIFF only when classic TIFF's 4 GiB of offsets might not do: the
+        // pyramid uncompressed, padded to tiles, with room to spare.
+        const double raw = 1.5 * double(width + options.tile_width) * double(height + options.tile_height) *
+                           double(channels) * double(info(options.data_type).bytes);
+        tiff = std::make_unique<detail::TiffTextureWriter>(temp, path, t, raw > 3.5e9);
+    }
+
+    // The hints OIIO's TIFF reader recovers from ImageDescription, and ours.
+    std::vector<std::pair<std::string, std::string>> attributes() const
+    {
+        std::vector<std::pair<std::string, std::string>> a{{"oiio:AverageColor", average}};
+        if (!options.constant_color.empty())
+            a.emplace_back("oiio:ConstantColor", options.constant_color);
+        a.insert(a.end(), options.metadata.begin(), options.metadata.end());
+        return a;
+    }
+
+    std::string description() const
+    {
+        std::string text;
+        for (const auto& [key, value] : attributes())
+            text += (text.empty() ? "" : " ") + key + "=" + value;
+        return text;
     }
 
     OIIO::ImageSpec spec_for(int64_t width, int64_t height) const
@@ -279,18 +327,11 @@ struct TextureFile::Impl {
         spec.attribute("DateTime", stamp);
         spec.attribute("wrapmodes", std::string(to_string(options.wrap_s)) + "," + std::string(to_string(options.wrap_t)));
         spec.attribute("oiio:ColorSpace", options.colorspace.tag());
-        std::vector<std::pair<std::string, std::string>> attributes{{"oiio:AverageColor", average}};
-        if (!options.constant_color.empty())
-            attributes.emplace_back("oiio:ConstantColor", options.constant_color);
-        attributes.insert(attributes.end(), options.metadata.begin(), options.metadata.end());
         if (out->supports("arbitrary_metadata")) {
-            for (const auto& [key, value] : attributes)
+            for (const auto& [key, value] : attributes())
                 spec.attribute(key, value);
         } else {  // TIFF: OIIO's reader recovers oiio:* hints from the description
-            std::string description;
-            for (const auto& [key, value] : attributes)
-                description += (description.empty() ? "" : " ") + key + "=" + value;
-            spec.attribute("ImageDescription", description);
+            spec.attribute("ImageDescription", description());
         }
         if (options.alpha_channel >= 0)
             spec.attribute("oiio:UnassociatedAlpha", options.alpha_associated ? 0 : 1);
@@ -313,14 +354,18 @@ TextureFile::TextureFile(const std::string& path, const ColorConfig& colors, con
                          std::string(to_string(options.data_type)) + " (use half or float)");
     m->channels = channels;
     m->mipmapped = mipmapped;
-    m->out = OIIO::ImageOutput::create(std::string(fmt.oiio_name));
-    if (!m->out)
-        throw Error(path + ": OpenImageIO cannot write " + std::string(fmt.name) + " files");
-    // OIIO's TIFF writer does not claim supports("mipmap"): its MIP levels are
-    // further directories (subimages), which its reader takes as MIP levels of a
-    // "Plain Texture". OpenEXR has real MIP levels.
-    m->append_mode = m->out->supports("mipmap") ? OIIO::ImageOutput::AppendMIPLevel : OIIO::ImageOutput::AppendSubimage;
-    m->out->threads(resolve_threads(options.threads));
+    const bool own_tiff = m->format == FileFormat::Tiff && (options.compression == "zip" || options.compression == "none");
+    if (!own_tiff) {
+        m->out = OIIO::ImageOutput::create(std::string(fmt.oiio_name));
+        if (!m->out)
+            throw Error(path + ": OpenImageIO cannot write " + std::string(fmt.name) + " files");
+        // OIIO's TIFF writer does not claim supports("mipmap"): its MIP levels are
+        // further directories (subimages), which its reader takes as MIP levels of a
+        // "Plain Texture". OpenEXR has real MIP levels.
+        m->append_mode =
+            m->out->supports("mipmap") ? OIIO::ImageOutput::AppendMIPLevel : OIIO::ImageOutput::AppendSubimage;
+        m->out->threads(resolve_threads(options.threads));
+    }
     m->names = options.channel_names.size() == size_t(channels) ? options.channel_names
                                                                 : default_channel_names(channels, options.alpha_channel);
     // oiio:AverageColor: the mean of level 0 in linear light, encoded like the
@@ -337,12 +382,14 @@ TextureFile::TextureFile(const std::string& path, const ColorConfig& colors, con
     }
     m->stamp = date_time();
     m->temp = detail::sibling_temp_path(path);
+    m->own_tiff = own_tiff;
 }
 
 TextureFile::~TextureFile()
 {
     if (m && !m->finished) {
         m->out.reset();
+        m->tiff.reset();
         detail::remove_quietly(m->temp);
     }
 }
@@ -358,9 +405,15 @@ void TextureFile::write_level(ConstImageView level)
 void TextureFile::write_level(int64_t width, int64_t height, const RowSource& source)
 {
     MIP_ASSERT(!m->finished);
-    const auto mode = m->level == 0 ? OIIO::ImageOutput::Create : m->append_mode;
-    if (!m->out->open(m->temp, m->spec_for(width, height), mode))
-        m->fail(m->level == 0 ? "cannot create output" : "cannot add MIP level " + std::to_string(m->level));
+    if (m->own_tiff && m->level == 0)
+        m->open_tiff(width, height);
+    if (m->tiff) {
+        m->tiff->begin_level(width, height);
+    } else {
+        const auto mode = m->level == 0 ? OIIO::ImageOutput::Create : m->append_mode;
+        if (!m->out->open(m->temp, m->spec_for(width, height), mode))
+            m->fail(m->level == 0 ? "cannot create output" : "cannot add MIP level " + std::to_string(m->level));
+    }
     // A band of tile rows at a time: decoded, clamped (counted), encoded, written.
     const TextureWriteOptions& o = m->options;
     const int64_t th = o.tile_height;
@@ -378,17 +431,32 @@ void TextureFile::write_level(int64_t width, int64_t height, const RowSource& so
         if (o.data_type == PixelType::Half)
             m->stats.clamped += clamp_half_range(view);
         m->colors.encode(view, o.alpha_channel, o.colorspace, o.data_type, encoded.data(), o.threads);
-        if (!write_band_tiles(*m->out, encoded.data(), width, y0, rows, pixel_bytes, o, edge))
+        if (m->tiff)
+            m->tiff->write_band(encoded.data(), y0, rows);
+        else if (!write_band_tiles(*m->out, encoded.data(), width, y0, rows, pixel_bytes, o, edge))
             m->fail("cannot write MIP level " + std::to_string(m->level));
     }
+    if (m->tiff)
+        m->tiff->end_level();
     ++m->level;
 }
 
 TextureWriteStats TextureFile::finish()
 {
     MIP_ASSERT(!m->finished);
-    if (!m->out->close())
+    if (m->tiff) {
+        try {
+            m->tiff->close();
+        } catch (const Error&) {
+            m->tiff.reset();
+            detail::remove_quietly(m->temp);
+            m->finished = true;
+            throw;
+        }
+        m->tiff.reset();
+    } else if (!m->out->close()) {
         m->fail("cannot finish writing");
+    }
     m->out.reset();
     m->finished = true;
     detail::commit_temp(m->temp, m->path);

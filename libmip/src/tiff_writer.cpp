@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "internal/tiff_writer.h"
+
+#include "mip/error.h"
+#include "mip/parallel.h"
+
+#include <libdeflate.h>
+#include <tiffio.h>
+
+#include <algorithm>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+
+namespace mip::detail {
+
+namespace {
+
+// libdeflate level 6: about the ratio of zlib's default, at several times its speed.
+constexpr int deflate_level = 6;
+
+int record_error(TIFF*, void* user, const char* module, const char* fmt, va_list ap)
+{
+    char buf[512];
+    std::vsnprintf(buf, sizeof buf, fmt, ap);
+    auto* message = static_cast<std::string*>(user);
+    if (message->empty())
+        *message = std::string(module ? module : "libtiff") + ": " + buf;
+    return 1;  // handled: libtiff prints nothing
+}
+
+int ignore_warning(TIFF*, void*, const char*, const char*, va_list) { return 1; }
+
+// TIFF's horizontal predictor: each sample minus the same channel of the pixel
+// before it in the row, modulo the sample size.
+template <class T>
+void horizontal_difference(T* tile, int64_t width, int64_t rows, int channels)
+{
+    for (int64_t y = 0; y < rows; ++y) {
+        T* row = tile + y * width * channels;
+        for (int64_t i = width * channels - 1; i >= channels; --i)
+            row[i] = T(row[i] - row[i - channels]);
+    }
+}
+
+}  // namespace
+
+struct TiffTextureWriter::Impl {
+    TIFF* tif = nullptr;
+    std::string shown;
+    TiffTextureOptions options;
+    std::string error;
+    int64_t width = 0, height = 0;
+    size_t pixel_bytes = 0;
+    int level = 0;
+    std::vector<libdeflate_compressor*> compressors;
+
+    [[noreturn]] void fail(const std::string& what) const
+    {
+        throw Error(shown + ": " + what + (error.empty() ? "" : ": " + error));
+    }
+};
+
+TiffTextureWriter::TiffTextureWriter(const std::string& path, const std::string& shown_path,
+                                     const TiffTextureOptions& options, bool big)
+    : m(std::make_unique<Impl>())
+{
+    m->shown = shown_path;
+    m->options = options;
+    m->pixel_bytes = size_t(options.channels) * info(options.data_type).bytes;
+    TIFFOpenOptions* open = TIFFOpenOptionsAlloc();
+    TIFFOpenOptionsSetErrorHandlerExtR(open, record_error, &m->error);
+    TIFFOpenOptionsSetWarningHandlerExtR(open, ignore_warning, nullptr);
+    m->tif = TIFFOpenExt(path.c_str(), big ? "w8" : "w", open);
+    TIFFOpenOptionsFree(open);
+    if (!m->tif)
+        m->fail("cannot create output");
+    const int threads = resolve_threads(options.threads);
+    for (int k = 0; k < threads; ++k)
+        m->compressors.push_back(libdeflate_alloc_compressor(deflate_level));
+}
+
+TiffTextureWriter::~TiffTextureWriter()
+{
+    for (libdeflate_compressor* c : m->compressors)
+        libdeflate_free_compressor(c);
+    if (m->tif)
+        TIFFClose(m->tif);
+}
+
+void TiffTextureWriter::begin_level(int64_t width, int64_t height)
+{
+    const TiffTextureOptions& o = m->options;
+    m->width = width;
+    m->height = height;
+    TIFF* tif = m->tif;
+    const bool integer = info(o.data_type).is_integer;
+    const int colour = o.channels >= 3 && (o.alpha_channel < 0 || o.alpha_channel >= 3) ? 3 : 1;
+    TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, uint32_t(width));
+    TIFFSetField(tif, TIFFTAG_IMAGELENGTH, uint32_t(height));
+    TIFFSetField(tif, TIFFTAG_TILEWIDTH, uint32_t(o.tile_width));
+    TIFFSetField(tif, TIFFTAG_TILELENGTH, uint32_t(o.tile_height));
+    TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, uint16_t(info(o.data_type).bytes * 8));
+    TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, uint16_t(o.channels));
+    TIFFSetField(tif, TIFFTAG_SAMPLEFORMAT, uint16_t(integer ? SAMPLEFORMAT_UINT : SAMPLEFORMAT_IEEEFP));
+    TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, uint16_t(colour == 3 ? PHOTOMETRIC_RGB : PHOTOMETRIC_MINISBLACK));
+    TIFFSetField(tif, TIFFTAG_PLANARCONFIG, uint16_t(PLANARCONFIG_CONTIG));
+    TIFFSetField(tif, TIFFTAG_ORIENTATION, uint16_t(ORIENTATION_TOPLEFT));
+    TIFFSetField(tif, TIFFTAG_COMPRESSION, uint16_t(o.compress ? COMPRESSION_ADOBE_DEFLATE : COMPRESSION_NONE));
+    if (o.compress)
+        TIFFSetField(tif, TIFFTAG_PREDICTOR, uint16_t(integer ? PREDICTOR_HORIZONTAL : PREDICTOR_NONE));
+    if (o.channels > colour) {
+        std::vector<uint16_t> extra(size_t(o.channels - colour), uint16_t(EXTRASAMPLE_UNSPECIFIED));
+        if (o.alpha_channel >= colour)
+            extra[size_t(o.alpha_channel - colour)] =
+                uint16_t(o.alpha_associated ? EXTRASAMPLE_ASSOCALPHA : EXTRASAMPLE_UNASSALPHA);
+        TIFFSetField(tif, TIFFTAG_EXTRASAMPLES, uint16_t(extra.size()), extra.data());
+    }
+    if (!o.description.empty())
+        TIFFSetField(tif, TIFFTAG_IMAGEDESCRIPTION, o.description.c_str());
+    if (!o.date_time.empty())
+        TIFFSetField(tif, TIFFTAG_DATETIME, o.date_time.c_str());
+    TIFFSetField(tif, TIFFTAG_PIXAR_TEXTUREFORMAT, o.texture_format.c_str());
+    TIFFSetField(tif, TIFFTAG_PIXAR_WRAPMODES, o.wrap_modes.c_str());
+}
+
+void TiffTextureWriter::write_band(const unsigned char* pixels, int64_t y0, int64_t rows)
+{
+    const TiffTextureOptions& o = m->options;
+    const int64_t tw = o.tile_width, th = o.tile_height;
+    const int64_t tiles = (m->width + tw - 1) / tw;
+    const size_t tile_bytes = size_t(tw * th) * m->pixel_bytes;
+    const size_t bound = libdeflate_zlib_compress_bound(nullptr, tile_bytes);
+    std::vector<std::vector<unsigned char>> out(static_cast<size_t>(tiles));
+    const int threads = int(m->compressors.size());
+    // A fixed partition of the band's tiles: compressor k always gets the same tiles.
+    parallel_for(threads, threads, [&](int64_t k0, int64_t k1) {
+        std::vector<unsigned char> tile(tile_bytes);
+        for (int64_t k = k0; k < k1; ++k)
+            for (int64_t t = tiles * k / threads; t < tiles * (k + 1) / threads; ++t) {
+                // The tile, zero-padded past the level's edges.
+                std::fill(tile.begin(), tile.end(), 0);
+                const int64_t x0 = t * tw, w = std::min(tw, m->width - x0);
+                for (int64_t y = 0; y < rows; ++y)
+                    std::memcpy(tile.data() + size_t(y * tw) * m->pixel_bytes,
+                                pixels + (size_t(y) * size_t(m->width) + size_t(x0)) * m->pixel_bytes,
+                                size_t(w) * m->pixel_bytes);
+                std::vector<unsigned char>& dst = out[size_t(t)];
+                if (!o.compress) {
+                    dst = tile;
+                    continue;
+                }
+                if (o.data_type == PixelType::UInt8)
+                    horizontal_difference(tile.data(), tw, th, o.channels);
+                else if (o.data_type == PixelType::UInt16)
+                    horizontal_difference(reinterpret_cast<uint16_t*>(tile.data()), tw, th, o.channels);
+                dst.resize(bound);
+                const size_t n = libdeflate_zlib_compress(m->compressors[size_t(k)], tile.data(), tile_bytes,
+                                                          dst.data(), dst.size());
+                dst.resize(n);
+            }
+    });
+    for (int64_t t = 0; t < tiles; ++t) {
+        if (out[size_t(t)].empty())
+            m->fail("cannot compress a tile");
+        const uint32_t index = TIFFComputeTile(m->tif, uint32_t(t * tw), uint32_t(y0), 0, 0);
+        if (TIFFWriteRawTile(m->tif, index, out[size_t(t)].data(), tmsize_t(out[size_t(t)].size())) < 0)
+            m->fail("cannot write a tile");
+    }
+}
+
+void TiffTextureWriter::end_level()
+{
+    if (!TIFFWriteDirectory(m->tif))
+        m->fail("cannot finish a MIP level");
+    if (m->level++ == 0 && m->options.exif_srgb) {
+        // The Exif IFD goes after the directory that points at it: write it, then
+        // rewrite directory 0 with the pointer (libtiff links the rewritten one in
+        // place of the first).
+        uint64_t exif = 0;
+        if (TIFFCreateEXIFDirectory(m->tif) != 0 || !TIFFSetField(m->tif, EXIFTAG_COLORSPACE, uint16_t(1)) ||
+            !TIFFWriteCustomDirectory(m->tif, &exif) || !TIFFSetDirectory(m->tif, 0) ||
+            !TIFFSetField(m->tif, TIFFTAG_EXIFIFD, exif) || !TIFFRewriteDirectory(m->tif))
+            m->fail("cannot write the Exif colour space");
+        // Continue with a fresh directory after the last one.
+        if (!TIFFSetDirectory(m->tif, 0))
+            m->fail("cannot continue after level 0");
+        TIFFCreateDirectory(m->tif);
+    }
+}
+
+void TiffTextureWriter::close()
+{
+    TIFF* tif = m->tif;
+    m->tif = nullptr;
+    TIFFClose(tif);
+    if (!m->error.empty())
+        m->fail("cannot finish writing");
+}
+
+}  // namespace mip::detail
