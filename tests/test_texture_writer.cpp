@@ -165,3 +165,39 @@ TEST(TextureWriter, FailureLeavesAnExistingOutputUntouched)
     bad.output = "/proc/mipkit-cannot-write-here.tx";
     EXPECT_THROW(make_texture(bad), Error);
 }
+
+TEST(TextureWriter, EveryTiffCompressionStoresTheSamePixels)
+{
+    // zip and none go through mipkit's parallel TIFF writer, lzw and packbits
+    // through OIIO's: all must hold the same levels and values.
+    auto levels_of = [](const std::string& path) {
+        std::vector<std::vector<float>> out;
+        auto in = OIIO::ImageInput::open(path);
+        EXPECT_TRUE(in) << path;
+        for (int l = 0; in && in->seek_subimage(0, l); ++l) {
+            const OIIO::ImageSpec& s = in->spec();
+            std::vector<float> px(size_t(s.image_pixels()) * size_t(s.nchannels));
+            in->read_image(0, l, 0, s.nchannels, OIIO::TypeDesc::FLOAT, px.data());
+            out.push_back(std::move(px));
+        }
+        return out;
+    };
+    std::vector<std::vector<float>> first;
+    for (const char* compression : {"zip", "none", "lzw", "packbits"})
+        for (PixelType type : {PixelType::UInt8, PixelType::UInt16, PixelType::Half, PixelType::Float}) {
+            MakeTextureOptions job;
+            job.input = testutil::data_dir() + "/cutout_301x203.png";
+            job.output = scratch(std::string("c_") + compression + ".tx");
+            job.compression = compression;
+            job.data_type = type;
+            make_texture(job);
+            const auto levels = levels_of(job.output);
+            ASSERT_EQ(levels.size(), 9u) << compression;
+            if (type != PixelType::UInt8)
+                continue;
+            if (first.empty())
+                first = levels;
+            else
+                EXPECT_EQ(levels, first) << compression;
+        }
+}
