@@ -405,11 +405,13 @@ void RowDecoder::decode(int64_t y0, ImageView out, int threads) const
         premultiply(out, alpha, threads);
 }
 
-LoadedImage load_stored(const std::string& path, const ReadOptions& options)
+LoadedImage load_stored(const std::string& path, const ReadOptions& options, bool hash)
 {
     ReadOptions read = options;
     read.keep_stored = true;
     LoadedImage file = read_image(path, read);
+    if (!hash)
+        return file;
     // The content key: the stored values and what they mean (shape, type).
     const void* data = file.stored.empty() ? static_cast<const void*>(file.pixels.data()) : file.stored.data();
     const size_t bytes = file.stored.empty() ? file.pixels.size() * sizeof(float) : file.stored.size();

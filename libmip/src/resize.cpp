@@ -85,39 +85,53 @@ ResizeResult resize_file(const ResizeOptions& options)
         options.size.scale_y == 0)
         throw UsageError("no output size (--size, --scale, --width or --height)");
 
-    LinearImage image = load_linear(options.input, colors, options.colorspace,
-                                    {options.resample.threads, options.silence_codec_messages});
-    const auto [out_w, out_h] = target_size(image.pixels.width(), image.pixels.height(), options.size);
-    const int alpha = image.alpha_channel;
-    const bool data = image.space.kind == TransferKind::Raw;
+    // The input stays in its stored type (a quarter of float's memory for 8-bit
+    // files) and is decoded a band of rows at a time as the resampler needs it.
+    if (!options.colorspace.empty())
+        colors.resolve(options.colorspace);  // a usage error before any reading
+    const LoadedImage file =
+        load_stored(options.input, {options.resample.threads, options.silence_codec_messages}, false);
+    const ColorSpace space = choose_colorspace(file, colors, options.colorspace);
+    const auto [out_w, out_h] = target_size(file.width, file.height, options.size);
+    const int alpha = file.alpha_channel;
+    const bool data = space.kind == TransferKind::Raw;
+    const bool premultiplied = alpha >= 0 && !data;
+    const RowDecoder decoder(file, colors, space, premultiplied && !file.alpha_associated, false);
 
     // Filtered premultiplied (data as it is), then stored in the output format's
     // own alpha convention.
-    Image out(out_w, out_h, image.pixels.channels());
+    Image out(out_w, out_h, file.channels);
     ResizeResult result;
-    result.clamped = resample_linear(image.pixels.view(), out.view(), alpha, data, options.resample);
+    {
+        const AxisWeights wx = axis_plan(file.width, out_w, options.resample.wrap_x, options.resample);
+        const AxisWeights wy = axis_plan(file.height, out_h, options.resample.wrap_y, options.resample);
+        resample_rows(file.width, file.height, file.channels,
+                      [&](int64_t y0, ImageView rows) { decoder.decode(y0, rows, options.resample.threads); },
+                      out.view(), wx, wy, options.resample.threads);
+        result.clamped = data ? 0 : clamp_to_color_range(out.view(), alpha, options.resample.threads);
+    }
     const bool store_associated = output_alpha_associated(options.output, options.format);
-    if (image.premultiplied && !store_associated)
+    if (premultiplied && !store_associated)
         unpremultiply(out.view(), alpha, options.resample.threads);
 
     ImageWriteOptions write;
-    write.data_type = options.data_type.value_or(storable_image_type(options.output, options.format, image.stored_type));
-    write.colorspace = image.space;
+    write.data_type = options.data_type.value_or(storable_image_type(options.output, options.format, file.stored_type));
+    write.colorspace = space;
     write.alpha_channel = alpha;
-    write.alpha_associated = image.premultiplied ? store_associated : image.was_associated;
-    write.channel_names = image.channel_names;
+    write.alpha_associated = premultiplied ? store_associated : file.alpha_associated;
+    write.channel_names = file.channel_names;
     write.format = options.format;
     write.compression = options.compression;
     write.threads = options.resample.threads;
     write_image(options.output, out.view(), colors, write);
 
-    result.in_width = image.pixels.width();
-    result.in_height = image.pixels.height();
+    result.in_width = file.width;
+    result.in_height = file.height;
     result.out_width = out_w;
     result.out_height = out_h;
     result.channels = out.channels();
     result.data_type = write.data_type;
-    result.colorspace = image.space.name;
+    result.colorspace = space.name;
     return result;
 }
 

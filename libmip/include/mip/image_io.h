@@ -73,8 +73,8 @@ private:
     bool m_zero_nonfinite;
 };
 
-// read_image keeping the stored values, plus the content digest.
-LoadedImage load_stored(const std::string& path, const ReadOptions& options);
+// read_image keeping the stored values, plus (when asked) the content digest.
+LoadedImage load_stored(const std::string& path, const ReadOptions& options, bool hash = true);
 // The colour space of a loaded file: colorspace if not empty, else its tag if
 // known, else srgb for integer files and linear for half and float ones.
 ColorSpace choose_colorspace(const LoadedImage& file, const ColorConfig& colors, const std::string& colorspace);
