@@ -444,7 +444,7 @@ LinearImage decode_linear(LoadedImage&& file, const ColorConfig& colors, const C
     out.content = file.content;
     out.premultiplied = out.alpha_channel >= 0 && space.kind != TransferKind::Raw;
     const RowDecoder decoder(file, colors, space, out.premultiplied && !file.alpha_associated, false);
-    out.pixels = Image(file.width, file.height, file.channels);
+    out.pixels = Image::uninitialized(file.width, file.height, file.channels);
     decoder.decode(0, out.pixels.view(), threads);
     file = LoadedImage();  // release the stored copy
     return out;

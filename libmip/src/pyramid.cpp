@@ -38,7 +38,7 @@ Image next_level(ConstImageView level, const PyramidOptions& options)
 {
     const AxisWeights wx = axis_plan(level.width, options.filter, options.wrap_s);
     const AxisWeights wy = axis_plan(level.height, options.filter, options.wrap_t);
-    Image out(wx.out_size(), wy.out_size(), level.channels);
+    Image out = Image::uninitialized(wx.out_size(), wy.out_size(), level.channels);
     resample(level, out.view(), wx, wy, options.threads, PassOrder::VerticalFirst);
     return out;
 }
@@ -47,7 +47,7 @@ Image next_level(int64_t width, int64_t height, int channels, const RowSource& r
 {
     const AxisWeights wx = axis_plan(width, options.filter, options.wrap_s);
     const AxisWeights wy = axis_plan(height, options.filter, options.wrap_t);
-    Image out(wx.out_size(), wy.out_size(), channels);
+    Image out = Image::uninitialized(wx.out_size(), wy.out_size(), channels);
     resample_rows(width, height, channels, rows, out.view(), wx, wy, options.threads);
     return out;
 }

@@ -133,12 +133,12 @@ void resample(ConstImageView src, ImageView dst, const AxisWeights& wx, const Ax
                            double(dst.height) * double(dst.width) * taps_x;
     const HorizontalFn horizontal = pick_horizontal(src.channels);
     if (order == PassOrder::Cheapest && h_first <= v_first) {
-        Image scratch(dst.width, src.height, src.channels);
+        Image scratch = Image::uninitialized(dst.width, src.height, src.channels);
         const ImageView tmp = scratch.view();
         parallel_for(tmp.height, threads, [&](int64_t y0, int64_t y1) { horizontal(src, tmp, wx, y0, y1); });
         parallel_for(dst.height, threads, [&](int64_t y0, int64_t y1) { vertical_rows(tmp, dst, wy, y0, y1); });
     } else {
-        Image scratch(src.width, dst.height, src.channels);
+        Image scratch = Image::uninitialized(src.width, dst.height, src.channels);
         const ImageView tmp = scratch.view();
         parallel_for(tmp.height, threads, [&](int64_t y0, int64_t y1) { vertical_rows(src, tmp, wy, y0, y1); });
         parallel_for(dst.height, threads, [&](int64_t y0, int64_t y1) { horizontal(tmp, dst, wx, y0, y1); });
@@ -163,7 +163,7 @@ void resample_rows(int64_t src_width, int64_t src_height, int channels, const Ro
                 needed.push_back(wy.indices()[k]);
         std::sort(needed.begin(), needed.end());
         needed.erase(std::unique(needed.begin(), needed.end()), needed.end());
-        Image rows(src_width, int64_t(std::max<size_t>(needed.size(), 1)), channels);
+        Image rows = Image::uninitialized(src_width, int64_t(std::max<size_t>(needed.size(), 1)), channels);
         for (size_t i = 0; i < needed.size();) {
             size_t j = i + 1;
             while (j < needed.size() && needed[j] == needed[j - 1] + 1)
@@ -193,7 +193,7 @@ void resample_rows(int64_t src_width, int64_t src_height, int channels, const Ro
             continue;
         }
         // Vertical pass from the compact rows, output row by output row.
-        Image tmp_image(src_width, out.height, channels);
+        Image tmp_image = Image::uninitialized(src_width, out.height, channels);
         ImageView tmp = wx.is_identity() ? out : tmp_image.view();
         const int64_t n = src_width * channels;
         parallel_for(out.height, threads, [&](int64_t a, int64_t b) {
@@ -246,7 +246,7 @@ Image resample(ConstImageView src, int64_t out_width, int64_t out_height,
 {
     const AxisWeights wx = axis_plan(src.width, out_width, options.wrap_x, options);
     const AxisWeights wy = axis_plan(src.height, out_height, options.wrap_y, options);
-    Image out(out_width, out_height, src.channels);
+    Image out = Image::uninitialized(out_width, out_height, src.channels);
     resample(src, out.view(), wx, wy, options.threads);
     return out;
 }

@@ -100,7 +100,7 @@ ResizeResult resize_file(const ResizeOptions& options)
 
     // Filtered premultiplied (data as it is), then stored in the output format's
     // own alpha convention.
-    Image out(out_w, out_h, file.channels);
+    Image out = Image::uninitialized(out_w, out_h, file.channels);
     ResizeResult result;
     {
         const AxisWeights wx = axis_plan(file.width, out_w, options.resample.wrap_x, options.resample);

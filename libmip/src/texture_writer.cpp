@@ -418,7 +418,7 @@ void TextureFile::write_level(int64_t width, int64_t height, const RowSource& so
     const TextureWriteOptions& o = m->options;
     const int64_t th = o.tile_height;
     const size_t pixel_bytes = size_t(m->channels) * info(o.data_type).bytes;
-    Image band(width, std::min(th, height), m->channels);
+    Image band = Image::uninitialized(width, std::min(th, height), m->channels);
     std::vector<unsigned char> encoded(size_t(width) * size_t(band.height()) * pixel_bytes);
     std::vector<unsigned char> edge;
     for (int64_t y0 = 0; y0 < height; y0 += th) {

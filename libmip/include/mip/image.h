@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -49,17 +50,25 @@ public:
     Image() = default;
     // Zero-filled. Throws mip::Error when the size overflows or cannot be allocated.
     Image(int64_t width, int64_t height, int channels);
+    // Not filled: for outputs that are written whole (resampler passes, decoded
+    // levels), sparing a pass over memory that is about to be overwritten.
+    static Image uninitialized(int64_t width, int64_t height, int channels);
+
+    Image(const Image& other);
+    Image& operator=(const Image& other);
+    Image(Image&&) noexcept = default;
+    Image& operator=(Image&&) noexcept = default;
 
     int64_t width() const { return m_width; }
     int64_t height() const { return m_height; }
     int channels() const { return m_channels; }
-    bool empty() const { return m_pixels.empty(); }
-    size_t size() const { return m_pixels.size(); }  // floats
+    bool empty() const { return m_size == 0; }
+    size_t size() const { return m_size; }  // floats
 
-    float* data() { return m_pixels.data(); }
-    const float* data() const { return m_pixels.data(); }
-    float* row(int64_t y) { return m_pixels.data() + size_t(y * m_width * m_channels); }
-    const float* row(int64_t y) const { return m_pixels.data() + size_t(y * m_width * m_channels); }
+    float* data() { return m_pixels.get(); }
+    const float* data() const { return m_pixels.get(); }
+    float* row(int64_t y) { return m_pixels.get() + size_t(y * m_width * m_channels); }
+    const float* row(int64_t y) const { return m_pixels.get() + size_t(y * m_width * m_channels); }
     float& at(int64_t x, int64_t y, int c) { return m_pixels[index(x, y, c)]; }
     float at(int64_t x, int64_t y, int c) const { return m_pixels[index(x, y, c)]; }
 
@@ -72,10 +81,14 @@ private:
         return size_t((y * m_width + x) * m_channels + c);
     }
 
+    struct NoFill {};
+    Image(int64_t width, int64_t height, int channels, NoFill);
+
     int64_t m_width = 0;
     int64_t m_height = 0;
     int m_channels = 0;
-    std::vector<float> m_pixels;
+    size_t m_size = 0;
+    std::unique_ptr<float[]> m_pixels;
 };
 
 }  // namespace mip
