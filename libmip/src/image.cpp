@@ -5,41 +5,10 @@
 #include "mip/error.h"
 
 #include <algorithm>
-#include <cstdlib>
-#include <sys/mman.h>
 #include <limits>
 #include <new>
 
 namespace mip {
-
-namespace {
-
-// Large images get 2 MiB-aligned memory marked for transparent huge pages: a
-// fresh level or scratch image is first touched by the resampler's threads,
-// and with 4 KiB pages those page faults (serialised in the kernel) cost about
-// as much as the filtering of a box level.
-constexpr size_t huge_page = size_t(2) << 20;
-
-float* allocate_floats(size_t count)
-{
-    const size_t bytes = count * sizeof(float);
-    if (bytes < 2 * huge_page) {
-        void* p = std::malloc(bytes ? bytes : 1);
-        if (!p)
-            throw std::bad_alloc();
-        return static_cast<float*>(p);
-    }
-    const size_t rounded = (bytes + huge_page - 1) / huge_page * huge_page;
-    void* p = std::aligned_alloc(huge_page, rounded);
-    if (!p)
-        throw std::bad_alloc();
-    madvise(p, rounded, MADV_HUGEPAGE);  // advice only: ignored where unsupported
-    return static_cast<float*>(p);
-}
-
-}  // namespace
-
-void Image::Free::operator()(float* p) const { std::free(p); }
 
 Image::Image(int64_t width, int64_t height, int channels) : Image(width, height, channels, NoFill{})
 {
@@ -82,7 +51,7 @@ Image::Image(int64_t width, int64_t height, int channels, NoFill)
                     " overflows");
     try {
         m_size = size_t(width * height * channels);
-        m_pixels.reset(allocate_floats(m_size));
+        m_pixels.reset(new float[m_size]);
     } catch (const std::bad_alloc&) {
         throw Error("out of memory for a " + std::to_string(width) + "x" + std::to_string(height) +
                     "x" + std::to_string(channels) + " float image");

@@ -87,11 +87,8 @@ private:
     int64_t m_width = 0;
     int64_t m_height = 0;
     int m_channels = 0;
-    struct Free {
-        void operator()(float* p) const;
-    };
     size_t m_size = 0;
-    std::unique_ptr<float[], Free> m_pixels;
+    std::unique_ptr<float[]> m_pixels;
 };
 
 }  // namespace mip
