@@ -99,6 +99,9 @@ before=$(stat -c %Y.%N "$dir/u.tx" 2>/dev/null; md5sum <"$dir/u.tx")
 check depfile 0 '' -- "$good" -o "$dir/d.tx" --depfile "$dir/d.d"
 [ "$(cat "$dir/d.d")" = "$dir/d.tx: $good" ] && ok || bad "depfile: $(cat "$dir/d.d")"
 
+check depfile-ocio 0 '' -- "$good" -o "$dir/g.tx" --colorconfig "$data/ocio/config.ocio" --colorspace gamma22 --depfile "$dir/g.d"
+[ "$(cat "$dir/g.d")" = "$dir/g.tx: $good $data/ocio/config.ocio" ] && ok || bad "depfile with OCIO config: $(cat "$dir/g.d")"
+
 # Batch into a directory: a bad input fails the run, the others are written.
 mkdir -p "$dir/out"
 cp "$good" "$dir/b1.png"; cp "$data/cutout_301x203.png" "$dir/b2.png"
