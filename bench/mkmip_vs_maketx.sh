@@ -28,7 +28,7 @@ cat "$work/photo5k.png" "$work/photo4k.tif" >/dev/null
 printf '%-26s %10s %10s %8s %12s %12s\n' job mkmip_s maketx_s ratio mkmip_MB maketx_MB
 json='{"runs": '$runs', "jobs": ['
 first=1
-for input in photo5k.png photo4k.tif; do
+for input in $( [ "$runs" -gt 0 ] && echo photo5k.png photo4k.tif); do
   for filter in box lanczos3; do
     : >"$work/m.txt"; : >"$work/x.txt"
     for ((i = 0; i < runs; i++)); do
@@ -44,6 +44,30 @@ for input in photo5k.png photo4k.tif; do
     json+='{"input": "'$input'", "filter": "'$filter'", "mkmip_s": '$mt', "maketx_s": '$xt', "ratio": '$r', "mkmip_peak_kb": '$mm', "maketx_peak_kb": '$xm'}'
   done
 done
+# A game build's many small textures: 200 crops of 256x256 converted as one mkmip
+# batch (one process, jobs over the cores) against maketx run once per file.
+# BATCH_RUNS (default 3; 0 skips).
+batch_runs=${BATCH_RUNS:-3}
+if [ "$batch_runs" -gt 0 ]; then
+  small=$work/small
+  if [ ! -f "$small/t199.png" ]; then
+    mkdir -p "$small"
+    for i in $(seq 0 199); do
+      oiiotool "$work/photo5k.png" --cut 256x256+$(( (i % 20) * 250 ))+$(( (i / 20) * 260 )) -o "$small/t$i.png"
+    done
+  fi
+  : >"$work/sm.txt"; : >"$work/sx.txt"
+  for ((i = 0; i < batch_runs; i++)); do
+    rm -rf "$work/small_m" "$work/small_x"; mkdir -p "$work/small_m" "$work/small_x"
+    run_timed "$work/small_m/none" "$mkmip" "$small"/t*.png -o "$work/small_m/" --filter box -d uint8 --tile 64 64 --compression zip >>"$work/sm.txt"
+    run_timed "$work/small_x/none" bash -c 'for f in "$1"/t*.png; do maketx "$f" -o "$2/$(basename "$f" .png).tx" --filter box -d uint8 --tile 64 64 --compression zip >/dev/null || exit 1; done' _ "$small" "$work/small_x" >>"$work/sx.txt"
+  done
+  mt=$(cut -d' ' -f1 "$work/sm.txt" | median); xt=$(cut -d' ' -f1 "$work/sx.txt" | median)
+  mm=$(cut -d' ' -f2 "$work/sm.txt" | median); xm=$(cut -d' ' -f2 "$work/sx.txt" | median)
+  printf '%-26s %10.2f %10.2f %8s %12.0f %12.0f\n' "200 x 256^2 batch" "$mt" "$xt" "$(ratio "$mt" "$xt")" "$(awk -v k="$mm" 'BEGIN{print k/1024}')" "$(awk -v k="$xm" 'BEGIN{print k/1024}')"
+  json+=', {"input": "200 small textures", "filter": "box", "mkmip_s": '$mt', "maketx_s": '$xt', "ratio": '$(ratio "$mt" "$xt")', "mkmip_peak_kb": '$mm', "maketx_peak_kb": '$xm'}'
+fi
+
 # Large input: a generated 16384x16384 RGBA half OpenEXR to a MIP-mapped EXR, box,
 # peak memory of both (mkmip streams level 0; its float copy alone would be 4 GiB).
 # BIG_RUNS (default 1; 0 skips) runs each, about a minute apiece.

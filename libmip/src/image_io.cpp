@@ -173,7 +173,16 @@ LoadedImage read_file(const std::string& path, const ReadOptions& options)
     // Keep straight alpha straight: the PNG and TGA readers would otherwise
     // premultiply in encoded values; mkmip premultiplies in linear light.
     hints.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(path, &hints);
+    // Opening (reading the header) is serialised: OIIO 2.4's decode_icc_profile,
+    // which its PNG reader calls, double-frees when two threads open files with
+    // ICC profiles at once (found by AddressSanitizer in batch mode). Pixel
+    // reading, the expensive part, still runs concurrently.
+    std::unique_ptr<OIIO::ImageInput> in;
+    {
+        static std::mutex open_mutex;
+        std::lock_guard lock(open_mutex);
+        in = OIIO::ImageInput::open(path, &hints);
+    }
     if (!in)
         throw Error(path + ": cannot read as an image: " + first_line(OIIO::geterror()));
     in->threads(resolve_threads(threads));
