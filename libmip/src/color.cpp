@@ -478,7 +478,11 @@ void ColorConfig::encode(ConstImageView linear, int alpha_channel, const ColorSp
     }
 }
 
-void premultiply(ImageView image, int alpha_channel, int threads)
+namespace {
+
+// f(pixel, colour channels, alpha) over every pixel, rows split over threads.
+template <class F>
+void for_each_alpha_pixel(ImageView image, int alpha_channel, int threads, F f)
 {
     if (alpha_channel < 0 || alpha_channel >= image.channels)
         return;
@@ -487,26 +491,26 @@ void premultiply(ImageView image, int alpha_channel, int threads)
         for (int64_t y = y0; y < y1; ++y) {
             float* p = image.row(y);
             for (int64_t x = 0; x < image.width; ++x, p += image.pixel_stride)
-                for (int c : cc)
-                    p[c] *= p[alpha_channel];
+                f(p, cc, p[alpha_channel]);
         }
+    });
+}
+
+}  // namespace
+
+void premultiply(ImageView image, int alpha_channel, int threads)
+{
+    for_each_alpha_pixel(image, alpha_channel, threads, [](float* p, const std::vector<int>& cc, float a) {
+        for (int c : cc)
+            p[c] *= a;
     });
 }
 
 void unpremultiply(ImageView image, int alpha_channel, int threads)
 {
-    if (alpha_channel < 0 || alpha_channel >= image.channels)
-        return;
-    const std::vector<int> cc = color_channels(image.channels, alpha_channel);
-    parallel_for(image.height, threads, [&](int64_t y0, int64_t y1) {
-        for (int64_t y = y0; y < y1; ++y) {
-            float* p = image.row(y);
-            for (int64_t x = 0; x < image.width; ++x, p += image.pixel_stride) {
-                const float a = p[alpha_channel];
-                for (int c : cc)
-                    p[c] = a > 0.0f ? p[c] / a : 0.0f;
-            }
-        }
+    for_each_alpha_pixel(image, alpha_channel, threads, [](float* p, const std::vector<int>& cc, float a) {
+        for (int c : cc)
+            p[c] = a > 0.0f ? p[c] / a : 0.0f;
     });
 }
 

@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "mip/image_io.h"
 
+#include "internal/oiio_type.h"
 #include "internal/temp_file.h"
 #include "mip/error.h"
 #include "mip/parallel.h"
@@ -199,9 +200,7 @@ LoadedImage read_file(const std::string& path, const ReadOptions& options)
     try {
         if (keep) {
             // The file's own type: OIIO converts between integer widths through float.
-            const OIIO::TypeDesc type = out.stored_type == PixelType::UInt8    ? OIIO::TypeDesc::UINT8
-                                        : out.stored_type == PixelType::UInt16 ? OIIO::TypeDesc::UINT16
-                                                                               : OIIO::TypeDesc::HALF;
+            const OIIO::TypeDesc type = detail::oiio_type(out.stored_type);
             out.stored.resize(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels) *
                               info(out.stored_type).bytes);
             ok = in->read_image(0, 0, 0, spec.nchannels, type, out.stored.data());
@@ -322,15 +321,7 @@ void write_image(const std::string& path, ConstImageView linear, const ColorConf
         throw Error(shown + ": OpenImageIO cannot write " + std::string(f->name));
     }
     const int channels = linear.channels;
-    OIIO::ImageSpec spec(int(linear.width), int(linear.height), channels, [&] {
-        switch (options.data_type) {
-        case PixelType::UInt8: return OIIO::TypeDesc::UINT8;
-        case PixelType::UInt16: return OIIO::TypeDesc::UINT16;
-        case PixelType::Half: return OIIO::TypeDesc::HALF;
-        case PixelType::Float: return OIIO::TypeDesc::FLOAT;
-        }
-        MIP_UNREACHABLE("unhandled PixelType");
-    }());
+    OIIO::ImageSpec spec(int(linear.width), int(linear.height), channels, detail::oiio_type(options.data_type));
     if (options.channel_names.size() == size_t(channels))
         spec.channelnames = options.channel_names;
     spec.alpha_channel = options.alpha_channel;

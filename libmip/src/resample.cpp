@@ -67,31 +67,37 @@ HorizontalFn pick_horizontal(int channels)
 
 // Vertical pass over output rows [y0, y1): each output row is a weighted sum of
 // whole input rows, a loop the compiler vectorises.
-void vertical_rows(ConstImageView src, ImageView dst, const AxisWeights& wy, int64_t y0, int64_t y1)
+// Output row `row` (of dst) from plan row y: the weighted sum of the input rows
+// row_of(index) gives. Both the in-memory pass and the streamed one use this,
+// so their arithmetic is the same by construction.
+template <class RowOf>
+void vertical_row(RowOf row_of, float* out, int64_t n, const AxisWeights& wy, int64_t y)
 {
-    const int64_t n = dst.width * dst.channels;
     const int32_t* index = wy.indices();
     const float* weight = wy.weights();
-    for (int64_t y = y0; y < y1; ++y) {
-        float* out = dst.row(y);
-        const int64_t b = wy.begin(y), e = wy.end(y);
-        if (b == e) {
-            std::fill(out, out + n, 0.0f);
-            continue;
-        }
-        {
-            const float* in = src.row(index[b]);
-            const float w = weight[b];
-            for (int64_t i = 0; i < n; ++i)
-                out[i] = w * in[i];
-        }
-        for (int64_t k = b + 1; k < e; ++k) {
-            const float* in = src.row(index[k]);
-            const float w = weight[k];
-            for (int64_t i = 0; i < n; ++i)
-                out[i] += w * in[i];
-        }
+    const int64_t b = wy.begin(y), e = wy.end(y);
+    if (b == e) {
+        std::fill(out, out + n, 0.0f);
+        return;
     }
+    {
+        const float* in = row_of(index[b]);
+        const float w = weight[b];
+        for (int64_t i = 0; i < n; ++i)
+            out[i] = w * in[i];
+    }
+    for (int64_t k = b + 1; k < e; ++k) {
+        const float* in = row_of(index[k]);
+        const float w = weight[k];
+        for (int64_t i = 0; i < n; ++i)
+            out[i] += w * in[i];
+    }
+}
+
+void vertical_rows(ConstImageView src, ImageView dst, const AxisWeights& wy, int64_t y0, int64_t y1)
+{
+    for (int64_t y = y0; y < y1; ++y)
+        vertical_row([&](int32_t j) { return src.row(j); }, dst.row(y), dst.width * dst.channels, wy, y);
 }
 
 }  // namespace
@@ -195,29 +201,10 @@ void resample_rows(int64_t src_width, int64_t src_height, int channels, const Ro
         // Vertical pass from the compact rows, output row by output row.
         Image tmp_image = Image::uninitialized(src_width, out.height, channels);
         ImageView tmp = wx.is_identity() ? out : tmp_image.view();
-        const int64_t n = src_width * channels;
         parallel_for(out.height, threads, [&](int64_t a, int64_t b) {
-            for (int64_t r = a; r < b; ++r) {
-                const int64_t y = y0 + r;
-                float* o = tmp.row(r);
-                const int64_t kb = wy.begin(y), ke = wy.end(y);
-                if (kb == ke) {
-                    std::fill(o, o + n, 0.0f);
-                    continue;
-                }
-                {
-                    const float* in = rows.row(compact(wy.indices()[kb]));
-                    const float w = wy.weights()[kb];
-                    for (int64_t i = 0; i < n; ++i)
-                        o[i] = w * in[i];
-                }
-                for (int64_t k = kb + 1; k < ke; ++k) {
-                    const float* in = rows.row(compact(wy.indices()[k]));
-                    const float w = wy.weights()[k];
-                    for (int64_t i = 0; i < n; ++i)
-                        o[i] += w * in[i];
-                }
-            }
+            for (int64_t r = a; r < b; ++r)
+                vertical_row([&](int32_t j) { return static_cast<const float*>(rows.row(compact(j))); }, tmp.row(r),
+                             src_width * channels, wy, y0 + r);
         });
         if (!wx.is_identity())
             parallel_for(out.height, threads, [&](int64_t a, int64_t b) { horizontal(tmp, out, wx, a, b); });

@@ -68,9 +68,9 @@ ResizeResult resize_file(const ResizeOptions& options)
     const PixelType probe = options.data_type.value_or(PixelType::UInt8);
     if (options.output == "-" && options.format.empty())
         throw UsageError("-o -: give the format of standard output with --format (" + output_format_names() + ")");
-    if (options.data_type && storable_image_type(options.output, options.format, probe) != probe)
+    // Throws for an unknown format, and says what an asked-for type would become.
+    if (storable_image_type(options.output, options.format, probe) != probe && options.data_type)
         throw UsageError(options.output + ": cannot store " + std::string(to_string(probe)) + " in that format");
-    storable_image_type(options.output, options.format, probe);  // unknown format -> UsageError
     if (!options.compression.empty()) {
         // The tiled-texture formats' compressions apply to plain files as well.
         const std::string name = options.format.empty() ? options.output : "x." + options.format;

@@ -3,6 +3,8 @@
 #include "mip/texture_writer.h"
 
 #include "internal/enum_table.h"
+#include "internal/oiio_type.h"
+#include "internal/tile_copy.h"
 #include "internal/temp_file.h"
 #include "internal/tiff_writer.h"
 #include "mip/error.h"
@@ -42,16 +44,6 @@ bool word_in(std::string_view list, std::string_view word)
     return false;
 }
 
-OIIO::TypeDesc oiio_type(PixelType t)
-{
-    switch (t) {
-    case PixelType::UInt8: return OIIO::TypeDesc::UINT8;
-    case PixelType::UInt16: return OIIO::TypeDesc::UINT16;
-    case PixelType::Half: return OIIO::TypeDesc::HALF;
-    case PixelType::Float: return OIIO::TypeDesc::FLOAT;
-    }
-    MIP_UNREACHABLE("unhandled PixelType");
-}
 
 std::vector<std::string> default_channel_names(int channels, int alpha_channel)
 {
@@ -78,7 +70,7 @@ bool write_band_tiles(OIIO::ImageOutput& out, const unsigned char* pixels, int64
                       size_t pixel_bytes, const TextureWriteOptions& options, std::vector<unsigned char>& edge)
 {
     const int64_t tw = options.tile_width, th = options.tile_height;
-    const OIIO::TypeDesc type = oiio_type(options.data_type);
+    const OIIO::TypeDesc type = detail::oiio_type(options.data_type);
     const OIIO::stride_t xstride = OIIO::stride_t(pixel_bytes);
     const OIIO::stride_t ystride = OIIO::stride_t(size_t(width) * pixel_bytes);
     edge.resize(size_t(tw * th) * pixel_bytes);
@@ -89,10 +81,7 @@ bool write_band_tiles(OIIO::ImageOutput& out, const unsigned char* pixels, int64
         if (w == tw && rows == th) {
             ok = out.write_tile(int(x0), int(y0), 0, type, first, xstride, ystride);
         } else {
-            std::fill(edge.begin(), edge.end(), 0);
-            for (int64_t y = 0; y < rows; ++y)
-                std::copy_n(first + size_t(y) * size_t(ystride), size_t(w) * pixel_bytes,
-                            edge.data() + size_t(y * tw) * pixel_bytes);
+            detail::copy_padded_tile(pixels, width, rows, x0, tw, th, pixel_bytes, edge.data());
             ok = out.write_tile(int(x0), int(y0), 0, type, edge.data(), xstride, OIIO::stride_t(size_t(tw) * pixel_bytes));
         }
         if (!ok)
@@ -315,7 +304,7 @@ struct TextureFile::Impl {
 
     OIIO::ImageSpec spec_for(int64_t width, int64_t height) const
     {
-        OIIO::ImageSpec spec(int(width), int(height), channels, oiio_type(options.data_type));
+        OIIO::ImageSpec spec(int(width), int(height), channels, detail::oiio_type(options.data_type));
         spec.tile_width = options.tile_width;
         spec.tile_height = options.tile_height;
         spec.tile_depth = 1;

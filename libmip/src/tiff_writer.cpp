@@ -2,6 +2,8 @@
 // Copyright the mipkit authors
 #include "internal/tiff_writer.h"
 
+#include "internal/tile_copy.h"
+
 #include "mip/error.h"
 #include "mip/parallel.h"
 
@@ -139,13 +141,7 @@ void TiffTextureWriter::write_band(const unsigned char* pixels, int64_t y0, int6
         std::vector<unsigned char> tile(tile_bytes);
         for (int64_t k = k0; k < k1; ++k)
             for (int64_t t = tiles * k / threads; t < tiles * (k + 1) / threads; ++t) {
-                // The tile, zero-padded past the level's edges.
-                std::fill(tile.begin(), tile.end(), 0);
-                const int64_t x0 = t * tw, w = std::min(tw, m->width - x0);
-                for (int64_t y = 0; y < rows; ++y)
-                    std::memcpy(tile.data() + size_t(y * tw) * m->pixel_bytes,
-                                pixels + (size_t(y) * size_t(m->width) + size_t(x0)) * m->pixel_bytes,
-                                size_t(w) * m->pixel_bytes);
+                copy_padded_tile(pixels, m->width, rows, t * tw, tw, th, m->pixel_bytes, tile.data());
                 std::vector<unsigned char>& dst = out[size_t(t)];
                 if (!o.compress) {
                     dst = tile;
