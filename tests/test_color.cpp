@@ -93,6 +93,26 @@ TEST(Color, BuiltInConfigResolvesNames)
     EXPECT_FALSE(colors.from_tag("GammaCorrected9.9"));
 }
 
+TEST(Color, IntegerSourcesDecodeThroughTheExactTable)
+{
+    // Float values that came from 8-bit codes decode to the exact sRGB value of
+    // the code, both through to_linear (integer source) and decode_codes.
+    const ColorConfig colors;
+    Image img(256, 1, 1);
+    std::vector<unsigned char> codes(256);
+    for (int k = 0; k < 256; ++k) {
+        img.at(k, 0, 0) = float(k) / 255.0f;
+        codes[size_t(k)] = (unsigned char)k;
+    }
+    Image decoded(256, 1, 1);
+    colors.to_linear(img.view(), -1, colors.resolve("srgb"), PixelType::UInt8, 1);
+    colors.decode_codes(codes.data(), 8, decoded.view(), -1, colors.resolve("srgb"), 1);
+    for (int k = 0; k < 256; ++k) {
+        EXPECT_FLOAT_EQ(img.at(k, 0, 0), float(ref::srgb_decode(k / 255.0))) << k;
+        EXPECT_EQ(decoded.at(k, 0, 0), img.at(k, 0, 0)) << k;
+    }
+}
+
 TEST(Color, OcioSrgbAgreesWithTheExactCurve)
 {
     const ColorConfig colors;

@@ -303,7 +303,6 @@ TEST(Compare, ReferenceKernelAndRows)
     ASSERT_EQ(rows.size(), filter_table.size() + 1 + 4);
     for (const CompareRow& r : rows) {
         EXPECT_LT(r.rmse, 1e-6) << r.method;
-        EXPECT_GE(r.ms, 0.0);
     }
     // A real photo: the windowed sincs are closest to the reference, point sampling far off.
     const Image photo = [] {

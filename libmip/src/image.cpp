@@ -55,9 +55,6 @@ Image::Image(int64_t width, int64_t height, int channels, NoFill)
     } catch (const std::bad_alloc&) {
         throw Error("out of memory for a " + std::to_string(width) + "x" + std::to_string(height) +
                     "x" + std::to_string(channels) + " float image");
-    } catch (const std::length_error&) {
-        throw Error("image size " + std::to_string(width) + "x" + std::to_string(height) +
-                    " overflows");
     }
 }
 

@@ -127,7 +127,9 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
             ImageView view = band.view();
             view.height = std::min(band_rows, h - y0);
             raw.decode(y0, view, options.threads);
-            const NonFiniteScan s = scan_nonfinite(view, options.threads);
+            // Integer files cannot hold non-finite values (as in the in-memory path).
+            const NonFiniteScan s = info(file.stored_type).is_integer ? NonFiniteScan{}
+                                                                      : scan_nonfinite(view, options.threads);
             if (s.count && !found.count) {
                 found.first_x = s.first_x;
                 found.first_y = s.first_y + y0;
