@@ -32,6 +32,13 @@ add_library(mip
   src/normal_map.cpp
   src/detect.cpp
   src/sampler.cpp
+  src/tile_cache.cpp
+  src/checker.cpp
+  src/plane_view.cpp
+  src/line_coverage.cpp
+  src/strip.cpp
+  src/text_file.cpp
+  src/strip_report.cpp
   src/tiff_writer.cpp
   src/resize.cpp
   src/compare.cpp

@@ -13,7 +13,8 @@ add_executable(mip_tests
   test_json.cpp
   test_resize.cpp
   test_pipeline.cpp
-  test_sampler.cpp)
+  test_sampler.cpp
+  test_strip.cpp)
 target_compile_definitions(mip_tests PRIVATE
   MIP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   MIP_TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
@@ -23,7 +24,7 @@ gtest_discover_tests(mip_tests DISCOVERY_TIMEOUT 60)
 
 if(MIP_BUILD_TOOLS)
   # The command lines, as a user runs them.
-  set(MIP_TOOLS mkmip mipmem resample)
+  set(MIP_TOOLS mkmip mipmem resample texstrip)
   foreach(tool IN LISTS MIP_TOOLS)
     add_test(NAME ${tool}_help COMMAND ${tool} --help)
     set_tests_properties(${tool}_help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: ${tool} ")
@@ -38,6 +39,8 @@ if(MIP_BUILD_TOOLS)
   add_test(NAME mipmem_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mipmem_cli_test.sh $<TARGET_FILE:mipmem>
            $<TARGET_FILE:mkmip> ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/man
            ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/mipmem_cli)
+  add_test(NAME texstrip_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/texstrip_cli_test.sh $<TARGET_FILE:texstrip>
+           $<TARGET_FILE:mkmip> $<TARGET_FILE:mipmem> ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/texstrip_cli)
   add_test(NAME resample_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resample_cli_test.sh $<TARGET_FILE:resample>
            ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/resample_cli)
 endif()

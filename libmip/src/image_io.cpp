@@ -37,19 +37,6 @@ std::string first_line(std::string text)
     return text.empty() ? "unknown error" : text;
 }
 
-PixelType nearest_pixel_type(OIIO::TypeDesc t)
-{
-    // OIIO's BASETYPE has many members mipkit does not store; wider integers and
-    // doubles become float.
-    if (t.basetype == OIIO::TypeDesc::UINT8 || t.basetype == OIIO::TypeDesc::INT8)
-        return PixelType::UInt8;
-    if (t.basetype == OIIO::TypeDesc::UINT16 || t.basetype == OIIO::TypeDesc::INT16)
-        return PixelType::UInt16;
-    if (t.basetype == OIIO::TypeDesc::HALF)
-        return PixelType::Half;
-    return PixelType::Float;
-}
-
 // Reasons OIIO would report vaguely, said plainly.
 void check_readable(const std::string& path)
 {
@@ -194,7 +181,7 @@ LoadedImage read_file(const std::string& path, const ReadOptions& options)
         throw Error(path + ": volume images are not supported");
 
     LoadedImage out;
-    out.stored_type = nearest_pixel_type(spec.format);
+    out.stored_type = detail::nearest_pixel_type(spec.format);
     const bool keep = options.keep_stored && out.stored_type != PixelType::Float;
     bool ok = false;
     try {

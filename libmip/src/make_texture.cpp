@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
 #include "mip/make_texture.h"
+#include "mip/text_file.h"
 
 #include "internal/temp_file.h"
 #include "mip/alpha_coverage.h"
@@ -418,16 +419,7 @@ void write_depfile(const std::string& path,
             text += " " + escape(d);
         text += "\n";
     }
-    const std::string temp = detail::sibling_temp_path(path);
-    {
-        std::ofstream out(temp, std::ios::binary);
-        out << text;
-        if (!out) {
-            detail::remove_quietly(temp);
-            throw Error(path + ": cannot write the dependency file");
-        }
-    }
-    detail::commit_temp(temp, path);
+    write_text_file(path, text, "dependency file");
 }
 
 }  // namespace mip

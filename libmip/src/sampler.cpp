@@ -4,6 +4,7 @@
 
 #include "internal/enum_table.h"
 #include "mip/error.h"
+#include "mip/tile_cache.h"
 
 #include <algorithm>
 #include <cmath>
@@ -51,8 +52,9 @@ namespace {
 
 constexpr int max_channels = 16;
 
+template <class Source>
 struct Sampler {
-    const MipLevels& src;
+    const Source& src;
     const SamplerOptions& opt;
     int channels;
     uint64_t fetches = 0;
@@ -269,12 +271,11 @@ struct Sampler {
     }
 };
 
-}  // namespace
-
-void sample(const MipLevels& source, SampleMethod method, const SamplerOptions& options, const Footprint& fp,
-            float* out, uint64_t* fetches)
+template <class Source>
+void sample_any(const Source& source, SampleMethod method, const SamplerOptions& options, const Footprint& fp,
+                float* out, uint64_t* fetches)
 {
-    Sampler s{source, options, std::min(source.channels(), max_channels)};
+    Sampler<Source> s{source, options, std::min(source.channels(), max_channels)};
     double acc[max_channels] = {};
     switch (method) {
     case SampleMethod::Point: s.nearest(0, fp.s, fp.t, acc); break;
@@ -305,6 +306,20 @@ void sample(const MipLevels& source, SampleMethod method, const SamplerOptions& 
         out[c] = c < max_channels && std::isfinite(acc[c]) ? float(acc[c]) : 0.0f;
     if (fetches)
         *fetches += s.fetches;
+}
+
+}  // namespace
+
+void sample(const MipLevels& source, SampleMethod method, const SamplerOptions& options, const Footprint& fp,
+            float* out, uint64_t* fetches)
+{
+    sample_any(source, method, options, fp, out, fetches);
+}
+
+void sample(const TileCache& source, SampleMethod method, const SamplerOptions& options, const Footprint& fp,
+            float* out, uint64_t* fetches)
+{
+    sample_any(source, method, options, fp, out, fetches);
 }
 
 }  // namespace mip

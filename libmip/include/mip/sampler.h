@@ -15,8 +15,9 @@
 // level, non-finite coordinates the texel at (0, 0). Indices outside a level
 // follow the texture's wrap modes (black reads zero).
 //
-// Texels come from MipLevels (levels in memory), whose interface (levels(),
-// width(l), height(l), channels(), texel(l, x, y)) is all the sampler uses.
+// Texels come from MipLevels (levels in memory) or a TileCache (a file's tiles),
+// whose shared interface (levels(), width(l), height(l), channels(),
+// texel(l, x, y)) is all the sampler uses.
 
 #include "mip/image.h"
 #include "mip/wrap.h"
@@ -29,6 +30,8 @@
 #include <string_view>
 
 namespace mip {
+
+class TileCache;
 
 enum class SampleMethod {
     Point,
@@ -122,6 +125,9 @@ private:
 // Samples `source` for one footprint into out[0..channels). Adds the texels
 // read to *fetches when given.
 void sample(const MipLevels& source, SampleMethod method, const SamplerOptions& options, const Footprint& footprint,
+            float* out, uint64_t* fetches = nullptr);
+// The same over a file's tiles, read as lookups touch them (mip/tile_cache.h).
+void sample(const TileCache& source, SampleMethod method, const SamplerOptions& options, const Footprint& footprint,
             float* out, uint64_t* fetches = nullptr);
 
 }  // namespace mip

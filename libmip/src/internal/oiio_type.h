@@ -22,4 +22,17 @@ inline OIIO::TypeDesc oiio_type(PixelType t)
     MIP_UNREACHABLE("unhandled PixelType");
 }
 
+// The stored type mipkit reads an OIIO type as: wider integers and doubles
+// become float.
+inline PixelType nearest_pixel_type(OIIO::TypeDesc t)
+{
+    if (t.basetype == OIIO::TypeDesc::UINT8 || t.basetype == OIIO::TypeDesc::INT8)
+        return PixelType::UInt8;
+    if (t.basetype == OIIO::TypeDesc::UINT16 || t.basetype == OIIO::TypeDesc::INT16)
+        return PixelType::UInt16;
+    if (t.basetype == OIIO::TypeDesc::HALF)
+        return PixelType::Half;
+    return PixelType::Float;
+}
+
 }  // namespace mip::detail

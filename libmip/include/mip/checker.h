@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// The exact box-filtered value of a checkerboard over a trapezoid: texstrip's
+// reference for the ground plane.
+//
+// The checkerboard has unit checks in (U, V); the check containing (U, V) is
+// `even` when floor(U) + floor(V) is even, `odd` otherwise. Write it as
+//   c(U, V) = (even + odd)/2 + (even - odd)/2 * sq(U) sq(V),
+// sq(x) = +1 where floor(x) is even and -1 where it is odd. The integral of
+// sq(U) from U0 to U1 is T(U1) - T(U0), T the triangle wave of period 2 (the
+// integral of sq from 0), so over a trapezoid whose sides are lines
+// U = a + b V, the double integral becomes a single integral over V of
+// sq(V) (T(U_right(V)) - T(U_left(V))). On each unit interval of V, sq(V) is
+// constant and T(a + b V) is piecewise linear with kinks where a + b V is an
+// integer; splitting there, the trapezoid rule is exact. So the result is exact
+// up to rounding, at a cost of a few steps per unit of V the trapezoid spans.
+
+#include <cstdint>
+
+namespace mip {
+
+// { (U, V) : v0 <= V <= v1, left_a + left_b V <= U <= right_a + right_b V }.
+struct CheckerTrapezoid {
+    double v0 = 0, v1 = 0;
+    double left_a = 0, left_b = 0;
+    double right_a = 0, right_b = 0;
+};
+
+struct CheckerMean {
+    double mean = 0;
+    // The trapezoid spanned more than max_depth checks in V: the part beyond was
+    // taken at the checkerboard's mean, (even + odd) / 2.
+    bool capped = false;
+};
+
+// The integral of sq(U) sq(V) over the trapezoid (exact up to rounding).
+double checker_sq_integral(const CheckerTrapezoid& region, double max_depth = 1 << 22);
+
+// The mean of the checkerboard over the trapezoid, which must have positive area.
+CheckerMean checker_mean(const CheckerTrapezoid& region, double even, double odd, double max_depth = 1 << 22);
+
+// The triangle wave T(x) = integral of sq from 0 to x: 0 at even integers, 1 at odd.
+double checker_triangle(double x);
+
+}  // namespace mip

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Copyright the mipkit authors
+#
+# texstrip's command line: both scenes, the outputs and their sizes, the
+# done-when orderings, determinism across thread counts, a texture file through
+# the tile cache and mipmem --touched, and the errors.
+# Usage: texstrip_cli_test.sh TEXSTRIP MKMIP MIPMEM DATA_DIR SCRATCH_DIR
+set -u
+tool=$1 mkmip=$2 mipmem=$3 data=$4 dir=$5
+. "$(dirname "$0")/cli_lib.sh"
+rm -rf "$dir" && mkdir -p "$dir"
+size_of() { python3 - "$1" <<'PY'
+import struct, sys
+b = open(sys.argv[1], 'rb').read(24)
+print('%dx%d' % struct.unpack('>II', b[16:24]))
+PY
+}
+# json_get FILE EXPR: a Python expression over the parsed report d.
+json_get() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"; }
+
+# The checkerboard: bands stacked with labels, the table, JSON and plot.
+check checker 0 '' -- -o "$dir/c.png" --size 256x48 --methods point,trilinear,aniso2,aniso16 \
+  --json "$dir/c.json" --plot "$dir/c.svg" --threads 1
+[ "$(size_of "$dir/c.png")" = "$((176+256))x$((5*48))" ] && ok || bad "strip size $(size_of "$dir/c.png")"
+stdout_has table '^aniso16 +[0-9.e+-]+ '
+stdout_has table-reference 'reference exact'
+[ "$(json_get "$dir/c.json" "d['reference'], [m['name'] for m in d['methods']]")" = \
+  "exact ['point', 'trilinear', 'aniso2', 'aniso16']" ] && ok || bad "json methods"
+[ "$(json_get "$dir/c.json" "d['tiles_read'], 'tile_cache' in d")" = "None False" ] && ok || bad "checker has no tiles"
+# Done when: error falls point > trilinear > aniso16 and aniso2 > aniso16.
+[ "$(json_get "$dir/c.json" "(lambda e: e['point'] > e['trilinear'] > e['aniso16'] and e['aniso2'] > e['aniso16'])({m['name']: m['rmse'] for m in d['methods']})")" = True ] \
+  && ok || bad "checker error ordering"
+grep -q '<polyline' "$dir/c.svg" && grep -q '>aniso16</text>' "$dir/c.svg" && ok || bad "plot"
+# Same bands for any thread count (times differ, pixels do not).
+check checker-2 0 '' -- -o "$dir/c2.png" --size 256x48 --methods point,trilinear,aniso2,aniso16 --threads 2 -q
+cmp -s "$dir/c.png" "$dir/c2.png" && ok || bad "threads 1 vs 2 differ"
+[ -s "$dir/out.txt" ] && bad "-q printed the table" || ok
+check bare 0 '' -- -o "$dir/bare.png" --size 200x40 --methods trilinear --no-labels --error-bands -q
+[ "$(size_of "$dir/bare.png")" = "200x120" ] && ok || bad "bare size $(size_of "$dir/bare.png")"
+check json-stdout 0 '' -- --size 100x30 --methods ewa --json -
+python3 -c "import json,sys; json.load(open(sys.argv[1]))" "$dir/out.txt" && ok || bad "--json - is not JSON"
+
+# Lines: supersampling error falls with N, Gupta-Sproull is placed.
+check lines 0 '' -- --scene lines -o "$dir/l.png" --json "$dir/l.json"
+stdout_has lines-gs '^gupta-sproull '
+[ "$(json_get "$dir/l.json" "(lambda e: e['point'] > e['ss4'] > e['ss16'] > e['ss64'])({m['name']: m['rmse'] for m in d['methods']})")" = True ] \
+  && ok || bad "lines error ordering"
+[ "$(json_get "$dir/l.json" "sorted(d['methods'][0]['rmse_thirds'])")" = "['0.5px', '1px', '2px']" ] && ok || bad "lines parts"
+
+# A texture file: fewer tiles than the file holds for trilinear; mipmem reads the report.
+"$mkmip" "$data/photo_512.png" --wrap periodic -o "$dir/photo.tx" -q && ok || bad "mkmip"
+check texture 0 '' -- "$dir/photo.tx" --size 256x48 --methods trilinear,aniso4 --reference-spp 16 \
+  --json "$dir/t.json" -o "$dir/t.png"
+stdout_has texture-tiles '^tiles: [0-9]+ of the file'"'"'s 91 read'
+[ "$(json_get "$dir/t.json" "d['methods'][0]['tiles_read'] < d['tiles_total'] == d['tile_cache']['tiles_in_file'] == 91")" = True ] \
+  && ok || bad "trilinear reads fewer tiles than the file holds"
+"$mipmem" --touched "$dir/t.json" >"$dir/touched.txt" && grep -q 'tiles touched' "$dir/touched.txt" && ok || bad "mipmem --touched"
+check texture-2 0 '' -- "$dir/photo.tx" --size 256x48 --methods trilinear,aniso4 --reference-spp 16 \
+  -o "$dir/t2.png" --threads 1 --cache-mb 1 -q
+cmp -s "$dir/t.png" "$dir/t2.png" && ok || bad "texture: threads or cache bound changed pixels"
+
+# Errors: one line, the right status, no output left behind, nothing clobbered.
+echo keep >"$dir/keep.png"
+check missing-texture 1 'texstrip: .*nope.tx: no such file' -- "$dir/nope.tx" -o "$dir/keep.png"
+[ "$(cat "$dir/keep.png")" = keep ] && ok || bad "existing output clobbered"
+check untiled 1 'photo_512.png: not tiled' -- "$data/photo_512.png" -o "$dir/x.png"
+check bad-method 2 "unknown method 'bicubic'" -- --methods trilinear,bicubic -o "$dir/x.png"
+check lines-method 2 "unknown method 'ewa' for the lines scene" -- --scene lines --methods ewa
+check bad-scene 2 "unknown scene" -- --scene sky
+check horizon 2 'pitch 10: puts the horizon outside the band' -- --pitch 10
+check bad-size 2 "size '12': expected WxH" -- --size 12
+check bad-spp 2 'reference-spp 1000: must be a square' -- "$dir/photo.tx" --reference-spp 1000
+check lines-texture 2 'lines scene takes no texture' -- --scene lines "$dir/photo.tx"
+check bad-format 2 '' -- -o "$dir/x.unknownext"
+[ -e "$dir/x.png" ] && bad "a failed job left x.png" || ok
+ls -a "$dir" | grep -q '\.tmp$' && bad "temporary files left" || ok
+finish

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+//
+// texstrip: minification test strips. Renders a scene once per texture
+// filtering (or line antialiasing) method, beside a reference, and measures
+// each method's error and cost. The work is in libmip (mip/strip.h,
+// mip/strip_report.h); this file is the command line.
+
+#include "mip/color.h"
+#include "mip/error.h"
+#include "mip/image_io.h"
+#include "mip/pixel_type.h"
+#include "mip/sampler.h"
+#include "mip/strip.h"
+#include "mip/strip_report.h"
+#include "mip/text_file.h"
+#include "mip/version.h"
+
+#include "common/cli.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct Options {
+    std::string texture;
+    std::string output;
+    std::string scene = "plane";
+    std::string methods;
+    std::string size = "1024x192";
+    double camera_height = 1.0;
+    double pitch = 3.0;
+    double fov = 60.0;
+    double repeat = 1.0;
+    std::string lod = "max";
+    int reference_spp = 1024;
+    bool error_bands = false;
+    bool no_labels = false;
+    std::string json;
+    std::string plot;
+    int threads = 0;
+    int64_t cache_mb = 256;
+    bool quiet = false;
+};
+
+std::string methods_help()
+{
+    return "Comma-separated methods, one band each, in this order (default: all of the scene's).\n"
+           "  plane: " + mip::strip_method_names(mip::StripScene::Plane) + "\n"
+           "  lines: " + mip::strip_method_names(mip::StripScene::Lines);
+}
+
+void add_options(CLI::App& app, Options& o)
+{
+    app.add_option("texture", o.texture,
+                   "A tiled MIP-mapped texture (made by mkmip) for the plane; without one, a procedural "
+                   "checkerboard with an exact reference");
+    app.add_option("-o,--output", o.output, "The strip image (PNG, TIFF, EXR...); without it, only the measures");
+    app.add_option("--scene", o.scene, "Scene: " + mip::strip_scene_names() + " (default plane)")
+        ->check(mip::cli::table_check(mip::parse_strip_scene, mip::strip_scene_names(), "scene"));
+    app.add_option("--methods", o.methods, methods_help());
+    app.add_option("--size", o.size, "Size of each band, WxH (default 1024x192)");
+    app.add_option("--camera-height", o.camera_height, "Plane: camera height above the plane (default 1)");
+    app.add_option("--pitch", o.pitch, "Plane: camera pitch below the horizontal, degrees (default 3)");
+    app.add_option("--fov", o.fov, "Plane: horizontal field of view, degrees (default 60)");
+    app.add_option("--repeat", o.repeat, "Plane: texture repeats per unit of the plane (default 1)");
+    app.add_option("--lod", o.lod, "Level of detail from the derivatives: max or length (default max)")
+        ->check(mip::cli::table_check(mip::parse_lod_formula, "max, length", "lod formula"));
+    app.add_option("--reference-spp", o.reference_spp,
+                   "Plane with a texture file: samples per pixel of the ssN reference, a square (default 1024)");
+    app.add_flag("--error-bands", o.error_bands, "Add a heat map of |method - reference| under each method's band");
+    app.add_flag("--no-labels", o.no_labels, "Bare bands: no label margin");
+    app.add_option("--json", o.json, "Write the measures as JSON to FILE (- for standard output)");
+    app.add_option("--plot", o.plot, "Write the error-versus-time chart to FILE.svg");
+    app.add_option("--threads", o.threads, "Worker threads, 0 = all cores (default 0)")->check(CLI::NonNegativeNumber);
+    app.add_option("--cache-mb", o.cache_mb, "Tile cache bound, MB of decoded tiles (default 256)")
+        ->check(CLI::PositiveNumber);
+    app.add_flag("-q,--quiet", o.quiet, "Do not print the table");
+}
+
+void parse_size(const std::string& text, int64_t& w, int64_t& h)
+{
+    const size_t x = text.find_first_of("xX");
+    const auto whole = [&](const std::string& part) {
+        if (part.empty() || part.size() > 6 || part.find_first_not_of("0123456789") != std::string::npos ||
+            std::stoll(part) == 0)
+            throw mip::UsageError("--size '" + text + "': expected WxH, positive whole numbers up to 999999");
+        return int64_t(std::stoll(part));
+    };
+    if (x == std::string::npos)
+        throw mip::UsageError("--size '" + text + "': expected WxH");
+    w = whole(text.substr(0, x));
+    h = whole(text.substr(x + 1));
+}
+
+std::vector<std::string> split_methods(const std::string& text)
+{
+    std::vector<std::string> out;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ','))
+        if (!item.empty())
+            out.push_back(item);
+    if (!text.empty() && out.empty())
+        throw mip::UsageError("--methods: no method given");
+    return out;
+}
+
+int run(const Options& o)
+{
+    mip::StripOptions s;
+    s.scene = *mip::parse_strip_scene(o.scene);
+    s.texture = o.texture;
+    parse_size(o.size, s.camera.width, s.camera.rows);
+    s.camera.height = o.camera_height;
+    s.camera.pitch_deg = o.pitch;
+    s.camera.fov_deg = o.fov;
+    s.camera.repeat = o.repeat;
+    s.lod = *mip::parse_lod_formula(o.lod);
+    s.reference_spp = o.reference_spp;
+    s.methods = split_methods(o.methods);
+    s.threads = o.threads;
+    s.cache_bytes = uint64_t(o.cache_mb) << 20;
+    if (s.scene == mip::StripScene::Lines && !o.texture.empty())
+        throw mip::UsageError("the lines scene takes no texture");
+    mip::PixelType out_type = mip::PixelType::UInt8;
+    if (!o.output.empty())
+        out_type = mip::storable_image_type(o.output, "", mip::PixelType::UInt8);  // bad format: usage error now
+
+    const mip::ColorConfig colors;
+    const mip::StripResult result = mip::render_strip(s, colors);
+
+    if (!o.output.empty()) {
+        const mip::Image image = mip::compose_strip(result, {!o.no_labels, o.error_bands});
+        mip::ImageWriteOptions w;
+        w.data_type = out_type;
+        w.colorspace = colors.resolve(mip::info(out_type).is_integer ? "srgb" : "linear");
+        w.threads = o.threads;
+        mip::write_image(o.output, image.view(), colors, w);
+    }
+    const std::string json = mip::strip_json(result, s).dump() + "\n";
+    if (!o.json.empty() && o.json != "-")
+        mip::write_text_file(o.json, json, "JSON report");
+    if (!o.plot.empty())
+        mip::write_text_file(o.plot, mip::strip_plot_svg(result), "plot");
+    if (o.json == "-")
+        std::fputs(json.c_str(), stdout);
+    else if (!o.quiet)
+        std::fputs(mip::strip_table(result).c_str(), stdout);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    CLI::App app("texstrip: minification test strips; every texture filtering method beside a reference, "
+                 "with each one's error and cost.",
+                 "texstrip");
+    app.set_version_flag("--version", "texstrip (mipkit) " MIP_VERSION_STRING);
+    Options options;
+    add_options(app, options);
+    return mip::cli::main(app, argc, argv, [&] { return run(options); });
+}
