@@ -42,6 +42,7 @@ case "${1:-}" in
     mkdir -p out
     "$build/tools/mkmip/mkmip" data/photo_500.png -o out/photo_500.tx --filter lanczos3 -v
     iinfo -v out/photo_500.tx | sed -n '1,4p'
+    "$build/tools/texstrip/texstrip" -o out/strip.png --error-bands --plot out/strip.svg --json out/strip.json
     ;;
   test)
     build

@@ -41,6 +41,11 @@ check bare 0 '' -- -o "$dir/bare.png" --size 200x40 --methods trilinear --no-lab
 check json-stdout 0 '' -- --size 100x30 --methods ewa --json -
 python3 -c "import json,sys; json.load(open(sys.argv[1]))" "$dir/out.txt" && ok || bad "--json - is not JSON"
 
+# Tiny bands: no room for labels, still a strip.
+check tiny 0 '' -- --size 1x1 --pitch 0 -o "$dir/tiny.png" --methods point,ewa -q
+[ "$(size_of "$dir/tiny.png")" = "177x3" ] && ok || bad "tiny size $(size_of "$dir/tiny.png")"
+check lines-small 2 'too small for the lines scene \(at least 80x30\)' -- --scene lines --size 79x30
+
 # Lines: supersampling error falls with N, Gupta-Sproull is placed.
 check lines 0 '' -- --scene lines -o "$dir/l.png" --json "$dir/l.json"
 stdout_has lines-gs '^gupta-sproull '

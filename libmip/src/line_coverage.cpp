@@ -134,9 +134,10 @@ std::vector<LineSegment> lines_scene(int64_t width, int64_t height)
     constexpr double angles[8] = {0.0, 4.0, 11.0, 26.0, 45.0, 63.0, 81.0, 90.0};
     const double cw = double(width) / 8, ch = double(height) / 3;
     const double length = 0.8 * std::min(cw, ch) - 2 * lines_scene_widths[2];
+    // Cells of at least 10 x 10 pixels hold a line of 4 pixels and its margins.
     if (length < 4)
         throw UsageError("--size " + std::to_string(width) + "x" + std::to_string(height) +
-                         ": too small for the lines scene (at least 64x32)");
+                         ": too small for the lines scene (at least 80x30)");
     std::vector<LineSegment> lines;
     for (int row = 0; row < 3; ++row)
         for (int col = 0; col < 8; ++col) {

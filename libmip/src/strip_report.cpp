@@ -74,6 +74,8 @@ void draw_labels(Image& image, const std::vector<Label>& labels, int64_t band_ro
     const int size = int(std::clamp<int64_t>(band_rows / 5, 9, 16));
     const float white[3] = {1.0f, 1.0f, 1.0f};
     const float grey[3] = {0.6f, 0.6f, 0.6f};
+    if (band_rows < size + 4)
+        return;  // no room for a line of text: the margin stays blank
     for (const Label& l : labels) {
         const OIIO::ROI roi(0, int(strip_label_width), int(l.top), int(l.top + band_rows));
         const int y1 = int(l.top) + size + 3;
