@@ -18,12 +18,7 @@ mkmip=$PWD/build/tools/mkmip/mkmip
 work=${BENCH_DIR:-/tmp/mipkit-bench}
 mkdir -p "$work" out
 
-photo=/usr/share/wallpapers/Altai/contents/images/5120x2880.png
-[ -f "$photo" ] || { echo "bench: $photo: missing (plasma-workspace-wallpapers)" >&2; exit 1; }
-cp -f "$photo" "$work/photo5k.png"
-[ -f "$work/photo4k.tif" ] || oiiotool "$photo" --resize 7282x4096 --cut 4096x4096+1593+0 --ch R,G,B -d uint8 -o "$work/photo4k.tif"
-# Warm the page cache.
-cat "$work/photo5k.png" "$work/photo4k.tif" >/dev/null
+bench_inputs
 
 printf '%-26s %10s %10s %8s %12s %12s\n' job mkmip_s maketx_s ratio mkmip_MB maketx_MB
 json='{"runs": '$runs', "jobs": ['
@@ -50,12 +45,6 @@ done
 batch_runs=${BATCH_RUNS:-3}
 if [ "$batch_runs" -gt 0 ]; then
   small=$work/small
-  if [ ! -f "$small/t199.png" ]; then
-    mkdir -p "$small"
-    for i in $(seq 0 199); do
-      oiiotool "$work/photo5k.png" --cut 256x256+$(( (i % 20) * 250 ))+$(( (i / 20) * 260 )) -o "$small/t$i.png"
-    done
-  fi
   : >"$work/sm.txt"; : >"$work/sx.txt"
   for ((i = 0; i < batch_runs; i++)); do
     rm -rf "$work/small_m" "$work/small_x"; mkdir -p "$work/small_m" "$work/small_x"

@@ -154,7 +154,19 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
                                                     premultiplied, file.channel_names, result, file.content.hex());
     TextureFile texture(options.output, colors, write, channels, sums.mean(), options.mipmap);
     const Clock::time_point write_start = Clock::now();
-    texture.write_level(w, h, rows);
+    // 8- or 16-bit codes kept in their own type and encoding, with nothing to
+    // premultiply: decoding them exactly and encoding again gives the same codes
+    // (sRGB and linear tables round-trip every code, tested), so level 0 is
+    // written from them as they are.
+    const bool exact_space = space.kind == TransferKind::SRGB || space.kind == TransferKind::Linear ||
+                             space.kind == TransferKind::Raw;
+    const bool same_codes = !file.stored.empty() && type == file.stored_type &&
+                            (type == PixelType::UInt8 || type == PixelType::UInt16) && exact_space &&
+                            !(premultiplied && !file.alpha_associated);
+    if (same_codes)
+        texture.write_level_encoded(w, h, file.stored.data());
+    else
+        texture.write_level(w, h, rows);
     result.level_sizes.emplace_back(w, h);
     result.seconds_write += seconds_since(write_start);
     report(options, 0.5, "write");

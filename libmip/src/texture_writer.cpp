@@ -241,6 +241,7 @@ struct TextureFile::Impl {
     std::string average;
     std::string stamp;
     int level = 0;
+    std::vector<unsigned char> edge;  // scratch for partial tiles through OIIO
     bool finished = false;
     TextureWriteStats stats;
 
@@ -391,7 +392,7 @@ void TextureFile::write_level(ConstImageView level)
     });
 }
 
-void TextureFile::write_level(int64_t width, int64_t height, const RowSource& source)
+void TextureFile::begin_level(int64_t width, int64_t height)
 {
     MIP_ASSERT(!m->finished);
     if (m->own_tiff && m->level == 0)
@@ -403,13 +404,34 @@ void TextureFile::write_level(int64_t width, int64_t height, const RowSource& so
         if (!m->out->open(m->temp, m->spec_for(width, height), mode))
             m->fail(m->level == 0 ? "cannot create output" : "cannot add MIP level " + std::to_string(m->level));
     }
+}
+
+void TextureFile::write_encoded_band(const unsigned char* encoded, int64_t width, int64_t y0, int64_t rows)
+{
+    const TextureWriteOptions& o = m->options;
+    const size_t pixel_bytes = size_t(m->channels) * info(o.data_type).bytes;
+    if (m->tiff)
+        m->tiff->write_band(encoded, y0, rows);
+    else if (!write_band_tiles(*m->out, encoded, width, y0, rows, pixel_bytes, o, m->edge))
+        m->fail("cannot write MIP level " + std::to_string(m->level));
+}
+
+void TextureFile::end_level()
+{
+    if (m->tiff)
+        m->tiff->end_level();
+    ++m->level;
+}
+
+void TextureFile::write_level(int64_t width, int64_t height, const RowSource& source)
+{
+    begin_level(width, height);
     // A band of tile rows at a time: decoded, clamped (counted), encoded, written.
     const TextureWriteOptions& o = m->options;
     const int64_t th = o.tile_height;
     const size_t pixel_bytes = size_t(m->channels) * info(o.data_type).bytes;
     Image band = Image::uninitialized(width, std::min(th, height), m->channels);
     std::vector<unsigned char> encoded(size_t(width) * size_t(band.height()) * pixel_bytes);
-    std::vector<unsigned char> edge;
     for (int64_t y0 = 0; y0 < height; y0 += th) {
         const int64_t rows = std::min(th, height - y0);
         ImageView view = band.view();
@@ -420,14 +442,19 @@ void TextureFile::write_level(int64_t width, int64_t height, const RowSource& so
         if (o.data_type == PixelType::Half)
             m->stats.clamped += clamp_half_range(view);
         m->colors.encode(view, o.alpha_channel, o.colorspace, o.data_type, encoded.data(), o.threads);
-        if (m->tiff)
-            m->tiff->write_band(encoded.data(), y0, rows);
-        else if (!write_band_tiles(*m->out, encoded.data(), width, y0, rows, pixel_bytes, o, edge))
-            m->fail("cannot write MIP level " + std::to_string(m->level));
+        write_encoded_band(encoded.data(), width, y0, rows);
     }
-    if (m->tiff)
-        m->tiff->end_level();
-    ++m->level;
+    end_level();
+}
+
+void TextureFile::write_level_encoded(int64_t width, int64_t height, const unsigned char* values)
+{
+    begin_level(width, height);
+    const TextureWriteOptions& o = m->options;
+    const size_t row_bytes = size_t(width) * size_t(m->channels) * info(o.data_type).bytes;
+    for (int64_t y0 = 0; y0 < height; y0 += o.tile_height)
+        write_encoded_band(values + size_t(y0) * row_bytes, width, y0, std::min<int64_t>(o.tile_height, height - y0));
+    end_level();
 }
 
 TextureWriteStats TextureFile::finish()

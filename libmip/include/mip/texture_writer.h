@@ -114,9 +114,16 @@ public:
 
     void write_level(ConstImageView level);
     void write_level(int64_t width, int64_t height, const RowSource& rows);
+    // A level already encoded as the file stores it: width x height interleaved
+    // values of options.data_type in options.colorspace, written as they are (no
+    // clamping). For level 0 of an 8- or 16-bit input kept in its own encoding.
+    void write_level_encoded(int64_t width, int64_t height, const unsigned char* values);
     TextureWriteStats finish();
 
 private:
+    void begin_level(int64_t width, int64_t height);
+    void write_encoded_band(const unsigned char* encoded, int64_t width, int64_t y0, int64_t rows);
+    void end_level();
     struct Impl;
     std::unique_ptr<Impl> m;
 };

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Copyright the mipkit authors
+#
+# How close mkmip is to this machine's limit, and how it scales:
+#  - the limit of a job, in parts: the start-up of an empty program linked like
+#    mkmip (bench/limits: libmip, OpenImageIO, OpenColorIO, libtiff, libdeflate),
+#    decoding the input alone, and compressing and writing the output's tiles
+#    alone (mkmip's own TIFF writer on the finished levels); mkmip's whole run
+#    against their sum;
+#  - mkmip box on 1024^2, 2048^2, 4096^2 and 8192^2 inputs (time per pixel should
+#    stay flat), and 1 against 2 threads on the 4096^2 job.
+# Medians of RUNS runs (default 5); JSON in out/bench-limits.json.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+runs=${RUNS:-5}
+. bench/lib.sh
+bench_install openimageio-tools time plasma-workspace-wallpapers
+./dev.sh build >/dev/null
+mkmip=$PWD/build/tools/mkmip/mkmip
+limits=$PWD/build/bench/limits/mip_limits
+work=${BENCH_DIR:-/tmp/mipkit-bench}
+mkdir -p "$work" out
+bench_inputs
+
+# in_process_median N COMMAND...: the median of what COMMAND prints (seconds).
+in_process_median() {
+  local n=$1 i; shift
+  for ((i = 0; i < n; i++)); do "$@"; done | median
+}
+
+startup=$(timed_median "$runs" "$limits" empty)
+printf 'start-up of an empty program linked like mkmip: %.3f s\n\n' "$startup"
+printf '%-22s %8s %8s %8s %8s %8s %8s\n' job mkmip startup decode compress limit ratio
+json='{"runs": '$runs', "startup_s": '$startup', "jobs": ['
+first=1
+for job in "photo5k.png box" "photo5k.png lanczos3" "photo4k.tif box" "photo4k.tif lanczos3"; do
+  set -- $job
+  input=$work/$1 filter=$2
+  total=$(timed_median "$runs" "$mkmip" "$input" -o "$work/l.tx" --filter "$filter" -d uint8 --tile 64 64 --compression zip)
+  decode=$(in_process_median "$runs" "$limits" decode "$input")
+  compress=$(in_process_median "$runs" "$limits" compress "$work/l.tx")
+  limit=$(awk -v a="$startup" -v b="$decode" -v c="$compress" 'BEGIN{printf "%.4f", a + b + c}')
+  r=$(ratio "$total" "$limit")
+  printf '%-22s %8.2f %8.3f %8.3f %8.3f %8.3f %8s\n' "$1 $filter" "$total" "$startup" "$decode" "$compress" "$limit" "$r"
+  [ $first = 1 ] || json+=', '
+  first=0
+  json+='{"input": "'$1'", "filter": "'$filter'", "mkmip_s": '$total', "decode_s": '$decode', "compress_s": '$compress', "limit_s": '$limit', "ratio": '$r'}'
+done
+json+='], "scaling": ['
+printf '\n%-22s %8s %12s\n' "scaling (box)" seconds "ns/pixel"
+first=1
+for n in 1k 2k 4k 8k; do
+  input=$work/photo$n.tif
+  t=$(timed_median "$runs" "$mkmip" "$input" -o "$work/s.tx" --filter box -d uint8 --tile 64 64 --compression zip)
+  px=$(oiiotool --info "$input" | sed -nE 's/.* ([0-9]+) x ([0-9]+),.*/\1 \2/p' | awk '{print $1 * $2}')
+  ns=$(awk -v t="$t" -v p="$px" 'BEGIN{printf "%.1f", t * 1e9 / p}')
+  printf '%-22s %8.2f %12s\n' "photo$n.tif" "$t" "$ns"
+  [ $first = 1 ] || json+=', '
+  first=0
+  json+='{"input": "photo'$n'.tif", "pixels": '$px', "mkmip_s": '$t', "ns_per_pixel": '$ns'}'
+done
+t1=$(timed_median "$runs" "$mkmip" "$work/photo4k.tif" -o "$work/t.tx" --filter box -d uint8 --tile 64 64 --compression zip --threads 1)
+t2=$(timed_median "$runs" "$mkmip" "$work/photo4k.tif" -o "$work/t.tx" --filter box -d uint8 --tile 64 64 --compression zip --threads 2)
+speedup=$(ratio "$t1" "$t2")
+printf '\nphoto4k.tif box: 1 thread %.2f s, 2 threads %.2f s, speed-up %s\n' "$t1" "$t2" "$speedup"
+json+='], "threads": {"one_s": '$t1', "two_s": '$t2', "speedup": '$speedup'}}'
+echo "$json" >out/bench-limits.json
+echo "bench: medians of $runs runs; ratio = mkmip / (start-up + decode + compress); JSON in out/bench-limits.json"
