@@ -7,7 +7,8 @@
 //                                libtiff, libdeflate), measured by the caller
 //   mip_limits decode FILE       decodes FILE through OpenImageIO, as mkmip does
 //                                (native type, all threads); prints seconds
-//   mip_limits compress FILE.tx  loads every level of a texture made by mkmip as
+//   mip_limits compress FILE.tx [THREADS]
+//                                loads every level of a texture made by mkmip as
 //                                its stored bytes (not timed), then compresses and
 //                                writes them as mkmip's TIFF writer does; prints
 //                                seconds
@@ -19,6 +20,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -48,7 +50,7 @@ int decode(const std::string& path)
     return 0;
 }
 
-int compress(const std::string& path)
+int compress(const std::string& path, int threads)
 {
     auto in = OIIO::ImageInput::open(path);
     if (!in) {
@@ -75,6 +77,7 @@ int compress(const std::string& path)
     o.alpha_channel = s0.alpha_channel;
     o.tile_width = s0.tile_width;
     o.tile_height = s0.tile_height;
+    o.threads = threads;
     const std::string out = path + ".limits.tx";
     const auto start = Clock::now();
     {
@@ -103,8 +106,8 @@ int main(int argc, char** argv)
         return 0;
     if (mode == "decode" && argc == 3)
         return decode(argv[2]);
-    if (mode == "compress" && argc == 3)
-        return compress(argv[2]);
-    std::fprintf(stderr, "usage: mip_limits empty | decode FILE | compress FILE.tx\n");
+    if (mode == "compress" && (argc == 3 || argc == 4))
+        return compress(argv[2], argc == 4 ? std::atoi(argv[3]) : 0);
+    std::fprintf(stderr, "usage: mip_limits empty | decode FILE | compress FILE.tx [THREADS]\n");
     return 2;
 }

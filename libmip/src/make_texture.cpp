@@ -139,7 +139,7 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
             found.count += s.count;
             if (zero)
                 replace_nonfinite(view, NanPolicy::Black, options.threads);
-            sums.add(view);
+            sums.add(view, options.threads);
         }
     }
     result.nonfinite = found.count;

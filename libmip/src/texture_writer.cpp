@@ -194,20 +194,55 @@ std::string read_recorded(const std::string& path, const std::string& key)
     return "";
 }
 
-void ChannelSums::add(ConstImageView rows)
+namespace {
+
+// The sums of one row, every channel, in double, left to right.
+template <int C>
+void row_sums(const float* p, int64_t width, int64_t stride, int channels, double* out)
 {
+    const int n = C > 0 ? C : channels;
+    double acc[16] = {};
+    for (int64_t x = 0; x < width; ++x, p += stride)
+        for (int c = 0; c < n; ++c)
+            acc[c] += double(p[c]);
+    for (int c = 0; c < n; ++c)
+        out[c] = acc[c];
+}
+
+}  // namespace
+
+void ChannelSums::add(ConstImageView rows, int threads)
+{
+    const int channels = rows.channels;
     if (sum.empty())
-        sum.assign(size_t(rows.channels), 0.0);
-    std::vector<double> row(size_t(rows.channels));
-    for (int64_t y = 0; y < rows.height; ++y) {
-        std::fill(row.begin(), row.end(), 0.0);
-        const float* p = rows.row(y);
-        for (int64_t x = 0; x < rows.width; ++x, p += rows.pixel_stride)
-            for (int c = 0; c < rows.channels; ++c)
-                row[size_t(c)] += p[c];
-        for (int c = 0; c < rows.channels; ++c)
-            sum[size_t(c)] += row[size_t(c)];
-    }
+        sum.assign(size_t(channels), 0.0);
+    // Each row summed by one thread, then the rows added in order: the same
+    // totals for any thread count and any banding.
+    std::vector<double> per_row(size_t(rows.height) * size_t(channels));
+    parallel_for(rows.height, channels <= 16 ? threads : 1, [&](int64_t y0, int64_t y1) {
+        for (int64_t y = y0; y < y1; ++y) {
+            double* out = per_row.data() + size_t(y) * size_t(channels);
+            const float* p = rows.row(y);
+            if (channels > 16) {
+                for (int c = 0; c < channels; ++c)
+                    out[c] = 0;
+                for (int64_t x = 0; x < rows.width; ++x, p += rows.pixel_stride)
+                    for (int c = 0; c < channels; ++c)
+                        out[c] += double(p[c]);
+            } else if (channels == 3) {
+                row_sums<3>(p, rows.width, rows.pixel_stride, channels, out);
+            } else if (channels == 4) {
+                row_sums<4>(p, rows.width, rows.pixel_stride, channels, out);
+            } else if (channels == 1) {
+                row_sums<1>(p, rows.width, rows.pixel_stride, channels, out);
+            } else {
+                row_sums<0>(p, rows.width, rows.pixel_stride, channels, out);
+            }
+        }
+    });
+    for (int64_t y = 0; y < rows.height; ++y)
+        for (int c = 0; c < channels; ++c)
+            sum[size_t(c)] += per_row[size_t(y) * size_t(channels) + size_t(c)];
     texels += uint64_t(rows.width) * uint64_t(rows.height);
 }
 

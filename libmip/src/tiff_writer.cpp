@@ -11,9 +11,13 @@
 #include <tiffio.h>
 
 #include <algorithm>
+#include <condition_variable>
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
+#include <deque>
+#include <mutex>
+#include <thread>
 
 namespace mip::detail {
 
@@ -51,6 +55,15 @@ void horizontal_difference(T* tile, int64_t width, int64_t rows, int channels)
 
 }  // namespace
 
+// One tile to compress: the padded pixels in, the deflate stream out.
+struct TileJob {
+    std::vector<unsigned char> pixels;
+    std::vector<unsigned char> compressed;
+    uint32_t index = 0;  // TIFF tile number
+    bool done = false;   // guarded by Impl::mutex
+    bool failed = false;
+};
+
 struct TiffTextureWriter::Impl {
     TIFF* tif = nullptr;
     std::string shown;
@@ -59,11 +72,125 @@ struct TiffTextureWriter::Impl {
     int64_t width = 0, height = 0;
     size_t pixel_bytes = 0;
     int level = 0;
-    std::vector<libdeflate_compressor*> compressors;
+
+    // Tiles are compressed by workers while the caller goes on producing rows
+    // (filtering the next level, decoding the next band); the caller writes them
+    // in submission order, so the file is the same for any thread count. A
+    // tile's bytes depend only on its pixels and the level.
+    std::vector<std::thread> workers;
+    std::vector<libdeflate_compressor*> compressors;  // [0] the caller's, then one per worker
+    std::mutex mutex;
+    std::condition_variable work_ready, job_done;
+    std::deque<TileJob*> queue;                      // not yet taken by anyone
+    std::deque<std::unique_ptr<TileJob>> pending;    // submitted, not yet written (caller only)
+    bool stopping = false;
+    size_t max_pending = 256;
 
     [[noreturn]] void fail(const std::string& what) const
     {
         throw Error(shown + ": " + what + (error.empty() ? "" : ": " + error));
+    }
+
+    void compress(TileJob& job, libdeflate_compressor* compressor) const
+    {
+        const TiffTextureOptions& o = options;
+        try {
+            if (!o.compress) {
+                job.compressed = std::move(job.pixels);
+                return;
+            }
+            if (o.data_type == PixelType::UInt8)
+                horizontal_difference(job.pixels.data(), o.tile_width, o.tile_height, o.channels);
+            else if (o.data_type == PixelType::UInt16)
+                horizontal_difference(reinterpret_cast<uint16_t*>(job.pixels.data()), o.tile_width, o.tile_height,
+                                      o.channels);
+            job.compressed.resize(libdeflate_zlib_compress_bound(nullptr, job.pixels.size()));
+            const size_t n = libdeflate_zlib_compress(compressor, job.pixels.data(), job.pixels.size(),
+                                                      job.compressed.data(), job.compressed.size());
+            job.failed = n == 0;
+            job.compressed.resize(n);
+            job.pixels = {};
+        } catch (...) {
+            job.failed = true;
+        }
+    }
+
+    void worker(libdeflate_compressor* compressor)
+    {
+        std::unique_lock lock(mutex);
+        for (;;) {
+            work_ready.wait(lock, [&] { return stopping || !queue.empty(); });
+            if (queue.empty())
+                return;  // stopping, nothing left
+            TileJob* job = queue.front();
+            queue.pop_front();
+            lock.unlock();
+            compress(*job, compressor);
+            lock.lock();
+            job->done = true;
+            job_done.notify_all();
+        }
+    }
+
+    void submit(std::unique_ptr<TileJob> job)
+    {
+        if (workers.empty()) {
+            compress(*job, compressors[0]);
+            job->done = true;
+        } else {
+            std::lock_guard lock(mutex);
+            queue.push_back(job.get());
+            work_ready.notify_one();
+        }
+        pending.push_back(std::move(job));
+    }
+
+    // Writes finished tiles from the front; with `all`, or while more than
+    // max_pending wait, the caller compresses queued tiles itself or waits.
+    void drain(bool all)
+    {
+        for (;;) {
+            while (!pending.empty()) {
+                TileJob& front = *pending.front();
+                {
+                    std::lock_guard lock(mutex);
+                    if (!front.done)
+                        break;
+                }
+                if (front.failed)
+                    fail("cannot compress a tile");
+                if (TIFFWriteRawTile(tif, front.index, front.compressed.data(), tmsize_t(front.compressed.size())) <
+                    0)
+                    fail("cannot write a tile");
+                pending.pop_front();
+            }
+            if (pending.empty() || (!all && pending.size() <= max_pending))
+                return;
+            std::unique_lock lock(mutex);
+            if (!queue.empty()) {
+                TileJob* job = queue.front();
+                queue.pop_front();
+                lock.unlock();
+                compress(*job, compressors[0]);
+                lock.lock();
+                job->done = true;
+            } else {
+                job_done.wait(lock, [&] { return pending.front()->done; });
+            }
+        }
+    }
+
+    void stop_workers()
+    {
+        {
+            std::lock_guard lock(mutex);
+            stopping = true;
+            queue.clear();  // abandoned on error: nobody writes them
+        }
+        work_ready.notify_all();
+        for (std::thread& t : workers)
+            t.join();
+        workers.clear();
     }
 };
 
@@ -81,13 +208,19 @@ TiffTextureWriter::TiffTextureWriter(const std::string& path, const std::string&
     TIFFOpenOptionsFree(open);
     if (!m->tif)
         m->fail("cannot create output");
+    // threads - 1 workers beside the caller, which helps when it waits.
     const int threads = resolve_threads(options.threads);
-    for (int k = 0; k < threads; ++k)
-        m->compressors.push_back(libdeflate_alloc_compressor(deflate_level));
+    m->compressors.push_back(libdeflate_alloc_compressor(deflate_level));
+    for (int k = 1; k < threads; ++k) {
+        libdeflate_compressor* c = libdeflate_alloc_compressor(deflate_level);
+        m->compressors.push_back(c);
+        m->workers.emplace_back([this, c] { m->worker(c); });
+    }
 }
 
 TiffTextureWriter::~TiffTextureWriter()
 {
+    m->stop_workers();
     for (libdeflate_compressor* c : m->compressors)
         libdeflate_free_compressor(c);
     if (m->tif)
@@ -136,41 +269,21 @@ void TiffTextureWriter::write_band(const unsigned char* pixels, int64_t y0, int6
     const int64_t tw = o.tile_width, th = o.tile_height;
     const int64_t tiles = (m->width + tw - 1) / tw;
     const size_t tile_bytes = size_t(tw * th) * m->pixel_bytes;
-    const size_t bound = libdeflate_zlib_compress_bound(nullptr, tile_bytes);
-    std::vector<std::vector<unsigned char>> out(static_cast<size_t>(tiles));
-    const int threads = int(m->compressors.size());
-    // A fixed partition of the band's tiles: compressor k always gets the same tiles.
-    parallel_for(threads, threads, [&](int64_t k0, int64_t k1) {
-        std::vector<unsigned char> tile(tile_bytes);
-        for (int64_t k = k0; k < k1; ++k)
-            for (int64_t t = tiles * k / threads; t < tiles * (k + 1) / threads; ++t) {
-                copy_padded_tile(pixels, m->width, rows, t * tw, tw, th, m->pixel_bytes, tile.data());
-                std::vector<unsigned char>& dst = out[size_t(t)];
-                if (!o.compress) {
-                    dst = tile;
-                    continue;
-                }
-                if (o.data_type == PixelType::UInt8)
-                    horizontal_difference(tile.data(), tw, th, o.channels);
-                else if (o.data_type == PixelType::UInt16)
-                    horizontal_difference(reinterpret_cast<uint16_t*>(tile.data()), tw, th, o.channels);
-                dst.resize(bound);
-                const size_t n = libdeflate_zlib_compress(m->compressors[size_t(k)], tile.data(), tile_bytes,
-                                                          dst.data(), dst.size());
-                dst.resize(n);
-            }
-    });
+    // At most a few bands of level 0 in flight.
+    m->max_pending = size_t(std::max<int64_t>(64, 4 * tiles));
     for (int64_t t = 0; t < tiles; ++t) {
-        if (out[size_t(t)].empty())
-            m->fail("cannot compress a tile");
-        const uint32_t index = TIFFComputeTile(m->tif, uint32_t(t * tw), uint32_t(y0), 0, 0);
-        if (TIFFWriteRawTile(m->tif, index, out[size_t(t)].data(), tmsize_t(out[size_t(t)].size())) < 0)
-            m->fail("cannot write a tile");
+        auto job = std::make_unique<TileJob>();
+        job->pixels.resize(tile_bytes);
+        copy_padded_tile(pixels, m->width, rows, t * tw, tw, th, m->pixel_bytes, job->pixels.data());
+        job->index = TIFFComputeTile(m->tif, uint32_t(t * tw), uint32_t(y0), 0, 0);
+        m->submit(std::move(job));
     }
+    m->drain(false);
 }
 
 void TiffTextureWriter::end_level()
 {
+    m->drain(true);
     if (!TIFFWriteDirectory(m->tif))
         m->fail("cannot finish a MIP level");
     if (m->level++ == 0 && m->options.exif_srgb) {
@@ -191,6 +304,7 @@ void TiffTextureWriter::end_level()
 
 void TiffTextureWriter::close()
 {
+    m->stop_workers();
     TIFF* tif = m->tif;
     m->tif = nullptr;
     TIFFClose(tif);

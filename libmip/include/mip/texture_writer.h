@@ -93,7 +93,7 @@ std::string read_recorded(const std::string& path, const std::string& key);
 struct ChannelSums {
     std::vector<double> sum;
     uint64_t texels = 0;
-    void add(ConstImageView rows);
+    void add(ConstImageView rows, int threads = 1);
     std::vector<double> mean() const;
 };
 // The mean of every channel.
