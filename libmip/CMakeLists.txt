@@ -40,6 +40,7 @@ add_library(mip
   src/text_file.cpp
   src/strip_report.cpp
   src/tiff_writer.cpp
+  src/tiff_strips.cpp
   src/resize.cpp
   src/compare.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp)

@@ -3,6 +3,7 @@
 #include "mip/image_io.h"
 
 #include "internal/oiio_type.h"
+#include "internal/tiff_strips.h"
 #include "internal/temp_file.h"
 #include "mip/error.h"
 #include "mip/parallel.h"
@@ -190,7 +191,13 @@ LoadedImage read_file(const std::string& path, const ReadOptions& options)
             const OIIO::TypeDesc type = detail::oiio_type(out.stored_type);
             out.stored.resize(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels) *
                               info(out.stored_type).bytes);
-            ok = in->read_image(0, 0, 0, spec.nchannels, type, out.stored.data());
+            const int threads_used = resolve_threads(threads);
+            ok = threads_used > 1 && path != "-" && std::string_view(in->format_name()) == "tiff" &&
+                 spec.format == type &&
+                 detail::read_tiff_strips(path, spec.width, spec.height, spec.nchannels,
+                                          int(info(out.stored_type).bytes), out.stored.data(), threads_used);
+            if (!ok)
+                ok = in->read_image(0, 0, 0, spec.nchannels, type, out.stored.data());
         } else {
             out.pixels = Image(spec.width, spec.height, spec.nchannels);
             ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out.pixels.data());
