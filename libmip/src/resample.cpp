@@ -80,17 +80,23 @@ void vertical_row(RowOf row_of, float* out, int64_t n, const AxisWeights& wy, in
         std::fill(out, out + n, 0.0f);
         return;
     }
-    {
-        const float* in = row_of(index[b]);
-        const float w = weight[b];
-        for (int64_t i = 0; i < n; ++i)
-            out[i] = w * in[i];
-    }
-    for (int64_t k = b + 1; k < e; ++k) {
-        const float* in = row_of(index[k]);
-        const float w = weight[k];
-        for (int64_t i = 0; i < n; ++i)
-            out[i] += w * in[i];
+    // In chunks that stay in L1 across the taps; each value still sums its taps
+    // in order, so the result does not depend on the chunking.
+    constexpr int64_t chunk = 2048;
+    for (int64_t i0 = 0; i0 < n; i0 += chunk) {
+        const int64_t i1 = std::min(n, i0 + chunk);
+        {
+            const float* in = row_of(index[b]);
+            const float w = weight[b];
+            for (int64_t i = i0; i < i1; ++i)
+                out[i] = w * in[i];
+        }
+        for (int64_t k = b + 1; k < e; ++k) {
+            const float* in = row_of(index[k]);
+            const float w = weight[k];
+            for (int64_t i = i0; i < i1; ++i)
+                out[i] += w * in[i];
+        }
     }
 }
 
@@ -161,21 +167,33 @@ void resample_rows(int64_t src_width, int64_t src_height, int channels, const Ro
     const int64_t band = std::max<int64_t>(1, std::min<int64_t>(dst.height, (int64_t(8) << 20) /
                                                                             std::max<int64_t>(1, src_width * channels * 4 * 2)));
     const HorizontalFn horizontal = pick_horizontal(channels);
-    for (int64_t y0 = 0; y0 < dst.height; y0 += band) {
-        const int64_t y1 = std::min(dst.height, y0 + band);
+    // The input rows each band of output rows needs, sorted and distinct.
+    const auto rows_needed = [&](int64_t y0, int64_t y1) {
         std::vector<int32_t> needed;
         for (int64_t y = y0; y < y1; ++y)
             for (int64_t k = wy.begin(y); k < wy.end(y); ++k)
                 needed.push_back(wy.indices()[k]);
         std::sort(needed.begin(), needed.end());
         needed.erase(std::unique(needed.begin(), needed.end()), needed.end());
-        Image rows = Image::uninitialized(src_width, int64_t(std::max<size_t>(needed.size(), 1)), channels);
+        return needed;
+    };
+    // One buffer for the input rows and one for the vertical pass, sized for the
+    // largest band and reused: fresh allocations per band cost page faults.
+    size_t most = 1;
+    for (int64_t y0 = 0; y0 < dst.height; y0 += band)
+        most = std::max(most, rows_needed(y0, std::min(dst.height, y0 + band)).size());
+    Image rows_buffer = Image::uninitialized(src_width, int64_t(most), channels);
+    Image tmp_buffer = Image::uninitialized(src_width, std::min(band, dst.height), channels);
+    for (int64_t y0 = 0; y0 < dst.height; y0 += band) {
+        const int64_t y1 = std::min(dst.height, y0 + band);
+        const std::vector<int32_t> needed = rows_needed(y0, y1);
+        const Image& rows = rows_buffer;
         for (size_t i = 0; i < needed.size();) {
             size_t j = i + 1;
             while (j < needed.size() && needed[j] == needed[j - 1] + 1)
                 ++j;
-            ImageView run = rows.view();
-            run.data = rows.row(int64_t(i));
+            ImageView run = rows_buffer.view();
+            run.data = rows_buffer.row(int64_t(i));
             run.height = int64_t(j - i);
             source(needed[i], run);
             i = j;
@@ -188,7 +206,7 @@ void resample_rows(int64_t src_width, int64_t src_height, int channels, const Ro
         out.height = y1 - y0;
         if (wy.is_identity()) {
             // Rows map to themselves: horizontal pass only (or a copy).
-            ImageView in = rows.view();
+            ConstImageView in = rows.view();
             in.height = out.height;
             if (wx.is_identity()) {
                 for (int64_t y = 0; y < out.height; ++y)
@@ -199,8 +217,10 @@ void resample_rows(int64_t src_width, int64_t src_height, int channels, const Ro
             continue;
         }
         // Vertical pass from the compact rows, output row by output row.
-        Image tmp_image = Image::uninitialized(src_width, out.height, channels);
-        ImageView tmp = wx.is_identity() ? out : tmp_image.view();
+        ImageView tmp = tmp_buffer.view();
+        tmp.height = out.height;
+        if (wx.is_identity())
+            tmp = out;
         parallel_for(out.height, threads, [&](int64_t a, int64_t b) {
             for (int64_t r = a; r < b; ++r)
                 vertical_row([&](int32_t j) { return static_cast<const float*>(rows.row(compact(j))); }, tmp.row(r),
