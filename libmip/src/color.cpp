@@ -124,6 +124,7 @@ public:
     {
         const std::vector<double>& t = srgb_thresholds<255>();
         std::copy(t.begin(), t.end(), m_thresholds.begin());
+        m_thresholds[255] = INFINITY;  // code 255 never steps further
         m_start.resize(size_t(one_bits >> shift) + 1);
         for (size_t b = 0; b < m_start.size(); ++b) {
             const uint32_t bits = uint32_t(b) << shift;
@@ -142,7 +143,11 @@ public:
         uint32_t bits;
         std::memcpy(&bits, &x, sizeof bits);
         unsigned code = m_start[bits >> shift];
-        while (code < 255 && double(x) >= m_thresholds[code])
+        // Buckets are narrower than the gaps between thresholds, so one step is
+        // all it ever takes; the first is branch-free, the loop a safety net.
+        const double v = double(x);
+        code += unsigned(v >= m_thresholds[code]);
+        while (v >= m_thresholds[code])
             ++code;
         return uint8_t(code);
     }
@@ -150,7 +155,7 @@ public:
 private:
     static constexpr uint32_t one_bits = 0x3f800000u;  // 1.0f
     static constexpr int shift = 16;                   // keep 8 exponent + 7 mantissa bits
-    std::array<double, 255> m_thresholds{};
+    std::array<double, 256> m_thresholds{};
     std::vector<uint8_t> m_start;
 };
 
