@@ -21,6 +21,7 @@ work=${BENCH_DIR:-/tmp/mipkit-bench}
 mkdir -p "$work" out
 bench_inputs
 
+# Debian's python3-pil is for /usr/bin/python3 (not whatever python3 is first on PATH).
 pil='import sys; from PIL import Image; w, h = map(int, sys.argv[3].split("x")); Image.open(sys.argv[1]).resize((w, h), Image.LANCZOS).save(sys.argv[2])'
 printf '%-28s %9s %9s %9s %9s %9s %8s %8s %8s %8s\n' job resample vips pillow convert oiiotool r/vips r/pil r/conv r/oiio
 json='{"runs": '$runs', "jobs": ['
@@ -35,7 +36,7 @@ for job in "photo4k.tif 1024x1024 0.25 4096->1024" "photo4k.tif 2048x2048 0.5 40
   for ((i = 0; i < runs; i++)); do
     run_timed "$work/r.tif" "$resample" "$input" -o "$work/r.tif" --size "$size" --filter lanczos3 --compression none -d uint8 >>"$work/r.txt"
     run_timed "$work/v.tif" vips resize "$input" "$work/v.tif" "$scale" --kernel lanczos3 >>"$work/v.txt"
-    run_timed "$work/p.tif" python3 -c "$pil" "$input" "$work/p.tif" "$size" >>"$work/p.txt"
+    run_timed "$work/p.tif" /usr/bin/python3 -c "$pil" "$input" "$work/p.tif" "$size" >>"$work/p.txt"
     run_timed "$work/o.tif" oiiotool "$input" --resize:filter=lanczos3 "$size" --compression none -d uint8 -o "$work/o.tif" >>"$work/o.txt"
     run_timed "$work/c.tif" convert "$input" -filter Lanczos -resize "${size}!" -compress none "$work/c.tif" >>"$work/c.txt"
   done

@@ -11,6 +11,7 @@
 #include "mip/nonfinite.h"
 #include "test_util.h"
 
+#include <Imath/half.h>
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
@@ -165,13 +166,13 @@ TEST(Pipeline, NegativeLobesClampedColourDataUntouchedHalfRange)
     // Half outputs clamp to the largest finite half, counted.
     std::vector<float> big(4 * 4 * 3, 1e6f);
     write_image(scratch("big.exr"), 4, 4, 3, big, OIIO::TypeDesc::FLOAT);
-    MakeTextureOptions half;
-    half.input = scratch("big.exr");
-    half.output = scratch("big_out.exr");
-    half.data_type = PixelType::Half;
-    const MakeTextureResult hr = make_texture(half);
+    MakeTextureOptions half_job;
+    half_job.input = scratch("big.exr");
+    half_job.output = scratch("big_out.exr");
+    half_job.data_type = PixelType::Half;
+    const MakeTextureResult hr = make_texture(half_job);
     EXPECT_EQ(hr.clamped, (16u + 4u + 1u) * 3u);
-    for (const Level& l : read_levels(half.output))
+    for (const Level& l : read_levels(half_job.output))
         for (float v : l.px)
             EXPECT_EQ(v, 65504.0f);
 }
@@ -512,4 +513,37 @@ TEST(Pipeline, StreamingLevelZeroWritesTheSameBytes)
     EXPECT_FALSE(streamed.empty());
     EXPECT_EQ(streamed, in_memory);
     EXPECT_FALSE(fs::exists(strict.output));
+}
+
+TEST(Pipeline, StreamingReleasesRowsWithoutChangingBytes)
+{
+    // Wide enough that level 1 is filtered in several bands, so the stored rows
+    // are released as the pass moves down; periodic and mirror wraps make the
+    // first rows needed again at the bottom. 8-bit and half inputs.
+    const int w = 4096, h = 1203;
+    std::vector<uint8_t> codes(size_t(w) * size_t(h));
+    std::vector<Imath::half> halves(codes.size());
+    std::mt19937 rng(5);
+    std::uniform_int_distribution<int> u(0, 255);
+    for (size_t i = 0; i < codes.size(); ++i) {
+        codes[i] = uint8_t(u(rng));
+        halves[i] = Imath::half(float(codes[i]) / 64.0f);
+    }
+    write_image(scratch("wide8.png"), w, h, 1, codes, OIIO::TypeDesc::UINT8);
+    write_image(scratch("wide16.exr"), w, h, 1, halves, OIIO::TypeDesc::HALF);
+    for (const char* input : {"wide8.png", "wide16.exr"})
+        for (WrapMode wrap : {WrapMode::Periodic, WrapMode::Mirror, WrapMode::Clamp}) {
+            MakeTextureOptions job;
+            job.input = scratch(input);
+            job.filter = FilterKind::Lanczos3;
+            job.wrap_s = job.wrap_t = wrap;
+            job.output = scratch("wide_mem.tx");
+            job.stream_above_bytes = -1;
+            make_texture(job);
+            job.output = scratch("wide_str.tx");
+            job.stream_above_bytes = 0;
+            make_texture(job);
+            ASSERT_TRUE(file_bytes(scratch("wide_mem.tx")) == file_bytes(scratch("wide_str.tx")))
+                << input << " " << to_string(wrap);
+        }
 }

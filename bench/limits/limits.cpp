@@ -5,8 +5,10 @@
 //   mip_limits empty             returns at once: the start-up of a program linked
 //                                like mkmip (libmip, OpenImageIO, OpenColorIO,
 //                                libtiff, libdeflate), measured by the caller
-//   mip_limits decode FILE       decodes FILE through OpenImageIO, as mkmip does
-//                                (native type, all threads); prints seconds
+//   mip_limits decode FILE       decodes FILE as mkmip does (libmip's reader: its
+//                                own type, all threads; strip TIFFs through libtiff
+//                                on every thread, the rest through OpenImageIO),
+//                                without hashing; prints seconds
 //   mip_limits compress FILE.tx [THREADS]
 //                                loads every level of a texture made by mkmip as
 //                                its stored bytes (not timed), then compresses and
@@ -15,6 +17,7 @@
 // In-process times exclude start-up, so a job's limit is the sum of the three.
 
 #include "internal/tiff_writer.h"
+#include "mip/image_io.h"
 #include "mip/parallel.h"
 
 #include <OpenImageIO/imageio.h>
@@ -34,19 +37,15 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 int decode(const std::string& path)
 {
     const auto start = Clock::now();
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) {
-        std::fprintf(stderr, "mip_limits: %s: %s\n", path.c_str(), OIIO::geterror().c_str());
+    mip::ReadOptions options;
+    options.keep_stored = true;
+    try {
+        const mip::LoadedImage image = mip::load_stored(path, options, false);
+        std::printf("%.4f\n", seconds_since(start));
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "mip_limits: %s\n", e.what());
         return 1;
     }
-    in->threads(mip::resolve_threads(0));
-    const OIIO::ImageSpec spec = in->spec();
-    std::vector<unsigned char> pixels(spec.image_bytes(true));
-    if (!in->read_image(0, 0, 0, spec.nchannels, spec.format, pixels.data())) {
-        std::fprintf(stderr, "mip_limits: %s: %s\n", path.c_str(), in->geterror().c_str());
-        return 1;
-    }
-    std::printf("%.4f\n", seconds_since(start));
     return 0;
 }
 

@@ -3,6 +3,7 @@
 #include "mip/make_texture.h"
 #include "mip/text_file.h"
 
+#include "internal/release_pages.h"
 #include "internal/temp_file.h"
 #include "mip/alpha_coverage.h"
 #include "mip/color.h"
@@ -178,7 +179,14 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
         pyramid.wrap_t = options.wrap_t;
         pyramid.threads = options.threads;
         const Clock::time_point filter_start = Clock::now();
-        Image level1 = next_level(w, h, channels, rows, pyramid);
+        // The stored rows level 1 has finished with go back to the system as the
+        // pass moves down (a 16k RGBA half input is 2 GiB of them).
+        const size_t row_bytes = size_t(w) * size_t(channels) * info(file.stored_type).bytes;
+        const auto release = [&](int64_t begin, int64_t end) {
+            if (!file.stored.empty())
+                detail::release_pages(file.stored.data() + size_t(begin) * row_bytes, size_t(end - begin) * row_bytes);
+        };
+        Image level1 = next_level(w, h, channels, rows, pyramid, release);
         file = LoadedImage();  // level 0 is written and filtered: release it
         std::vector<Image> levels = build_pyramid(std::move(level1), pyramid);
         result.seconds_filter = seconds_since(filter_start);

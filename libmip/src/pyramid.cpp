@@ -43,12 +43,13 @@ Image next_level(ConstImageView level, const PyramidOptions& options)
     return out;
 }
 
-Image next_level(int64_t width, int64_t height, int channels, const RowSource& rows, const PyramidOptions& options)
+Image next_level(int64_t width, int64_t height, int channels, const RowSource& rows, const PyramidOptions& options,
+                 const RowsDone& done)
 {
     const AxisWeights wx = axis_plan(width, options.filter, options.wrap_s);
     const AxisWeights wy = axis_plan(height, options.filter, options.wrap_t);
     Image out = Image::uninitialized(wx.out_size(), wy.out_size(), channels);
-    resample_rows(width, height, channels, rows, out.view(), wx, wy, options.threads);
+    resample_rows(width, height, channels, rows, out.view(), wx, wy, options.threads, done);
     return out;
 }
 

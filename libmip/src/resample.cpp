@@ -158,7 +158,7 @@ void resample(ConstImageView src, ImageView dst, const AxisWeights& wx, const Ax
 }
 
 void resample_rows(int64_t src_width, int64_t src_height, int channels, const RowSource& source, ImageView dst,
-                   const AxisWeights& wx, const AxisWeights& wy, int threads)
+                   const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done)
 {
     MIP_ASSERT(src_width == wx.in_size() && src_height == wy.in_size());
     MIP_ASSERT(dst.width == wx.out_size() && dst.height == wy.out_size() && dst.channels == channels);
@@ -183,6 +183,28 @@ void resample_rows(int64_t src_width, int64_t src_height, int channels, const Ro
     for (int64_t y0 = 0; y0 < dst.height; y0 += band)
         most = std::max(most, rows_needed(y0, std::min(dst.height, y0 + band)).size());
     Image rows_buffer = Image::uninitialized(src_width, int64_t(most), channels);
+    // The last output row that reads each source row (-1: none does).
+    std::vector<int64_t> last_use;
+    if (done) {
+        last_use.assign(size_t(src_height), -1);
+        for (int64_t y = 0; y < dst.height; ++y)
+            for (int64_t k = wy.begin(y); k < wy.end(y); ++k)
+                last_use[size_t(wy.indices()[k])] = y;
+    }
+    // Calls done() on the runs of source rows whose last use is in [y0, y1).
+    const auto release = [&](int64_t y0, int64_t y1) {
+        int64_t run = -1;
+        for (int64_t r = 0; r <= src_height; ++r) {
+            const bool now = r < src_height && (last_use[size_t(r)] < 0 ? y0 == 0 : last_use[size_t(r)] >= y0 &&
+                                                                                      last_use[size_t(r)] < y1);
+            if (now && run < 0)
+                run = r;
+            if (!now && run >= 0) {
+                done(run, r);
+                run = -1;
+            }
+        }
+    };
     Image tmp_buffer = Image::uninitialized(src_width, std::min(band, dst.height), channels);
     for (int64_t y0 = 0; y0 < dst.height; y0 += band) {
         const int64_t y1 = std::min(dst.height, y0 + band);
@@ -214,6 +236,8 @@ void resample_rows(int64_t src_width, int64_t src_height, int channels, const Ro
             } else {
                 parallel_for(out.height, threads, [&](int64_t a, int64_t b) { horizontal(in, out, wx, a, b); });
             }
+            if (done)
+                release(y0, y1);
             continue;
         }
         // Vertical pass from the compact rows, output row by output row.
@@ -228,6 +252,8 @@ void resample_rows(int64_t src_width, int64_t src_height, int channels, const Ro
         });
         if (!wx.is_identity())
             parallel_for(out.height, threads, [&](int64_t a, int64_t b) { horizontal(tmp, out, wx, a, b); });
+        if (done)
+            release(y0, y1);
     }
 }
 

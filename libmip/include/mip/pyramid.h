@@ -41,6 +41,7 @@ std::vector<Image> build_pyramid(Image level0, const PyramidOptions& options);
 Image next_level(ConstImageView level, const PyramidOptions& options);
 // The same step from a level read a band of rows at a time (resample.h
 // RowSource): bit-identical to next_level on the whole level.
-Image next_level(int64_t width, int64_t height, int channels, const RowSource& rows, const PyramidOptions& options);
+Image next_level(int64_t width, int64_t height, int channels, const RowSource& rows, const PyramidOptions& options,
+                 const RowsDone& done = {});
 
 }  // namespace mip

@@ -48,11 +48,16 @@ void resample(ConstImageView src, ImageView dst, const AxisWeights& wx, const Ax
 // Fills out (src width x out.height rows) with source rows [y0, y0 + out.height).
 using RowSource = std::function<void(int64_t y0, ImageView out)>;
 
+// Told, after each band of output rows, the source rows [begin, end) that no
+// later output row reads (each source row exactly once, wrapped rows included),
+// so a caller holding the source can release them as it goes.
+using RowsDone = std::function<void(int64_t begin, int64_t end)>;
+
 // The same result as resample(..., PassOrder::VerticalFirst) on the whole source,
 // but reading the source a band of rows at a time, so the source never has to
 // exist as one float image.
 void resample_rows(int64_t src_width, int64_t src_height, int channels, const RowSource& source, ImageView dst,
-                   const AxisWeights& wx, const AxisWeights& wy, int threads);
+                   const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done = {});
 
 // Convenience: builds the plans and returns a new image.
 Image resample(ConstImageView src, int64_t out_width, int64_t out_height,
