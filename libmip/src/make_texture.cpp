@@ -108,6 +108,23 @@ void report(const MakeTextureOptions& o, double fraction, std::string_view phase
 // at a time, once to scan it (non-finite values, the average colour), once to
 // write it, once to compute level 1; only level 1 and below are held as float.
 // Every byte written is the same as the in-memory path's.
+// Colour channels >= 0 and alpha in [0, 1] everywhere (NaN counts as outside).
+bool within_color_range(ConstImageView v, int alpha, int threads)
+{
+    std::vector<char> ok(size_t(v.height), 1);
+    parallel_for(v.height, threads, [&](int64_t y0, int64_t y1) {
+        for (int64_t y = y0; y < y1; ++y) {
+            const float* p = v.row(y);
+            bool good = true;
+            for (int64_t x = 0; x < v.width; ++x, p += v.pixel_stride)
+                for (int c = 0; c < v.channels; ++c)
+                    good &= c == alpha ? (p[c] >= 0.0f && p[c] <= 1.0f) : p[c] >= 0.0f;
+            ok[size_t(y)] = good;
+        }
+    });
+    return std::all_of(ok.begin(), ok.end(), [](char g) { return g != 0; });
+}
+
 MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorConfig& colors, LoadedImage& file,
                                  const ColorSpace& space, PixelType type, bool premultiplied,
                                  MakeTextureResult result, Clock::time_point start)
@@ -120,9 +137,11 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
     const RowDecoder raw(file, colors, space, premultiplied && !file.alpha_associated, false);
     const RowDecoder decoder(file, colors, space, premultiplied && !file.alpha_associated, zero);
 
-    // Scan: non-finite values and the sums for the average colour.
+    // Scan: non-finite values, the sums for the average colour, and whether any
+    // value lies outside the colour range (which writing would clamp).
     ChannelSums sums;
     NonFiniteScan found;
+    bool in_range = true;
     {
         Image band(w, std::min(band_rows, h), channels);
         for (int64_t y0 = 0; y0 < h; y0 += band_rows) {
@@ -140,6 +159,8 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
             found.count += s.count;
             if (zero)
                 replace_nonfinite(view, NanPolicy::Black, options.threads);
+            if (in_range && file.stored_type == PixelType::Half)
+                in_range = within_color_range(view, file.alpha_channel, options.threads);
             sums.add(view, options.threads);
         }
     }
@@ -161,8 +182,12 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
     // written from them as they are.
     const bool exact_space = space.kind == TransferKind::SRGB || space.kind == TransferKind::Linear ||
                              space.kind == TransferKind::Raw;
+    // Half values in linear light (or data) go through float and back exactly;
+    // they are the same when nothing needs clamping or replacing.
+    const bool same_halves = type == PixelType::Half && space.kind != TransferKind::SRGB &&
+                             space.kind != TransferKind::OCIO && found.count == 0 && in_range;
     const bool same_codes = !file.stored.empty() && type == file.stored_type &&
-                            (type == PixelType::UInt8 || type == PixelType::UInt16) && exact_space &&
+                            (type == PixelType::UInt8 || type == PixelType::UInt16 || same_halves) && exact_space &&
                             !(premultiplied && !file.alpha_associated);
     if (same_codes)
         texture.write_level_encoded(w, h, file.stored.data());
