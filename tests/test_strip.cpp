@@ -267,9 +267,9 @@ TEST(TileCache, TexelsAreTheFilesDecodedTexels)
         for (int64_t y = 0; y < cache.height(l); ++y)
             for (int64_t x = 0; x < cache.width(l); ++x)
                 for (int c = 0; c < 3; ++c) {
-                    const double got = srgb_to_linear(linear_to_srgb(cache.texel(l, x, y)[c]));
+                    const double got = linear_to_srgb(cache.texel(l, x, y)[c]);
                     const double want = linear_to_srgb(std::clamp(levels[size_t(l)].at(x, y, c), 0.0f, 1.0f));
-                    ASSERT_NEAR(linear_to_srgb(got), want, 0.5 / 255 + 1e-6) << l << " " << x << " " << y;
+                    ASSERT_NEAR(got, want, 0.5 / 255 + 1e-6) << l << " " << x << " " << y;
                 }
     }
     // Tiles: level 0 is 5 x 4 of 32 x 32, level 1 (75 x 50) 3 x 2, level 2

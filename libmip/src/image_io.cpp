@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "mip/image_io.h"
 
+#include "internal/error_text.h"
 #include "internal/oiio_type.h"
 #include "internal/tiff_strips.h"
 #include "internal/temp_file.h"
@@ -30,13 +31,7 @@ namespace mip {
 
 namespace {
 
-std::string first_line(std::string text)
-{
-    const size_t nl = text.find('\n');
-    if (nl != std::string::npos)
-        text.resize(nl);
-    return text.empty() ? "unknown error" : text;
-}
+using detail::first_line;
 
 // Reasons OIIO would report vaguely, said plainly.
 void check_readable(const std::string& path)

@@ -35,6 +35,13 @@ std::optional<LineMethod> parse_line_method(std::string_view name)
     return std::nullopt;
 }
 
+const LineMethodInfo& info(LineMethod method)
+{
+    if (const auto* row = detail::find_row(line_method_table, &LineMethodInfo::method, method))
+        return *row;
+    MIP_UNREACHABLE("LineMethod missing from line_method_table");
+}
+
 std::vector<std::string> default_strip_methods(StripScene scene)
 {
     std::vector<std::string> names;
@@ -244,17 +251,6 @@ int reference_side(int spp)
     return side;
 }
 
-template <class Source>
-void render_plane_methods(StripResult& result, const StripOptions& o, const PlaneView& view, const Source& source,
-                          const SamplerOptions& sampler, const std::function<void()>& between)
-{
-    const PlaneRender<Source> render{view, source, sampler};
-    const PlaneCamera& cam = view.camera();
-    for (SampleMethod m : plane_methods(o.methods))
-        result.bands.push_back(render_band(std::string(info(m).name), cam.width, cam.rows, o.threads,
-                                           [&](int64_t py, float* out) { return render.row(m, py, out); }, between));
-}
-
 StripResult render_plane(const StripOptions& o, const ColorConfig& colors)
 {
     const PlaneView view(o.camera);
@@ -274,8 +270,10 @@ StripResult render_plane(const StripOptions& o, const ColorConfig& colors)
         pyramid.wrap_s = pyramid.wrap_t = WrapMode::Periodic;
         const std::vector<Image> levels = build_pyramid(checkerboard_level0(), pyramid);
         const MipLevels source(levels);
-        const SamplerOptions sampler{WrapMode::Periodic, WrapMode::Periodic, o.lod};
-        render_plane_methods(result, o, view, source, sampler, {});
+        const PlaneRender<MipLevels> render{view, source, {WrapMode::Periodic, WrapMode::Periodic, o.lod}};
+        for (SampleMethod m : plane_methods(o.methods))
+            result.bands.push_back(render_band(std::string(info(m).name), cam.width, cam.rows, o.threads,
+                                               [&](int64_t py, float* out) { return render.row(m, py, out); }, {}));
         std::atomic<uint64_t> capped{0};
         result.reference_band = render_band("exact", cam.width, cam.rows, o.threads,
                                             [&](int64_t py, float* out) { return checker_row(view, py, out, capped); },
@@ -343,7 +341,7 @@ double line_coverage(LineMethod method, const LineRect& rect, const LineSegment&
     case LineMethod::SS4:
     case LineMethod::SS16:
     case LineMethod::SS64: {
-        const LineMethodInfo& m = line_method_table[size_t(method)];
+        const LineMethodInfo& m = info(method);
         const int side = int(std::lround(std::sqrt(double(m.samples))));
         int inside = 0;
         for (int b = 0; b < side; ++b)
@@ -378,7 +376,7 @@ StripResult render_lines(const StripOptions& o)
         boxes.push_back(rect_bounds(rects.back(), 1.0));
     }
     const auto band = [&](LineMethod method) {
-        return render_band(std::string(line_method_table[size_t(method)].name), width, rows, o.threads,
+        return render_band(std::string(info(method).name), width, rows, o.threads,
                            [&](int64_t py, float* out) {
                                uint64_t evaluations = 0;
                                std::vector<double> covered(size_t(width), 0.0);

@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "mip/strip_report.h"
 
+#include "internal/error_text.h"
 #include "mip/error.h"
 
 #include <OpenImageIO/imagebuf.h>
@@ -82,7 +83,7 @@ void draw_labels(Image& image, const std::vector<Label>& labels, int64_t band_ro
         if (!OIIO::ImageBufAlgo::render_text(buf, 6, y1, l.line1, size, font, white,
                                              OIIO::ImageBufAlgo::TextAlignX::Left,
                                              OIIO::ImageBufAlgo::TextAlignY::Baseline, 0, roi))
-            throw Error("cannot draw the labels (" + buf.geterror() +
+            throw Error("cannot draw the labels (" + detail::first_line(buf.geterror()) +
                         "); install a font such as fonts-dejavu-core, or use --no-labels");
         if (!l.line2.empty() && y1 + size + 2 <= l.top + band_rows)
             OIIO::ImageBufAlgo::render_text(buf, 6, y1 + size + 3, l.line2, size * 4 / 5, font, grey,

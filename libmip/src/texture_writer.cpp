@@ -3,6 +3,7 @@
 #include "mip/texture_writer.h"
 
 #include "internal/enum_table.h"
+#include "internal/error_text.h"
 #include "internal/oiio_type.h"
 #include "internal/tile_copy.h"
 #include "internal/temp_file.h"
@@ -289,8 +290,7 @@ struct TextureFile::Impl {
         tiff.reset();
         detail::remove_quietly(temp);
         finished = true;
-        const size_t nl = why.find('\n');
-        throw Error(path + ": " + what + (why.empty() ? "" : ": " + why.substr(0, nl)));
+        throw Error(path + ": " + what + (why.empty() ? "" : ": " + detail::first_line(why)));
     }
 
     bool own_tiff = false;

@@ -3,6 +3,7 @@
 #include "mip/tile_cache.h"
 
 #include "mip/error.h"
+#include "internal/error_text.h"
 #include "internal/oiio_type.h"
 #include "mip/pixel_type.h"
 
@@ -17,7 +18,7 @@ namespace mip {
 
 namespace {
 
-std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+using detail::first_line;
 
 // Counts every byte OpenImageIO reads from the file.
 class CountingFile final : public OIIO::Filesystem::IOFile {

@@ -79,6 +79,7 @@ inline constexpr std::array<LineMethodInfo, 6> line_method_table{{
 }};
 
 std::optional<LineMethod> parse_line_method(std::string_view name);
+const LineMethodInfo& info(LineMethod method);
 
 // The scene's methods, in table order, without its reference (for --methods).
 std::vector<std::string> default_strip_methods(StripScene scene);
