@@ -40,6 +40,7 @@ add_library(mip
   src/text_file.cpp
   src/strip_report.cpp
   src/tiff_writer.cpp
+  src/exr_writer.cpp
   src/tiff_strips.cpp
   src/resize.cpp
   src/compare.cpp
@@ -51,7 +52,7 @@ target_include_directories(mip PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(mip PRIVATE src)
 target_link_libraries(mip PRIVATE OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
-                      TIFF::TIFF PkgConfig::DEFLATE Threads::Threads $<BUILD_INTERFACE:mip_warnings>)
+                      TIFF::TIFF PkgConfig::DEFLATE OpenEXR::OpenEXR Threads::Threads $<BUILD_INTERFACE:mip_warnings>)
 set_target_properties(mip PROPERTIES EXPORT_NAME mip POSITION_INDEPENDENT_CODE ON)
 
 include(CMakePackageConfigHelpers)

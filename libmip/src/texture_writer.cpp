@@ -3,6 +3,7 @@
 #include "mip/texture_writer.h"
 
 #include "internal/enum_table.h"
+#include "internal/exr_writer.h"
 #include "internal/error_text.h"
 #include "internal/oiio_type.h"
 #include "internal/tile_copy.h"
@@ -272,6 +273,7 @@ struct TextureFile::Impl {
     std::string temp;
     std::unique_ptr<OIIO::ImageOutput> out;             // OpenEXR, and TIFF with lzw/packbits
     std::unique_ptr<detail::TiffTextureWriter> tiff;    // TIFF, zip or none: parallel tiles
+    std::unique_ptr<detail::ExrTextureWriter> exr;      // OpenEXR: bands of tiles to OpenEXR
     OIIO::ImageOutput::OpenMode append_mode = OIIO::ImageOutput::AppendSubimage;
     std::vector<std::string> names;
     std::string average;
@@ -288,12 +290,31 @@ struct TextureFile::Impl {
         std::string why = out ? out->geterror() : std::string();
         out.reset();
         tiff.reset();
+        exr.reset();
         detail::remove_quietly(temp);
         finished = true;
         throw Error(path + ": " + what + (why.empty() ? "" : ": " + detail::first_line(why)));
     }
 
     bool own_tiff = false;
+    bool own_exr = false;
+
+    void open_exr(int64_t width, int64_t height)
+    {
+        detail::ExrTextureOptions e;
+        e.data_type = options.data_type;
+        e.channel_names = names;
+        e.tile_width = options.tile_width;
+        e.tile_height = options.tile_height;
+        e.compression = options.compression;
+        e.mipmapped = mipmapped;
+        e.wrap_modes = std::string(to_string(options.wrap_s)) + "," + std::string(to_string(options.wrap_t));
+        e.date_time = stamp;
+        e.attributes = attributes();
+        e.attributes.emplace_back("oiio:ColorSpace", options.colorspace.tag());
+        e.threads = options.threads;
+        exr = std::make_unique<detail::ExrTextureWriter>(temp, path, e, width, height);
+    }
 
     // Created with level 0, whose size decides between classic TIFF and BigTIFF.
     void open_tiff(int64_t width, int64_t height)
@@ -380,7 +401,8 @@ TextureFile::TextureFile(const std::string& path, const ColorConfig& colors, con
     m->channels = channels;
     m->mipmapped = mipmapped;
     const bool own_tiff = m->format == FileFormat::Tiff && (options.compression == "zip" || options.compression == "none");
-    if (!own_tiff) {
+    m->own_exr = m->format == FileFormat::OpenEXR && detail::exr_compression_known(options.compression);
+    if (!own_tiff && !m->own_exr) {
         m->out = OIIO::ImageOutput::create(std::string(fmt.oiio_name));
         if (!m->out)
             throw Error(path + ": OpenImageIO cannot write " + std::string(fmt.name) + " files");
@@ -415,6 +437,7 @@ TextureFile::~TextureFile()
     if (m && !m->finished) {
         m->out.reset();
         m->tiff.reset();
+        m->exr.reset();
         detail::remove_quietly(m->temp);
     }
 }
@@ -432,9 +455,11 @@ void TextureFile::begin_level(int64_t width, int64_t height)
     MIP_ASSERT(!m->finished);
     if (m->own_tiff && m->level == 0)
         m->open_tiff(width, height);
+    if (m->own_exr && m->level == 0)
+        m->open_exr(width, height);
     if (m->tiff) {
         m->tiff->begin_level(width, height);
-    } else {
+    } else if (!m->exr) {
         const auto mode = m->level == 0 ? OIIO::ImageOutput::Create : m->append_mode;
         if (!m->out->open(m->temp, m->spec_for(width, height), mode))
             m->fail(m->level == 0 ? "cannot create output" : "cannot add MIP level " + std::to_string(m->level));
@@ -447,6 +472,8 @@ void TextureFile::write_encoded_band(const unsigned char* encoded, int64_t width
     const size_t pixel_bytes = size_t(m->channels) * info(o.data_type).bytes;
     if (m->tiff)
         m->tiff->write_band(encoded, y0, rows);
+    else if (m->exr)
+        m->exr->write_band(m->level, encoded, y0, rows);
     else if (!write_band_tiles(*m->out, encoded, width, y0, rows, pixel_bytes, o, m->edge))
         m->fail("cannot write MIP level " + std::to_string(m->level));
 }
@@ -505,6 +532,16 @@ TextureWriteStats TextureFile::finish()
             throw;
         }
         m->tiff.reset();
+    } else if (m->exr) {
+        try {
+            m->exr->close();
+        } catch (const Error&) {
+            m->exr.reset();
+            detail::remove_quietly(m->temp);
+            m->finished = true;
+            throw;
+        }
+        m->exr.reset();
     } else if (!m->out->close()) {
         m->fail("cannot finish writing");
     }
