@@ -522,26 +522,22 @@ void TextureFile::write_level_encoded(int64_t width, int64_t height, const unsig
 TextureWriteStats TextureFile::finish()
 {
     MIP_ASSERT(!m->finished);
+    // mipkit's own writers throw from close(); the temporary file goes with them.
+    const auto close_own = [&](auto& writer) {
+        try {
+            writer->close();
+        } catch (const Error&) {
+            writer.reset();
+            detail::remove_quietly(m->temp);
+            m->finished = true;
+            throw;
+        }
+        writer.reset();
+    };
     if (m->tiff) {
-        try {
-            m->tiff->close();
-        } catch (const Error&) {
-            m->tiff.reset();
-            detail::remove_quietly(m->temp);
-            m->finished = true;
-            throw;
-        }
-        m->tiff.reset();
+        close_own(m->tiff);
     } else if (m->exr) {
-        try {
-            m->exr->close();
-        } catch (const Error&) {
-            m->exr.reset();
-            detail::remove_quietly(m->temp);
-            m->finished = true;
-            throw;
-        }
-        m->exr.reset();
+        close_own(m->exr);
     } else if (!m->out->close()) {
         m->fail("cannot finish writing");
     }
