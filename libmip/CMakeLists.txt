@@ -41,6 +41,7 @@ add_library(mip
   src/strip_report.cpp
   src/tiff_writer.cpp
   src/exr_writer.cpp
+  src/exr_reader.cpp
   src/tiff_strips.cpp
   src/resize.cpp
   src/compare.cpp

@@ -15,7 +15,8 @@ add_executable(mip_tests
   test_pipeline.cpp
   test_sampler.cpp
   test_strip.cpp
-  test_tiff_strips.cpp)
+  test_tiff_strips.cpp
+  test_exr_reader.cpp)
 target_compile_definitions(mip_tests PRIVATE
   MIP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   MIP_TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")

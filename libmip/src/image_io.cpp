@@ -3,6 +3,7 @@
 #include "mip/image_io.h"
 
 #include "internal/error_text.h"
+#include "internal/exr_reader.h"
 #include "internal/oiio_type.h"
 #include "internal/tiff_strips.h"
 #include "internal/temp_file.h"
@@ -180,6 +181,9 @@ LoadedImage read_file(const std::string& path, const ReadOptions& options)
     out.stored_type = detail::nearest_pixel_type(spec.format);
     const bool keep = options.keep_stored && out.stored_type != PixelType::Float;
     bool ok = false;
+    // OpenEXR decodes on its threads when read directly (one type, no offset).
+    const bool exr_plain = path != "-" && std::string_view(in->format_name()) == "openexr" &&
+                           spec.channelformats.empty() && spec.x == 0 && spec.y == 0;
     try {
         if (keep) {
             // The file's own type: OIIO converts between integer widths through float.
@@ -191,11 +195,19 @@ LoadedImage read_file(const std::string& path, const ReadOptions& options)
                  spec.format == type &&
                  detail::read_tiff_strips(path, spec.width, spec.height, spec.nchannels,
                                           int(info(out.stored_type).bytes), out.stored.data(), threads_used);
+            if (!ok && threads_used > 1 && exr_plain && spec.format == OIIO::TypeDesc::HALF)
+                ok = detail::read_exr_pixels(path, spec.width, spec.height, spec.channelnames, true, out.stored.data(),
+                                             threads_used);
             if (!ok)
                 ok = in->read_image(0, 0, 0, spec.nchannels, type, out.stored.data());
         } else {
             out.pixels = Image(spec.width, spec.height, spec.nchannels);
-            ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out.pixels.data());
+            const int threads_used = resolve_threads(threads);
+            if (threads_used > 1 && exr_plain && spec.format == OIIO::TypeDesc::FLOAT)
+                ok = detail::read_exr_pixels(path, spec.width, spec.height, spec.channelnames, false,
+                                             reinterpret_cast<unsigned char*>(out.pixels.data()), threads_used);
+            if (!ok)
+                ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out.pixels.data());
         }
     } catch (const Error& e) {
         throw Error(path + ": " + e.what());
