@@ -33,10 +33,7 @@ std::string write_exr(const std::string& name, int w, int h, const std::vector<s
     std::uniform_real_distribution<float> u(-1.0f, 4.0f);
     for (float& v : px)
         v = u(rng);
-    auto out = OIIO::ImageOutput::create(path);
-    EXPECT_TRUE(out && out->open(path, spec));
-    EXPECT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
-    out->close();
+    testutil::write_oiio_image(path, spec, px);
     return path;
 }
 

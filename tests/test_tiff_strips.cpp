@@ -40,10 +40,7 @@ std::string write_tiff(const std::string& name, int w, int h, int channels, OIIO
             for (int c = 0; c < channels; ++c)
                 px[(size_t(y) * size_t(w) + size_t(x)) * size_t(channels) + size_t(c)] =
                     x < w / 2 ? float(x + y + c) / float(w + h + channels) : noise(rng);
-    auto out = OIIO::ImageOutput::create(path);
-    EXPECT_TRUE(out && out->open(path, spec));
-    EXPECT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
-    out->close();
+    testutil::write_oiio_image(path, spec, px);
     return path;
 }
 

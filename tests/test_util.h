@@ -7,6 +7,9 @@
 #include "mip/image.h"
 #include "reference.h"
 
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <random>
@@ -41,6 +44,15 @@ inline std::string scratch(const std::string& name)
 {
     std::filesystem::create_directories(scratch_dir());
     return scratch_dir() + "/" + name;
+}
+
+// Writes float pixels (spec.nchannels interleaved) through OIIO as the spec says.
+inline void write_oiio_image(const std::string& path, const OIIO::ImageSpec& spec, const std::vector<float>& px)
+{
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out && out->open(path, spec)) << path;
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data())) << path;
+    out->close();
 }
 
 }  // namespace testutil
