@@ -167,3 +167,21 @@ TEST(Color, MissingConfigFileIsAnError)
 {
     EXPECT_THROW(ColorConfig::from_file("/nonexistent/config.ocio"), Error);
 }
+
+TEST(Color, ColorRangeCountAndClamp)
+{
+    // RGBA + a depth channel: colour is R, G, B; alpha A; Z is neither.
+    Image img(3, 1, 5);
+    const float px[15] = {-0.5f, 0.2f, 2.0f, 1.5f, -9.0f,   // R < 0, alpha > 1: 2 values
+                          0.1f, 0.2f, 0.3f, -0.1f, 0.0f,    // alpha < 0: 1
+                          0.0f, 0.0f, 0.0f, 1.0f, -1.0f};   // in range (Z is not colour)
+    std::copy(px, px + 15, img.data());
+    EXPECT_EQ(count_outside_color_range(img.view(), 3, 2), 3u);
+    EXPECT_EQ(img.at(0, 0, 0), -0.5f);  // counting does not change anything
+    EXPECT_EQ(clamp_to_color_range(img.view(), 3, 2), 3u);
+    EXPECT_EQ(img.at(0, 0, 0), 0.0f);
+    EXPECT_EQ(img.at(0, 0, 3), 1.0f);
+    EXPECT_EQ(img.at(1, 0, 3), 0.0f);
+    EXPECT_EQ(img.at(0, 0, 4), -9.0f);
+    EXPECT_EQ(count_outside_color_range(img.view(), 3, 2), 0u);
+}

@@ -519,29 +519,43 @@ void unpremultiply(ImageView image, int alpha_channel, int threads)
     });
 }
 
-uint64_t clamp_to_color_range(ImageView image, int alpha_channel, int threads)
+namespace {
+
+// The colour range: colour >= 0, alpha in [0, 1]. Counts the values of one
+// pixel outside it and, with Fix, moves them inside.
+template <bool Fix>
+uint64_t range_pixel(float* p, const std::vector<int>& cc, int alpha_channel, int channels)
+{
+    uint64_t n = 0;
+    for (int c : cc)
+        if (p[c] < 0.0f) {
+            if constexpr (Fix)
+                p[c] = 0.0f;
+            ++n;
+        }
+    if (alpha_channel >= 0 && alpha_channel < channels) {
+        float& a = p[alpha_channel];
+        if (a < 0.0f || a > 1.0f) {
+            if constexpr (Fix)
+                a = std::clamp(a, 0.0f, 1.0f);
+            ++n;
+        }
+    }
+    return n;
+}
+
+template <bool Fix>
+uint64_t range_pass(ImageView image, int alpha_channel, int threads)
 {
     const std::vector<int> cc = color_channels(image.channels, alpha_channel);
-    // One count per row band, summed in band order: the same total for any thread count.
+    // One count per row, summed in row order: the same total for any thread count.
     std::vector<uint64_t> counts(size_t(image.height), 0);
     parallel_for(image.height, threads, [&](int64_t y0, int64_t y1) {
         for (int64_t y = y0; y < y1; ++y) {
             float* p = image.row(y);
             uint64_t n = 0;
-            for (int64_t x = 0; x < image.width; ++x, p += image.pixel_stride) {
-                for (int c : cc)
-                    if (p[c] < 0.0f) {
-                        p[c] = 0.0f;
-                        ++n;
-                    }
-                if (alpha_channel >= 0 && alpha_channel < image.channels) {
-                    float& a = p[alpha_channel];
-                    if (a < 0.0f || a > 1.0f) {
-                        a = std::clamp(a, 0.0f, 1.0f);
-                        ++n;
-                    }
-                }
-            }
+            for (int64_t x = 0; x < image.width; ++x, p += image.pixel_stride)
+                n += range_pixel<Fix>(p, cc, alpha_channel, image.channels);
             counts[size_t(y)] = n;
         }
     });
@@ -549,6 +563,21 @@ uint64_t clamp_to_color_range(ImageView image, int alpha_channel, int threads)
     for (uint64_t n : counts)
         total += n;
     return total;
+}
+
+}  // namespace
+
+uint64_t clamp_to_color_range(ImageView image, int alpha_channel, int threads)
+{
+    return range_pass<true>(image, alpha_channel, threads);
+}
+
+uint64_t count_outside_color_range(ConstImageView image, int alpha_channel, int threads)
+{
+    // Nothing is written when Fix is false.
+    const ImageView view{const_cast<float*>(image.data), image.width, image.height, image.channels,
+                         image.pixel_stride, image.row_stride};
+    return range_pass<false>(view, alpha_channel, threads);
 }
 
 }  // namespace mip

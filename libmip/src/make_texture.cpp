@@ -105,26 +105,11 @@ void report(const MakeTextureOptions& o, double fraction, std::string_view phase
 }
 
 // Large inputs: level 0 stays in its stored type and is decoded a band of rows
-// at a time, once to scan it (non-finite values, the average colour), once to
-// write it, once to compute level 1; only level 1 and below are held as float.
+// at a time, once to scan it (non-finite values, the average colour, whether
+// anything needs clamping), once to write it (unless its stored values are
+// already what the file takes), once to compute level 1; only level 1 and below
+// are held as float.
 // Every byte written is the same as the in-memory path's.
-// Colour channels >= 0 and alpha in [0, 1] everywhere (NaN counts as outside).
-bool within_color_range(ConstImageView v, int alpha, int threads)
-{
-    std::vector<char> ok(size_t(v.height), 1);
-    parallel_for(v.height, threads, [&](int64_t y0, int64_t y1) {
-        for (int64_t y = y0; y < y1; ++y) {
-            const float* p = v.row(y);
-            bool good = true;
-            for (int64_t x = 0; x < v.width; ++x, p += v.pixel_stride)
-                for (int c = 0; c < v.channels; ++c)
-                    good &= c == alpha ? (p[c] >= 0.0f && p[c] <= 1.0f) : p[c] >= 0.0f;
-            ok[size_t(y)] = good;
-        }
-    });
-    return std::all_of(ok.begin(), ok.end(), [](char g) { return g != 0; });
-}
-
 MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorConfig& colors, LoadedImage& file,
                                  const ColorSpace& space, PixelType type, bool premultiplied,
                                  MakeTextureResult result, Clock::time_point start)
@@ -160,7 +145,7 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
             if (zero)
                 replace_nonfinite(view, NanPolicy::Black, options.threads);
             if (in_range && file.stored_type == PixelType::Half)
-                in_range = within_color_range(view, file.alpha_channel, options.threads);
+                in_range = count_outside_color_range(view, file.alpha_channel, options.threads) == 0;
             sums.add(view, options.threads);
         }
     }

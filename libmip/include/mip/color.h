@@ -100,5 +100,7 @@ void unpremultiply(ImageView image, int alpha_channel, int threads);
 // After a filter with negative lobes: colour below 0 set to 0 and alpha clamped
 // to [0, 1], in place. Returns how many values changed. Not for data ("raw").
 uint64_t clamp_to_color_range(ImageView image, int alpha_channel, int threads);
+// How many values clamp_to_color_range would change; the image is not touched.
+uint64_t count_outside_color_range(ConstImageView image, int alpha_channel, int threads);
 
 }  // namespace mip
