@@ -26,6 +26,20 @@ run_timed() {
 median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.2f", a / b}'; }
 
+# bench_setup PACKAGE...: what every script does first: install the packages
+# (plus GNU time and the wallpapers), build mipkit, make $work and out/, and
+# prepare the inputs. Sets work and the tool paths mkmip, resample, limits.
+bench_setup() {
+  bench_install time plasma-workspace-wallpapers "$@"
+  ./dev.sh build >/dev/null
+  mkmip=$PWD/build/tools/mkmip/mkmip
+  resample=$PWD/build/tools/resample/resample
+  limits=$PWD/build/bench/limits/mip_limits
+  work=${BENCH_DIR:-/tmp/mipkit-bench}
+  mkdir -p "$work" out
+  bench_inputs
+}
+
 # bench_inputs: the real inputs every script shares, made once in $work from a
 # plasma-workspace-wallpapers render (5120x2880): photo5k.png (the render),
 # photo4k.tif (a 4096x4096 8-bit crop), photo8k.tif (8192x8192 8-bit, the render

@@ -15,13 +15,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${RUNS:-5}
 . bench/lib.sh
-bench_install openimageio-tools time plasma-workspace-wallpapers
-./dev.sh build >/dev/null
-mkmip=$PWD/build/tools/mkmip/mkmip
-limits=$PWD/build/bench/limits/mip_limits
-work=${BENCH_DIR:-/tmp/mipkit-bench}
-mkdir -p "$work" out
-bench_inputs
+bench_setup openimageio-tools
 
 # in_process_median N COMMAND...: the median of what COMMAND prints (seconds).
 in_process_median() {

@@ -12,13 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${RUNS:-5}
 . bench/lib.sh
-bench_install openimageio-tools time plasma-workspace-wallpapers
-./dev.sh build >/dev/null
-mkmip=$PWD/build/tools/mkmip/mkmip
-work=${BENCH_DIR:-/tmp/mipkit-bench}
-mkdir -p "$work" out
-
-bench_inputs
+bench_setup openimageio-tools
 
 printf '%-26s %10s %10s %8s %12s %12s\n' job mkmip_s maketx_s ratio mkmip_MB maketx_MB
 json='{"runs": '$runs', "jobs": ['

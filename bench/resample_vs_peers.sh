@@ -14,12 +14,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${RUNS:-5}
 . bench/lib.sh
-bench_install openimageio-tools libvips-tools imagemagick python3-pil time plasma-workspace-wallpapers
-./dev.sh build >/dev/null
-resample=$PWD/build/tools/resample/resample
-work=${BENCH_DIR:-/tmp/mipkit-bench}
-mkdir -p "$work" out
-bench_inputs
+bench_setup openimageio-tools libvips-tools imagemagick python3-pil
 
 # Debian's python3-pil is for /usr/bin/python3 (not whatever python3 is first on PATH).
 pil='import sys; from PIL import Image; w, h = map(int, sys.argv[3].split("x")); Image.open(sys.argv[1]).resize((w, h), Image.LANCZOS).save(sys.argv[2])'
