@@ -299,6 +299,12 @@ struct TextureFile::Impl {
     bool own_tiff = false;
     bool own_exr = false;
 
+    // The "wrapmodes" every writer records, as OIIO's TextureSystem reads them.
+    std::string wrap_modes() const
+    {
+        return std::string(to_string(options.wrap_s)) + "," + std::string(to_string(options.wrap_t));
+    }
+
     void open_exr(int64_t width, int64_t height)
     {
         detail::ExrTextureOptions e;
@@ -308,7 +314,7 @@ struct TextureFile::Impl {
         e.tile_height = options.tile_height;
         e.compression = options.compression;
         e.mipmapped = mipmapped;
-        e.wrap_modes = std::string(to_string(options.wrap_s)) + "," + std::string(to_string(options.wrap_t));
+        e.wrap_modes = wrap_modes();
         e.date_time = stamp;
         e.attributes = attributes();
         e.attributes.emplace_back("oiio:ColorSpace", options.colorspace.tag());
@@ -332,7 +338,7 @@ struct TextureFile::Impl {
         // record no other colour space; mipkit:options names it).
         t.exif_srgb = options.colorspace.tag() == "sRGB";
         t.date_time = stamp;
-        t.wrap_modes = std::string(to_string(options.wrap_s)) + "," + std::string(to_string(options.wrap_t));
+        t.wrap_modes = wrap_modes();
         t.threads = options.threads;
         // BigTIFF only when classic TIFF's 4 GiB of offsets might not do: the
         // pyramid uncompressed, padded to tiles, with room to spare.
@@ -371,7 +377,7 @@ struct TextureFile::Impl {
         spec.attribute("planarconfig", "contig");
         spec.attribute("textureformat", "Plain Texture");
         spec.attribute("DateTime", stamp);
-        spec.attribute("wrapmodes", std::string(to_string(options.wrap_s)) + "," + std::string(to_string(options.wrap_t)));
+        spec.attribute("wrapmodes", wrap_modes());
         spec.attribute("oiio:ColorSpace", options.colorspace.tag());
         if (out->supports("arbitrary_metadata")) {
             for (const auto& [key, value] : attributes())
