@@ -44,6 +44,8 @@ pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET GLOBAL libdeflate)
 # OpenEXR textures are written with OpenEXR directly, a band of tiles per call,
 # so OpenEXR compresses them in parallel (OIIO hands it one tile at a time).
 find_package(OpenEXR CONFIG REQUIRED)
+# PNG inputs are read with libpng directly (libmip/src/internal/png_reader.h).
+find_package(PNG REQUIRED)
 
 add_library(mip_warnings INTERFACE)
 target_compile_options(mip_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

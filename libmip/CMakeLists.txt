@@ -9,6 +9,10 @@ file(READ ${MIP_OCIO_CONFIG} MIP_OCIO_CONFIG_TEXT)
 configure_file(src/builtin_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp @ONLY)
 configure_file(include/mip/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/mip/version.h @ONLY)
 
+# The core: no OpenImageIO at link time (a program linked to Debian's
+# libOpenImageIO spends 0.25 s in the dynamic loader before main). TIFF, PNG
+# and OpenEXR are read and written with their codecs directly; everything else
+# goes through the module mip_oiio, loaded on first use (src/internal/oiio_backend.h).
 add_library(mip
   src/error.cpp
   src/wrap.cpp
@@ -21,6 +25,7 @@ add_library(mip
   src/color.cpp
   src/pyramid.cpp
   src/image_io.cpp
+  src/oiio_backend.cpp
   src/texture_writer.cpp
   src/make_texture.cpp
   src/memory.cpp
@@ -32,17 +37,17 @@ add_library(mip
   src/normal_map.cpp
   src/detect.cpp
   src/sampler.cpp
-  src/tile_cache.cpp
   src/checker.cpp
   src/plane_view.cpp
   src/line_coverage.cpp
-  src/strip.cpp
   src/text_file.cpp
-  src/strip_report.cpp
+  src/tiff_tags.cpp
   src/tiff_writer.cpp
+  src/tiff_image_writer.cpp
+  src/tiff_reader.cpp
+  src/png_reader.cpp
   src/exr_writer.cpp
   src/exr_reader.cpp
-  src/tiff_strips.cpp
   src/resize.cpp
   src/compare.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp)
@@ -52,12 +57,41 @@ target_include_directories(mip PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(mip PRIVATE src)
-target_link_libraries(mip PRIVATE OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
-                      TIFF::TIFF PkgConfig::DEFLATE OpenEXR::OpenEXR Threads::Threads $<BUILD_INTERFACE:mip_warnings>)
+# OpenImageIO_Util (farmhash, for mipkit:hash) costs 15 ms at start-up, not 250.
+target_link_libraries(mip PRIVATE OpenImageIO::OpenImageIO_Util OpenColorIO::OpenColorIO
+                      TIFF::TIFF PNG::PNG PkgConfig::DEFLATE OpenEXR::OpenEXR Threads::Threads ${CMAKE_DL_LIBS}
+                      $<BUILD_INTERFACE:mip_warnings>)
 set_target_properties(mip PROPERTIES EXPORT_NAME mip POSITION_INDEPENDENT_CODE ON)
 
+# The OpenImageIO backend, a module dlopen()ed by the core: found beside an
+# installed program, else in this build tree, else under the install prefix.
+add_library(mip_oiio MODULE src/oiio_module.cpp)
+target_include_directories(mip_oiio PRIVATE src)
+target_link_libraries(mip_oiio PRIVATE mip OpenImageIO::OpenImageIO mip_warnings)
+set_target_properties(mip_oiio PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+set(MIP_OIIO_MODULE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/mipkit)
+file(RELATIVE_PATH MIP_OIIO_MODULE_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_LIBDIR}/mipkit/mip_oiio.so)
+set_source_files_properties(src/oiio_backend.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MIP_OIIO_MODULE_BUILD_PATH=\"${CMAKE_CURRENT_BINARY_DIR}/mip_oiio.so\";MIP_OIIO_MODULE_INSTALL_PATH=\"${CMAKE_INSTALL_FULL_LIBDIR}/mipkit/mip_oiio.so\";MIP_OIIO_MODULE_FROM_BINDIR=\"${MIP_OIIO_MODULE_FROM_BINDIR}\"")
+install(TARGETS mip_oiio LIBRARY DESTINATION ${MIP_OIIO_MODULE_INSTALL_DIR})
+
+# texstrip's pieces that read texture files tile by tile and label images
+# through OpenImageIO directly.
+add_library(mip_strip
+  src/tile_cache.cpp
+  src/sampler_tiles.cpp
+  src/strip.cpp
+  src/strip_report.cpp)
+add_library(mip::mip_strip ALIAS mip_strip)
+target_include_directories(mip_strip PRIVATE src)
+target_link_libraries(mip_strip PUBLIC mip PRIVATE OpenImageIO::OpenImageIO Threads::Threads
+                      $<BUILD_INTERFACE:mip_warnings>)
+set_target_properties(mip_strip PROPERTIES EXPORT_NAME mip_strip POSITION_INDEPENDENT_CODE ON)
+
 include(CMakePackageConfigHelpers)
-install(TARGETS mip EXPORT mipkitTargets
+install(TARGETS mip mip_strip EXPORT mipkitTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/mip DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")

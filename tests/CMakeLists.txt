@@ -15,14 +15,15 @@ add_executable(mip_tests
   test_pipeline.cpp
   test_sampler.cpp
   test_strip.cpp
-  test_tiff_strips.cpp
-  test_exr_reader.cpp)
+  test_direct_read.cpp)
 target_compile_definitions(mip_tests PRIVATE
   MIP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   MIP_TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 # White-box tests of internal pieces (the TIFF strip reader) see libmip/src.
 target_include_directories(mip_tests PRIVATE ${PROJECT_SOURCE_DIR}/libmip/src)
-target_link_libraries(mip_tests PRIVATE mip::mip GTest::gtest_main OpenImageIO::OpenImageIO mip_warnings)
+target_link_libraries(mip_tests PRIVATE mip::mip mip::mip_strip GTest::gtest_main OpenImageIO::OpenImageIO
+                      TIFF::TIFF PNG::PNG OpenEXR::OpenEXR ${CMAKE_DL_LIBS} mip_warnings)
+add_dependencies(mip_tests mip_oiio)  # loaded at run time
 include(GoogleTest)
 gtest_discover_tests(mip_tests DISCOVERY_TIMEOUT 60)
 

@@ -7,7 +7,7 @@
 #include "mip/parallel.h"
 
 #include <OpenColorIO/OpenColorIO.h>
-#include <OpenImageIO/half.h>
+#include <Imath/half.h>
 
 #include <algorithm>
 #include <array>

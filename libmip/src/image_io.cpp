@@ -2,16 +2,17 @@
 // Copyright the mipkit authors
 #include "mip/image_io.h"
 
-#include "internal/error_text.h"
 #include "internal/exr_reader.h"
-#include "internal/oiio_type.h"
-#include "internal/tiff_strips.h"
+#include "internal/file_magic.h"
+#include "internal/oiio_backend.h"
+#include "internal/png_reader.h"
 #include "internal/temp_file.h"
+#include "internal/tiff_image_writer.h"
+#include "internal/tiff_reader.h"
 #include "mip/error.h"
 #include "mip/parallel.h"
 
-#include <OpenImageIO/half.h>
-#include <OpenImageIO/imageio.h>
+#include <Imath/half.h>
 
 #include <cstdio>
 #include <fcntl.h>
@@ -31,8 +32,6 @@
 namespace mip {
 
 namespace {
-
-using detail::first_line;
 
 // Reasons OIIO would report vaguely, said plainly.
 void check_readable(const std::string& path)
@@ -151,84 +150,22 @@ namespace {
 
 LoadedImage read_file(const std::string& path, const ReadOptions& options)
 {
-    const int threads = options.threads;
     check_readable(path);
     const SilencedStderr quiet(options.silence_codec_messages);
-    OIIO::ImageSpec hints;
-    // Keep straight alpha straight: the PNG and TGA readers would otherwise
-    // premultiply in encoded values; mkmip premultiplies in linear light.
-    hints.attribute("oiio:UnassociatedAlpha", 1);
-    // Opening (reading the header) is serialised: OIIO 2.4's decode_icc_profile,
-    // which its PNG reader calls, double-frees when two threads open files with
-    // ICC profiles at once (found by AddressSanitizer in batch mode). Pixel
-    // reading, the expensive part, still runs concurrently.
-    std::unique_ptr<OIIO::ImageInput> in;
-    {
-        static std::mutex open_mutex;
-        std::lock_guard lock(open_mutex);
-        in = OIIO::ImageInput::open(path, &hints);
-    }
-    if (!in)
-        throw Error(path + ": cannot read as an image: " + first_line(OIIO::geterror()));
-    in->threads(resolve_threads(threads));
-    const OIIO::ImageSpec spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        throw Error(path + ": image has no pixels");
-    if (spec.depth > 1)
-        throw Error(path + ": volume images are not supported");
-
-    LoadedImage out;
-    out.stored_type = detail::nearest_pixel_type(spec.format);
-    const bool keep = options.keep_stored && out.stored_type != PixelType::Float;
-    bool ok = false;
-    // OpenEXR decodes on its threads when read directly (one type, no offset).
-    const bool exr_plain = path != "-" && std::string_view(in->format_name()) == "openexr" &&
-                           spec.channelformats.empty() && spec.x == 0 && spec.y == 0;
+    std::optional<LoadedImage> direct;
     try {
-        if (keep) {
-            // The file's own type: OIIO converts between integer widths through float.
-            const OIIO::TypeDesc type = detail::oiio_type(out.stored_type);
-            out.stored.resize(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels) *
-                              info(out.stored_type).bytes);
-            const int threads_used = resolve_threads(threads);
-            ok = threads_used > 1 && path != "-" && std::string_view(in->format_name()) == "tiff" &&
-                 spec.format == type &&
-                 detail::read_tiff_strips(path, spec.width, spec.height, spec.nchannels,
-                                          int(info(out.stored_type).bytes), out.stored.data(), threads_used);
-            if (!ok && threads_used > 1 && exr_plain && spec.format == OIIO::TypeDesc::HALF)
-                ok = detail::read_exr_pixels(path, spec.width, spec.height, spec.channelnames, true, out.stored.data(),
-                                             threads_used);
-            if (!ok)
-                ok = in->read_image(0, 0, 0, spec.nchannels, type, out.stored.data());
-        } else {
-            out.pixels = Image(spec.width, spec.height, spec.nchannels);
-            const int threads_used = resolve_threads(threads);
-            if (threads_used > 1 && exr_plain && spec.format == OIIO::TypeDesc::FLOAT)
-                ok = detail::read_exr_pixels(path, spec.width, spec.height, spec.channelnames, false,
-                                             reinterpret_cast<unsigned char*>(out.pixels.data()), threads_used);
-            if (!ok)
-                ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out.pixels.data());
+        switch (detail::sniff_format(path)) {
+        case detail::Magic::Tiff: direct = detail::read_tiff(path, options); break;
+        case detail::Magic::Png: direct = detail::read_png(path, options); break;
+        case detail::Magic::OpenExr: direct = detail::read_exr(path, options); break;
+        case detail::Magic::Other: break;
         }
-    } catch (const Error& e) {
-        throw Error(path + ": " + e.what());
     } catch (const std::bad_alloc&) {
-        throw Error(path + ": out of memory for " + std::to_string(spec.width) + "x" + std::to_string(spec.height));
+        throw Error(path + ": out of memory");
     }
-    if (!ok || in->has_error()) {
-        std::string why = in->geterror();
-        throw Error(path + ": cannot read pixels (truncated or corrupt?): " + first_line(why));
-    }
-    in->close();
-    out.width = spec.width;
-    out.height = spec.height;
-    out.channels = spec.nchannels;
-    out.colorspace_tag = spec.get_string_attribute("oiio:ColorSpace");
-    out.alpha_channel = spec.alpha_channel;
-    out.alpha_associated = spec.alpha_channel >= 0 &&
-                           spec.get_int_attribute("oiio:UnassociatedAlpha", 0) == 0;
-    out.channel_names = spec.channelnames;
-    out.format_name = in->format_name();
-    return out;
+    if (direct)
+        return std::move(*direct);
+    return detail::oiio_backend().read_image(path, options);
 }
 
 }  // namespace
@@ -316,33 +253,37 @@ void write_image(const std::string& path, ConstImageView linear, const ColorConf
     const std::string ext = "." + std::string(f->name);
     const std::string temp = path == "-" ? detail::private_temp_file(ext) : detail::sibling_temp_path(path);
     const std::string shown = path == "-" ? std::string("-") : path;
-    auto out = OIIO::ImageOutput::create("x" + ext);
-    if (!out) {
-        detail::remove_quietly(temp);
-        throw Error(shown + ": OpenImageIO cannot write " + std::string(f->name));
-    }
     const int channels = linear.channels;
-    OIIO::ImageSpec spec(int(linear.width), int(linear.height), channels, detail::oiio_type(options.data_type));
+    detail::PlainImageSpec spec;
+    spec.width = linear.width;
+    spec.height = linear.height;
+    spec.channels = channels;
+    spec.data_type = options.data_type;
     if (options.channel_names.size() == size_t(channels))
-        spec.channelnames = options.channel_names;
+        spec.channel_names = options.channel_names;
     spec.alpha_channel = options.alpha_channel;
-    spec.attribute("oiio:ColorSpace", options.colorspace.tag());
-    spec.attribute("DateTime", "");  // no wall-clock time: same input, same bytes
-    if (!options.compression.empty())
-        spec.attribute("compression", options.compression);
-    if (options.alpha_channel >= 0)
-        spec.attribute("oiio:UnassociatedAlpha", options.alpha_associated ? 0 : 1);
+    spec.alpha_associated = options.alpha_associated;
+    spec.colorspace_tag = options.colorspace.tag();
+    spec.compression = options.compression;
+    spec.extension = ext;
 
     std::vector<unsigned char> buffer(size_t(linear.width * linear.height * channels) * info(options.data_type).bytes);
     colors.encode(linear, options.alpha_channel, options.colorspace, options.data_type, buffer.data(),
                   options.threads);
-    if (!out->open(temp, spec) || !out->write_image(spec.format, buffer.data()) || !out->close()) {
-        std::string why = out->geterror();
-        out.reset();
+    std::optional<std::string> why;
+    try {
+        if (f->name == "tif")
+            why = detail::write_tiff_image(temp, spec, buffer.data());
+        if (!why)
+            why = detail::oiio_backend().write_image(temp, spec, buffer.data());
+    } catch (const Error&) {
         detail::remove_quietly(temp);
-        throw Error(shown + ": cannot write: " + first_line(why));
+        throw;
     }
-    out.reset();
+    if (!why->empty()) {
+        detail::remove_quietly(temp);
+        throw Error(shown + ": cannot write: " + *why);
+    }
     if (path != "-") {
         detail::commit_temp(temp, path);
         return;
@@ -465,29 +406,7 @@ LinearImage load_linear(const std::string& path, const ColorConfig& colors, cons
 TextureHeader read_texture_header(const std::string& path)
 {
     check_readable(path);
-    auto in = OIIO::ImageInput::open(path);
-    if (!in)
-        throw Error(path + ": not an image or texture OIIO can read: " + first_line(OIIO::geterror()));
-    TextureHeader h;
-    h.format_name = in->format_name();
-    for (int level = 0; in->seek_subimage(0, level); ++level) {
-        const OIIO::ImageSpec& s = in->spec();
-        if (s.width <= 0 || s.height <= 0)
-            throw Error(path + ": level " + std::to_string(level) + " has no pixels");
-        if (level == 0) {
-            h.channels = s.nchannels;
-            h.pixel_bytes = uint64_t(s.pixel_bytes(true));
-            h.data_type = s.format.c_str();
-            h.tile_width = uint64_t(std::max(0, s.tile_width));
-            h.tile_height = uint64_t(std::max(0, s.tile_height));
-        }
-        h.level_sizes.emplace_back(uint64_t(s.width), uint64_t(s.height));
-    }
-    if (h.level_sizes.empty())
-        throw Error(path + ": has no image");
-    std::error_code ec;
-    h.file_bytes = std::filesystem::file_size(path, ec);
-    return h;
+    return detail::oiio_backend().read_texture_header(path);
 }
 
 }  // namespace mip

@@ -3,16 +3,16 @@
 #include "mip/texture_writer.h"
 
 #include "internal/enum_table.h"
+#include "internal/exr_reader.h"
 #include "internal/exr_writer.h"
-#include "internal/error_text.h"
-#include "internal/oiio_type.h"
-#include "internal/tile_copy.h"
+#include "internal/file_magic.h"
+#include "internal/oiio_backend.h"
 #include "internal/temp_file.h"
+#include "internal/tiff_reader.h"
+#include "internal/tiff_tags.h"
 #include "internal/tiff_writer.h"
 #include "mip/error.h"
 #include "mip/parallel.h"
-
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cctype>
@@ -62,34 +62,6 @@ std::vector<std::string> default_channel_names(int channels, int alpha_channel)
             names.emplace_back("channel" + std::to_string(c));
     }
     return names;
-}
-
-// Writes one band of tile rows [y0, y0 + rows) of a level, tile by tile, from
-// the encoded band `pixels` (rows x width). Tiles that reach past the level's
-// right or bottom edge are copied into a zeroed tile first: OIIO would pad them
-// with whatever its buffer held, and the same input would not give the same bytes.
-bool write_band_tiles(OIIO::ImageOutput& out, const unsigned char* pixels, int64_t width, int64_t y0, int64_t rows,
-                      size_t pixel_bytes, const TextureWriteOptions& options, std::vector<unsigned char>& edge)
-{
-    const int64_t tw = options.tile_width, th = options.tile_height;
-    const OIIO::TypeDesc type = detail::oiio_type(options.data_type);
-    const OIIO::stride_t xstride = OIIO::stride_t(pixel_bytes);
-    const OIIO::stride_t ystride = OIIO::stride_t(size_t(width) * pixel_bytes);
-    edge.resize(size_t(tw * th) * pixel_bytes);
-    for (int64_t x0 = 0; x0 < width; x0 += tw) {
-        const unsigned char* first = pixels + size_t(x0) * pixel_bytes;
-        const int64_t w = std::min(tw, width - x0);
-        bool ok;
-        if (w == tw && rows == th) {
-            ok = out.write_tile(int(x0), int(y0), 0, type, first, xstride, ystride);
-        } else {
-            detail::copy_padded_tile(pixels, width, rows, x0, tw, th, pixel_bytes, edge.data());
-            ok = out.write_tile(int(x0), int(y0), 0, type, edge.data(), xstride, OIIO::stride_t(size_t(tw) * pixel_bytes));
-        }
-        if (!ok)
-            return false;
-    }
-    return true;
 }
 
 // OIIO stamps the current time into every file unless told otherwise; an empty
@@ -180,20 +152,31 @@ uint64_t clamp_half_range(ImageView band)
 
 std::string read_recorded(const std::string& path, const std::string& key)
 {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in)
+    // mipkit's own files are read without OIIO; others (maketx's, say) through it.
+    std::optional<std::string> value;
+    switch (detail::sniff_format(path)) {
+    case detail::Magic::Tiff:
+        if (const std::optional<std::string> text = detail::read_tiff_description(path)) {
+            std::istringstream words(*text);
+            std::string word;
+            const std::string prefix = key + "=";
+            while (words >> word)
+                if (word.rfind(prefix, 0) == 0)
+                    return word.substr(prefix.size());
+            return "";
+        }
+        break;
+    case detail::Magic::OpenExr: value = detail::read_exr_string_attribute(path, key); break;
+    case detail::Magic::Png:
+    case detail::Magic::Other: break;
+    }
+    if (value)
+        return *value;
+    try {
+        return detail::oiio_backend().read_recorded(path, key);
+    } catch (const Error&) {
         return "";
-    const OIIO::ImageSpec& spec = in->spec();
-    std::string value = spec.get_string_attribute(key);
-    if (!value.empty())
-        return value;
-    std::istringstream words(spec.get_string_attribute("ImageDescription"));
-    std::string word;
-    const std::string prefix = key + "=";
-    while (words >> word)
-        if (word.rfind(prefix, 0) == 0)
-            return word.substr(prefix.size());
-    return "";
+    }
 }
 
 namespace {
@@ -271,33 +254,16 @@ struct TextureFile::Impl {
     int channels;
     bool mipmapped;
     std::string temp;
-    std::unique_ptr<OIIO::ImageOutput> out;             // OpenEXR, and TIFF with lzw/packbits
-    std::unique_ptr<detail::TiffTextureWriter> tiff;    // TIFF, zip or none: parallel tiles
+    std::unique_ptr<detail::TiffTextureWriter> tiff;    // TIFF: tiles compressed in parallel
     std::unique_ptr<detail::ExrTextureWriter> exr;      // OpenEXR: bands of tiles to OpenEXR
-    OIIO::ImageOutput::OpenMode append_mode = OIIO::ImageOutput::AppendSubimage;
     std::vector<std::string> names;
     std::string average;
     std::string stamp;
     int level = 0;
-    std::vector<unsigned char> edge;  // scratch for partial tiles through OIIO
     bool finished = false;
     TextureWriteStats stats;
 
     Impl(const std::string& p, const ColorConfig& c, const TextureWriteOptions& o) : path(p), colors(c), options(o) {}
-
-    [[noreturn]] void fail(const std::string& what)
-    {
-        std::string why = out ? out->geterror() : std::string();
-        out.reset();
-        tiff.reset();
-        exr.reset();
-        detail::remove_quietly(temp);
-        finished = true;
-        throw Error(path + ": " + what + (why.empty() ? "" : ": " + detail::first_line(why)));
-    }
-
-    bool own_tiff = false;
-    bool own_exr = false;
 
     // The "wrapmodes" every writer records, as OIIO's TextureSystem reads them.
     std::string wrap_modes() const
@@ -332,7 +298,7 @@ struct TextureFile::Impl {
         t.alpha_associated = options.alpha_associated;
         t.tile_width = options.tile_width;
         t.tile_height = options.tile_height;
-        t.compress = options.compression == "zip";
+        t.compression = *detail::tiff_compression(options.compression);
         t.description = description();
         // As OIIO's own writer does: sRGB is Exif ColorSpace 1 (OIIO's TIFF files
         // record no other colour space; mipkit:options names it).
@@ -365,34 +331,6 @@ struct TextureFile::Impl {
         return text;
     }
 
-    OIIO::ImageSpec spec_for(int64_t width, int64_t height) const
-    {
-        OIIO::ImageSpec spec(int(width), int(height), channels, detail::oiio_type(options.data_type));
-        spec.tile_width = options.tile_width;
-        spec.tile_height = options.tile_height;
-        spec.tile_depth = 1;
-        spec.channelnames = names;
-        spec.alpha_channel = options.alpha_channel;
-        spec.attribute("compression", options.compression);
-        spec.attribute("planarconfig", "contig");
-        spec.attribute("textureformat", "Plain Texture");
-        spec.attribute("DateTime", stamp);
-        spec.attribute("wrapmodes", wrap_modes());
-        spec.attribute("oiio:ColorSpace", options.colorspace.tag());
-        if (out->supports("arbitrary_metadata")) {
-            for (const auto& [key, value] : attributes())
-                spec.attribute(key, value);
-        } else {  // TIFF: OIIO's reader recovers oiio:* hints from the description
-            spec.attribute("ImageDescription", description());
-        }
-        if (options.alpha_channel >= 0)
-            spec.attribute("oiio:UnassociatedAlpha", options.alpha_associated ? 0 : 1);
-        if (format == FileFormat::OpenEXR) {
-            spec.attribute("openexr:levelmode", mipmapped ? 1 : 0);  // MIPMAP_LEVELS
-            spec.attribute("openexr:roundingmode", 0);                // ROUND_DOWN
-        }
-        return spec;
-    }
 };
 
 TextureFile::TextureFile(const std::string& path, const ColorConfig& colors, const TextureWriteOptions& options,
@@ -406,19 +344,6 @@ TextureFile::TextureFile(const std::string& path, const ColorConfig& colors, con
                          std::string(to_string(options.data_type)) + " (use half or float)");
     m->channels = channels;
     m->mipmapped = mipmapped;
-    const bool own_tiff = m->format == FileFormat::Tiff && (options.compression == "zip" || options.compression == "none");
-    m->own_exr = m->format == FileFormat::OpenEXR && detail::exr_compression_known(options.compression);
-    if (!own_tiff && !m->own_exr) {
-        m->out = OIIO::ImageOutput::create(std::string(fmt.oiio_name));
-        if (!m->out)
-            throw Error(path + ": OpenImageIO cannot write " + std::string(fmt.name) + " files");
-        // OIIO's TIFF writer does not claim supports("mipmap"): its MIP levels are
-        // further directories (subimages), which its reader takes as MIP levels of a
-        // "Plain Texture". OpenEXR has real MIP levels.
-        m->append_mode =
-            m->out->supports("mipmap") ? OIIO::ImageOutput::AppendMIPLevel : OIIO::ImageOutput::AppendSubimage;
-        m->out->threads(resolve_threads(options.threads));
-    }
     m->names = options.channel_names.size() == size_t(channels) ? options.channel_names
                                                                 : default_channel_names(channels, options.alpha_channel);
     // oiio:AverageColor: the mean of level 0 in linear light, encoded like the
@@ -435,13 +360,11 @@ TextureFile::TextureFile(const std::string& path, const ColorConfig& colors, con
     }
     m->stamp = date_time();
     m->temp = detail::sibling_temp_path(path);
-    m->own_tiff = own_tiff;
 }
 
 TextureFile::~TextureFile()
 {
     if (m && !m->finished) {
-        m->out.reset();
         m->tiff.reset();
         m->exr.reset();
         detail::remove_quietly(m->temp);
@@ -459,29 +382,21 @@ void TextureFile::write_level(ConstImageView level)
 void TextureFile::begin_level(int64_t width, int64_t height)
 {
     MIP_ASSERT(!m->finished);
-    if (m->own_tiff && m->level == 0)
+    if (m->level == 0 && m->format == FileFormat::Tiff)
         m->open_tiff(width, height);
-    if (m->own_exr && m->level == 0)
+    if (m->level == 0 && m->format == FileFormat::OpenEXR)
         m->open_exr(width, height);
-    if (m->tiff) {
+    if (m->tiff)
         m->tiff->begin_level(width, height);
-    } else if (!m->exr) {
-        const auto mode = m->level == 0 ? OIIO::ImageOutput::Create : m->append_mode;
-        if (!m->out->open(m->temp, m->spec_for(width, height), mode))
-            m->fail(m->level == 0 ? "cannot create output" : "cannot add MIP level " + std::to_string(m->level));
-    }
 }
 
 void TextureFile::write_encoded_band(const unsigned char* encoded, int64_t width, int64_t y0, int64_t rows)
 {
-    const TextureWriteOptions& o = m->options;
-    const size_t pixel_bytes = size_t(m->channels) * info(o.data_type).bytes;
+    MIP_ASSERT(width > 0);
     if (m->tiff)
         m->tiff->write_band(encoded, y0, rows);
-    else if (m->exr)
+    else
         m->exr->write_band(m->level, encoded, y0, rows);
-    else if (!write_band_tiles(*m->out, encoded, width, y0, rows, pixel_bytes, o, m->edge))
-        m->fail("cannot write MIP level " + std::to_string(m->level));
 }
 
 void TextureFile::end_level()
@@ -540,14 +455,10 @@ TextureWriteStats TextureFile::finish()
         }
         writer.reset();
     };
-    if (m->tiff) {
+    if (m->tiff)
         close_own(m->tiff);
-    } else if (m->exr) {
+    else
         close_own(m->exr);
-    } else if (!m->out->close()) {
-        m->fail("cannot finish writing");
-    }
-    m->out.reset();
     m->finished = true;
     detail::commit_temp(m->temp, m->path);
     return m->stats;

@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "internal/tiff_writer.h"
 
+#include "internal/tiff_tags.h"
 #include "internal/tile_copy.h"
 
 #include "mip/error.h"
@@ -28,18 +29,6 @@ namespace {
 // level 6 (7.10 MB); levels 1-3 were no faster end to end (the job is no longer
 // bound by compression there) and up to 15 % larger.
 constexpr int deflate_level = 4;
-
-int record_error(TIFF*, void* user, const char* module, const char* fmt, va_list ap)
-{
-    char buf[512];
-    std::vsnprintf(buf, sizeof buf, fmt, ap);
-    auto* message = static_cast<std::string*>(user);
-    if (message->empty())
-        *message = std::string(module ? module : "libtiff") + ": " + buf;
-    return 1;  // handled: libtiff prints nothing
-}
-
-int ignore_warning(TIFF*, void*, const char*, const char*, va_list) { return 1; }
 
 // TIFF's horizontal predictor: each sample minus the same channel of the pixel
 // before it in the row, modulo the sample size.
@@ -95,7 +84,8 @@ struct TiffTextureWriter::Impl {
     {
         const TiffTextureOptions& o = options;
         try {
-            if (!o.compress) {
+            // Uncompressed, or compressed by libtiff when written (LZW, PackBits).
+            if (o.compression != COMPRESSION_ADOBE_DEFLATE) {
                 job.compressed = std::move(job.pixels);
                 return;
             }
@@ -159,8 +149,11 @@ struct TiffTextureWriter::Impl {
                 }
                 if (front.failed)
                     fail("cannot compress a tile");
-                if (TIFFWriteRawTile(tif, front.index, front.compressed.data(), tmsize_t(front.compressed.size())) <
-                    0)
+                const tmsize_t n = tmsize_t(front.compressed.size());
+                const bool raw = options.compression == COMPRESSION_ADOBE_DEFLATE ||
+                                 options.compression == COMPRESSION_NONE;
+                if ((raw ? TIFFWriteRawTile(tif, front.index, front.compressed.data(), n)
+                         : TIFFWriteEncodedTile(tif, front.index, front.compressed.data(), n)) < 0)
                     fail("cannot write a tile");
                 pending.pop_front();
             }
@@ -202,8 +195,8 @@ TiffTextureWriter::TiffTextureWriter(const std::string& path, const std::string&
     m->options = options;
     m->pixel_bytes = size_t(options.channels) * info(options.data_type).bytes;
     TIFFOpenOptions* open = TIFFOpenOptionsAlloc();
-    TIFFOpenOptionsSetErrorHandlerExtR(open, record_error, &m->error);
-    TIFFOpenOptionsSetWarningHandlerExtR(open, ignore_warning, nullptr);
+    TIFFOpenOptionsSetErrorHandlerExtR(open, record_tiff_error, &m->error);
+    TIFFOpenOptionsSetWarningHandlerExtR(open, ignore_tiff_warning, nullptr);
     m->tif = TIFFOpenExt(path.c_str(), big ? "w8" : "w", open);
     TIFFOpenOptionsFree(open);
     if (!m->tif)
@@ -233,28 +226,9 @@ void TiffTextureWriter::begin_level(int64_t width, int64_t height)
     m->width = width;
     m->height = height;
     TIFF* tif = m->tif;
-    const bool integer = info(o.data_type).is_integer;
-    const int colour = o.channels >= 3 && (o.alpha_channel < 0 || o.alpha_channel >= 3) ? 3 : 1;
-    TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, uint32_t(width));
-    TIFFSetField(tif, TIFFTAG_IMAGELENGTH, uint32_t(height));
+    set_tiff_layout(tif, width, height, o.data_type, o.channels, o.alpha_channel, o.alpha_associated, o.compression);
     TIFFSetField(tif, TIFFTAG_TILEWIDTH, uint32_t(o.tile_width));
     TIFFSetField(tif, TIFFTAG_TILELENGTH, uint32_t(o.tile_height));
-    TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, uint16_t(info(o.data_type).bytes * 8));
-    TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, uint16_t(o.channels));
-    TIFFSetField(tif, TIFFTAG_SAMPLEFORMAT, uint16_t(integer ? SAMPLEFORMAT_UINT : SAMPLEFORMAT_IEEEFP));
-    TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, uint16_t(colour == 3 ? PHOTOMETRIC_RGB : PHOTOMETRIC_MINISBLACK));
-    TIFFSetField(tif, TIFFTAG_PLANARCONFIG, uint16_t(PLANARCONFIG_CONTIG));
-    TIFFSetField(tif, TIFFTAG_ORIENTATION, uint16_t(ORIENTATION_TOPLEFT));
-    TIFFSetField(tif, TIFFTAG_COMPRESSION, uint16_t(o.compress ? COMPRESSION_ADOBE_DEFLATE : COMPRESSION_NONE));
-    if (o.compress)
-        TIFFSetField(tif, TIFFTAG_PREDICTOR, uint16_t(integer ? PREDICTOR_HORIZONTAL : PREDICTOR_NONE));
-    if (o.channels > colour) {
-        std::vector<uint16_t> extra(size_t(o.channels - colour), uint16_t(EXTRASAMPLE_UNSPECIFIED));
-        if (o.alpha_channel >= colour)
-            extra[size_t(o.alpha_channel - colour)] =
-                uint16_t(o.alpha_associated ? EXTRASAMPLE_ASSOCALPHA : EXTRASAMPLE_UNASSALPHA);
-        TIFFSetField(tif, TIFFTAG_EXTRASAMPLES, uint16_t(extra.size()), extra.data());
-    }
     if (!o.description.empty())
         TIFFSetField(tif, TIFFTAG_IMAGEDESCRIPTION, o.description.c_str());
     if (!o.date_time.empty())
@@ -286,20 +260,8 @@ void TiffTextureWriter::end_level()
     m->drain(true);
     if (!TIFFWriteDirectory(m->tif))
         m->fail("cannot finish a MIP level");
-    if (m->level++ == 0 && m->options.exif_srgb) {
-        // The Exif IFD goes after the directory that points at it: write it, then
-        // rewrite directory 0 with the pointer (libtiff links the rewritten one in
-        // place of the first).
-        uint64_t exif = 0;
-        if (TIFFCreateEXIFDirectory(m->tif) != 0 || !TIFFSetField(m->tif, EXIFTAG_COLORSPACE, uint16_t(1)) ||
-            !TIFFWriteCustomDirectory(m->tif, &exif) || !TIFFSetDirectory(m->tif, 0) ||
-            !TIFFSetField(m->tif, TIFFTAG_EXIFIFD, exif) || !TIFFRewriteDirectory(m->tif))
-            m->fail("cannot write the Exif colour space");
-        // Continue with a fresh directory after the last one.
-        if (!TIFFSetDirectory(m->tif, 0))
-            m->fail("cannot continue after level 0");
-        TIFFCreateDirectory(m->tif);
-    }
+    if (m->level++ == 0 && m->options.exif_srgb && !link_exif_srgb(m->tif))
+        m->fail("cannot write the Exif colour space");
 }
 
 void TiffTextureWriter::close()

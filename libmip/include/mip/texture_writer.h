@@ -31,7 +31,6 @@ enum class FileFormat { Tiff, OpenEXR };
 struct FileFormatInfo {
     FileFormat format;
     std::string_view name;         // as mipkit names it
-    std::string_view oiio_name;    // OIIO's plugin name
     std::string_view extensions;   // space-separated, with dots
     std::string_view compressions; // space-separated; the first is the default
     int tile_multiple;             // tile sizes must be multiples of this
@@ -39,8 +38,8 @@ struct FileFormatInfo {
 };
 
 inline constexpr std::array<FileFormatInfo, 2> file_format_table{{
-    {FileFormat::Tiff, "tiff", "tiff", ".tx .tif .tiff", "zip none lzw packbits", 16, true},
-    {FileFormat::OpenEXR, "exr", "openexr", ".exr",
+    {FileFormat::Tiff, "tiff", ".tx .tif .tiff", "zip none lzw packbits", 16, true},
+    {FileFormat::OpenEXR, "exr", ".exr",
      "zip none zips rle piz pxr24 b44 b44a dwaa dwab", 1, false},
 }};
 

@@ -2,21 +2,26 @@
 // Copyright the mipkit authors
 #pragma once
 
-// Reading an OpenEXR image's pixels with OpenEXR directly, on its threads
-// (OpenImageIO 2.4 decodes an EXR's chunks one after another). Only the plain
-// case: data window at the origin of the given size, every channel of one type
-// (half or float) and unsubsampled, named as OpenImageIO named them; the values
-// are those OpenImageIO would give, interleaved in that channel order.
+// Reading OpenEXR images with OpenEXR directly, on its threads (OpenImageIO
+// 2.4 decodes an EXR's chunks one after another, and linking it costs a process
+// 0.25 s: oiio_backend.h). Only the plain case: one part, not deep, data window
+// at the origin, channels R,G,B[,A] or Y[,A] of one type (half or float),
+// unsubsampled. The result is what OIIO gives (values, channel order R,G,B,A,
+// associated alpha, the oiio:ColorSpace attribute or "Linear"); anything else,
+// and any file OpenEXR fails on, is declined and read through OIIO.
 
-#include <cstdint>
+#include "mip/image_io.h"
+
+#include <optional>
 #include <string>
-#include <vector>
 
 namespace mip::detail {
 
-// Fills dst and returns true, or returns false (dst unspecified) when the file is
-// not such a case or OpenEXR fails; the caller then reads it through OIIO.
-bool read_exr_pixels(const std::string& path, int64_t width, int64_t height, const std::vector<std::string>& names,
-                     bool half, unsigned char* dst, int threads);
+// Half files only when options.keep_stored.
+std::optional<LoadedImage> read_exr(const std::string& path, const ReadOptions& options);
+
+// A string attribute of the (first part's) header, "" when absent; nullopt when
+// OpenEXR cannot read the header.
+std::optional<std::string> read_exr_string_attribute(const std::string& path, const std::string& name);
 
 }  // namespace mip::detail

@@ -26,7 +26,9 @@ struct TiffTextureOptions {
     bool alpha_associated = true;
     int64_t tile_width = 64;
     int64_t tile_height = 64;
-    bool compress = true;  // deflate; false: none
+    // COMPRESSION_ADOBE_DEFLATE (compressed here, in parallel), _NONE, or _LZW
+    // and _PACKBITS (compressed by libtiff as tiles are written, in order).
+    uint16_t compression = 8;
     std::string description;
     std::string date_time;  // empty: none written
     std::string texture_format = "Plain Texture";

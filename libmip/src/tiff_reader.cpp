@@ -1,0 +1,220 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "internal/tiff_reader.h"
+
+#include "mip/parallel.h"
+
+#include <tiffio.h>
+
+#include <atomic>
+#include <cstdarg>
+#include <cstring>
+
+namespace mip::detail {
+
+namespace {
+
+int quiet_handler(TIFF*, void*, const char*, const char*, va_list) { return 1; }
+
+TIFF* open_quietly(const std::string& path)
+{
+    TIFFOpenOptions* options = TIFFOpenOptionsAlloc();
+    TIFFOpenOptionsSetErrorHandlerExtR(options, quiet_handler, nullptr);
+    TIFFOpenOptionsSetWarningHandlerExtR(options, quiet_handler, nullptr);
+    TIFF* tif = TIFFOpenExt(path.c_str(), "r", options);
+    TIFFOpenOptionsFree(options);
+    return tif;
+}
+
+struct Closer {
+    TIFF* tif;
+    ~Closer()
+    {
+        if (tif)
+            TIFFClose(tif);
+    }
+};
+
+template <class T>
+T field(TIFF* tif, ttag_t tag, T fallback)
+{
+    T value = fallback;
+    return TIFFGetFieldDefaulted(tif, tag, &value) ? value : fallback;
+}
+
+// What the first directory says, when it is a layout read here.
+struct Layout {
+    int64_t width = 0, height = 0;
+    int channels = 0;
+    PixelType type = PixelType::UInt8;
+    int alpha_channel = -1;
+    bool alpha_associated = false;
+    bool srgb = false;  // Exif ColorSpace 1
+    uint32_t rows_per_strip = 0;
+};
+
+std::optional<PixelType> sample_type(uint16_t bits, uint16_t format)
+{
+    if (format == SAMPLEFORMAT_UINT && bits == 8)
+        return PixelType::UInt8;
+    if (format == SAMPLEFORMAT_UINT && bits == 16)
+        return PixelType::UInt16;
+    if (format == SAMPLEFORMAT_IEEEFP && bits == 16)
+        return PixelType::Half;
+    if (format == SAMPLEFORMAT_IEEEFP && bits == 32)
+        return PixelType::Float;
+    return std::nullopt;
+}
+
+// OIIO reads Exif ColorSpace 1 as "sRGB" and nothing else as a colour space;
+// other values, and oiio:ColorSpace hints in the description, are left to it.
+bool colour_space(TIFF* tif, bool& srgb)
+{
+    srgb = false;
+    const char* description = nullptr;
+    if (TIFFGetField(tif, TIFFTAG_IMAGEDESCRIPTION, &description) && description &&
+        std::strstr(description, "oiio:ColorSpace"))
+        return false;
+    uint64_t exif = 0;
+    if (!TIFFGetField(tif, TIFFTAG_EXIFIFD, &exif))
+        return true;
+    if (!TIFFReadEXIFDirectory(tif, toff_t(exif)))
+        return false;
+    uint16_t space = 0;
+    const bool has = TIFFGetField(tif, EXIFTAG_COLORSPACE, &space) != 0;
+    srgb = has && space == 1;
+    return !has || space == 1;
+}
+
+std::optional<Layout> plain_layout(TIFF* tif)
+{
+    Layout l;
+    uint32_t w = 0, h = 0;
+    if (!TIFFGetField(tif, TIFFTAG_IMAGEWIDTH, &w) || !TIFFGetField(tif, TIFFTAG_IMAGELENGTH, &h) || w == 0 || h == 0)
+        return std::nullopt;
+    l.width = w;
+    l.height = h;
+    l.channels = field<uint16_t>(tif, TIFFTAG_SAMPLESPERPIXEL, 1);
+    const std::optional<PixelType> type = sample_type(field<uint16_t>(tif, TIFFTAG_BITSPERSAMPLE, 1),
+                                                      field<uint16_t>(tif, TIFFTAG_SAMPLEFORMAT, SAMPLEFORMAT_UINT));
+    const uint16_t photometric = field<uint16_t>(tif, TIFFTAG_PHOTOMETRIC, 0xffff);
+    const uint16_t compression = field<uint16_t>(tif, TIFFTAG_COMPRESSION, COMPRESSION_NONE);
+    if (!type || TIFFIsTiled(tif) || field<uint16_t>(tif, TIFFTAG_PLANARCONFIG, PLANARCONFIG_CONTIG) != PLANARCONFIG_CONTIG ||
+        field<uint16_t>(tif, TIFFTAG_ORIENTATION, ORIENTATION_TOPLEFT) != ORIENTATION_TOPLEFT ||
+        compression == COMPRESSION_JPEG || compression == COMPRESSION_OJPEG || !TIFFIsCODECConfigured(compression))
+        return std::nullopt;
+    l.type = *type;
+    const int colour = photometric == PHOTOMETRIC_RGB ? 3 : photometric == PHOTOMETRIC_MINISBLACK ? 1 : 0;
+    if (colour == 0 || l.channels < colour || l.channels > colour + 1)
+        return std::nullopt;
+    // The extra channel, if any: alpha as the ExtraSamples tag says. Without the
+    // tag OIIO takes the fourth of four channels as associated alpha; an
+    // unspecified extra sample, or a grey file's second channel without the tag,
+    // it names otherwise: left to it.
+    uint16_t extras = 0;
+    uint16_t* kinds = nullptr;
+    const bool tagged = TIFFGetField(tif, TIFFTAG_EXTRASAMPLES, &extras, &kinds) != 0;
+    if (l.channels == colour + 1) {
+        if (tagged && extras == 1 && kinds[0] == EXTRASAMPLE_ASSOCALPHA)
+            l.alpha_associated = true;
+        else if (tagged && extras == 1 && kinds[0] == EXTRASAMPLE_UNASSALPHA)
+            l.alpha_associated = false;
+        else if (!tagged && l.channels == 4)
+            l.alpha_associated = true;
+        else
+            return std::nullopt;
+        l.alpha_channel = colour;
+    } else if (tagged && extras != 0) {
+        return std::nullopt;
+    }
+    if (TIFFScanlineSize64(tif) != uint64_t(l.width) * uint64_t(l.channels) * info(l.type).bytes)
+        return std::nullopt;
+    l.rows_per_strip = std::min<uint32_t>(field<uint32_t>(tif, TIFFTAG_ROWSPERSTRIP, h), h);
+    if (l.rows_per_strip == 0 ||
+        int64_t(TIFFNumberOfStrips(tif)) != (l.height + l.rows_per_strip - 1) / l.rows_per_strip)
+        return std::nullopt;
+    if (!colour_space(tif, l.srgb))
+        return std::nullopt;
+    return l;
+}
+
+// Contiguous runs of strips per thread, each with its own handle.
+bool read_strips(const std::string& path, const Layout& l, unsigned char* dst, int threads)
+{
+    const size_t row_bytes = size_t(l.width) * size_t(l.channels) * info(l.type).bytes;
+    const int64_t strips = (l.height + l.rows_per_strip - 1) / l.rows_per_strip;
+    std::atomic<bool> ok{true};
+    parallel_for(strips, threads, [&](int64_t s0, int64_t s1) {
+        TIFF* tif = open_quietly(path);
+        if (!tif) {
+            ok = false;
+            return;
+        }
+        const Closer close{tif};
+        for (int64_t s = s0; s < s1 && ok; ++s) {
+            const int64_t y = s * l.rows_per_strip;
+            const int64_t rows = std::min<int64_t>(l.rows_per_strip, l.height - y);
+            const tmsize_t want = tmsize_t(size_t(rows) * row_bytes);
+            if (TIFFReadEncodedStrip(tif, uint32_t(s), dst + size_t(y) * row_bytes, want) != want)
+                ok = false;
+        }
+    });
+    return ok;
+}
+
+}  // namespace
+
+std::optional<LoadedImage> read_tiff(const std::string& path, const ReadOptions& options)
+{
+    std::optional<Layout> layout;
+    {
+        TIFF* tif = open_quietly(path);
+        if (!tif)
+            return std::nullopt;
+        const Closer close{tif};
+        layout = plain_layout(tif);
+    }
+    if (!layout || (layout->type != PixelType::Float && !options.keep_stored))
+        return std::nullopt;
+    const Layout& l = *layout;
+    LoadedImage out;
+    out.stored_type = l.type;
+    out.width = l.width;
+    out.height = l.height;
+    out.channels = l.channels;
+    out.alpha_channel = l.alpha_channel;
+    out.alpha_associated = l.alpha_associated;
+    out.colorspace_tag = l.srgb ? "sRGB" : "";
+    out.format_name = "tiff";
+    if (l.channels == 1)
+        out.channel_names = {"Y"};
+    else if (l.channels == 2)
+        out.channel_names = {"Y", "A"};
+    else if (l.channels == 3)
+        out.channel_names = {"R", "G", "B"};
+    else
+        out.channel_names = {"R", "G", "B", "A"};
+    unsigned char* dst = nullptr;
+    if (l.type == PixelType::Float) {
+        out.pixels = Image::uninitialized(l.width, l.height, l.channels);
+        dst = reinterpret_cast<unsigned char*>(out.pixels.data());
+    } else {
+        out.stored.resize(size_t(l.width) * size_t(l.height) * size_t(l.channels) * info(l.type).bytes);
+        dst = out.stored.data();
+    }
+    if (!read_strips(path, l, dst, resolve_threads(options.threads)))
+        return std::nullopt;
+    return out;
+}
+
+std::optional<std::string> read_tiff_description(const std::string& path)
+{
+    TIFF* tif = open_quietly(path);
+    if (!tif)
+        return std::nullopt;
+    const Closer close{tif};
+    const char* text = nullptr;
+    return std::string(TIFFGetField(tif, TIFFTAG_IMAGEDESCRIPTION, &text) && text ? text : "");
+}
+
+}  // namespace mip::detail

@@ -1,0 +1,382 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+//
+// The direct readers (libtiff, libpng, OpenEXR; libmip/src/internal/*_reader.h)
+// give exactly what OpenImageIO's reader gives — the stored bytes, type, shape,
+// channel names, alpha channel and its association, colour-space tag, format —
+// for every file they take, decline the files they do not, and read_image gives
+// OIIO's answer either way. OIIO is the independent reference here: each file is
+// also read through the OIIO module.
+
+#include "internal/exr_reader.h"
+#include "internal/file_magic.h"
+#include "internal/oiio_backend.h"
+#include "internal/png_reader.h"
+#include "internal/tiff_reader.h"
+#include "mip/error.h"
+#include "mip/image_io.h"
+#include "test_util.h"
+
+#include <Imath/half.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+#include <png.h>
+#include <tiffio.h>
+
+#include <cstring>
+#include <filesystem>
+#include <random>
+
+using namespace mip;
+
+namespace {
+
+std::optional<LoadedImage> read_direct(const std::string& path, const ReadOptions& o)
+{
+    switch (detail::sniff_format(path)) {
+    case detail::Magic::Tiff: return detail::read_tiff(path, o);
+    case detail::Magic::Png: return detail::read_png(path, o);
+    case detail::Magic::OpenExr: return detail::read_exr(path, o);
+    case detail::Magic::Other: break;
+    }
+    return std::nullopt;
+}
+
+void expect_same_image(const LoadedImage& a, const LoadedImage& b, const std::string& what)
+{
+    EXPECT_EQ(a.width, b.width) << what;
+    EXPECT_EQ(a.height, b.height) << what;
+    EXPECT_EQ(a.channels, b.channels) << what;
+    EXPECT_EQ(a.stored_type, b.stored_type) << what;
+    EXPECT_EQ(a.channel_names, b.channel_names) << what;
+    EXPECT_EQ(a.alpha_channel, b.alpha_channel) << what;
+    EXPECT_EQ(a.alpha_associated, b.alpha_associated) << what;
+    EXPECT_EQ(a.colorspace_tag, b.colorspace_tag) << what;
+    EXPECT_EQ(a.format_name, b.format_name) << what;
+    EXPECT_TRUE(a.stored == b.stored) << what;
+    ASSERT_EQ(a.pixels.size(), b.pixels.size()) << what;
+    EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)), 0) << what;
+}
+
+// The direct reader takes (or declines) the file as expected, and what
+// read_image returns, for one and two threads, is what OIIO returns.
+void check_file(const std::string& path, bool taken)
+{
+    const std::string name = std::filesystem::path(path).filename().string();
+    ReadOptions o;
+    o.keep_stored = true;
+    o.threads = 2;
+    const LoadedImage oiio = detail::oiio_backend().read_image(path, o);
+    const std::optional<LoadedImage> direct = read_direct(path, o);
+    EXPECT_EQ(direct.has_value(), taken) << name;
+    if (direct)
+        expect_same_image(*direct, oiio, name + " (direct)");
+    expect_same_image(read_image(path, o), oiio, name + " (read_image, 2 threads)");
+    o.threads = 1;
+    expect_same_image(read_image(path, o), oiio, name + " (read_image, 1 thread)");
+}
+
+std::vector<float> test_pixels(int w, int h, int channels, float lo, float hi)
+{
+    std::vector<float> px(size_t(w) * size_t(h) * size_t(channels));
+    std::mt19937 rng(uint32_t(w * 7 + channels));
+    std::uniform_real_distribution<float> noise(lo, hi);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < channels; ++c)
+                // Half smooth (predictors matter), half noise.
+                px[(size_t(y) * size_t(w) + size_t(x)) * size_t(channels) + size_t(c)] =
+                    x < w / 2 ? lo + (hi - lo) * float(x + y + c) / float(w + h + channels) : noise(rng);
+    return px;
+}
+
+struct OiioFile {
+    const char* name;
+    int w, h, channels;
+    OIIO::TypeDesc type;
+    const char* compression;
+    int alpha;            // alpha channel, or -1
+    bool unassociated;    // oiio:UnassociatedAlpha=1
+    const char* colorspace;
+    int rows_per_strip;   // TIFF; 0: OIIO's choice
+    bool tiled;
+};
+
+std::string write_with_oiio(const OiioFile& f)
+{
+    const std::string path = testutil::scratch(f.name);
+    OIIO::ImageSpec spec(f.w, f.h, f.channels, f.type);
+    if (*f.compression)
+        spec.attribute("compression", f.compression);
+    if (f.rows_per_strip > 0)
+        spec.attribute("tiff:RowsPerStrip", f.rows_per_strip);
+    spec.alpha_channel = f.alpha;
+    if (f.unassociated)
+        spec.attribute("oiio:UnassociatedAlpha", 1);
+    if (*f.colorspace)
+        spec.attribute("oiio:ColorSpace", f.colorspace);
+    if (f.tiled) {
+        spec.tile_width = spec.tile_height = 16;
+    }
+    const bool is_float = f.type == OIIO::TypeDesc::FLOAT || f.type == OIIO::TypeDesc::HALF;
+    testutil::write_oiio_image(path, spec, test_pixels(f.w, f.h, f.channels, is_float ? -1.0f : 0.0f,
+                                                       is_float ? 70000.0f : 1.0f));
+    return path;
+}
+
+// A strip TIFF written with libtiff, for tag combinations OIIO does not write.
+std::string write_tiff_tags(const std::string& name, int channels, uint16_t photometric,
+                            const std::vector<uint16_t>& extras, bool extras_tag)
+{
+    const std::string path = testutil::scratch(name);
+    const int w = 37, h = 23;
+    TIFF* tif = TIFFOpen(path.c_str(), "w");
+    EXPECT_TRUE(tif);
+    TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, uint32_t(w));
+    TIFFSetField(tif, TIFFTAG_IMAGELENGTH, uint32_t(h));
+    TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, uint16_t(8));
+    TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, uint16_t(channels));
+    TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, photometric);
+    TIFFSetField(tif, TIFFTAG_PLANARCONFIG, uint16_t(PLANARCONFIG_CONTIG));
+    TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, uint32_t(8));
+    if (extras_tag)
+        TIFFSetField(tif, TIFFTAG_EXTRASAMPLES, uint16_t(extras.size()), extras.data());
+    std::vector<unsigned char> row(size_t(w) * size_t(channels));
+    for (int y = 0; y < h; ++y) {
+        for (size_t i = 0; i < row.size(); ++i)
+            row[i] = (unsigned char)((i * 7 + size_t(y) * 13) & 0xff);
+        TIFFWriteScanline(tif, row.data(), uint32_t(y), 0);
+    }
+    TIFFClose(tif);
+    return path;
+}
+
+struct PngFile {
+    const char* name;
+    int color_type;
+    int depth;
+    bool interlace;
+    bool trns;
+    int chunk;  // 0 none, 1 sRGB, 2 gAMA only, 3 sRGB with its gAMA and cHRM
+};
+
+// A PNG written with libpng, for the colour types and chunks OIIO does not write.
+std::string write_png(const PngFile& f)
+{
+    const std::string path = testutil::scratch(f.name);
+    const int w = 45, h = 31;
+    std::FILE* fp = std::fopen(path.c_str(), "wb");
+    EXPECT_TRUE(fp);
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png_create_info_struct(png);
+    png_init_io(png, fp);
+    png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), f.depth, f.color_type,
+                 f.interlace ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    int samples = 1;
+    if (f.color_type == PNG_COLOR_TYPE_RGB)
+        samples = 3;
+    else if (f.color_type == PNG_COLOR_TYPE_RGB_ALPHA)
+        samples = 4;
+    else if (f.color_type == PNG_COLOR_TYPE_GRAY_ALPHA)
+        samples = 2;
+    if (f.color_type == PNG_COLOR_TYPE_PALETTE) {
+        png_color palette[16];
+        for (int i = 0; i < 16; ++i)
+            palette[i] = {png_byte(i * 16), png_byte(255 - i * 16), png_byte(i * 5)};
+        png_set_PLTE(png, info, palette, 16);
+    }
+    if (f.trns) {
+        if (f.color_type == PNG_COLOR_TYPE_PALETTE) {
+            png_byte alpha[4] = {0, 64, 128, 200};
+            png_set_tRNS(png, info, alpha, 4, nullptr);
+        } else {
+            png_color_16 key{};
+            key.gray = 3;
+            key.red = 3;
+            key.green = 10;
+            key.blue = 17;
+            png_set_tRNS(png, info, nullptr, 0, &key);
+        }
+    }
+    if (f.chunk == 1)
+        png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    else if (f.chunk == 2)
+        png_set_gAMA(png, info, 1.0 / 1.8);
+    else if (f.chunk == 3)
+        png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    png_write_info(png, info);
+    if (f.depth == 16)
+        png_set_swap(png);
+    const size_t row_bytes = png_get_rowbytes(png, info);
+    std::vector<png_byte> image(row_bytes * size_t(h));
+    for (size_t i = 0; i < image.size(); ++i)
+        image[i] = png_byte((i * 29 + i / row_bytes * 3) & 0xff);
+    if (f.color_type == PNG_COLOR_TYPE_PALETTE && f.depth == 8)
+        for (png_byte& b : image)
+            b &= 15;
+    std::vector<png_bytep> rows(static_cast<size_t>(h));
+    for (int y = 0; y < h; ++y)
+        rows[size_t(y)] = image.data() + size_t(y) * row_bytes;
+    png_write_image(png, rows.data());
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    std::fclose(fp);
+    (void)samples;
+    return path;
+}
+
+// An OpenEXR file written with OpenEXR, for channel sets and types OIIO would reorder.
+std::string write_exr(const std::string& name, const std::vector<std::pair<std::string, Imf::PixelType>>& channels,
+                      int x0 = 0)
+{
+    const std::string path = testutil::scratch(name);
+    const int w = 41, h = 19;
+    Imf::Header header(Imath::Box2i({x0, 0}, {x0 + w - 1, h - 1}), Imath::Box2i({x0, 0}, {x0 + w - 1, h - 1}));
+    for (const auto& [n, t] : channels)
+        header.channels().insert(n, Imf::Channel(t));
+    // OpenEXR writes a channel from a slice of its own type.
+    std::vector<std::vector<float>> planes;
+    std::vector<std::vector<half>> half_planes;
+    planes.reserve(channels.size());
+    half_planes.reserve(channels.size());
+    Imf::FrameBuffer fb;
+    for (const auto& [n, t] : channels) {
+        planes.push_back(test_pixels(w, h, 1, -2.0f, 9.0f));
+        if (t == Imf::HALF) {
+            half_planes.emplace_back(planes.back().begin(), planes.back().end());
+            fb.insert(n, Imf::Slice(Imf::HALF, reinterpret_cast<char*>(half_planes.back().data() - x0), sizeof(half),
+                                    sizeof(half) * size_t(w)));
+        } else {
+            fb.insert(n, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(planes.back().data() - x0), sizeof(float),
+                                    sizeof(float) * size_t(w)));
+        }
+    }
+    Imf::OutputFile out(path.c_str(), header);
+    out.setFrameBuffer(fb);
+    out.writePixels(h);
+    return path;
+}
+
+}  // namespace
+
+TEST(DirectRead, TiffSameAsOpenImageIO)
+{
+    using T = OIIO::TypeDesc;
+    const OiioFile taken[] = {
+        {"d_zip_rgb8.tif", 301, 203, 3, T::UINT8, "zip", -1, false, "", 0, false},
+        {"d_zip_rgba8.tif", 129, 77, 4, T::UINT8, "zip", 3, false, "", 16, false},
+        {"d_unassoc_rgba8.tif", 64, 20, 4, T::UINT8, "zip", 3, true, "", 0, false},
+        {"d_srgb_rgb8.tif", 50, 40, 3, T::UINT8, "lzw", -1, false, "sRGB", 0, false},
+        {"d_lzw_grey16.tif", 200, 131, 1, T::UINT16, "lzw", -1, false, "", 7, false},
+        {"d_none_rgb16.tif", 64, 65, 3, T::UINT16, "none", -1, false, "", 0, false},
+        {"d_packbits_ga8.tif", 90, 33, 2, T::UINT8, "packbits", 1, false, "", 1, false},
+        {"d_zip_1xN.tif", 1, 97, 3, T::UINT8, "zip", -1, false, "", 5, false},
+        {"d_Nx1.tif", 97, 1, 3, T::UINT8, "zip", -1, false, "", 0, false},
+        {"d_float.tif", 40, 30, 3, T::FLOAT, "zip", -1, false, "", 0, false},
+        {"d_half.tif", 40, 30, 4, T::HALF, "none", 3, false, "", 0, false},
+    };
+    for (const OiioFile& f : taken)
+        check_file(write_with_oiio(f), true);
+    const OiioFile declined[] = {
+        {"d_tiled.tif", 40, 30, 3, T::UINT8, "zip", -1, false, "", 0, true},
+        {"d_five.tif", 20, 10, 5, T::UINT8, "zip", -1, false, "", 0, false},
+        {"d_int32.tif", 20, 10, 3, T::UINT32, "zip", -1, false, "", 0, false},
+    };
+    for (const OiioFile& f : declined)
+        check_file(write_with_oiio(f), false);
+    // Extra samples as other writers tag them.
+    check_file(write_tiff_tags("d_rgba_untagged.tif", 4, PHOTOMETRIC_RGB, {}, false), true);
+    check_file(write_tiff_tags("d_rgba_unspecified.tif", 4, PHOTOMETRIC_RGB, {EXTRASAMPLE_UNSPECIFIED}, true), false);
+    check_file(write_tiff_tags("d_ga_untagged.tif", 2, PHOTOMETRIC_MINISBLACK, {}, false), false);
+    check_file(write_tiff_tags("d_minwhite.tif", 1, PHOTOMETRIC_MINISWHITE, {}, false), false);
+}
+
+TEST(DirectRead, PngSameAsOpenImageIO)
+{
+    using T = OIIO::TypeDesc;
+    const OiioFile oiio_written[] = {
+        {"d_rgb8.png", 301, 203, 3, T::UINT8, "", -1, false, "", 0, false},
+        {"d_rgba8.png", 129, 77, 4, T::UINT8, "", 3, true, "", 0, false},
+        {"d_grey16.png", 64, 65, 1, T::UINT16, "", -1, false, "", 0, false},
+        {"d_ga16.png", 33, 90, 2, T::UINT16, "", 1, true, "", 0, false},
+        {"d_1xN.png", 1, 97, 3, T::UINT8, "", -1, false, "", 0, false},
+    };
+    for (const OiioFile& f : oiio_written)
+        check_file(write_with_oiio(f), true);
+    const PngFile taken[] = {
+        {"d_palette.png", PNG_COLOR_TYPE_PALETTE, 8, false, false, 0},
+        {"d_palette4_trns.png", PNG_COLOR_TYPE_PALETTE, 4, false, true, 0},
+        {"d_grey1.png", PNG_COLOR_TYPE_GRAY, 1, false, false, 0},
+        {"d_grey2_trns.png", PNG_COLOR_TYPE_GRAY, 2, false, true, 0},
+        {"d_rgb_trns.png", PNG_COLOR_TYPE_RGB, 8, false, true, 1},
+        {"d_rgb16_interlaced.png", PNG_COLOR_TYPE_RGB, 16, true, false, 0},
+        {"d_rgba_interlaced.png", PNG_COLOR_TYPE_RGB_ALPHA, 8, true, false, 1},
+        {"d_srgb_and_gamma.png", PNG_COLOR_TYPE_RGB, 8, false, false, 3},
+    };
+    for (const PngFile& f : taken)
+        check_file(write_png(f), true);
+    check_file(write_png({"d_gamma.png", PNG_COLOR_TYPE_RGB, 8, false, false, 2}), false);
+}
+
+TEST(DirectRead, OpenExrSameAsOpenImageIO)
+{
+    using T = OIIO::TypeDesc;
+    const OiioFile oiio_written[] = {
+        {"d_rgba_zip.exr", 131, 77, 4, T::HALF, "zip", 3, false, "", 0, false},
+        {"d_rgb_piz.exr", 131, 77, 3, T::HALF, "piz", -1, false, "", 0, false},
+        {"d_float.exr", 64, 33, 3, T::FLOAT, "zip", -1, false, "", 0, false},
+        {"d_tiled.exr", 64, 33, 4, T::HALF, "zip", 3, false, "", 0, true},
+    };
+    for (const OiioFile& f : oiio_written)
+        check_file(write_with_oiio(f), true);
+    check_file(write_exr("d_y.exr", {{"Y", Imf::HALF}}), true);
+    check_file(write_exr("d_ya.exr", {{"Y", Imf::HALF}, {"A", Imf::HALF}}), true);
+    check_file(write_exr("d_abgr_float.exr", {{"A", Imf::FLOAT}, {"B", Imf::FLOAT}, {"G", Imf::FLOAT}, {"R", Imf::FLOAT}}),
+               true);
+    check_file(write_exr("d_layers.exr", {{"diffuse.R", Imf::HALF}, {"diffuse.G", Imf::HALF}, {"Z", Imf::HALF}}),
+               false);
+    check_file(write_exr("d_mixed.exr", {{"R", Imf::HALF}, {"G", Imf::HALF}, {"B", Imf::FLOAT}}), false);
+    check_file(write_exr("d_offset.exr", {{"R", Imf::HALF}, {"G", Imf::HALF}, {"B", Imf::HALF}}, 5), false);
+}
+
+TEST(DirectRead, OpenExrColourSpaceAttribute)
+{
+    // mkmip's EXR outputs of sRGB inputs say so in oiio:ColorSpace.
+    const std::string path = write_exr("d_tagged.exr", {{"R", Imf::HALF}, {"G", Imf::HALF}, {"B", Imf::HALF}});
+    ReadOptions o;
+    o.keep_stored = true;
+    EXPECT_EQ(detail::read_exr(path, o)->colorspace_tag, "Linear");
+    EXPECT_EQ(detail::read_exr_string_attribute(path, "oiio:ColorSpace"), std::string());
+    EXPECT_EQ(detail::read_exr_string_attribute(testutil::scratch("no_such.exr"), "x"), std::nullopt);
+}
+
+TEST(DirectRead, DamagedFilesAreStillErrors)
+{
+    using T = OIIO::TypeDesc;
+    const OiioFile files[] = {
+        {"d_trunc.tif", 256, 256, 3, T::UINT8, "none", -1, false, "", 8, false},
+        {"d_trunc.png", 256, 256, 3, T::UINT8, "", -1, false, "", 0, false},
+        {"d_trunc.exr", 256, 256, 3, T::HALF, "zip", -1, false, "", 0, false},
+    };
+    for (const OiioFile& f : files) {
+        const std::string path = write_with_oiio(f);
+        std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
+        ReadOptions o;
+        o.keep_stored = true;
+        o.threads = 2;
+        EXPECT_FALSE(read_direct(path, o).has_value()) << f.name;
+        try {
+            read_image(path, o);
+            ADD_FAILURE() << f.name << " read without an error";
+        } catch (const Error& e) {
+            const std::string what = e.what();
+            EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
+            EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+        }
+    }
+}
