@@ -3,12 +3,13 @@
 //
 // mip_limits: the parts a mkmip job cannot go below, timed alone.
 //   mip_limits empty             returns at once: the start-up of a program linked
-//                                like mkmip (libmip, OpenImageIO, OpenColorIO,
-//                                libtiff, libdeflate), measured by the caller
+//                                like mkmip (libmip, OpenColorIO, libtiff, libpng,
+//                                OpenEXR, libdeflate; not OpenImageIO, which libmip
+//                                loads only when it needs it), measured by the caller
 //   mip_limits decode FILE       decodes FILE as mkmip does (libmip's reader: its
-//                                own type, all threads; strip TIFFs through libtiff
-//                                on every thread, the rest through OpenImageIO),
-//                                without hashing; prints seconds
+//                                own type, all threads; TIFF, PNG and OpenEXR with
+//                                their codecs directly), without hashing; prints
+//                                seconds
 //   mip_limits compress FILE.tx [THREADS]
 //                                loads every level of a texture made by mkmip as
 //                                its stored bytes (not timed), then compresses and
@@ -20,8 +21,9 @@
 #include "mip/image_io.h"
 #include "mip/parallel.h"
 
-#include <OpenImageIO/imageio.h>
+#include <tiffio.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstdio>
@@ -49,44 +51,74 @@ int decode(const std::string& path)
     return 0;
 }
 
+struct Level {
+    int64_t width = 0, height = 0;
+    std::vector<unsigned char> pixels;
+};
+
+// Every directory of an 8-bit tiled TIFF, as stored (libtiff, not timed).
+bool read_levels(const std::string& path, std::vector<Level>& levels, int& channels, int& tile)
+{
+    TIFF* tif = TIFFOpen(path.c_str(), "r");
+    if (!tif)
+        return false;
+    bool ok = true;
+    do {
+        uint32_t w = 0, h = 0, tw = 0, th = 0;
+        uint16_t spp = 1, bits = 8;
+        TIFFGetField(tif, TIFFTAG_IMAGEWIDTH, &w);
+        TIFFGetField(tif, TIFFTAG_IMAGELENGTH, &h);
+        TIFFGetFieldDefaulted(tif, TIFFTAG_SAMPLESPERPIXEL, &spp);
+        TIFFGetFieldDefaulted(tif, TIFFTAG_BITSPERSAMPLE, &bits);
+        ok = TIFFIsTiled(tif) && TIFFGetField(tif, TIFFTAG_TILEWIDTH, &tw) && TIFFGetField(tif, TIFFTAG_TILELENGTH, &th) &&
+             tw == th && bits == 8;
+        if (!ok)
+            break;
+        channels = spp;
+        tile = int(tw);
+        Level l;
+        l.width = w;
+        l.height = h;
+        l.pixels.resize(size_t(w) * size_t(h) * spp);
+        std::vector<unsigned char> t(size_t(tw) * th * spp);
+        for (uint32_t y0 = 0; ok && y0 < h; y0 += th)
+            for (uint32_t x0 = 0; ok && x0 < w; x0 += tw) {
+                ok = TIFFReadTile(tif, t.data(), x0, y0, 0, 0) >= 0;
+                for (uint32_t y = y0; ok && y < std::min(h, y0 + th); ++y)
+                    std::copy_n(&t[size_t(y - y0) * tw * spp], size_t(std::min(tw, w - x0)) * spp,
+                                &l.pixels[(size_t(y) * w + x0) * spp]);
+            }
+        levels.push_back(std::move(l));
+    } while (ok && TIFFReadDirectory(tif));
+    TIFFClose(tif);
+    return ok && !levels.empty();
+}
+
 int compress(const std::string& path, int threads)
 {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) {
-        std::fprintf(stderr, "mip_limits: %s: %s\n", path.c_str(), OIIO::geterror().c_str());
-        return 1;
-    }
-    std::vector<std::vector<unsigned char>> levels;
-    std::vector<OIIO::ImageSpec> specs;
-    for (int l = 0; in->seek_subimage(0, l); ++l) {
-        specs.push_back(in->spec());
-        levels.emplace_back(specs.back().image_bytes(true));
-        if (!in->read_image(0, l, 0, specs.back().nchannels, specs.back().format, levels.back().data())) {
-            std::fprintf(stderr, "mip_limits: %s: %s\n", path.c_str(), in->geterror().c_str());
-            return 1;
-        }
-    }
-    const OIIO::ImageSpec& s0 = specs.at(0);
-    if (s0.format != OIIO::TypeDesc::UINT8) {
-        std::fprintf(stderr, "mip_limits: %s: compress expects an 8-bit texture\n", path.c_str());
+    std::vector<Level> levels;
+    int channels = 0, tile = 0;
+    if (!read_levels(path, levels, channels, tile)) {
+        std::fprintf(stderr, "mip_limits: %s: compress expects an 8-bit tiled TIFF texture\n", path.c_str());
         return 1;
     }
     mip::detail::TiffTextureOptions o;
-    o.channels = s0.nchannels;
-    o.alpha_channel = s0.alpha_channel;
-    o.tile_width = s0.tile_width;
-    o.tile_height = s0.tile_height;
+    o.channels = channels;
+    o.alpha_channel = channels == 4 || channels == 2 ? channels - 1 : -1;
+    o.tile_width = tile;
+    o.tile_height = tile;
     o.threads = threads;
     const std::string out = path + ".limits.tx";
     const auto start = Clock::now();
     {
         mip::detail::TiffTextureWriter writer(out, out, o, false);
         for (size_t l = 0; l < levels.size(); ++l) {
-            const int64_t w = specs[l].width, h = specs[l].height;
+            const int64_t w = levels[l].width, h = levels[l].height;
             writer.begin_level(w, h);
             const size_t row_bytes = size_t(w) * size_t(o.channels);
             for (int64_t y = 0; y < h; y += o.tile_height)
-                writer.write_band(levels[l].data() + size_t(y) * row_bytes, y, std::min<int64_t>(o.tile_height, h - y));
+                writer.write_band(levels[l].pixels.data() + size_t(y) * row_bytes, y,
+                                  std::min<int64_t>(o.tile_height, h - y));
             writer.end_level();
         }
         writer.close();

@@ -354,21 +354,46 @@ void ColorConfig::to_linear(ImageView image, int alpha_channel, const ColorSpace
 
 namespace {
 
-// Codes of type T (max code Max) to float, colour channels through `color`.
+// Codes of type T to float through one table per channel (the sRGB table for
+// colour channels, code / max for the others): a load per value, no branch.
+template <class T, int C>
+void decode_row(const T* in, float* p, int64_t width, int64_t stride, const float* const* lut, int channels)
+{
+    const int n = C > 0 ? C : channels;
+    for (int64_t x = 0; x < width; ++x, in += n, p += stride)
+        for (int c = 0; c < n; ++c)
+            p[c] = lut[c][in[c]];
+}
+
 template <class T>
-void decode_rows(const T* codes, ImageView out, const std::array<bool, 64>& is_color, const float* color,
-                 float scale, int threads)
+void decode_rows(const T* codes, ImageView out, const float* const* lut, int threads)
 {
     const int channels = out.channels;
     parallel_for(out.height, threads, [&](int64_t y0, int64_t y1) {
         for (int64_t y = y0; y < y1; ++y) {
             const T* in = codes + size_t(y * out.width * channels);
             float* p = out.row(y);
-            for (int64_t x = 0; x < out.width; ++x, in += channels, p += out.pixel_stride)
-                for (int c = 0; c < channels; ++c)
-                    p[c] = (c < 64 && is_color[size_t(c)]) ? color[in[c]] : float(in[c]) / scale;
+            switch (channels) {
+            case 3: decode_row<T, 3>(in, p, out.width, out.pixel_stride, lut, channels); break;
+            case 4: decode_row<T, 4>(in, p, out.width, out.pixel_stride, lut, channels); break;
+            default: decode_row<T, 0>(in, p, out.width, out.pixel_stride, lut, channels); break;
+            }
         }
     });
+}
+
+// code / (2^bits - 1) for every code, computed as float(code) / float(max).
+const std::vector<float>& plain_table(int bits)
+{
+    static const auto make = [](int b) {
+        std::vector<float> t(size_t(1) << b);
+        const float max = float((1 << b) - 1);
+        for (size_t k = 0; k < t.size(); ++k)
+            t[k] = float(k) / max;
+        return t;
+    };
+    static const std::vector<float> t8 = make(8), t16 = make(16);
+    return bits == 8 ? t8 : t16;
 }
 
 }  // namespace
@@ -377,21 +402,20 @@ void ColorConfig::decode_codes(const void* codes, int bits, ImageView out, int a
                                const ColorSpace& space, int threads) const
 {
     MIP_ASSERT(bits == 8 || bits == 16);
-    std::array<bool, 64> srgb{};
+    const std::vector<float>& table16 = srgb_decode_table();
+    // Code k of 8 bits is 257 k of 16: the same exact values.
+    std::array<float, 256> table8;
+    for (int k = 0; k < 256; ++k)
+        table8[size_t(k)] = table16[size_t(k * 257)];
+    const float* srgb = bits == 8 ? table8.data() : table16.data();
+    std::vector<const float*> lut(size_t(out.channels), plain_table(bits).data());
     if (space.kind == TransferKind::SRGB)
         for (int c : color_channels(out.channels, alpha_channel))
-            if (c < 64)
-                srgb[size_t(c)] = true;
-    const std::vector<float>& table16 = srgb_decode_table();
-    if (bits == 8) {
-        // Code k of 8 bits is 257 k of 16: the same exact values.
-        std::array<float, 256> table8;
-        for (int k = 0; k < 256; ++k)
-            table8[size_t(k)] = table16[size_t(k * 257)];
-        decode_rows(static_cast<const uint8_t*>(codes), out, srgb, table8.data(), 255.0f, threads);
-    } else {
-        decode_rows(static_cast<const uint16_t*>(codes), out, srgb, table16.data(), 65535.0f, threads);
-    }
+            lut[size_t(c)] = srgb;
+    if (bits == 8)
+        decode_rows(static_cast<const uint8_t*>(codes), out, lut.data(), threads);
+    else
+        decode_rows(static_cast<const uint16_t*>(codes), out, lut.data(), threads);
     if (space.kind == TransferKind::OCIO)
         apply_ocio(m_impl->processor(space.name, m_impl->scene_linear), out, alpha_channel, threads);
 }

@@ -5,6 +5,7 @@
 #include "internal/tiff_tags.h"
 #include "internal/tile_copy.h"
 
+#include "mip/buffer.h"
 #include "mip/error.h"
 #include "mip/parallel.h"
 
@@ -46,8 +47,8 @@ void horizontal_difference(T* tile, int64_t width, int64_t rows, int channels)
 
 // One tile to compress: the padded pixels in, the deflate stream out.
 struct TileJob {
-    std::vector<unsigned char> pixels;
-    std::vector<unsigned char> compressed;
+    ByteBuffer pixels;  // every byte written by copy_padded_tile: not zero-filled first
+    ByteBuffer compressed;
     uint32_t index = 0;  // TIFF tile number
     bool done = false;   // guarded by Impl::mutex
     bool failed = false;

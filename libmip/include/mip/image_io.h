@@ -6,6 +6,7 @@
 // as the file has it (readers that would premultiply in encoded values are asked
 // not to), integer codes normalised to [0, 1].
 
+#include "mip/buffer.h"
 #include "mip/color.h"
 #include "mip/hash.h"
 #include "mip/image.h"
@@ -22,7 +23,7 @@ struct LoadedImage {
     Image pixels;  // empty when the stored values are kept instead (ReadOptions)
     // Files read with ReadOptions::keep_stored, except float ones: the values as
     // the file stores them (uint8, uint16 or half, per stored_type), interleaved.
-    std::vector<unsigned char> stored;
+    ByteBuffer stored;
     PixelType stored_type = PixelType::Float;  // the file's type, mapped to the nearest
     std::string colorspace_tag;                 // the file's oiio:ColorSpace, may be empty
     int alpha_channel = -1;
