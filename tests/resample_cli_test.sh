@@ -36,6 +36,19 @@ if cat "$good" | "$tool" - -o - --format exr --scale 0.5 | "$tool" - -o "$dir/ba
 else
   bad "pipe chain"; cat "$dir/err.txt"
 fi
+# Formats other than TIFF, PNG and OpenEXR go through the OpenImageIO module.
+check jpeg-out 0 '' -- "$good" -o "$dir/j.jpg" --scale 0.5
+check jpeg-in 0 '' -- "$dir/j.jpg" -o "$dir/j.png" --scale 0.5
+[ "$(size_of "$dir/j.png")" = 125x125 ] && ok || bad "jpeg round trip size $(size_of "$dir/j.png")"
+# Without the module, TIFF, PNG and OpenEXR inputs and TIFF and OpenEXR outputs
+# still work; a JPEG is a one-line error.
+export MIPKIT_OIIO_MODULE=$dir/no-such-module.so
+check no-module-png 0 '' -- "$good" -o "$dir/nm.tif" --scale 0.5
+check no-module-tif 0 '' -- "$dir/nm.tif" -o "$dir/nm.exr" --scale 0.5
+check no-module-exr 0 '' -- "$dir/nm.exr" -o "$dir/nm2.tif" --scale 0.5 -d uint8
+check no-module-jpeg 1 "^resample: .*needs OpenImageIO.*no-such-module.so: no such file" -- "$dir/j.jpg" -o "$dir/nm2.png" --scale 0.5
+[ -e "$dir/nm2.png" ] && bad "no-module left an output" || ok
+unset MIPKIT_OIIO_MODULE
 # Deterministic for any thread count.
 "$tool" "$good" -o "$dir/t1.exr" --scale 0.37 --threads 1 && "$tool" "$good" -o "$dir/t2.exr" --scale 0.37 --threads 2
 cmp -s "$dir/t1.exr" "$dir/t2.exr" && ok || bad "thread counts differ"

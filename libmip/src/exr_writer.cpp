@@ -9,6 +9,7 @@
 #include <OpenEXR/ImfCompression.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfTiledOutputFile.h>
 
@@ -43,6 +44,42 @@ const Imf::Compression* find_compression(const std::string& name)
 }  // namespace
 
 bool exr_compression_known(const std::string& name) { return find_compression(name) != nullptr; }
+
+std::optional<std::string> write_exr_image(const std::string& path, const PlainImageSpec& spec,
+                                           const unsigned char* pixels, int threads)
+{
+    const Imf::Compression* compression = find_compression(spec.compression.empty() ? "zip" : spec.compression);
+    if (!compression || (spec.data_type != PixelType::Half && spec.data_type != PixelType::Float))
+        return std::nullopt;
+    std::vector<std::string> names = spec.channel_names;
+    if (names.size() != size_t(spec.channels)) {
+        static const char* rgba[] = {"R", "G", "B", "A"};
+        names.clear();
+        for (int c = 0; c < spec.channels; ++c)
+            names.emplace_back(spec.channels == 1 ? "Y" : c < 4 ? rgba[c] : "channel" + std::to_string(c));
+    }
+    try {
+        const Imf::PixelType type = spec.data_type == PixelType::Float ? Imf::FLOAT : Imf::HALF;
+        Imf::Header header(int(spec.width), int(spec.height));
+        header.compression() = *compression;
+        for (const std::string& n : names)
+            header.channels().insert(n, Imf::Channel(type));
+        if (!spec.colorspace_tag.empty() && spec.colorspace_tag != "Linear")
+            header.insert("oiio:ColorSpace", Imf::StringAttribute(spec.colorspace_tag));
+        const size_t sample = info(spec.data_type).bytes;
+        const size_t xstride = sample * size_t(spec.channels), ystride = xstride * size_t(spec.width);
+        Imf::FrameBuffer frame;
+        for (size_t c = 0; c < names.size(); ++c)
+            frame.insert(names[c], Imf::Slice(type, const_cast<char*>(reinterpret_cast<const char*>(pixels)) + c * sample,
+                                              xstride, ystride));
+        Imf::OutputFile file(path.c_str(), header, resolve_threads(threads) > 1 ? resolve_threads(threads) : 0);
+        file.setFrameBuffer(frame);
+        file.writePixels(int(spec.height));
+    } catch (const std::exception& e) {
+        return std::string(e.what());
+    }
+    return std::string();
+}
 
 struct ExrTextureWriter::Impl {
     std::string shown;

@@ -2,14 +2,11 @@
 // Copyright the mipkit authors
 #include "mip/image.h"
 
-#include "mip/buffer.h"
 #include "mip/error.h"
 
 #include <algorithm>
 #include <limits>
 #include <new>
-
-#include <sys/mman.h>
 
 namespace mip {
 
@@ -55,7 +52,6 @@ Image::Image(int64_t width, int64_t height, int channels, NoFill)
     try {
         m_size = size_t(width * height * channels);
         m_pixels.reset(new float[m_size]);
-        detail::advise_huge_pages(m_pixels.get(), m_size * sizeof(float));
     } catch (const std::bad_alloc&) {
         throw Error("out of memory for a " + std::to_string(width) + "x" + std::to_string(height) +
                     "x" + std::to_string(channels) + " float image");
@@ -72,19 +68,5 @@ ConstImageView Image::view() const
     return {m_pixels.get(), m_width, m_height, m_channels, m_channels, m_width * m_channels};
 }
 
-namespace detail {
-
-void advise_huge_pages(void* p, size_t bytes) noexcept
-{
-    constexpr size_t large = size_t(8) << 20, page = 4096;
-    if (bytes < large)
-        return;
-    const uintptr_t first = (reinterpret_cast<uintptr_t>(p) + page - 1) & ~uintptr_t(page - 1);
-    const uintptr_t last = (reinterpret_cast<uintptr_t>(p) + bytes) & ~uintptr_t(page - 1);
-    if (last > first)
-        madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // advice only: errors ignored
-}
-
-}  // namespace detail
 
 }  // namespace mip

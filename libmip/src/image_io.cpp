@@ -3,6 +3,7 @@
 #include "mip/image_io.h"
 
 #include "internal/exr_reader.h"
+#include "internal/exr_writer.h"
 #include "internal/file_magic.h"
 #include "internal/oiio_backend.h"
 #include "internal/png_reader.h"
@@ -274,6 +275,8 @@ void write_image(const std::string& path, ConstImageView linear, const ColorConf
     try {
         if (f->name == "tif")
             why = detail::write_tiff_image(temp, spec, buffer.data());
+        else if (f->name == "exr")
+            why = detail::write_exr_image(temp, spec, buffer.data(), options.threads);
         if (!why)
             why = detail::oiio_backend().write_image(temp, spec, buffer.data());
     } catch (const Error&) {

@@ -15,15 +15,15 @@ namespace mip::detail {
 
 namespace {
 
-// Where the module may be, in order: $MIPKIT_OIIO_MODULE; beside an installed
-// program (its lib directory, found from the executable's own path, so an
-// installed tree can move); the build tree this library was built in; the
-// install prefix it was configured with.
+// Where the module may be: $MIPKIT_OIIO_MODULE alone when set; else, in
+// order, beside an installed program (its lib directory, found from the
+// executable's own path, so an installed tree can move), the build tree this
+// library was built in, the install prefix it was configured with.
 std::vector<std::string> module_candidates()
 {
-    std::vector<std::string> paths;
     if (const char* env = std::getenv("MIPKIT_OIIO_MODULE"); env && *env)
-        paths.emplace_back(env);
+        return {env};
+    std::vector<std::string> paths;
     std::error_code ec;
     const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
     if (!ec)
@@ -38,8 +38,10 @@ const OiioBackend* load()
     std::string tried;
     for (const std::string& path : module_candidates()) {
         std::error_code ec;
-        if (!std::filesystem::exists(path, ec))
+        if (!std::filesystem::exists(path, ec)) {
+            tried += (tried.empty() ? "" : "; ") + path + ": no such file";
             continue;
+        }
         // Never unloaded: OIIO keeps threads and caches until exit.
         void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
         if (!handle) {
@@ -52,8 +54,8 @@ const OiioBackend* load()
             return entry();
         tried += (tried.empty() ? "" : "; ") + path + ": not a mipkit OIIO module of this version";
     }
-    throw Error("cannot load mipkit's OpenImageIO module (mip_oiio.so" +
-                (tried.empty() ? std::string(": not found; set MIPKIT_OIIO_MODULE") : ": " + tried) + ")");
+    throw Error("this file needs OpenImageIO, and mipkit's module for it cannot be loaded (" + tried +
+                "; set MIPKIT_OIIO_MODULE to mip_oiio.so)");
 }
 
 }  // namespace

@@ -2,10 +2,9 @@
 // Copyright the mipkit authors
 #pragma once
 
-// Large pixel buffers: allocated without zero-filling what is about to be
-// overwritten, and, from 8 MiB, advised to the kernel for transparent huge
-// pages (one fault per 2 MiB instead of per 4 KiB: page faults were a tenth of
-// a 4096^2 mkmip job's CPU time).
+// Pixel buffers allocated without zero-filling what is about to be overwritten
+// (zeroing the 5120x2880 PNG's stored copy before decoding over it was 4 % of
+// the mkmip job's CPU time).
 
 #include <cstddef>
 #include <memory>
@@ -14,11 +13,6 @@
 #include <vector>
 
 namespace mip {
-
-namespace detail {
-// madvise(MADV_HUGEPAGE) over the whole pages of [p, p + bytes) when large.
-void advise_huge_pages(void* p, size_t bytes) noexcept;
-}  // namespace detail
 
 // std::allocator that default-initialises (leaves unsigned char and float
 // unset) instead of value-initialising on resize().
@@ -33,12 +27,6 @@ struct UninitializedAllocator : std::allocator<T> {
     template <class U>
     UninitializedAllocator(const UninitializedAllocator<U>&) noexcept
     {
-    }
-    T* allocate(size_t n)
-    {
-        T* p = std::allocator<T>::allocate(n);
-        detail::advise_huge_pages(p, n * sizeof(T));
-        return p;
     }
     template <class U>
     void construct(U* p) noexcept

@@ -10,10 +10,12 @@
 // for a texture: channel names, tiles, compression, "textureformat",
 // "wrapmodes", and the string attributes given (oiio:AverageColor, mipkit:*).
 
+#include "internal/plain_image.h"
 #include "mip/pixel_type.h"
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,6 +37,13 @@ struct ExrTextureOptions {
 
 // Whether OpenEXR knows the compression name.
 bool exr_compression_known(const std::string& name);
+
+// A plain (scanline) OpenEXR image of half or float values: channels as named
+// (OIIO's defaults when not), the oiio:ColorSpace attribute unless linear, no
+// date. Returns "" when written, the reason when not, nullopt (nothing written)
+// for a compression OpenEXR does not have.
+std::optional<std::string> write_exr_image(const std::string& path, const PlainImageSpec& spec,
+                                           const unsigned char* pixels, int threads);
 
 class ExrTextureWriter {
 public:
