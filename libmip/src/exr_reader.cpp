@@ -2,6 +2,8 @@
 // Copyright the mipkit authors
 #include "internal/exr_reader.h"
 
+#include "internal/exr_threads.h"
+
 #include "mip/parallel.h"
 
 #include <OpenEXR/ImfChannelList.h>
@@ -32,6 +34,7 @@ std::optional<LoadedImage> read_exr(const std::string& path, const ReadOptions& 
         if (!Imf::isOpenExrFile(path.c_str(), tiled, deep, multipart) || deep || multipart)
             return std::nullopt;
         const int threads = resolve_threads(options.threads);
+        use_exr_threads(threads);
         Imf::InputFile in(path.c_str(), threads > 1 ? threads : 0);
         const Imf::Header& header = in.header();
         const auto& window = header.dataWindow();

@@ -2,6 +2,8 @@
 // Copyright the mipkit authors
 #include "internal/exr_writer.h"
 
+#include "internal/exr_threads.h"
+
 #include "mip/error.h"
 #include "mip/parallel.h"
 
@@ -72,7 +74,9 @@ std::optional<std::string> write_exr_image(const std::string& path, const PlainI
         for (size_t c = 0; c < names.size(); ++c)
             frame.insert(names[c], Imf::Slice(type, const_cast<char*>(reinterpret_cast<const char*>(pixels)) + c * sample,
                                               xstride, ystride));
-        Imf::OutputFile file(path.c_str(), header, resolve_threads(threads) > 1 ? resolve_threads(threads) : 0);
+        const int n = resolve_threads(threads);
+        use_exr_threads(n);
+        Imf::OutputFile file(path.c_str(), header, n > 1 ? n : 0);
         file.setFrameBuffer(frame);
         file.writePixels(int(spec.height));
     } catch (const std::exception& e) {
@@ -119,6 +123,7 @@ ExrTextureWriter::ExrTextureWriter(const std::string& path, const std::string& s
         for (const auto& [key, value] : options.attributes)
             header.insert(key, Imf::StringAttribute(value));
         const int threads = resolve_threads(options.threads);
+        use_exr_threads(threads);
         m->file = std::make_unique<Imf::TiledOutputFile>(path.c_str(), header, threads > 1 ? threads : 0);
     } catch (const std::exception& e) {
         m->fail("cannot create output", e);
