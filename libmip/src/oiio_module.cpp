@@ -4,6 +4,7 @@
 // The OpenImageIO backend (internal/oiio_backend.h), built only into the module
 // mip_oiio.so: the one place libmip's tools call OpenImageIO's image readers
 // and writers.
+#include "internal/description_hint.h"
 #include "internal/error_text.h"
 #include "internal/oiio_backend.h"
 #include "internal/oiio_type.h"
@@ -16,7 +17,6 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
-#include <sstream>
 #include <string_view>
 
 namespace mip::detail {
@@ -126,13 +126,7 @@ std::string Backend::read_recorded(const std::string& path, const std::string& k
     std::string value = spec.get_string_attribute(key);
     if (!value.empty())
         return value;
-    std::istringstream words(spec.get_string_attribute("ImageDescription"));
-    std::string word;
-    const std::string prefix = key + "=";
-    while (words >> word)
-        if (word.rfind(prefix, 0) == 0)
-            return word.substr(prefix.size());
-    return "";
+    return description_hint(spec.get_string_attribute("ImageDescription"), key);
 }
 
 std::string Backend::write_image(const std::string& path, const PlainImageSpec& s, const unsigned char* pixels) const

@@ -3,6 +3,7 @@
 #include "mip/texture_writer.h"
 
 #include "internal/enum_table.h"
+#include "internal/description_hint.h"
 #include "internal/exr_reader.h"
 #include "internal/exr_writer.h"
 #include "internal/file_magic.h"
@@ -156,15 +157,8 @@ std::string read_recorded(const std::string& path, const std::string& key)
     std::optional<std::string> value;
     switch (detail::sniff_format(path)) {
     case detail::Magic::Tiff:
-        if (const std::optional<std::string> text = detail::read_tiff_description(path)) {
-            std::istringstream words(*text);
-            std::string word;
-            const std::string prefix = key + "=";
-            while (words >> word)
-                if (word.rfind(prefix, 0) == 0)
-                    return word.substr(prefix.size());
-            return "";
-        }
+        if (const std::optional<std::string> text = detail::read_tiff_description(path))
+            return detail::description_hint(*text, key);
         break;
     case detail::Magic::OpenExr: value = detail::read_exr_string_attribute(path, key); break;
     case detail::Magic::Png:
