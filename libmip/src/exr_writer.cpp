@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "internal/exr_writer.h"
 
+#include "internal/channel_names.h"
 #include "internal/exr_threads.h"
 
 #include "mip/error.h"
@@ -53,13 +54,9 @@ std::optional<std::string> write_exr_image(const std::string& path, const PlainI
     const Imf::Compression* compression = find_compression(spec.compression.empty() ? "zip" : spec.compression);
     if (!compression || (spec.data_type != PixelType::Half && spec.data_type != PixelType::Float))
         return std::nullopt;
-    std::vector<std::string> names = spec.channel_names;
-    if (names.size() != size_t(spec.channels)) {
-        static const char* rgba[] = {"R", "G", "B", "A"};
-        names.clear();
-        for (int c = 0; c < spec.channels; ++c)
-            names.emplace_back(spec.channels == 1 ? "Y" : c < 4 ? rgba[c] : "channel" + std::to_string(c));
-    }
+    const std::vector<std::string> names = spec.channel_names.size() == size_t(spec.channels)
+                                               ? spec.channel_names
+                                               : default_channel_names(spec.channels, spec.alpha_channel);
     try {
         const Imf::PixelType type = spec.data_type == PixelType::Float ? Imf::FLOAT : Imf::HALF;
         Imf::Header header(int(spec.width), int(spec.height));

@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "mip/texture_writer.h"
 
+#include "internal/channel_names.h"
 #include "internal/enum_table.h"
 #include "internal/description_hint.h"
 #include "internal/exr_reader.h"
@@ -48,22 +49,6 @@ bool word_in(std::string_view list, std::string_view word)
 }
 
 
-std::vector<std::string> default_channel_names(int channels, int alpha_channel)
-{
-    static const char* rgba[] = {"R", "G", "B", "A"};
-    std::vector<std::string> names;
-    for (int c = 0; c < channels; ++c) {
-        if (c == alpha_channel)
-            names.emplace_back("A");
-        else if (channels <= 2 && c == 0)
-            names.emplace_back("Y");
-        else if (c < 4)
-            names.emplace_back(rgba[c]);
-        else
-            names.emplace_back("channel" + std::to_string(c));
-    }
-    return names;
-}
 
 // OIIO stamps the current time into every file unless told otherwise; an empty
 // DateTime leaves it out, so the same input gives the same bytes. Reproducible
@@ -339,7 +324,7 @@ TextureFile::TextureFile(const std::string& path, const ColorConfig& colors, con
     m->channels = channels;
     m->mipmapped = mipmapped;
     m->names = options.channel_names.size() == size_t(channels) ? options.channel_names
-                                                                : default_channel_names(channels, options.alpha_channel);
+                                                                : detail::default_channel_names(channels, options.alpha_channel);
     // oiio:AverageColor: the mean of level 0 in linear light, encoded like the
     // stored values. Averaging encoded values instead (maketx) gives a colour the
     // texture does not average to.
@@ -384,9 +369,8 @@ void TextureFile::begin_level(int64_t width, int64_t height)
         m->tiff->begin_level(width, height);
 }
 
-void TextureFile::write_encoded_band(const unsigned char* encoded, int64_t width, int64_t y0, int64_t rows)
+void TextureFile::write_encoded_band(const unsigned char* encoded, int64_t y0, int64_t rows)
 {
-    MIP_ASSERT(width > 0);
     if (m->tiff)
         m->tiff->write_band(encoded, y0, rows);
     else
@@ -419,7 +403,7 @@ void TextureFile::write_level(int64_t width, int64_t height, const RowSource& so
         if (o.data_type == PixelType::Half)
             m->stats.clamped += clamp_half_range(view);
         m->colors.encode(view, o.alpha_channel, o.colorspace, o.data_type, encoded.data(), o.threads);
-        write_encoded_band(encoded.data(), width, y0, rows);
+        write_encoded_band(encoded.data(), y0, rows);
     }
     end_level();
 }
@@ -430,7 +414,7 @@ void TextureFile::write_level_encoded(int64_t width, int64_t height, const unsig
     const TextureWriteOptions& o = m->options;
     const size_t row_bytes = size_t(width) * size_t(m->channels) * info(o.data_type).bytes;
     for (int64_t y0 = 0; y0 < height; y0 += o.tile_height)
-        write_encoded_band(values + size_t(y0) * row_bytes, width, y0, std::min<int64_t>(o.tile_height, height - y0));
+        write_encoded_band(values + size_t(y0) * row_bytes, y0, std::min<int64_t>(o.tile_height, height - y0));
     end_level();
 }
 

@@ -121,7 +121,8 @@ public:
 
 private:
     void begin_level(int64_t width, int64_t height);
-    void write_encoded_band(const unsigned char* encoded, int64_t width, int64_t y0, int64_t rows);
+    // One band of tile rows of the current level (its width), encoded.
+    void write_encoded_band(const unsigned char* encoded, int64_t y0, int64_t rows);
     void end_level();
     struct Impl;
     std::unique_ptr<Impl> m;

@@ -39,7 +39,7 @@ struct ExrTextureOptions {
 bool exr_compression_known(const std::string& name);
 
 // A plain (scanline) OpenEXR image of half or float values: channels as named
-// (OIIO's defaults when not), the oiio:ColorSpace attribute unless linear, no
+// (channel_names.h when not), the oiio:ColorSpace attribute unless linear, no
 // date. Returns "" when written, the reason when not, nullopt (nothing written)
 // for a compression OpenEXR does not have.
 std::optional<std::string> write_exr_image(const std::string& path, const PlainImageSpec& spec,
