@@ -19,7 +19,7 @@ add_executable(mip_tests
 target_compile_definitions(mip_tests PRIVATE
   MIP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   MIP_TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
-# White-box tests of internal pieces (the TIFF strip reader) see libmip/src.
+# White-box tests of internal pieces (the direct readers, the OIIO module) see libmip/src.
 target_include_directories(mip_tests PRIVATE ${PROJECT_SOURCE_DIR}/libmip/src)
 target_link_libraries(mip_tests PRIVATE mip::mip mip::mip_strip GTest::gtest_main OpenImageIO::OpenImageIO
                       TIFF::TIFF PNG::PNG OpenEXR::OpenEXR ${CMAKE_DL_LIBS} mip_warnings)

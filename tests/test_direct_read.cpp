@@ -22,6 +22,7 @@
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <png.h>
@@ -34,17 +35,6 @@
 using namespace mip;
 
 namespace {
-
-std::optional<LoadedImage> read_direct(const std::string& path, const ReadOptions& o)
-{
-    switch (detail::sniff_format(path)) {
-    case detail::Magic::Tiff: return detail::read_tiff(path, o);
-    case detail::Magic::Png: return detail::read_png(path, o);
-    case detail::Magic::OpenExr: return detail::read_exr(path, o);
-    case detail::Magic::Other: break;
-    }
-    return std::nullopt;
-}
 
 void expect_same_image(const LoadedImage& a, const LoadedImage& b, const std::string& what)
 {
@@ -71,7 +61,7 @@ void check_file(const std::string& path, bool taken)
     o.keep_stored = true;
     o.threads = 2;
     const LoadedImage oiio = detail::oiio_backend().read_image(path, o);
-    const std::optional<LoadedImage> direct = read_direct(path, o);
+    const std::optional<LoadedImage> direct = detail::read_direct(path, o);
     EXPECT_EQ(direct.has_value(), taken) << name;
     if (direct)
         expect_same_image(*direct, oiio, name + " (direct)");
@@ -177,13 +167,6 @@ std::string write_png(const PngFile& f)
     png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), f.depth, f.color_type,
                  f.interlace ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
-    int samples = 1;
-    if (f.color_type == PNG_COLOR_TYPE_RGB)
-        samples = 3;
-    else if (f.color_type == PNG_COLOR_TYPE_RGB_ALPHA)
-        samples = 4;
-    else if (f.color_type == PNG_COLOR_TYPE_GRAY_ALPHA)
-        samples = 2;
     if (f.color_type == PNG_COLOR_TYPE_PALETTE) {
         png_color palette[16];
         for (int i = 0; i < 16; ++i)
@@ -226,19 +209,20 @@ std::string write_png(const PngFile& f)
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
     std::fclose(fp);
-    (void)samples;
     return path;
 }
 
 // An OpenEXR file written with OpenEXR, for channel sets and types OIIO would reorder.
 std::string write_exr(const std::string& name, const std::vector<std::pair<std::string, Imf::PixelType>>& channels,
-                      int x0 = 0)
+                      int x0 = 0, const std::string& colorspace = "")
 {
     const std::string path = testutil::scratch(name);
     const int w = 41, h = 19;
     Imf::Header header(Imath::Box2i({x0, 0}, {x0 + w - 1, h - 1}), Imath::Box2i({x0, 0}, {x0 + w - 1, h - 1}));
     for (const auto& [n, t] : channels)
         header.channels().insert(n, Imf::Channel(t));
+    if (!colorspace.empty())
+        header.insert("oiio:ColorSpace", Imf::StringAttribute(colorspace));
     // OpenEXR writes a channel from a slice of its own type.
     std::vector<std::vector<float>> planes;
     std::vector<std::vector<half>> half_planes;
@@ -346,12 +330,18 @@ TEST(DirectRead, OpenExrSameAsOpenImageIO)
 
 TEST(DirectRead, OpenExrColourSpaceAttribute)
 {
-    // mkmip's EXR outputs of sRGB inputs say so in oiio:ColorSpace.
-    const std::string path = write_exr("d_tagged.exr", {{"R", Imf::HALF}, {"G", Imf::HALF}, {"B", Imf::HALF}});
+    // mkmip's EXR outputs of sRGB inputs say so in oiio:ColorSpace; untagged
+    // files are "Linear", as OIIO reads them.
+    const std::vector<std::pair<std::string, Imf::PixelType>> rgb{{"R", Imf::HALF}, {"G", Imf::HALF}, {"B", Imf::HALF}};
+    const std::string tagged = write_exr("d_tagged.exr", rgb, 0, "sRGB");
+    const std::string plain = write_exr("d_untagged.exr", rgb);
+    check_file(tagged, true);
     ReadOptions o;
     o.keep_stored = true;
-    EXPECT_EQ(detail::read_exr(path, o)->colorspace_tag, "Linear");
-    EXPECT_EQ(detail::read_exr_string_attribute(path, "oiio:ColorSpace"), std::string());
+    EXPECT_EQ(detail::read_exr(tagged, o)->colorspace_tag, "sRGB");
+    EXPECT_EQ(detail::read_exr(plain, o)->colorspace_tag, "Linear");
+    EXPECT_EQ(detail::read_exr_string_attribute(tagged, "oiio:ColorSpace"), std::string("sRGB"));
+    EXPECT_EQ(detail::read_exr_string_attribute(plain, "oiio:ColorSpace"), std::string());
     EXPECT_EQ(detail::read_exr_string_attribute(testutil::scratch("no_such.exr"), "x"), std::nullopt);
 }
 
@@ -369,7 +359,7 @@ TEST(DirectRead, DamagedFilesAreStillErrors)
         ReadOptions o;
         o.keep_stored = true;
         o.threads = 2;
-        EXPECT_FALSE(read_direct(path, o).has_value()) << f.name;
+        EXPECT_FALSE(detail::read_direct(path, o).has_value()) << f.name;
         try {
             read_image(path, o);
             ADD_FAILURE() << f.name << " read without an error";

@@ -155,12 +155,7 @@ LoadedImage read_file(const std::string& path, const ReadOptions& options)
     const SilencedStderr quiet(options.silence_codec_messages);
     std::optional<LoadedImage> direct;
     try {
-        switch (detail::sniff_format(path)) {
-        case detail::Magic::Tiff: direct = detail::read_tiff(path, options); break;
-        case detail::Magic::Png: direct = detail::read_png(path, options); break;
-        case detail::Magic::OpenExr: direct = detail::read_exr(path, options); break;
-        case detail::Magic::Other: break;
-        }
+        direct = detail::read_direct(path, options);
     } catch (const std::bad_alloc&) {
         throw Error(path + ": out of memory");
     }
@@ -170,6 +165,17 @@ LoadedImage read_file(const std::string& path, const ReadOptions& options)
 }
 
 }  // namespace
+
+std::optional<LoadedImage> detail::read_direct(const std::string& path, const ReadOptions& options)
+{
+    switch (sniff_format(path)) {
+    case Magic::Tiff: return read_tiff(path, options);
+    case Magic::Png: return read_png(path, options);
+    case Magic::OpenExr: return read_exr(path, options);
+    case Magic::Other: break;
+    }
+    return std::nullopt;
+}
 
 namespace {
 

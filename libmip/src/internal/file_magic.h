@@ -5,7 +5,10 @@
 // Which direct reader to try for a file, by its first bytes (each reader
 // checks the file again, and declines what it does not take).
 
+#include "mip/image_io.h"
+
 #include <fstream>
+#include <optional>
 #include <string>
 
 namespace mip::detail {
@@ -29,5 +32,9 @@ inline Magic sniff_format(const std::string& path)
         return Magic::OpenExr;
     return Magic::Other;
 }
+
+// The file through the direct reader its first bytes name (tiff_reader.h,
+// png_reader.h, exr_reader.h); nullopt when none takes it (then OIIO reads it).
+std::optional<LoadedImage> read_direct(const std::string& path, const ReadOptions& options);
 
 }  // namespace mip::detail

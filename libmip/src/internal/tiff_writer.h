@@ -28,7 +28,7 @@ struct TiffTextureOptions {
     int64_t tile_height = 64;
     // COMPRESSION_ADOBE_DEFLATE (compressed here, in parallel), _NONE, or _LZW
     // and _PACKBITS (compressed by libtiff as tiles are written, in order).
-    uint16_t compression = 8;
+    uint16_t compression = 8;  // COMPRESSION_ADOBE_DEFLATE (tiffio.h stays out of this header)
     std::string description;
     std::string date_time;  // empty: none written
     std::string texture_format = "Plain Texture";
