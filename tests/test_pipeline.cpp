@@ -519,7 +519,7 @@ TEST(Pipeline, StreamingReleasesRowsWithoutChangingBytes)
 {
     // Wide enough that level 1 is filtered in several bands, so the stored rows
     // are released as the pass moves down; periodic and mirror wraps make the
-    // first rows needed again at the bottom. 8-bit and half inputs.
+    // first rows needed again at the bottom. 8-bit and half inputs; an odd height.
     const int w = 4096, h = 1203;
     std::vector<uint8_t> codes(size_t(w) * size_t(h));
     std::vector<Imath::half> halves(codes.size());
@@ -532,10 +532,11 @@ TEST(Pipeline, StreamingReleasesRowsWithoutChangingBytes)
     write_image(scratch("wide8.png"), w, h, 1, codes, OIIO::TypeDesc::UINT8);
     write_image(scratch("wide16.exr"), w, h, 1, halves, OIIO::TypeDesc::HALF);
     for (const char* input : {"wide8.png", "wide16.exr"})
+        for (FilterKind filter : {FilterKind::Lanczos3, FilterKind::Box})
         for (WrapMode wrap : {WrapMode::Periodic, WrapMode::Mirror, WrapMode::Clamp}) {
             MakeTextureOptions job;
             job.input = scratch(input);
-            job.filter = FilterKind::Lanczos3;
+            job.filter = filter;
             job.wrap_s = job.wrap_t = wrap;
             job.output = scratch("wide_mem.tx");
             job.stream_above_bytes = -1;
@@ -544,6 +545,6 @@ TEST(Pipeline, StreamingReleasesRowsWithoutChangingBytes)
             job.stream_above_bytes = 0;
             make_texture(job);
             ASSERT_TRUE(file_bytes(scratch("wide_mem.tx")) == file_bytes(scratch("wide_str.tx")))
-                << input << " " << to_string(wrap);
+                << input << " " << to_string(filter) << " " << to_string(wrap);
         }
 }

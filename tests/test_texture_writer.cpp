@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <filesystem>
 #include <fstream>
 
@@ -200,4 +201,38 @@ TEST(TextureWriter, EveryTiffCompressionStoresTheSamePixels)
             else
                 EXPECT_EQ(levels, first) << compression;
         }
+}
+
+TEST(TextureWriter, RowSumsInAnyOrderEqualTheWholeImageSums)
+{
+    // Rows arriving as a wrapped filter reads them (the last rows first, windows
+    // overlapping, some rows twice) give exactly the sums of the whole image
+    // added row by row: no row counted twice, none missing, the same rounding.
+    const int64_t w = 37, h = 23;
+    Image img(w, h, 3);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    for (int64_t i = 0; i < w * h * 3; ++i)
+        img.data()[i] = u(rng) * (i % 7 == 0 ? 1e-4f : 1.0f);
+    ChannelSums whole;
+    whole.add(img.view());
+    RowSums rows(w, h, 3);
+    const auto add = [&](int64_t y0, int64_t n) {
+        ConstImageView v = img.view();
+        v.data = img.row(y0);
+        v.height = n;
+        rows.add(y0, v, 2);
+    };
+    add(20, 3);
+    add(0, 5);
+    EXPECT_EQ(rows.first_missing(0, h), 5);
+    add(3, 9);
+    add(10, 13);
+    add(0, 2);
+    EXPECT_EQ(rows.first_missing(0, h), h);
+    const ChannelSums total = rows.total();
+    EXPECT_EQ(total.texels, whole.texels);
+    ASSERT_EQ(total.sum.size(), 3u);
+    for (int c = 0; c < 3; ++c)
+        EXPECT_EQ(total.sum[size_t(c)], whole.sum[size_t(c)]) << c;  // bit for bit
 }

@@ -104,6 +104,64 @@ void report(const MakeTextureOptions& o, double fraction, std::string_view phase
         o.progress(fraction, phase);
 }
 
+// Large 8- or 16-bit inputs written as TIFF from their own codes (see
+// stream_texture): one pass over level 0 instead of three. Level 1 is filtered
+// from decoded bands, the same decoded rows give the average colour (RowSums:
+// the same sums as the scan would), and level 0's tiles are handed to the
+// compression workers as the filter moves down, so both cores have work. TIFF
+// takes the average in its description until level 0's directory is written.
+// Every byte written is the same as stream_texture's and the in-memory path's.
+void stream_codes_tiff(const MakeTextureOptions& options, LoadedImage& file, const RowDecoder& decoder,
+                       TextureFile& texture, MakeTextureResult& result)
+{
+    const int64_t w = file.width, h = file.height, th = options.tile_height;
+    const int channels = file.channels;
+    const size_t row_bytes = size_t(w) * size_t(channels) * info(file.stored_type).bytes;
+    RowSums sums(w, h, channels);
+    int64_t written = 0;  // level-0 rows handed to the writer
+    const auto write_through = [&](int64_t row) {
+        for (; written < std::min(row, h); written += std::min(th, h - written))
+            texture.write_encoded_band(file.stored.data() + size_t(written) * row_bytes, written,
+                                       std::min(th, h - written));
+    };
+    const RowSource rows = [&](int64_t y0, ImageView out) {
+        decoder.decode(y0, out, options.threads);
+        sums.add(y0, out, options.threads);
+    };
+    // Rows level 1 has finished with (every filter's 2:1 footprint reads every
+    // row, so they are summed): their level-0 tiles handed to the writer when
+    // they continue what is written (a wrapped filter finishes with the last rows
+    // early; those wait), then given back to the system.
+    const auto done = [&](int64_t begin, int64_t end) {
+        MIP_ASSERT(sums.first_missing(begin, end) == end);
+        if (begin > written)
+            return;
+        write_through(end);
+        detail::release_pages(file.stored.data() + size_t(begin) * row_bytes, size_t(end - begin) * row_bytes);
+    };
+    PyramidOptions pyramid;
+    pyramid.filter = options.filter;
+    pyramid.wrap_s = options.wrap_s;
+    pyramid.wrap_t = options.wrap_t;
+    pyramid.threads = options.threads;
+    const Clock::time_point start = Clock::now();
+    texture.begin_level(w, h);
+    Image level1 = next_level(w, h, channels, rows, pyramid, done);
+    write_through(h);
+    texture.set_level0_mean(sums.total().mean());
+    texture.end_level();
+    result.level_sizes.emplace_back(w, h);
+    file = LoadedImage();  // level 0 is written and filtered: release it
+    std::vector<Image> levels = build_pyramid(std::move(level1), pyramid);
+    result.seconds_filter = seconds_since(start);
+    const Clock::time_point rest_start = Clock::now();
+    for (const Image& level : levels) {
+        texture.write_level(level.view());
+        result.level_sizes.emplace_back(level.width(), level.height());
+    }
+    result.seconds_write += seconds_since(rest_start);
+}
+
 // Large inputs: level 0 stays in its stored type and is decoded a band of rows
 // at a time, once to scan it (non-finite values, the average colour, whether
 // anything needs clamping), once to write it (unless its stored values are
@@ -121,6 +179,29 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
     const bool zero = options.nan == NanPolicy::Black;
     const RowDecoder raw(file, colors, space, premultiplied && !file.alpha_associated, false);
     const RowDecoder decoder(file, colors, space, premultiplied && !file.alpha_associated, zero);
+
+    // 8- and 16-bit codes kept as they are, to a mipmapped TIFF: one pass.
+    const bool exact_space = space.kind == TransferKind::SRGB || space.kind == TransferKind::Linear ||
+                             space.kind == TransferKind::Raw;
+    // Codes decoded exactly and encoded again give the same codes (sRGB and
+    // linear tables round-trip every code, tested) when nothing is premultiplied.
+    const bool codes_kept = !file.stored.empty() && type == file.stored_type && exact_space &&
+                            !(premultiplied && !file.alpha_associated);
+    const bool own_codes = codes_kept && (type == PixelType::UInt8 || type == PixelType::UInt16);
+    if (own_codes && *format_for_path(options.output) == FileFormat::Tiff && options.mipmap && (w > 1 || h > 1)) {
+        result.seconds_read = seconds_since(start);
+        report(options, 0.25, "read");
+        const TextureWriteOptions write = write_options(options, space, type, file.stored_type, file.alpha_channel,
+                                                        premultiplied, file.channel_names, result,
+                                                        file.content.hex());
+        TextureFile texture(options.output, colors, write, channels, {}, options.mipmap);
+        stream_codes_tiff(options, file, decoder, texture, result);
+        result.clamped = texture.finish().clamped;
+        result.channels = channels;
+        result.premultiplied = premultiplied && !was_associated;
+        report(options, 1.0, "write");
+        return result;
+    }
 
     // Scan: non-finite values, the sums for the average colour, and whether any
     // value lies outside the colour range (which writing would clamp).
@@ -161,19 +242,13 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
                                                     premultiplied, file.channel_names, result, file.content.hex());
     TextureFile texture(options.output, colors, write, channels, sums.mean(), options.mipmap);
     const Clock::time_point write_start = Clock::now();
-    // 8- or 16-bit codes kept in their own type and encoding, with nothing to
-    // premultiply: decoding them exactly and encoding again gives the same codes
-    // (sRGB and linear tables round-trip every code, tested), so level 0 is
-    // written from them as they are.
-    const bool exact_space = space.kind == TransferKind::SRGB || space.kind == TransferKind::Linear ||
-                             space.kind == TransferKind::Raw;
-    // Half values in linear light (or data) go through float and back exactly;
-    // they are the same when nothing needs clamping or replacing.
+    // Level 0 from the stored values when they are what the file takes: codes
+    // (here when the output is EXR or not mipmapped), or half values in linear
+    // light (or data), which go through float and back exactly, when nothing
+    // needs clamping or replacing.
     const bool same_halves = type == PixelType::Half && space.kind != TransferKind::SRGB &&
                              space.kind != TransferKind::OCIO && found.count == 0 && in_range;
-    const bool same_codes = !file.stored.empty() && type == file.stored_type &&
-                            (type == PixelType::UInt8 || type == PixelType::UInt16 || same_halves) && exact_space &&
-                            !(premultiplied && !file.alpha_associated);
+    const bool same_codes = own_codes || (codes_kept && same_halves);
     if (same_codes)
         texture.write_level_encoded(w, h, file.stored.data());
     else

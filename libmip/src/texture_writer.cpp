@@ -175,17 +175,15 @@ void row_sums(const float* p, int64_t width, int64_t stride, int channels, doubl
 
 }  // namespace
 
-void ChannelSums::add(ConstImageView rows, int threads)
+namespace {
+
+// The sums of each row of `rows`, every channel, in double, left to right.
+void sum_each_row(ConstImageView rows, double* per_row, int threads)
 {
     const int channels = rows.channels;
-    if (sum.empty())
-        sum.assign(size_t(channels), 0.0);
-    // Each row summed by one thread, then the rows added in order: the same
-    // totals for any thread count and any banding.
-    std::vector<double> per_row(size_t(rows.height) * size_t(channels));
     parallel_for(rows.height, channels <= 16 ? threads : 1, [&](int64_t y0, int64_t y1) {
         for (int64_t y = y0; y < y1; ++y) {
-            double* out = per_row.data() + size_t(y) * size_t(channels);
+            double* out = per_row + size_t(y) * size_t(channels);
             const float* p = rows.row(y);
             if (channels > 16) {
                 for (int c = 0; c < channels; ++c)
@@ -204,10 +202,68 @@ void ChannelSums::add(ConstImageView rows, int threads)
             }
         }
     });
+}
+
+}  // namespace
+
+void ChannelSums::add(ConstImageView rows, int threads)
+{
+    const int channels = rows.channels;
+    if (sum.empty())
+        sum.assign(size_t(channels), 0.0);
+    // Each row summed by one thread, then the rows added in order: the same
+    // totals for any thread count and any banding.
+    std::vector<double> per_row(size_t(rows.height) * size_t(channels));
+    sum_each_row(rows, per_row.data(), threads);
     for (int64_t y = 0; y < rows.height; ++y)
         for (int c = 0; c < channels; ++c)
             sum[size_t(c)] += per_row[size_t(y) * size_t(channels) + size_t(c)];
     texels += uint64_t(rows.width) * uint64_t(rows.height);
+}
+
+RowSums::RowSums(int64_t width, int64_t height, int channels)
+    : m_width(width), m_height(height), m_channels(channels),
+      m_per_row(size_t(height) * size_t(channels)), m_seen(size_t(height), false)
+{
+}
+
+void RowSums::add(int64_t y0, ConstImageView rows, int threads)
+{
+    MIP_ASSERT(rows.width == m_width && rows.channels == m_channels && y0 >= 0 && y0 + rows.height <= m_height);
+    // Runs of rows not seen yet, each summed straight into its place.
+    for (int64_t a = 0; a < rows.height;) {
+        if (m_seen[size_t(y0 + a)]) {
+            ++a;
+            continue;
+        }
+        int64_t b = a;
+        while (b < rows.height && !m_seen[size_t(y0 + b)])
+            m_seen[size_t(y0 + b++)] = true;
+        ConstImageView run = rows;
+        run.data = rows.row(a);
+        run.height = b - a;
+        sum_each_row(run, m_per_row.data() + size_t(y0 + a) * size_t(m_channels), threads);
+        a = b;
+    }
+}
+
+int64_t RowSums::first_missing(int64_t begin, int64_t end) const
+{
+    while (begin < end && m_seen[size_t(begin)])
+        ++begin;
+    return begin;
+}
+
+ChannelSums RowSums::total() const
+{
+    MIP_ASSERT(first_missing(0, m_height) == m_height);
+    ChannelSums sums;
+    sums.sum.assign(size_t(m_channels), 0.0);
+    for (int64_t y = 0; y < m_height; ++y)
+        for (int c = 0; c < m_channels; ++c)
+            sums.sum[size_t(c)] += m_per_row[size_t(y) * size_t(m_channels) + size_t(c)];
+    sums.texels = uint64_t(m_width) * uint64_t(m_height);
+    return sums;
 }
 
 std::vector<double> ChannelSums::mean() const
@@ -243,6 +299,23 @@ struct TextureFile::Impl {
     TextureWriteStats stats;
 
     Impl(const std::string& p, const ColorConfig& c, const TextureWriteOptions& o) : path(p), colors(c), options(o) {}
+
+    // oiio:AverageColor: the mean of level 0 in linear light, encoded like the
+    // stored values. Averaging encoded values instead (maketx) gives a colour the
+    // texture does not average to.
+    void set_average(const std::vector<double>& level0_mean)
+    {
+        Image mean(1, 1, channels);
+        for (int c = 0; c < channels && size_t(c) < level0_mean.size(); ++c)
+            mean.at(0, 0, c) = float(level0_mean[size_t(c)]);
+        colors.from_linear(mean.view(), options.alpha_channel, options.colorspace, 1);
+        average.clear();
+        for (int c = 0; c < channels; ++c) {
+            char buf[32];
+            std::snprintf(buf, sizeof buf, "%s%.9g", c ? "," : "", double(mean.at(0, 0, c)));
+            average += buf;
+        }
+    }
 
     // The "wrapmodes" every writer records, as OIIO's TextureSystem reads them.
     std::string wrap_modes() const
@@ -325,18 +398,10 @@ TextureFile::TextureFile(const std::string& path, const ColorConfig& colors, con
     m->mipmapped = mipmapped;
     m->names = options.channel_names.size() == size_t(channels) ? options.channel_names
                                                                 : detail::default_channel_names(channels, options.alpha_channel);
-    // oiio:AverageColor: the mean of level 0 in linear light, encoded like the
-    // stored values. Averaging encoded values instead (maketx) gives a colour the
-    // texture does not average to.
-    Image mean(1, 1, channels);
-    for (int c = 0; c < channels && size_t(c) < level0_mean.size(); ++c)
-        mean.at(0, 0, c) = float(level0_mean[size_t(c)]);
-    colors.from_linear(mean.view(), options.alpha_channel, options.colorspace, 1);
-    for (int c = 0; c < channels; ++c) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%s%.9g", c ? "," : "", double(mean.at(0, 0, c)));
-        m->average += buf;
-    }
+    // Without a mean, set_level0_mean gives it before level 0 ends (TIFF only).
+    MIP_ASSERT(!level0_mean.empty() || m->format == FileFormat::Tiff);
+    if (!level0_mean.empty())
+        m->set_average(level0_mean);
     m->stamp = date_time();
     m->temp = detail::sibling_temp_path(path);
 }
@@ -367,6 +432,14 @@ void TextureFile::begin_level(int64_t width, int64_t height)
         m->open_exr(width, height);
     if (m->tiff)
         m->tiff->begin_level(width, height);
+}
+
+void TextureFile::set_level0_mean(const std::vector<double>& level0_mean)
+{
+    MIP_ASSERT(m->format == FileFormat::Tiff && m->level == 0 && !m->finished);
+    m->set_average(level0_mean);
+    if (m->tiff)
+        m->tiff->set_description(m->description());
 }
 
 void TextureFile::write_encoded_band(const unsigned char* encoded, int64_t y0, int64_t rows)

@@ -265,6 +265,13 @@ void TiffTextureWriter::end_level()
         m->fail("cannot write the Exif colour space");
 }
 
+void TiffTextureWriter::set_description(const std::string& text)
+{
+    m->options.description = text;
+    if (!text.empty())
+        TIFFSetField(m->tif, TIFFTAG_IMAGEDESCRIPTION, text.c_str());
+}
+
 void TiffTextureWriter::close()
 {
     m->stop_workers();

@@ -98,6 +98,26 @@ struct ChannelSums {
 // The mean of every channel.
 std::vector<double> mean_linear(ConstImageView image);
 
+// ChannelSums of a whole image whose rows arrive in any order, some more than
+// once (the windows of a filter reading them): each row is summed the first
+// time it arrives and the rows are added in order at the end, so total() is
+// exactly ChannelSums::add over the whole image.
+class RowSums {
+public:
+    RowSums(int64_t width, int64_t height, int channels);
+    // Rows [y0, y0 + rows.height); rows already summed are skipped.
+    void add(int64_t y0, ConstImageView rows, int threads = 1);
+    // The first row in [begin, end) not summed yet, or end.
+    int64_t first_missing(int64_t begin, int64_t end) const;
+    ChannelSums total() const;  // every row must have been added
+
+private:
+    int64_t m_width, m_height;
+    int m_channels;
+    std::vector<double> m_per_row;
+    std::vector<bool> m_seen;
+};
+
 // A texture written one level at a time (level 0 first), each either from memory
 // or from a row source read a band of tile rows at a time, so a huge level 0
 // never has to exist as one float image. Nothing is created before the first
@@ -117,13 +137,19 @@ public:
     // values of options.data_type in options.colorspace, written as they are (no
     // clamping). For level 0 of an 8- or 16-bit input kept in its own encoding.
     void write_level_encoded(int64_t width, int64_t height, const unsigned char* values);
+    // The same in parts, for a caller that interleaves level 0 with other work
+    // (filtering level 1 while its tiles compress): begin, then the bands of tile
+    // rows in order (rows == tile height except at the bottom), then end.
+    void begin_level(int64_t width, int64_t height);
+    void write_encoded_band(const unsigned char* encoded, int64_t y0, int64_t rows);
+    void end_level();
+    // The mean of level 0 when the constructor was given none: TIFF only (its
+    // description is written with the directory, at the end of level 0), before
+    // level 0 ends.
+    void set_level0_mean(const std::vector<double>& level0_mean_linear);
     TextureWriteStats finish();
 
 private:
-    void begin_level(int64_t width, int64_t height);
-    // One band of tile rows of the current level (its width), encoded.
-    void write_encoded_band(const unsigned char* encoded, int64_t y0, int64_t rows);
-    void end_level();
     struct Impl;
     std::unique_ptr<Impl> m;
 };

@@ -51,6 +51,8 @@ public:
     // bottom, interleaved, width x rows values of data_type.
     void write_band(const unsigned char* pixels, int64_t y0, int64_t rows);
     void end_level();
+    // Replaces the ImageDescription of the level being written and those after.
+    void set_description(const std::string& text);
     void close();
 
 private:
