@@ -370,3 +370,42 @@ TEST(DirectRead, DamagedFilesAreStillErrors)
         }
     }
 }
+
+TEST(DirectRead, PngInTheBackgroundGivesTheSameImage)
+{
+    // Rows decoded on their own thread: waiting for all of them gives what the
+    // synchronous read gives; a file cut short fails when its missing rows are
+    // waited for (not before), in one line naming it; a LoadedImage dropped
+    // while its rows are still arriving stops the decoding.
+    using T = OIIO::TypeDesc;
+    const std::string path = write_with_oiio({"d_background.png", 640, 480, 3, T::UINT8, "", -1, false, "", 0, false});
+    ReadOptions o;
+    o.keep_stored = true;
+    const LoadedImage sync = read_image(path, o);
+    o.background = true;
+    LoadedImage bg = read_image(path, o);
+    ASSERT_TRUE(bg.arrival);
+    bg.arrival->wait(10);
+    finish_loading(bg);
+    EXPECT_FALSE(bg.arrival);
+    expect_same_image(bg, sync, "background");
+    EXPECT_EQ(content_digest(bg, 2).hex(), content_digest(sync, 2).hex());
+
+    const std::string cut = testutil::scratch("d_background_cut.png");
+    std::filesystem::copy_file(path, cut, std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::resize_file(cut, std::filesystem::file_size(cut) / 2);
+    LoadedImage partial = read_image(cut, o);
+    ASSERT_TRUE(partial.arrival);
+    try {
+        finish_loading(partial);
+        ADD_FAILURE() << "a cut file read without an error";
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(what.rfind(cut + ": cannot read pixels", 0), 0u) << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+    for (int k = 0; k < 20; ++k) {
+        LoadedImage dropped = read_image(path, o);  // destroyed at once, mid-decode
+        EXPECT_TRUE(dropped.arrival);
+    }
+}

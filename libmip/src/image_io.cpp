@@ -136,8 +136,10 @@ LoadedImage read_image(const std::string& path, const ReadOptions& options)
     if (path != "-")
         return read_file(path, options);
     const StdinCopy copy;
+    ReadOptions once = options;
+    once.background = false;  // the copy goes away on return; errors name "-"
     try {
-        return read_file(copy.path(), options);
+        return read_file(copy.path(), once);
     } catch (const Error& e) {
         // Name the input as the user did.
         std::string what = e.what();
@@ -321,6 +323,8 @@ void RowDecoder::decode(int64_t y0, ImageView out, int threads) const
 {
     MIP_ASSERT(out.width == m_image.width && out.channels == m_image.channels && out.pixel_stride == out.channels);
     MIP_ASSERT(y0 >= 0 && y0 + out.height <= m_image.height);
+    if (m_image.arrival)
+        m_image.arrival->wait(y0 + out.height);
     const int alpha = m_image.alpha_channel;
     const size_t row_values = size_t(m_image.width) * size_t(m_image.channels);
     if (m_image.stored.empty()) {
@@ -361,17 +365,32 @@ LoadedImage load_stored(const std::string& path, const ReadOptions& options, boo
     ReadOptions read = options;
     read.keep_stored = true;
     LoadedImage file = read_image(path, read);
-    if (!hash)
-        return file;
+    if (hash) {
+        finish_loading(file);
+        file.content = content_digest(file, options.threads);
+    }
+    return file;
+}
+
+Digest content_digest(const LoadedImage& file, int threads)
+{
+    MIP_ASSERT(!file.arrival);
     // The content key: the stored values and what they mean (shape, type).
     const void* data = file.stored.empty() ? static_cast<const void*>(file.pixels.data()) : file.stored.data();
     const size_t bytes = file.stored.empty() ? file.pixels.size() * sizeof(float) : file.stored.size();
-    const Digest values = digest(data, bytes, options.threads);
-    file.content = digest(values.hex() + " " + std::to_string(file.width) + "x" + std::to_string(file.height) + "x" +
-                          std::to_string(file.channels) + " " + std::string(to_string(file.stored_type)) +
-                          " alpha=" + std::to_string(file.alpha_channel) +
-                          (file.alpha_associated ? " associated" : " straight") + " tag=" + file.colorspace_tag);
-    return file;
+    const Digest values = digest(data, bytes, threads);
+    return digest(values.hex() + " " + std::to_string(file.width) + "x" + std::to_string(file.height) + "x" +
+                  std::to_string(file.channels) + " " + std::string(to_string(file.stored_type)) +
+                  " alpha=" + std::to_string(file.alpha_channel) +
+                  (file.alpha_associated ? " associated" : " straight") + " tag=" + file.colorspace_tag);
+}
+
+void finish_loading(LoadedImage& file)
+{
+    if (!file.arrival)
+        return;
+    file.arrival->wait(file.height);
+    file.arrival.reset();
 }
 
 ColorSpace choose_colorspace(const LoadedImage& file, const ColorConfig& colors, const std::string& colorspace)

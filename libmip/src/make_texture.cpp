@@ -104,14 +104,49 @@ void report(const MakeTextureOptions& o, double fraction, std::string_view phase
         o.progress(fraction, phase);
 }
 
+// The cache key (input pixels + everything that shapes the file + version)
+// and the options string recorded with it.
+void set_key(MakeTextureResult& result, const MakeTextureOptions& options, const ColorConfig& colors,
+             const ColorSpace& space, PixelType type, const Digest& content)
+{
+    result.options = options_string(options, space, type);
+    std::string key_text = content.hex() + " " + result.options + " mipkit-" MIP_VERSION_STRING;
+    if (space.kind == TransferKind::OCIO)
+        key_text += " ocio=" + colors.cache_id();
+    result.hash = digest(key_text).hex();
+}
+
+// Codes decoded exactly and encoded again give the same codes (sRGB and linear
+// tables round-trip every code, tested) when nothing is premultiplied.
+bool codes_kept(const LoadedImage& file, const ColorSpace& space, PixelType type, bool premultiplied)
+{
+    const bool exact_space = space.kind == TransferKind::SRGB || space.kind == TransferKind::Linear ||
+                             space.kind == TransferKind::Raw;
+    return !file.stored.empty() && type == file.stored_type && exact_space &&
+           !(premultiplied && !file.alpha_associated);
+}
+
+// Whether a streamed job takes stream_codes_tiff: 8- or 16-bit codes kept as
+// they are, to a mipmapped TIFF larger than one texel.
+bool one_pass_tiff(const MakeTextureOptions& options, const LoadedImage& file, const ColorSpace& space,
+                   PixelType type, bool premultiplied)
+{
+    return codes_kept(file, space, type, premultiplied) && (type == PixelType::UInt8 || type == PixelType::UInt16) &&
+           *format_for_path(options.output) == FileFormat::Tiff && options.mipmap &&
+           (file.width > 1 || file.height > 1);
+}
+
 // Large 8- or 16-bit inputs written as TIFF from their own codes (see
 // stream_texture): one pass over level 0 instead of three. Level 1 is filtered
 // from decoded bands, the same decoded rows give the average colour (RowSums:
 // the same sums as the scan would), and level 0's tiles are handed to the
-// compression workers as the filter moves down, so both cores have work. TIFF
-// takes the average in its description until level 0's directory is written.
+// compression workers as the filter moves down, so both cores have work. A PNG
+// may still be arriving (ReadOptions::background): the filter waits for its
+// rows, and its hash comes at the end. TIFF takes the average and the hashes in
+// its description until level 0's directory is written.
 // Every byte written is the same as stream_texture's and the in-memory path's.
-void stream_codes_tiff(const MakeTextureOptions& options, LoadedImage& file, const RowDecoder& decoder,
+void stream_codes_tiff(const MakeTextureOptions& options, const ColorConfig& colors, const ColorSpace& space,
+                       PixelType type, bool premultiplied, LoadedImage& file, const RowDecoder& decoder,
                        TextureFile& texture, MakeTextureResult& result)
 {
     const int64_t w = file.width, h = file.height, th = options.tile_height;
@@ -131,13 +166,15 @@ void stream_codes_tiff(const MakeTextureOptions& options, LoadedImage& file, con
     // Rows level 1 has finished with (every filter's 2:1 footprint reads every
     // row, so they are summed): their level-0 tiles handed to the writer when
     // they continue what is written (a wrapped filter finishes with the last rows
-    // early; those wait), then given back to the system.
+    // early; those wait), then given back to the system, except while a PNG is
+    // still arriving: its hash is taken over all its rows at the end.
     const auto done = [&](int64_t begin, int64_t end) {
         MIP_ASSERT(sums.first_missing(begin, end) == end);
         if (begin > written)
             return;
         write_through(end);
-        detail::release_pages(file.stored.data() + size_t(begin) * row_bytes, size_t(end - begin) * row_bytes);
+        if (!file.arrival)
+            detail::release_pages(file.stored.data() + size_t(begin) * row_bytes, size_t(end - begin) * row_bytes);
     };
     PyramidOptions pyramid;
     pyramid.filter = options.filter;
@@ -148,7 +185,15 @@ void stream_codes_tiff(const MakeTextureOptions& options, LoadedImage& file, con
     texture.begin_level(w, h);
     Image level1 = next_level(w, h, channels, rows, pyramid, done);
     write_through(h);
-    texture.set_level0_mean(sums.total().mean());
+    // A PNG read in the background has arrived by now: its hash, the key.
+    if (file.arrival) {
+        finish_loading(file);
+        file.content = content_digest(file, options.threads);
+        set_key(result, options, colors, space, type, file.content);
+    }
+    const TextureWriteOptions write = write_options(options, space, type, file.stored_type, file.alpha_channel,
+                                                    premultiplied, file.channel_names, result, file.content.hex());
+    texture.set_level0_metadata(sums.total().mean(), write.metadata);
     texture.end_level();
     result.level_sizes.emplace_back(w, h);
     file = LoadedImage();  // level 0 is written and filtered: release it
@@ -180,22 +225,14 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
     const RowDecoder raw(file, colors, space, premultiplied && !file.alpha_associated, false);
     const RowDecoder decoder(file, colors, space, premultiplied && !file.alpha_associated, zero);
 
-    // 8- and 16-bit codes kept as they are, to a mipmapped TIFF: one pass.
-    const bool exact_space = space.kind == TransferKind::SRGB || space.kind == TransferKind::Linear ||
-                             space.kind == TransferKind::Raw;
-    // Codes decoded exactly and encoded again give the same codes (sRGB and
-    // linear tables round-trip every code, tested) when nothing is premultiplied.
-    const bool codes_kept = !file.stored.empty() && type == file.stored_type && exact_space &&
-                            !(premultiplied && !file.alpha_associated);
-    const bool own_codes = codes_kept && (type == PixelType::UInt8 || type == PixelType::UInt16);
-    if (own_codes && *format_for_path(options.output) == FileFormat::Tiff && options.mipmap && (w > 1 || h > 1)) {
+    if (one_pass_tiff(options, file, space, type, premultiplied)) {
         result.seconds_read = seconds_since(start);
         report(options, 0.25, "read");
         const TextureWriteOptions write = write_options(options, space, type, file.stored_type, file.alpha_channel,
                                                         premultiplied, file.channel_names, result,
                                                         file.content.hex());
         TextureFile texture(options.output, colors, write, channels, {}, options.mipmap);
-        stream_codes_tiff(options, file, decoder, texture, result);
+        stream_codes_tiff(options, colors, space, type, premultiplied, file, decoder, texture, result);
         result.clamped = texture.finish().clamped;
         result.channels = channels;
         result.premultiplied = premultiplied && !was_associated;
@@ -248,7 +285,8 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
     // needs clamping or replacing.
     const bool same_halves = type == PixelType::Half && space.kind != TransferKind::SRGB &&
                              space.kind != TransferKind::OCIO && found.count == 0 && in_range;
-    const bool same_codes = own_codes || (codes_kept && same_halves);
+    const bool kept = codes_kept(file, space, type, premultiplied);
+    const bool same_codes = kept && (type == PixelType::UInt8 || type == PixelType::UInt16 || same_halves);
     if (same_codes)
         texture.write_level_encoded(w, h, file.stored.data());
     else
@@ -321,10 +359,17 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
     // Read, keeping the stored values (a quarter to a half of float's memory).
     if (!options.colorspace.empty())
         colors.resolve(options.colorspace);  // a usage error before any reading
-    LoadedImage file = load_stored(options.input, {options.threads, options.silence_codec_messages});
+    // A non-interlaced PNG going the one-pass way (stream_codes_tiff) is
+    // decoded on its own thread while the pass starts on its first rows.
+    const bool plain = !options.normal_map && !options.constant_detect && !options.opaque_detect &&
+                       !options.monochrome_detect && !options.alpha_coverage && options.nan != NanPolicy::Fill;
+    const FileFormat format = *format_for_path(options.output);
+    ReadOptions read{options.threads, options.silence_codec_messages};
+    read.background = plain && !options.update && options.mipmap && format == FileFormat::Tiff &&
+                      options.stream_above_bytes >= 0;
+    LoadedImage file = load_stored(options.input, read, false);
     const ColorSpace space =
         options.normal_map ? colors.resolve("raw") : choose_colorspace(file, colors, options.colorspace);
-    const FileFormat format = *format_for_path(options.output);
     const PixelType type = options.data_type.value_or(storable_type(format, file.stored_type));
     result.colorspace = options.normal_map ? "normal" : space.name;
     result.data_type = type;
@@ -332,12 +377,17 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
     if (space.kind == TransferKind::OCIO && !colors.source().empty())
         result.dependencies.push_back(colors.source());
 
-    // The cache key: input pixels + everything that shapes the file + version.
-    result.options = options_string(options, space, type);
-    std::string key_text = file.content.hex() + " " + result.options + " mipkit-" MIP_VERSION_STRING;
-    if (space.kind == TransferKind::OCIO)
-        key_text += " ocio=" + colors.cache_id();
-    result.hash = digest(key_text).hex();
+    const bool data = space.kind == TransferKind::Raw;
+    const bool premultiplied = file.alpha_channel >= 0 && !data;
+    const double float_bytes = double(file.width) * double(file.height) * file.channels * sizeof(float);
+    const bool stream = plain && options.stream_above_bytes >= 0 && float_bytes > double(options.stream_above_bytes);
+    if (file.arrival && !(stream && one_pass_tiff(options, file, space, type, premultiplied)))
+        finish_loading(file);
+    // Rows still arriving: the one-pass path sets the key once they are in.
+    if (!file.arrival) {
+        file.content = content_digest(file, options.threads);
+        set_key(result, options, colors, space, type, file.content);
+    }
     if (options.update && std::filesystem::exists(options.output) &&
         read_recorded(options.output, "mipkit:hash") == result.hash) {
         result.skipped = true;
@@ -345,15 +395,10 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
         return result;
     }
 
-    const std::string input_hash = file.content.hex();
-    const bool data = space.kind == TransferKind::Raw;
-    const bool premultiplied = file.alpha_channel >= 0 && !data;
-    const double float_bytes = double(file.width) * double(file.height) * file.channels * sizeof(float);
-    const bool plain = !options.normal_map && !options.constant_detect && !options.opaque_detect &&
-                       !options.monochrome_detect && !options.alpha_coverage && options.nan != NanPolicy::Fill;
-    if (plain && options.stream_above_bytes >= 0 && float_bytes > double(options.stream_above_bytes))
+    if (stream)
         return stream_texture(options, colors, file, space, type, premultiplied, std::move(result), start);
 
+    const std::string input_hash = file.content.hex();
     LinearImage image = decode_linear(std::move(file), colors, space, options.threads);
 
     // Non-finite values (integer files cannot hold any).

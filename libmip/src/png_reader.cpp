@@ -4,8 +4,15 @@
 
 #include <png.h>
 
+#include "mip/error.h"
+
+#include <atomic>
+#include <condition_variable>
 #include <csetjmp>
 #include <cstdio>
+#include <memory>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 namespace mip::detail {
@@ -23,7 +30,14 @@ struct PngHeader {
 // libpng reports errors by longjmp: the calls that can fail live in these two
 // functions, which hold nothing that needs destroying.
 void ignore_warning(png_structp, png_const_charp) {}
-void jump_on_error(png_structp png, png_const_charp) { png_longjmp(png, 1); }
+// The error pointer is a char[error_size] that keeps libpng's message.
+constexpr size_t error_size = 160;
+void jump_on_error(png_structp png, png_const_charp message)
+{
+    if (auto* text = static_cast<char*>(png_get_error_ptr(png)); text && message)
+        std::snprintf(text, error_size, "%s", message);
+    png_longjmp(png, 1);
+}
 
 bool read_header(png_structp png, png_infop info, PngHeader& h)
 {
@@ -54,28 +68,98 @@ bool read_header(png_structp png, png_infop info, PngHeader& h)
     return png_get_rowbytes(png, info) == size_t(w) * size_t(h.channels) * size_t(h.bytes);
 }
 
-bool read_rows(png_structp png, png_infop info, png_bytepp rows)
+// Every row in order, reporting progress every 16 rows, then the chunks after
+// the image data; false on a libpng error or when told to stop.
+using RowProgress = void (*)(void* user, int64_t rows);
+bool read_rows(png_structp png, png_infop info, png_bytepp rows, int64_t count, RowProgress progress, void* user,
+               const std::atomic<bool>* stop)
 {
     if (setjmp(png_jmpbuf(png)))
         return false;
-    png_read_image(png, rows);
+    if (!progress) {
+        png_read_image(png, rows);
+    } else {
+        for (int64_t y = 0; y < count; ++y) {
+            if (stop->load(std::memory_order_relaxed))
+                return false;
+            png_read_row(png, rows[y], nullptr);
+            if (y % 16 == 15)
+                progress(user, y + 1);
+        }
+    }
     png_read_end(png, info);
     return true;
 }
 
-struct File {
-    std::FILE* f;
-    ~File()
+// An open file and libpng's state for it, released together.
+struct Reader {
+    std::FILE* file = nullptr;
+    png_structp png = nullptr;
+    png_infop info = nullptr;
+    char error[error_size] = {};
+    Reader() = default;
+    Reader(const Reader&) = delete;
+    Reader& operator=(const Reader&) = delete;
+    ~Reader()
     {
-        if (f)
-            std::fclose(f);
+        if (png)
+            png_destroy_read_struct(&png, info ? &info : nullptr, nullptr);
+        if (file)
+            std::fclose(file);
     }
 };
 
-struct Reader {
-    png_structp png = nullptr;
-    png_infop info = nullptr;
-    ~Reader() { png_destroy_read_struct(&png, info ? &info : nullptr, nullptr); }
+// The rows of one file decoded on a thread of their own (ReadOptions::background).
+class BackgroundRows final : public RowArrival {
+public:
+    BackgroundRows(std::unique_ptr<Reader> reader, std::vector<png_bytep> rows, std::string path)
+        : m_reader(std::move(reader)), m_rows(std::move(rows)), m_path(std::move(path))
+    {
+        m_thread = std::thread([this] {
+            const bool ok = read_rows(m_reader->png, m_reader->info, m_rows.data(), int64_t(m_rows.size()),
+                                      &BackgroundRows::progress, this, &m_stop);
+            std::lock_guard lock(m_mutex);
+            (ok ? m_complete : m_failed) = true;
+            if (ok)
+                m_ready = int64_t(m_rows.size());
+            m_changed.notify_all();
+        });
+    }
+    ~BackgroundRows() override
+    {
+        m_stop = true;
+        m_thread.join();
+    }
+    void wait(int64_t rows) const override
+    {
+        std::unique_lock lock(m_mutex);
+        // All rows also means the chunks after them were read.
+        const auto arrived = [&] { return rows < int64_t(m_rows.size()) ? m_ready >= rows : m_complete; };
+        m_changed.wait(lock, [&] { return arrived() || m_failed; });
+        if (!arrived())
+            throw Error(m_path + ": cannot read pixels (truncated or corrupt?)" +
+                        (m_reader->error[0] ? ": " + std::string(m_reader->error) : std::string()));
+    }
+
+private:
+    static void progress(void* user, int64_t rows)
+    {
+        auto* self = static_cast<BackgroundRows*>(user);
+        std::lock_guard lock(self->m_mutex);
+        self->m_ready = rows;
+        self->m_changed.notify_all();
+    }
+
+    std::unique_ptr<Reader> m_reader;
+    std::vector<png_bytep> m_rows;
+    std::string m_path;
+    mutable std::mutex m_mutex;
+    mutable std::condition_variable m_changed;
+    int64_t m_ready = 0;
+    bool m_complete = false;
+    bool m_failed = false;
+    std::atomic<bool> m_stop{false};
+    std::thread m_thread;
 };
 
 }  // namespace
@@ -84,23 +168,23 @@ std::optional<LoadedImage> read_png(const std::string& path, const ReadOptions& 
 {
     if (!options.keep_stored)
         return std::nullopt;
-    const File file{std::fopen(path.c_str(), "rb")};
-    if (!file.f)
+    auto r = std::make_unique<Reader>();
+    r->file = std::fopen(path.c_str(), "rb");
+    if (!r->file)
         return std::nullopt;
     png_byte signature[8];
-    if (std::fread(signature, 1, 8, file.f) != 8 || png_sig_cmp(signature, 0, 8) != 0)
+    if (std::fread(signature, 1, 8, r->file) != 8 || png_sig_cmp(signature, 0, 8) != 0)
         return std::nullopt;
-    Reader r;
-    r.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, jump_on_error, ignore_warning);
-    if (!r.png)
+    r->png = png_create_read_struct(PNG_LIBPNG_VER_STRING, r->error, jump_on_error, ignore_warning);
+    if (!r->png)
         return std::nullopt;
-    r.info = png_create_info_struct(r.png);
-    if (!r.info)
+    r->info = png_create_info_struct(r->png);
+    if (!r->info)
         return std::nullopt;
-    png_init_io(r.png, file.f);
-    png_set_sig_bytes(r.png, 8);
+    png_init_io(r->png, r->file);
+    png_set_sig_bytes(r->png, 8);
     PngHeader h;
-    if (!read_header(r.png, r.info, h) || h.width <= 0 || h.height <= 0 || h.channels < 1 || h.channels > 4 ||
+    if (!read_header(r->png, r->info, h) || h.width <= 0 || h.height <= 0 || h.channels < 1 || h.channels > 4 ||
         (h.colour_chunks && !h.srgb))
         return std::nullopt;
 
@@ -120,7 +204,12 @@ std::optional<LoadedImage> read_png(const std::string& path, const ReadOptions& 
     std::vector<png_bytep> rows(size_t(h.height));
     for (size_t y = 0; y < rows.size(); ++y)
         rows[y] = out.stored.data() + y * row_bytes;
-    if (!read_rows(r.png, r.info, rows.data()))
+    // Interlaced files fill every row in each of their passes: read at once.
+    if (options.background && png_get_interlace_type(r->png, r->info) == PNG_INTERLACE_NONE) {
+        out.arrival = std::make_shared<BackgroundRows>(std::move(r), std::move(rows), path);
+        return out;
+    }
+    if (!read_rows(r->png, r->info, rows.data(), int64_t(rows.size()), nullptr, nullptr, nullptr))
         return std::nullopt;
     return out;
 }

@@ -434,10 +434,12 @@ void TextureFile::begin_level(int64_t width, int64_t height)
         m->tiff->begin_level(width, height);
 }
 
-void TextureFile::set_level0_mean(const std::vector<double>& level0_mean)
+void TextureFile::set_level0_metadata(const std::vector<double>& level0_mean,
+                                      const std::vector<std::pair<std::string, std::string>>& metadata)
 {
     MIP_ASSERT(m->format == FileFormat::Tiff && m->level == 0 && !m->finished);
     m->set_average(level0_mean);
+    m->options.metadata = metadata;
     if (m->tiff)
         m->tiff->set_description(m->description());
 }

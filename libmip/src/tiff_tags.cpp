@@ -60,9 +60,12 @@ bool link_exif_srgb(TIFF* tif)
         !TIFFWriteCustomDirectory(tif, &exif) || !TIFFSetDirectory(tif, 0) || !TIFFSetField(tif, TIFFTAG_EXIFIFD, exif) ||
         !TIFFRewriteDirectory(tif))
         return false;
-    // Continue with a fresh directory after the last one.
+    // Continue with a fresh directory after the last one. libtiff 4.5's
+    // TIFFCreateDirectory does not free the directory just read (its strip
+    // offsets: 1.7 kB per file under LeakSanitizer); free it first.
     if (!TIFFSetDirectory(tif, 0))
         return false;
+    TIFFFreeDirectory(tif);
     TIFFCreateDirectory(tif);
     return true;
 }

@@ -13,13 +13,28 @@
 #include "mip/pixel_type.h"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace mip {
 
+// Rows of a file still being decoded on a thread of their own
+// (ReadOptions::background): the caller starts on the first rows while the
+// rest arrive.
+class RowArrival {
+public:
+    virtual ~RowArrival() = default;  // stops the decoding and waits for it
+    // Blocks until rows [0, rows) are decoded. Throws mip::Error("PATH: ...")
+    // when decoding failed.
+    virtual void wait(int64_t rows) const = 0;
+};
+
 struct LoadedImage {
+    // Set while rows are still arriving. First member, and reset first by the
+    // destructor: the decoding thread stops before `stored` goes away.
+    std::shared_ptr<const RowArrival> arrival;
     Image pixels;  // empty when the stored values are kept instead (ReadOptions)
     // Files read with ReadOptions::keep_stored, except float ones: the values as
     // the file stores them (uint8, uint16 or half, per stored_type), interleaved.
@@ -33,7 +48,22 @@ struct LoadedImage {
     int64_t width = 0, height = 0;
     int channels = 0;
     Digest content;  // set by load_stored: of the stored values, their type and shape
+
+    LoadedImage() = default;
+    LoadedImage(LoadedImage&&) = default;
+    LoadedImage& operator=(LoadedImage&&) = default;
+    // Copy only after finish_loading: a copy's rows would not arrive.
+    LoadedImage(const LoadedImage&) = default;
+    LoadedImage& operator=(const LoadedImage&) = default;
+    ~LoadedImage() { arrival.reset(); }
 };
+
+// Waits for every row of a file read in the background (nothing when it was
+// not) and drops the arrival; throws what decoding threw.
+void finish_loading(LoadedImage& file);
+// The content digest load_stored sets: of the stored values (all rows must
+// have arrived), their type and shape.
+Digest content_digest(const LoadedImage& file, int threads);
 
 struct ReadOptions {
     int threads = 0;
@@ -46,6 +76,10 @@ struct ReadOptions {
     // quarter to a half of the memory), for RowDecoder to decode a band at a
     // time through exact tables.
     bool keep_stored = false;
+    // With keep_stored: decode the rows of a non-interlaced PNG on a thread of
+    // their own after the header, so the caller can work on the first rows
+    // (LoadedImage::arrival; other files are read at once). Not for "-".
+    bool background = false;
 };
 
 // The first subimage, level 0. Throws mip::Error("PATH: what went wrong") for a

@@ -143,10 +143,12 @@ public:
     void begin_level(int64_t width, int64_t height);
     void write_encoded_band(const unsigned char* encoded, int64_t y0, int64_t rows);
     void end_level();
-    // The mean of level 0 when the constructor was given none: TIFF only (its
+    // The mean of level 0 when the constructor was given none, and the metadata
+    // (replacing options.metadata) when it was not known either: TIFF only (its
     // description is written with the directory, at the end of level 0), before
     // level 0 ends.
-    void set_level0_mean(const std::vector<double>& level0_mean_linear);
+    void set_level0_metadata(const std::vector<double>& level0_mean_linear,
+                             const std::vector<std::pair<std::string, std::string>>& metadata);
     TextureWriteStats finish();
 
 private:
