@@ -104,6 +104,27 @@ void report(const MakeTextureOptions& o, double fraction, std::string_view phase
         o.progress(fraction, phase);
 }
 
+PyramidOptions pyramid_options(const MakeTextureOptions& options)
+{
+    PyramidOptions pyramid;
+    pyramid.filter = options.filter;
+    pyramid.wrap_s = options.wrap_s;
+    pyramid.wrap_t = options.wrap_t;
+    pyramid.threads = options.threads;
+    return pyramid;
+}
+
+// Levels 1 and below, held as float, after a streamed level 0.
+void write_levels(TextureFile& texture, const std::vector<Image>& levels, MakeTextureResult& result)
+{
+    const Clock::time_point start = Clock::now();
+    for (const Image& level : levels) {
+        texture.write_level(level.view());
+        result.level_sizes.emplace_back(level.width(), level.height());
+    }
+    result.seconds_write += seconds_since(start);
+}
+
 // The cache key (input pixels + everything that shapes the file + version)
 // and the options string recorded with it.
 void set_key(MakeTextureResult& result, const MakeTextureOptions& options, const ColorConfig& colors,
@@ -176,11 +197,7 @@ void stream_codes_tiff(const MakeTextureOptions& options, const ColorConfig& col
         if (!file.arrival)
             detail::release_pages(file.stored.data() + size_t(begin) * row_bytes, size_t(end - begin) * row_bytes);
     };
-    PyramidOptions pyramid;
-    pyramid.filter = options.filter;
-    pyramid.wrap_s = options.wrap_s;
-    pyramid.wrap_t = options.wrap_t;
-    pyramid.threads = options.threads;
+    const PyramidOptions pyramid = pyramid_options(options);
     const Clock::time_point start = Clock::now();
     texture.begin_level(w, h);
     Image level1 = next_level(w, h, channels, rows, pyramid, done);
@@ -199,12 +216,7 @@ void stream_codes_tiff(const MakeTextureOptions& options, const ColorConfig& col
     file = LoadedImage();  // level 0 is written and filtered: release it
     std::vector<Image> levels = build_pyramid(std::move(level1), pyramid);
     result.seconds_filter = seconds_since(start);
-    const Clock::time_point rest_start = Clock::now();
-    for (const Image& level : levels) {
-        texture.write_level(level.view());
-        result.level_sizes.emplace_back(level.width(), level.height());
-    }
-    result.seconds_write += seconds_since(rest_start);
+    write_levels(texture, levels, result);
 }
 
 // Large inputs: level 0 stays in its stored type and is decoded a band of rows
@@ -224,6 +236,13 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
     const bool zero = options.nan == NanPolicy::Black;
     const RowDecoder raw(file, colors, space, premultiplied && !file.alpha_associated, false);
     const RowDecoder decoder(file, colors, space, premultiplied && !file.alpha_associated, zero);
+    const auto finish = [&](TextureFile& texture) {
+        result.clamped = texture.finish().clamped;
+        result.channels = channels;
+        result.premultiplied = premultiplied && !was_associated;
+        report(options, 1.0, "write");
+        return std::move(result);
+    };
 
     if (one_pass_tiff(options, file, space, type, premultiplied)) {
         result.seconds_read = seconds_since(start);
@@ -233,11 +252,7 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
                                                         file.content.hex());
         TextureFile texture(options.output, colors, write, channels, {}, options.mipmap);
         stream_codes_tiff(options, colors, space, type, premultiplied, file, decoder, texture, result);
-        result.clamped = texture.finish().clamped;
-        result.channels = channels;
-        result.premultiplied = premultiplied && !was_associated;
-        report(options, 1.0, "write");
-        return result;
+        return finish(texture);
     }
 
     // Scan: non-finite values, the sums for the average colour, and whether any
@@ -296,11 +311,7 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
     report(options, 0.5, "write");
 
     if (options.mipmap && (w > 1 || h > 1)) {
-        PyramidOptions pyramid;
-        pyramid.filter = options.filter;
-        pyramid.wrap_s = options.wrap_s;
-        pyramid.wrap_t = options.wrap_t;
-        pyramid.threads = options.threads;
+        const PyramidOptions pyramid = pyramid_options(options);
         const Clock::time_point filter_start = Clock::now();
         // The stored rows level 1 has finished with go back to the system as the
         // pass moves down (a 16k RGBA half input is 2 GiB of them).
@@ -313,18 +324,9 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
         file = LoadedImage();  // level 0 is written and filtered: release it
         std::vector<Image> levels = build_pyramid(std::move(level1), pyramid);
         result.seconds_filter = seconds_since(filter_start);
-        const Clock::time_point rest_start = Clock::now();
-        for (const Image& level : levels) {
-            texture.write_level(level.view());
-            result.level_sizes.emplace_back(level.width(), level.height());
-        }
-        result.seconds_write += seconds_since(rest_start);
+        write_levels(texture, levels, result);
     }
-    result.clamped = texture.finish().clamped;
-    result.channels = channels;
-    result.premultiplied = premultiplied && !was_associated;
-    report(options, 1.0, "write");
-    return result;
+    return finish(texture);
 }
 
 }  // namespace
@@ -460,11 +462,7 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
     const bool integer_source = info(image.stored_type).is_integer;
     if (options.normal_map)
         decode_normals(image.pixels.view(), integer_source, options.threads);
-    PyramidOptions pyramid;
-    pyramid.filter = options.filter;
-    pyramid.wrap_s = options.wrap_s;
-    pyramid.wrap_t = options.wrap_t;
-    pyramid.threads = options.threads;
+    PyramidOptions pyramid = pyramid_options(options);
     pyramid.max_levels = single_level ? 1 : 0;
     const size_t level_count = level_sizes(image.pixels.width(), image.pixels.height()).size();
     pyramid.after_level = [&](ImageView level, int index) {
