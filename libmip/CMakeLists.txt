@@ -46,6 +46,7 @@ add_library(mip
   src/tiff_image_writer.cpp
   src/tiff_reader.cpp
   src/png_reader.cpp
+  src/png_writer.cpp
   src/exr_writer.cpp
   src/exr_reader.cpp
   src/resize.cpp

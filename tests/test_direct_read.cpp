@@ -12,6 +12,7 @@
 #include "internal/file_magic.h"
 #include "internal/oiio_backend.h"
 #include "internal/png_reader.h"
+#include "internal/png_writer.h"
 #include "internal/tiff_reader.h"
 #include "mip/error.h"
 #include "mip/image_io.h"
@@ -408,4 +409,47 @@ TEST(DirectRead, PngInTheBackgroundGivesTheSameImage)
         LoadedImage dropped = read_image(path, o);  // destroyed at once, mid-decode
         EXPECT_TRUE(dropped.arrival);
     }
+}
+
+TEST(DirectRead, PngWriterRoundTripsThroughOpenImageIO)
+{
+    // Codes written by mipkit's PNG writer come back from OIIO's reader as they
+    // were, with straight alpha where it belongs and the file marked sRGB; what
+    // the writer leaves to OIIO (a linear tag, alpha not last) it declines.
+    for (const auto& [channels, type] : std::vector<std::pair<int, PixelType>>{
+             {1, PixelType::UInt8}, {2, PixelType::UInt16}, {3, PixelType::UInt16}, {4, PixelType::UInt8}}) {
+        detail::PlainImageSpec spec;
+        spec.width = 23;
+        spec.height = 9;
+        spec.channels = channels;
+        spec.data_type = type;
+        spec.alpha_channel = channels == 2 || channels == 4 ? channels - 1 : -1;
+        spec.colorspace_tag = "sRGB";
+        const size_t bytes = info(type).bytes;
+        std::vector<unsigned char> codes(size_t(spec.width * spec.height * channels) * bytes);
+        for (size_t i = 0; i < codes.size(); ++i)
+            codes[i] = (unsigned char)((i * 37 + i / 7) & 0xff);
+        const std::string path = testutil::scratch("w_" + std::to_string(channels) + ".png");
+        ASSERT_EQ(detail::write_png_image(path, spec, codes.data()), std::string()) << channels;
+        ReadOptions o;
+        o.keep_stored = true;
+        const LoadedImage back = detail::oiio_backend().read_image(path, o);
+        EXPECT_EQ(back.channels, channels);
+        EXPECT_EQ(back.stored_type, type);
+        EXPECT_EQ(back.alpha_channel, spec.alpha_channel);
+        EXPECT_FALSE(back.alpha_associated);
+        EXPECT_EQ(back.colorspace_tag, "sRGB");
+        EXPECT_TRUE(std::equal(codes.begin(), codes.end(), back.stored.begin(), back.stored.end())) << channels;
+    }
+    detail::PlainImageSpec linear;
+    linear.width = linear.height = 4;
+    linear.channels = 3;
+    linear.colorspace_tag = "Linear";
+    std::vector<unsigned char> px(48);
+    EXPECT_EQ(detail::write_png_image(testutil::scratch("w_linear.png"), linear, px.data()), std::nullopt);
+    linear.channels = 4;
+    linear.colorspace_tag = "sRGB";
+    linear.alpha_channel = 0;
+    std::vector<unsigned char> px4(64);
+    EXPECT_EQ(detail::write_png_image(testutil::scratch("w_alpha0.png"), linear, px4.data()), std::nullopt);
 }

@@ -7,6 +7,7 @@
 #include "internal/file_magic.h"
 #include "internal/oiio_backend.h"
 #include "internal/png_reader.h"
+#include "internal/png_writer.h"
 #include "internal/temp_file.h"
 #include "internal/tiff_image_writer.h"
 #include "internal/tiff_reader.h"
@@ -285,6 +286,8 @@ void write_image(const std::string& path, ConstImageView linear, const ColorConf
             why = detail::write_tiff_image(temp, spec, buffer.data());
         else if (f->name == "exr")
             why = detail::write_exr_image(temp, spec, buffer.data(), options.threads);
+        else if (f->name == "png" && options.compression.empty())
+            why = detail::write_png_image(temp, spec, buffer.data());
         if (!why)
             why = detail::oiio_backend().write_image(temp, spec, buffer.data());
     } catch (const Error&) {
