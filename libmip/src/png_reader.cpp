@@ -2,6 +2,8 @@
 // Copyright the mipkit authors
 #include "internal/png_reader.h"
 
+#include "internal/png_errors.h"
+
 #include <png.h>
 
 #include "mip/error.h"
@@ -27,18 +29,8 @@ struct PngHeader {
     bool srgb = false;
 };
 
-// libpng reports errors by longjmp: the calls that can fail live in these two
-// functions, which hold nothing that needs destroying.
-void ignore_warning(png_structp, png_const_charp) {}
-// The error pointer is a char[error_size] that keeps libpng's message.
-constexpr size_t error_size = 160;
-void jump_on_error(png_structp png, png_const_charp message)
-{
-    if (auto* text = static_cast<char*>(png_get_error_ptr(png)); text && message)
-        std::snprintf(text, error_size, "%s", message);
-    png_longjmp(png, 1);
-}
-
+// libpng reports errors by longjmp (png_errors.h): the calls that can fail live
+// in read_header and read_rows, which hold nothing that needs destroying.
 bool read_header(png_structp png, png_infop info, PngHeader& h)
 {
     if (setjmp(png_jmpbuf(png)))
@@ -96,7 +88,7 @@ struct Reader {
     std::FILE* file = nullptr;
     png_structp png = nullptr;
     png_infop info = nullptr;
-    char error[error_size] = {};
+    char error[png_error_size] = {};
     Reader() = default;
     Reader(const Reader&) = delete;
     Reader& operator=(const Reader&) = delete;
@@ -175,7 +167,7 @@ std::optional<LoadedImage> read_png(const std::string& path, const ReadOptions& 
     png_byte signature[8];
     if (std::fread(signature, 1, 8, r->file) != 8 || png_sig_cmp(signature, 0, 8) != 0)
         return std::nullopt;
-    r->png = png_create_read_struct(PNG_LIBPNG_VER_STRING, r->error, jump_on_error, ignore_warning);
+    r->png = png_create_read_struct(PNG_LIBPNG_VER_STRING, r->error, png_jump_on_error, png_ignore_warning);
     if (!r->png)
         return std::nullopt;
     r->info = png_create_info_struct(r->png);

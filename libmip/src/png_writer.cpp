@@ -2,6 +2,8 @@
 // Copyright the mipkit authors
 #include "internal/png_writer.h"
 
+#include "internal/png_errors.h"
+
 #include <png.h>
 
 #include <csetjmp>
@@ -11,17 +13,6 @@
 namespace mip::detail {
 
 namespace {
-
-constexpr size_t error_size = 160;
-
-void jump_on_error(png_structp png, png_const_charp message)
-{
-    if (auto* text = static_cast<char*>(png_get_error_ptr(png)); text && message)
-        std::snprintf(text, error_size, "%s", message);
-    png_longjmp(png, 1);
-}
-
-void ignore_warning(png_structp, png_const_charp) {}
 
 // Every libpng call that can fail, in one function holding nothing to destroy.
 bool write_rows(png_structp png, png_infop info, const PlainImageSpec& spec, png_bytepp rows, int color_type)
@@ -56,8 +47,8 @@ std::optional<std::string> write_png_image(const std::string& path, const PlainI
     std::FILE* file = std::fopen(path.c_str(), "wb");
     if (!file)
         return std::string("cannot create the file");
-    char error[error_size] = {};
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, error, jump_on_error, ignore_warning);
+    char error[png_error_size] = {};
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, error, png_jump_on_error, png_ignore_warning);
     png_infop header = png ? png_create_info_struct(png) : nullptr;
     bool ok = png && header;
     if (ok) {
