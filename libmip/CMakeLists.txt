@@ -22,6 +22,7 @@ add_library(mip
   src/image.cpp
   src/axis_weights.cpp
   src/resample.cpp
+  src/row_kernels.cpp
   src/color.cpp
   src/pyramid.cpp
   src/image_io.cpp

@@ -7,8 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <string>
+#include <vector>
 
 using namespace mip;
 
@@ -138,4 +141,98 @@ TEST(Resample, StridedViewsAreHonoured)
     const Image a = resample(window, 7, 5, o);
     const Image b = resample(copy.view(), 7, 5, o);
     EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0);
+}
+
+namespace {
+
+// The whole result of resample_rows (into an image), of the band sink and of
+// resample_concurrent (rows copied out as the sink sees them, from any worker).
+struct Streamed {
+    Image rows, banded, concurrent;
+};
+
+Streamed streamed(const Image& in, const AxisWeights& wx, const AxisWeights& wy, int threads)
+{
+    const int c = in.channels();
+    const RowSource source = [&](int64_t y0, ImageView out) {
+        for (int64_t y = 0; y < out.height; ++y)
+            std::memcpy(out.row(y), in.row(y0 + y), size_t(in.width() * c) * sizeof(float));
+    };
+    Streamed s{Image(wx.out_size(), wy.out_size(), c), Image(wx.out_size(), wy.out_size(), c),
+               Image(wx.out_size(), wy.out_size(), c)};
+    resample_rows(in.width(), in.height(), c, source, s.rows.view(), wx, wy, threads);
+    const auto copy_to = [&](Image& dst) {
+        return [&dst, c](int64_t y0, ImageView band) {
+            for (int64_t y = 0; y < band.height; ++y)
+                std::memcpy(dst.row(y0 + y), band.row(y), size_t(band.width * c) * sizeof(float));
+        };
+    };
+    resample_rows(in.width(), in.height(), c, source, RowSink(copy_to(s.banded)), wx, wy, threads);
+    resample_concurrent(in.width(), in.height(), c, source, copy_to(s.concurrent), wx, wy, threads);
+    return s;
+}
+
+bool same_bytes(const Image& a, const Image& b)
+{
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+}  // namespace
+
+// The streamed passes (band by band; per worker with its own cache of source
+// rows) give the in-memory vertical-first result bit for bit, for every wrap
+// (periodic and mirror rows wrap to the far end), channel count (3 and 4 take
+// the 4-lane horizontal pass), identity axes, magnification, 1xN and thread
+// count.
+TEST(Resample, StreamedPassesMatchTheInMemoryOneBitForBit)
+{
+    const std::vector<std::array<int64_t, 4>> shapes = {
+        {37, 53, 11, 17}, {53, 37, 80, 9}, {1, 40, 1, 7}, {40, 1, 9, 1}, {16, 300, 16, 21},
+        {30, 24, 30, 61}, {29, 31, 7, 31}, {64, 64, 64, 64}, {3, 200, 5, 3},
+    };
+    for (int channels : {1, 2, 3, 4, 5})
+        for (WrapMode wrap : {WrapMode::Clamp, WrapMode::Periodic, WrapMode::Mirror})
+            for (FilterKind f : {FilterKind::Box, FilterKind::Lanczos3, FilterKind::Mitchell})
+                for (const auto& [w, h, ow, oh] : shapes) {
+                    const Image in = testutil::random_image(w, h, channels, uint32_t(w * 131 + h + channels), -0.5f, 2.0f);
+                    const AxisWeights wx(w, ow, f, wrap);
+                    const AxisWeights wy(h, oh, f, wrap);
+                    Image memory(ow, oh, channels);
+                    resample(in.view(), memory.view(), wx, wy, 1, PassOrder::VerticalFirst);
+                    for (int threads : {1, 2, 3}) {
+                        const Streamed s = streamed(in, wx, wy, threads);
+                        const std::string what = std::to_string(w) + "x" + std::to_string(h) + "->" +
+                                                 std::to_string(ow) + "x" + std::to_string(oh) + " c" +
+                                                 std::to_string(channels) + " t" + std::to_string(threads);
+                        EXPECT_TRUE(same_bytes(s.rows, memory)) << what;
+                        EXPECT_TRUE(same_bytes(s.banded, memory)) << what;
+                        EXPECT_TRUE(same_bytes(s.concurrent, memory)) << what;
+                    }
+                }
+}
+
+// Channels never mix: an RGB(A) image resampled at once is, channel by
+// channel, bit-identical to each channel resampled on its own through the
+// one-channel pass.
+TEST(Resample, EachChannelAsIfAlone)
+{
+    for (int channels : {2, 3, 4, 5})
+        for (WrapMode wrap : {WrapMode::Clamp, WrapMode::Periodic})
+            for (auto [n, m] : std::vector<std::pair<int64_t, int64_t>>{{64, 23}, {23, 64}, {7, 3}, {2, 1}}) {
+                const Image in = testutil::random_image(n, 9, channels, uint32_t(n * 7 + channels), -1.0f, 3.0f);
+                const Image all = resample(in.view(), m, 4, {FilterKind::Lanczos3, wrap, wrap, 1});
+                for (int c = 0; c < channels; ++c) {
+                    Image one(n, 9, 1);
+                    for (int64_t y = 0; y < 9; ++y)
+                        for (int64_t x = 0; x < n; ++x)
+                            one.at(x, y, 0) = in.at(x, y, c);
+                    const Image alone = resample(one.view(), m, 4, {FilterKind::Lanczos3, wrap, wrap, 1});
+                    for (int64_t y = 0; y < 4; ++y)
+                        for (int64_t x = 0; x < m; ++x) {
+                            const float a = all.at(x, y, c), b = alone.at(x, y, 0);
+                            EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0)
+                                << channels << " channels, channel " << c << " at " << x << "," << y;
+                        }
+                }
+            }
 }

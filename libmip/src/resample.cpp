@@ -5,8 +5,12 @@
 #include "mip/error.h"
 #include "mip/parallel.h"
 
+#include "internal/row_kernels.h"
+
 #include <algorithm>
+#include <atomic>
 #include <cstring>
+#include <vector>
 
 namespace mip {
 
@@ -51,6 +55,46 @@ void horizontal_rows(ConstImageView src, ImageView dst, const AxisWeights& wx, i
     }
 }
 
+// Output rows per band of the streamed pass: about 8 MiB of vertical-pass rows.
+int64_t output_band_rows(int64_t src_width, int channels)
+{
+    return std::max<int64_t>(1, (int64_t(8) << 20) / std::max<int64_t>(1, src_width * channels * 4 * 2));
+}
+
+// Three or four channels as one 4-lane vector per tap (GCC/Clang vector
+// extension: SSE on x86-64). Each lane is the scalar loop's own sequence of
+// multiplies and adds, so the result is bit-identical to horizontal_rows<C>. A
+// 3-channel pixel is read as 4 floats, the fourth (the next pixel's first, or
+// 0 for the row's last pixel, which may end the buffer) never stored.
+template <int C>
+void horizontal_rows_v4(ConstImageView src, ImageView dst, const AxisWeights& wx, int64_t y0, int64_t y1)
+{
+    static_assert(C == 3 || C == 4);
+    using v4 = float __attribute__((vector_size(16)));
+    const int32_t* index = wx.indices();
+    const float* weight = wx.weights();
+    const int32_t last = int32_t(src.width - 1);
+    for (int64_t y = y0; y < y1; ++y) {
+        const float* in = src.row(y);
+        float* out = dst.row(y);
+        for (int64_t x = 0; x < dst.width; ++x, out += C) {
+            const int64_t b = wx.begin(x), e = wx.end(x);
+            v4 acc = {0.0f, 0.0f, 0.0f, 0.0f};
+            for (int64_t k = b; k < e; ++k) {
+                const float* p = in + int64_t(index[k]) * C;
+                v4 v;
+                if (C == 4 || index[k] < last)
+                    std::memcpy(&v, p, sizeof v);
+                else
+                    v = v4{p[0], p[1], p[2], 0.0f};
+                const float w = weight[k];
+                acc += v4{w, w, w, w} * v;
+            }
+            std::memcpy(out, &acc, C * sizeof(float));
+        }
+    }
+}
+
 using HorizontalFn = void (*)(ConstImageView, ImageView, const AxisWeights&, int64_t, int64_t);
 
 // Chosen once per call, never per pixel.
@@ -59,51 +103,48 @@ HorizontalFn pick_horizontal(int channels)
     switch (channels) {
     case 1: return horizontal_rows<1>;
     case 2: return horizontal_rows<2>;
-    case 3: return horizontal_rows<3>;
-    case 4: return horizontal_rows<4>;
+    case 3: return horizontal_rows_v4<3>;
+    case 4: return horizontal_rows_v4<4>;
     default: return horizontal_rows<0>;
     }
 }
 
 // Vertical pass over output rows [y0, y1): each output row is a weighted sum of
-// whole input rows, a loop the compiler vectorises.
-// Output row `row` (of dst) from plan row y: the weighted sum of the input rows
-// row_of(index) gives. Both the in-memory pass and the streamed one use this,
-// so their arithmetic is the same by construction.
-template <class RowOf>
-void vertical_row(RowOf row_of, float* out, int64_t n, const AxisWeights& wy, int64_t y)
+// whole input rows, a loop the compiler vectorises. Output row y (plan row
+// plan_y0 + (y - y0)) goes to out_row(y); input row j is row_of(j). Both the
+// in-memory pass and the streamed one use this, so their arithmetic is the same
+// by construction.
+// Column chunks outside, rows inside: the input rows a block of output rows
+// shares are read from L2 by each of them rather than from memory. Each value
+// still sums its taps in order, so the result depends on neither the chunking
+// nor the rows in the block.
+template <class RowOf, class OutRow>
+void vertical_block(RowOf row_of, OutRow out_row, int64_t n, const AxisWeights& wy, int64_t plan_y0, int64_t y0,
+                    int64_t y1)
 {
     const int32_t* index = wy.indices();
     const float* weight = wy.weights();
-    const int64_t b = wy.begin(y), e = wy.end(y);
-    if (b == e) {
-        std::fill(out, out + n, 0.0f);
-        return;
-    }
-    // In chunks that stay in L1 across the taps; each value still sums its taps
-    // in order, so the result does not depend on the chunking.
-    constexpr int64_t chunk = 2048;
+    constexpr int64_t chunk = 1024;
     for (int64_t i0 = 0; i0 < n; i0 += chunk) {
         const int64_t i1 = std::min(n, i0 + chunk);
-        {
-            const float* in = row_of(index[b]);
-            const float w = weight[b];
-            for (int64_t i = i0; i < i1; ++i)
-                out[i] = w * in[i];
-        }
-        for (int64_t k = b + 1; k < e; ++k) {
-            const float* in = row_of(index[k]);
-            const float w = weight[k];
-            for (int64_t i = i0; i < i1; ++i)
-                out[i] += w * in[i];
+        for (int64_t y = y0; y < y1; ++y) {
+            float* out = out_row(y);
+            const int64_t b = wy.begin(plan_y0 + (y - y0)), e = wy.end(plan_y0 + (y - y0));
+            if (b == e) {
+                std::fill(out + i0, out + i1, 0.0f);
+                continue;
+            }
+            detail::scaled_row(out + i0, row_of(index[b]) + i0, weight[b], i1 - i0);
+            for (int64_t k = b + 1; k < e; ++k)
+                detail::add_scaled_row(out + i0, row_of(index[k]) + i0, weight[k], i1 - i0);
         }
     }
 }
 
 void vertical_rows(ConstImageView src, ImageView dst, const AxisWeights& wy, int64_t y0, int64_t y1)
 {
-    for (int64_t y = y0; y < y1; ++y)
-        vertical_row([&](int32_t j) { return src.row(j); }, dst.row(y), dst.width * dst.channels, wy, y);
+    vertical_block([&](int32_t j) { return src.row(j); }, [&](int64_t y) { return dst.row(y); },
+                   dst.width * dst.channels, wy, y0, y0, y1);
 }
 
 }  // namespace
@@ -157,15 +198,20 @@ void resample(ConstImageView src, ImageView dst, const AxisWeights& wx, const Ax
     }
 }
 
-void resample_rows(int64_t src_width, int64_t src_height, int channels, const RowSource& source, ImageView dst,
-                   const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done)
+namespace {
+
+// The band loop both resample_rows share: target(y0, n) is where output rows
+// [y0, y0 + n) go, finished(y0, view) is told when they are there.
+template <class Target, class Finished>
+void stream_bands(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
+                  const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done,
+                  const Target& target, const Finished& finished)
 {
     MIP_ASSERT(src_width == wx.in_size() && src_height == wy.in_size());
-    MIP_ASSERT(dst.width == wx.out_size() && dst.height == wy.out_size() && dst.channels == channels);
+    const int64_t out_height = wy.out_size();
     // Output rows in bands; each band fetches the input rows its taps need (as
     // runs of consecutive rows), then runs the same passes as resample().
-    const int64_t band = std::max<int64_t>(1, std::min<int64_t>(dst.height, (int64_t(8) << 20) /
-                                                                            std::max<int64_t>(1, src_width * channels * 4 * 2)));
+    const int64_t band = std::min(out_height, output_band_rows(src_width, channels));
     const HorizontalFn horizontal = pick_horizontal(channels);
     // The input rows each band of output rows needs, sorted and distinct.
     const auto rows_needed = [&](int64_t y0, int64_t y1) {
@@ -180,14 +226,14 @@ void resample_rows(int64_t src_width, int64_t src_height, int channels, const Ro
     // One buffer for the input rows and one for the vertical pass, sized for the
     // largest band and reused: fresh allocations per band cost page faults.
     size_t most = 1;
-    for (int64_t y0 = 0; y0 < dst.height; y0 += band)
-        most = std::max(most, rows_needed(y0, std::min(dst.height, y0 + band)).size());
+    for (int64_t y0 = 0; y0 < out_height; y0 += band)
+        most = std::max(most, rows_needed(y0, std::min(out_height, y0 + band)).size());
     Image rows_buffer = Image::uninitialized(src_width, int64_t(most), channels);
     // The last output row that reads each source row (-1: none does).
     std::vector<int64_t> last_use;
     if (done) {
         last_use.assign(size_t(src_height), -1);
-        for (int64_t y = 0; y < dst.height; ++y)
+        for (int64_t y = 0; y < out_height; ++y)
             for (int64_t k = wy.begin(y); k < wy.end(y); ++k)
                 last_use[size_t(wy.indices()[k])] = y;
     }
@@ -205,9 +251,9 @@ void resample_rows(int64_t src_width, int64_t src_height, int channels, const Ro
             }
         }
     };
-    Image tmp_buffer = Image::uninitialized(src_width, std::min(band, dst.height), channels);
-    for (int64_t y0 = 0; y0 < dst.height; y0 += band) {
-        const int64_t y1 = std::min(dst.height, y0 + band);
+    Image tmp_buffer = Image::uninitialized(src_width, std::min(band, out_height), channels);
+    for (int64_t y0 = 0; y0 < out_height; y0 += band) {
+        const int64_t y1 = std::min(out_height, y0 + band);
         const std::vector<int32_t> needed = rows_needed(y0, y1);
         const Image& rows = rows_buffer;
         for (size_t i = 0; i < needed.size();) {
@@ -223,9 +269,7 @@ void resample_rows(int64_t src_width, int64_t src_height, int channels, const Ro
         auto compact = [&](int32_t index) {
             return int64_t(std::lower_bound(needed.begin(), needed.end(), index) - needed.begin());
         };
-        ImageView out = dst;
-        out.data = dst.row(y0);
-        out.height = y1 - y0;
+        const ImageView out = target(y0, y1 - y0);
         if (wy.is_identity()) {
             // Rows map to themselves: horizontal pass only (or a copy).
             ConstImageView in = rows.view();
@@ -236,6 +280,7 @@ void resample_rows(int64_t src_width, int64_t src_height, int channels, const Ro
             } else {
                 parallel_for(out.height, threads, [&](int64_t a, int64_t b) { horizontal(in, out, wx, a, b); });
             }
+            finished(y0, out);
             if (done)
                 release(y0, y1);
             continue;
@@ -245,16 +290,166 @@ void resample_rows(int64_t src_width, int64_t src_height, int channels, const Ro
         tmp.height = out.height;
         if (wx.is_identity())
             tmp = out;
+        // Each thread's rows through both passes (a horizontal row needs only its
+        // own vertical row).
         parallel_for(out.height, threads, [&](int64_t a, int64_t b) {
-            for (int64_t r = a; r < b; ++r)
-                vertical_row([&](int32_t j) { return static_cast<const float*>(rows.row(compact(j))); }, tmp.row(r),
-                             src_width * channels, wy, y0 + r);
+            vertical_block([&](int32_t j) { return static_cast<const float*>(rows.row(compact(j))); },
+                           [&](int64_t r) { return tmp.row(r); }, src_width * channels, wy, y0 + a, a, b);
+            if (!wx.is_identity())
+                horizontal(tmp, out, wx, a, b);
         });
-        if (!wx.is_identity())
-            parallel_for(out.height, threads, [&](int64_t a, int64_t b) { horizontal(tmp, out, wx, a, b); });
+        finished(y0, out);
         if (done)
             release(y0, y1);
     }
+}
+
+}  // namespace
+
+void resample_rows(int64_t src_width, int64_t src_height, int channels, const RowSource& source, ImageView dst,
+                   const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done)
+{
+    MIP_ASSERT(dst.width == wx.out_size() && dst.height == wy.out_size() && dst.channels == channels);
+    stream_bands(
+        src_width, src_height, channels, source, wx, wy, threads, done,
+        [&](int64_t y0, int64_t n) {
+            ImageView out = dst;
+            out.data = dst.row(y0);
+            out.height = n;
+            return out;
+        },
+        [](int64_t, ImageView) {});
+}
+
+void resample_rows(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
+                   const RowSink& sink, const AxisWeights& wx, const AxisWeights& wy, int threads,
+                   const RowsDone& done)
+{
+    // One band's output, reused: the whole output never exists as float.
+    Image band = Image::uninitialized(wx.out_size(), std::min(output_band_rows(src_width, channels), wy.out_size()),
+                                      channels);
+    stream_bands(
+        src_width, src_height, channels, source, wx, wy, threads, done,
+        [&](int64_t, int64_t n) {
+            ImageView out = band.view();
+            out.height = n;
+            return out;
+        },
+        sink);
+}
+
+namespace {
+
+// One worker's input rows for resample_concurrent: a few decoded source rows,
+// kept while the output rows moving down still read them.
+class RowCache {
+public:
+    RowCache(int64_t src_width, int64_t src_height, int channels, int64_t slots)
+        : m_rows(Image::uninitialized(src_width, slots, channels)), m_held(size_t(slots), -1),
+          m_stamp(size_t(slots), -1), m_slot_of(size_t(src_height), -1)
+    {
+    }
+
+    // Forget every row (a new part of the output starts elsewhere).
+    void clear()
+    {
+        for (size_t s = 0; s < m_held.size(); ++s) {
+            if (m_held[s] >= 0)
+                m_slot_of[size_t(m_held[s])] = -1;
+            m_held[s] = -1;
+            m_stamp[s] = -1;
+        }
+    }
+
+    // Source row j for output row y, decoded on first use into the slot no row
+    // of y needs that was used longest ago.
+    const float* get(int32_t j, int64_t y, const RowSource& source)
+    {
+        int32_t s = m_slot_of[size_t(j)];
+        if (s < 0) {
+            s = 0;
+            for (size_t t = 1; t < m_stamp.size(); ++t)
+                if (m_stamp[t] < m_stamp[size_t(s)])
+                    s = int32_t(t);
+            MIP_ASSERT(m_stamp[size_t(s)] < y);
+            if (m_held[size_t(s)] >= 0)
+                m_slot_of[size_t(m_held[size_t(s)])] = -1;
+            ImageView row = m_rows.view();
+            row.data = m_rows.row(s);
+            row.height = 1;
+            source(j, row);
+            m_held[size_t(s)] = j;
+            m_slot_of[size_t(j)] = s;
+        }
+        m_stamp[size_t(s)] = y;
+        return m_rows.row(s);
+    }
+
+private:
+    Image m_rows;
+    std::vector<int32_t> m_held;   // the source row in each slot, -1: none
+    std::vector<int64_t> m_stamp;  // the last output row that read each slot
+    std::vector<int32_t> m_slot_of;
+};
+
+}  // namespace
+
+void resample_concurrent(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
+                         const RowSink& sink, const AxisWeights& wx, const AxisWeights& wy, int threads)
+{
+    MIP_ASSERT(src_width == wx.in_size() && src_height == wy.in_size());
+    const int64_t out_w = wx.out_size(), out_h = wy.out_size();
+    const int workers = int(std::min<int64_t>(resolve_threads(threads), out_h));
+    // More parts than workers, taken in turn, so a core slowed by something
+    // else does not hold the others up; each part re-reads the few source rows
+    // its first output rows share with the part above.
+    const int64_t part_rows = std::max<int64_t>(16, (out_h + 8 * workers - 1) / (8 * workers));
+    const int64_t parts = (out_h + part_rows - 1) / part_rows;
+    constexpr int64_t sink_rows = 8;
+    // Enough slots for the distinct rows any output row reads, plus one.
+    int64_t slots = 1;
+    for (int64_t y = 0; y < out_h; ++y) {
+        std::vector<int32_t> taps(wy.indices() + wy.begin(y), wy.indices() + wy.end(y));
+        std::sort(taps.begin(), taps.end());
+        slots = std::max<int64_t>(slots, int64_t(std::unique(taps.begin(), taps.end()) - taps.begin()) + 1);
+    }
+    const HorizontalFn horizontal = pick_horizontal(channels);
+    const int64_t n = src_width * channels;
+    std::atomic<int64_t> next{0};
+    parallel_for(workers, workers, [&](int64_t, int64_t) {
+        RowCache cache(src_width, src_height, channels, wy.is_identity() ? 1 : slots);
+        Image vertical = Image::uninitialized(src_width, sink_rows, channels);
+        Image band = Image::uninitialized(out_w, sink_rows, channels);
+        for (int64_t part; (part = next.fetch_add(1)) < parts;) {
+            cache.clear();
+            const int64_t p1 = std::min(out_h, (part + 1) * part_rows);
+            for (int64_t y0 = part * part_rows; y0 < p1; y0 += sink_rows) {
+                const int64_t rows = std::min(sink_rows, p1 - y0);
+                ImageView out = band.view();
+                out.height = rows;
+                ImageView tmp = vertical.view();
+                tmp.height = rows;
+                if (wx.is_identity())
+                    tmp = out;
+                for (int64_t r = 0; r < rows; ++r) {
+                    const int64_t y = y0 + r;
+                    if (wy.is_identity()) {
+                        std::memcpy(tmp.row(r), cache.get(int32_t(y), y, source), size_t(n) * sizeof(float));
+                        continue;
+                    }
+                    // The rows of this output row first, so none of them is
+                    // evicted while it is summed.
+                    for (int64_t k = wy.begin(y); k < wy.end(y); ++k)
+                        cache.get(wy.indices()[k], y, source);
+                    vertical_block([&](int32_t j) { return cache.get(j, y, source); },
+                                   [&](int64_t) { return tmp.row(r); }, n, wy, y, y, y + 1);
+                }
+                if (!wx.is_identity())
+                    horizontal(tmp, out, wx, 0, rows);
+                sink(y0, out);
+            }
+        }
+    });
 }
 
 AxisWeights axis_plan(int64_t in_size, int64_t out_size, WrapMode wrap, const ResampleOptions& options)

@@ -59,6 +59,27 @@ using RowsDone = std::function<void(int64_t begin, int64_t end)>;
 void resample_rows(int64_t src_width, int64_t src_height, int channels, const RowSource& source, ImageView dst,
                    const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done = {});
 
+// Told each band of output rows [y0, y0 + rows.height) once it is computed, in
+// order, on the calling thread; the band's memory is reused for the next one, so
+// the sink may change it in place but must not keep it.
+using RowSink = std::function<void(int64_t y0, ImageView rows)>;
+
+// The same rows as resample_rows into an image, handed to sink a band at a time
+// (wx.out_size() wide): the output never has to exist as one float image either.
+void resample_rows(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
+                   const RowSink& sink, const AxisWeights& wx, const AxisWeights& wy, int threads,
+                   const RowsDone& done = {});
+
+// The same values again, for a source and sink that can be called from several
+// threads at once: the output rows are split into parts the workers take in
+// turn, each computing its rows from a few source rows it decodes itself
+// (source is called for one row at a time, sink for a few consecutive rows, both
+// concurrently for different rows, and the sink's rows in no particular order).
+// Every value is computed as resample_rows computes it, so the result does not
+// depend on the thread count or on which worker took which part.
+void resample_concurrent(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
+                         const RowSink& sink, const AxisWeights& wx, const AxisWeights& wy, int threads);
+
 // Convenience: builds the plans and returns a new image.
 Image resample(ConstImageView src, int64_t out_width, int64_t out_height,
                const ResampleOptions& options);
