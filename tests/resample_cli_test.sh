@@ -93,6 +93,17 @@ check json-alone 2 '^resample: --json goes with --compare' -- "$good" -o "$dir/x
 check missing 1 "^resample: $dir/nope.png: no such file" -- "$dir/nope.png" -o "$dir/x.png" --scale 0.5
 head -c 2000 "$good" >"$dir/trunc.png"
 check truncated 1 "^resample: $dir/trunc.png: " -- "$dir/trunc.png" -o "$dir/x.png" --scale 0.5
+# A strip TIFF is read as the rows are needed: with its middle strips damaged,
+# it fails at the first of them, in one line, with no output; an existing
+# output is kept.
+"$tool" "$good" -o "$dir/whole.tif" --scale 1 --compression zip -d uint8 && ok || bad "whole.tif"
+cp "$dir/whole.tif" "$dir/trunc.tif"
+head -c 20000 /dev/zero | dd of="$dir/trunc.tif" bs=1 seek=$(( $(stat -c %s "$dir/whole.tif") / 3 )) conv=notrunc status=none
+check truncated-tiff 1 "^resample: $dir/trunc.tif: strip [0-9]+ \(rows [0-9]+-[0-9]+\) does not decode" -- "$dir/trunc.tif" -o "$dir/t.tif" --scale 0.5
+[ -e "$dir/t.tif" ] && bad "t.tif written by a failed job" || ok
+echo keep >"$dir/keep.tif"
+check keeps-existing-tiff 1 '' -- "$dir/trunc.tif" -o "$dir/keep.tif" --scale 0.5
+[ "$(cat "$dir/keep.tif")" = keep ] && ok || bad "existing output clobbered (tif)"
 printf 'not an image' >"$dir/junk"
 if "$tool" - -o - --format png --scale 0.5 <"$dir/junk" >"$dir/out.txt" 2>"$dir/err.txt"; then bad "junk on stdin accepted"
 else

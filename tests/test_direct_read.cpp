@@ -29,9 +29,13 @@
 #include <png.h>
 #include <tiffio.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <filesystem>
 #include <random>
+#include <thread>
+#include <vector>
 
 using namespace mip;
 
@@ -452,4 +456,77 @@ TEST(DirectRead, PngWriterRoundTripsThroughOpenImageIO)
     linear.alpha_channel = 0;
     std::vector<unsigned char> px4(64);
     EXPECT_EQ(detail::write_png_image(testutil::scratch("w_alpha0.png"), linear, px4.data()), std::nullopt);
+}
+
+TEST(DirectRead, LazyTiffRowsAreTheStoredRows)
+{
+    // ReadOptions::lazy: no rows at load; each decoded band, asked for in any
+    // order from several threads at once, is what the whole read stores; a
+    // file cut short fails when a missing strip is asked for, in one line.
+    // Float files (OIIO writes half as float too) are read at once.
+    using T = OIIO::TypeDesc;
+    const OiioFile files[] = {
+        {"d_lazy_rgb8.tif", 301, 203, 3, T::UINT8, "zip", -1, false, "", 16, false},
+        {"d_lazy_grey16.tif", 200, 131, 1, T::UINT16, "lzw", -1, false, "", 7, false},
+        {"d_lazy_rgba16.tif", 40, 30, 4, T::UINT16, "none", 3, false, "", 4, false},
+        {"d_lazy_float.tif", 40, 30, 3, T::FLOAT, "zip", -1, false, "", 4, false},
+        {"d_lazy_one_strip.tif", 64, 9, 3, T::UINT8, "zip", -1, false, "", 64, false},
+    };
+    const ColorConfig colors = ColorConfig::load("");
+    for (const OiioFile& f : files) {
+        const std::string path = write_with_oiio(f);
+        ReadOptions o;
+        o.keep_stored = true;
+        const LoadedImage whole = read_image(path, o);
+        o.lazy = true;
+        LoadedImage lazy = read_image(path, o);
+        const bool is_float = f.type == T::FLOAT;
+        ASSERT_EQ(bool(lazy.lazy), !is_float) << f.name;
+        EXPECT_TRUE(lazy.stored.empty()) << f.name;  // float files are in `pixels`
+        const ColorSpace space = choose_colorspace(whole, colors, "");
+        const RowDecoder a(whole, colors, space, false, false), b(lazy, colors, space, false, false);
+        // Bands of 1..5 rows, backwards on one thread and forwards on another.
+        std::vector<std::thread> pool;
+        std::atomic<int> mismatches{0};
+        for (int direction : {-1, 1})
+            pool.emplace_back([&, direction] {
+                for (int64_t i = 0; i < whole.height;) {
+                    const int64_t rows = std::min<int64_t>(1 + i % 5, whole.height - i);
+                    const int64_t y0 = direction > 0 ? i : whole.height - i - rows;
+                    Image x(whole.width, rows, whole.channels), y(whole.width, rows, whole.channels);
+                    a.decode(y0, x.view(), 1);
+                    b.decode(y0, y.view(), 1);
+                    if (std::memcmp(x.data(), y.data(), x.size() * sizeof(float)) != 0)
+                        ++mismatches;
+                    i += rows;
+                }
+            });
+        for (std::thread& t : pool)
+            t.join();
+        EXPECT_EQ(mismatches, 0) << f.name;
+        finish_loading(lazy);
+        EXPECT_FALSE(lazy.lazy);
+        expect_same_image(lazy, whole, f.name);
+    }
+
+    const std::string path = write_with_oiio({"d_lazy_cut.tif", 256, 256, 3, T::UINT8, "none", -1, false, "", 8, false});
+    std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
+    ReadOptions o;
+    o.keep_stored = true;
+    o.lazy = true;
+    const LoadedImage cut = read_image(path, o);  // the header is whole
+    ASSERT_TRUE(cut.lazy);
+    const ColorConfig none = ColorConfig::load("");
+    const RowDecoder d(cut, none, choose_colorspace(cut, none, ""), false, false);
+    Image first(256, 8, 3);
+    d.decode(0, first.view(), 1);  // the first strips are there
+    Image last(256, 8, 3);
+    try {
+        d.decode(248, last.view(), 1);
+        ADD_FAILURE() << "a missing strip decoded";
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(what.rfind(path + ": strip 31 (rows 248-255) does not decode", 0), 0u) << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
 }

@@ -139,6 +139,7 @@ LoadedImage read_image(const std::string& path, const ReadOptions& options)
     const StdinCopy copy;
     ReadOptions once = options;
     once.background = false;  // the copy goes away on return; errors name "-"
+    once.lazy = false;
     try {
         return read_file(copy.path(), once);
     } catch (const Error& e) {
@@ -246,8 +247,11 @@ bool output_alpha_associated(const std::string& path, const std::string& format)
     return f && f->associated;
 }
 
-void write_image(const std::string& path, ConstImageView linear, const ColorConfig& colors,
-                 const ImageWriteOptions& options)
+namespace {
+
+// The checks write_image and write_encoded_image share: the format, and that it
+// stores the type.
+const OutputFormat& checked_output_format(const std::string& path, const ImageWriteOptions& options)
 {
     const OutputFormat* f = find_output_format(path, options.format);
     if (path == "-" && options.format.empty())
@@ -259,14 +263,32 @@ void write_image(const std::string& path, ConstImageView linear, const ColorConf
     if ((integer && !f->integers) || (!integer && !f->floats))
         throw UsageError(std::string(path == "-" ? "-" : path) + ": " + std::string(f->name) + " cannot store " +
                          std::string(to_string(options.data_type)));
+    return *f;
+}
 
-    const std::string ext = "." + std::string(f->name);
+}  // namespace
+
+void write_image(const std::string& path, ConstImageView linear, const ColorConfig& colors,
+                 const ImageWriteOptions& options)
+{
+    checked_output_format(path, options);
+    ByteBuffer buffer(size_t(linear.width * linear.height * linear.channels) * info(options.data_type).bytes);
+    colors.encode(linear, options.alpha_channel, options.colorspace, options.data_type, buffer.data(),
+                  options.threads);
+    write_encoded_image(path, linear.width, linear.height, linear.channels, buffer.data(), options);
+}
+
+void write_encoded_image(const std::string& path, int64_t width, int64_t height, int channels, const void* encoded,
+                         const ImageWriteOptions& options)
+{
+    const OutputFormat& f = checked_output_format(path, options);
+    const std::string ext = "." + std::string(f.name);
     const std::string temp = path == "-" ? detail::private_temp_file(ext) : detail::sibling_temp_path(path);
     const std::string shown = path == "-" ? std::string("-") : path;
-    const int channels = linear.channels;
+    const auto* pixels = static_cast<const unsigned char*>(encoded);
     detail::PlainImageSpec spec;
-    spec.width = linear.width;
-    spec.height = linear.height;
+    spec.width = width;
+    spec.height = height;
     spec.channels = channels;
     spec.data_type = options.data_type;
     if (options.channel_names.size() == size_t(channels))
@@ -277,19 +299,16 @@ void write_image(const std::string& path, ConstImageView linear, const ColorConf
     spec.compression = options.compression;
     spec.extension = ext;
 
-    std::vector<unsigned char> buffer(size_t(linear.width * linear.height * channels) * info(options.data_type).bytes);
-    colors.encode(linear, options.alpha_channel, options.colorspace, options.data_type, buffer.data(),
-                  options.threads);
     std::optional<std::string> why;
     try {
-        if (f->name == "tif")
-            why = detail::write_tiff_image(temp, spec, buffer.data());
-        else if (f->name == "exr")
-            why = detail::write_exr_image(temp, spec, buffer.data(), options.threads);
-        else if (f->name == "png" && options.compression.empty())
-            why = detail::write_png_image(temp, spec, buffer.data());
+        if (f.name == "tif")
+            why = detail::write_tiff_image(temp, spec, pixels);
+        else if (f.name == "exr")
+            why = detail::write_exr_image(temp, spec, pixels, options.threads);
+        else if (f.name == "png" && options.compression.empty())
+            why = detail::write_png_image(temp, spec, pixels);
         if (!why)
-            why = detail::oiio_backend().write_image(temp, spec, buffer.data());
+            why = detail::oiio_backend().write_image(temp, spec, pixels);
     } catch (const Error&) {
         detail::remove_quietly(temp);
         throw;
@@ -330,12 +349,25 @@ void RowDecoder::decode(int64_t y0, ImageView out, int threads) const
         m_image.arrival->wait(y0 + out.height);
     const int alpha = m_image.alpha_channel;
     const size_t row_values = size_t(m_image.width) * size_t(m_image.channels);
-    if (m_image.stored.empty()) {
+    const size_t row_bytes = row_values * info(m_image.stored_type).bytes;
+    // Row y0 as stored: in the LoadedImage, or read from the file.
+    const unsigned char* first = nullptr;
+    if (m_image.lazy) {
+        // This thread's rows; the buffer stays for its next call.
+        thread_local ByteBuffer rows;
+        if (rows.size() < size_t(out.height) * row_bytes)
+            rows.resize(size_t(out.height) * row_bytes);
+        m_image.lazy->read(y0, out.height, rows.data());
+        first = rows.data();
+    } else if (!m_image.stored.empty()) {
+        first = m_image.stored.data() + size_t(y0) * row_bytes;
+    }
+    if (!first) {
         for (int64_t y = 0; y < out.height; ++y)
             std::copy_n(m_image.pixels.row(y0 + y), row_values, out.row(y));
         m_colors.to_linear(out, alpha, m_space, m_image.stored_type, threads);
     } else if (m_image.stored_type == PixelType::Half) {
-        const half* in = reinterpret_cast<const half*>(m_image.stored.data()) + size_t(y0) * row_values;
+        const half* in = reinterpret_cast<const half*>(first);
         parallel_for(out.height, threads, [&](int64_t a, int64_t b) {
             for (int64_t y = a; y < b; ++y) {
                 const half* r = in + size_t(y) * row_values;
@@ -346,9 +378,7 @@ void RowDecoder::decode(int64_t y0, ImageView out, int threads) const
         });
         m_colors.to_linear(out, alpha, m_space, m_image.stored_type, threads);
     } else {
-        const int bits = m_image.stored_type == PixelType::UInt8 ? 8 : 16;
-        const unsigned char* in = m_image.stored.data() + size_t(y0) * row_values * size_t(bits / 8);
-        m_colors.decode_codes(in, bits, out, alpha, m_space, threads);
+        m_colors.decode_codes(first, m_image.stored_type == PixelType::UInt8 ? 8 : 16, out, alpha, m_space, threads);
     }
     if (m_zero_nonfinite)
         parallel_for(out.height, threads, [&](int64_t a, int64_t b) {
@@ -377,7 +407,7 @@ LoadedImage load_stored(const std::string& path, const ReadOptions& options, boo
 
 Digest content_digest(const LoadedImage& file, int threads)
 {
-    MIP_ASSERT(!file.arrival);
+    MIP_ASSERT(!file.arrival && !file.lazy);
     // The content key: the stored values and what they mean (shape, type).
     const void* data = file.stored.empty() ? static_cast<const void*>(file.pixels.data()) : file.stored.data();
     const size_t bytes = file.stored.empty() ? file.pixels.size() * sizeof(float) : file.stored.size();
@@ -390,6 +420,13 @@ Digest content_digest(const LoadedImage& file, int threads)
 
 void finish_loading(LoadedImage& file)
 {
+    if (file.lazy) {
+        ByteBuffer rows(size_t(file.width) * size_t(file.height) * size_t(file.channels) *
+                        info(file.stored_type).bytes);
+        file.lazy->read(0, file.height, rows.data());
+        file.stored = std::move(rows);
+        file.lazy.reset();
+    }
     if (!file.arrival)
         return;
     file.arrival->wait(file.height);

@@ -6,6 +6,7 @@
 #include "mip/image_io.h"
 #include "mip/texture_writer.h"
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -89,8 +90,12 @@ ResizeResult resize_file(const ResizeOptions& options)
     // files) and is decoded a band of rows at a time as the resampler needs it.
     if (!options.colorspace.empty())
         colors.resolve(options.colorspace);  // a usage error before any reading
-    const LoadedImage file =
-        load_stored(options.input, {options.resample.threads, options.silence_codec_messages}, false);
+    // A strip TIFF's rows are read by the workers as they need them.
+    ReadOptions read;
+    read.threads = options.resample.threads;
+    read.silence_codec_messages = options.silence_codec_messages;
+    read.lazy = true;
+    const LoadedImage file = load_stored(options.input, read, false);
     const ColorSpace space = choose_colorspace(file, colors, options.colorspace);
     const auto [out_w, out_h] = target_size(file.width, file.height, options.size);
     const int alpha = file.alpha_channel;
@@ -99,21 +104,9 @@ ResizeResult resize_file(const ResizeOptions& options)
     const RowDecoder decoder(file, colors, space, premultiplied && !file.alpha_associated, false);
 
     // Filtered premultiplied (data as it is), then stored in the output format's
-    // own alpha convention.
-    Image out = Image::uninitialized(out_w, out_h, file.channels);
-    ResizeResult result;
-    {
-        const AxisWeights wx = axis_plan(file.width, out_w, options.resample.wrap_x, options.resample);
-        const AxisWeights wy = axis_plan(file.height, out_h, options.resample.wrap_y, options.resample);
-        resample_rows(file.width, file.height, file.channels,
-                      [&](int64_t y0, ImageView rows) { decoder.decode(y0, rows, options.resample.threads); },
-                      out.view(), wx, wy, options.resample.threads);
-        result.clamped = data ? 0 : clamp_to_color_range(out.view(), alpha, options.resample.threads);
-    }
+    // own alpha convention, encoded a band at a time as the resampler finishes
+    // them: the output exists only as the values the file takes.
     const bool store_associated = output_alpha_associated(options.output, options.format);
-    if (premultiplied && !store_associated)
-        unpremultiply(out.view(), alpha, options.resample.threads);
-
     ImageWriteOptions write;
     write.data_type = options.data_type.value_or(storable_image_type(options.output, options.format, file.stored_type));
     write.colorspace = space;
@@ -123,13 +116,33 @@ ResizeResult resize_file(const ResizeOptions& options)
     write.format = options.format;
     write.compression = options.compression;
     write.threads = options.resample.threads;
-    write_image(options.output, out.view(), colors, write);
+    const size_t row_bytes = size_t(out_w) * size_t(file.channels) * info(write.data_type).bytes;
+    ByteBuffer encoded(row_bytes * size_t(out_h));
+    ResizeResult result;
+    {
+        const int threads = options.resample.threads;
+        const AxisWeights wx = axis_plan(file.width, out_w, options.resample.wrap_x, options.resample);
+        const AxisWeights wy = axis_plan(file.height, out_h, options.resample.wrap_y, options.resample);
+        // Both run on the workers, for a few rows at a time.
+        std::atomic<uint64_t> clamped{0};
+        const RowSink sink = [&](int64_t y0, ImageView rows) {
+            if (!data)
+                clamped += clamp_to_color_range(rows, alpha, 1);
+            if (premultiplied && !store_associated)
+                unpremultiply(rows, alpha, 1);
+            colors.encode(rows, alpha, space, write.data_type, encoded.data() + size_t(y0) * row_bytes, 1);
+        };
+        resample_concurrent(file.width, file.height, file.channels,
+                            [&](int64_t y0, ImageView rows) { decoder.decode(y0, rows, 1); }, sink, wx, wy, threads);
+        result.clamped = clamped;
+    }
+    write_encoded_image(options.output, out_w, out_h, file.channels, encoded.data(), write);
 
     result.in_width = file.width;
     result.in_height = file.height;
     result.out_width = out_w;
     result.out_height = out_h;
-    result.channels = out.channels();
+    result.channels = file.channels;
     result.data_type = write.data_type;
     result.colorspace = space.name;
     return result;

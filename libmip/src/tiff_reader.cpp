@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "internal/tiff_reader.h"
 
+#include "mip/error.h"
 #include "mip/parallel.h"
 
 #include <tiffio.h>
@@ -9,6 +10,12 @@
 #include <atomic>
 #include <cstdarg>
 #include <cstring>
+#include <list>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <utility>
+#include <vector>
 
 namespace mip::detail {
 
@@ -162,6 +169,76 @@ bool read_strips(const std::string& path, const Layout& l, unsigned char* dst, i
     return ok;
 }
 
+// ReadOptions::lazy: strips decoded when RowDecoder asks for their rows, by
+// the thread that asks, with its own handle and its last strip kept (a worker
+// moving down reads each strip once).
+class StripRows final : public StoredRows {
+public:
+    StripRows(std::string path, const Layout& layout) : m_path(std::move(path)), m_layout(layout) {}
+
+    ~StripRows() override
+    {
+        for (Reader& r : m_readers)
+            if (r.tif)
+                TIFFClose(r.tif);
+    }
+
+    void read(int64_t y0, int64_t rows, unsigned char* dst) const override
+    {
+        const Layout& l = m_layout;
+        const size_t row_bytes = size_t(l.width) * size_t(l.channels) * info(l.type).bytes;
+        Reader& r = reader();
+        for (int64_t y = y0; y < y0 + rows;) {
+            const int64_t s = y / l.rows_per_strip;
+            const int64_t first = s * l.rows_per_strip;
+            const int64_t count = std::min<int64_t>(l.rows_per_strip, l.height - first);
+            if (r.strip != s) {
+                const tmsize_t want = tmsize_t(size_t(count) * row_bytes);
+                r.strip = -1;
+                if (r.rows.size() < size_t(want))
+                    r.rows.resize(size_t(want));
+                if (TIFFReadEncodedStrip(r.tif, uint32_t(s), r.rows.data(), want) != want)
+                    throw Error(m_path + ": strip " + std::to_string(s) + " (rows " + std::to_string(first) + "-" +
+                                std::to_string(first + count - 1) + ") does not decode");
+                r.strip = s;
+            }
+            const int64_t n = std::min(y0 + rows, first + count) - y;
+            std::memcpy(dst + size_t(y - y0) * row_bytes, r.rows.data() + size_t(y - first) * row_bytes,
+                        size_t(n) * row_bytes);
+            y += n;
+        }
+    }
+
+private:
+    struct Reader {
+        std::thread::id thread;
+        TIFF* tif = nullptr;
+        int64_t strip = -1;
+        ByteBuffer rows;
+    };
+
+    // The calling thread's reader, opened on its first call.
+    Reader& reader() const
+    {
+        const std::thread::id me = std::this_thread::get_id();
+        std::lock_guard lock(m_mutex);
+        for (Reader& r : m_readers)
+            if (r.thread == me)
+                return r;
+        TIFF* tif = open_quietly(m_path);
+        if (!tif)
+            throw Error(m_path + ": cannot open it again to read its strips");
+        m_readers.push_back(Reader{me, tif, -1, {}});
+        return m_readers.back();
+    }
+
+    std::string m_path;
+    Layout m_layout;
+    mutable std::mutex m_mutex;
+    // A list: references handed out stay valid as readers are added.
+    mutable std::list<Reader> m_readers;
+};
+
 }  // namespace
 
 std::optional<LoadedImage> read_tiff(const std::string& path, const ReadOptions& options)
@@ -194,6 +271,10 @@ std::optional<LoadedImage> read_tiff(const std::string& path, const ReadOptions&
         out.channel_names = {"R", "G", "B"};
     else
         out.channel_names = {"R", "G", "B", "A"};
+    if (options.lazy && l.type != PixelType::Float) {
+        out.lazy = std::make_shared<StripRows>(path, l);
+        return out;
+    }
     unsigned char* dst = nullptr;
     if (l.type == PixelType::Float) {
         out.pixels = Image::uninitialized(l.width, l.height, l.channels);

@@ -31,6 +31,16 @@ public:
     virtual void wait(int64_t rows) const = 0;
 };
 
+// Stored rows still in the file, read on demand: from any number of threads at
+// once (each has its own handle and its last strip). Throws mip::Error("PATH:
+// ...") when the rows do not decode.
+class StoredRows {
+public:
+    virtual ~StoredRows() = default;
+    // Rows [y0, y0 + rows) as the file stores them, interleaved, into dst.
+    virtual void read(int64_t y0, int64_t rows, unsigned char* dst) const = 0;
+};
+
 struct LoadedImage {
     // Set while rows are still arriving. First member, and reset first by the
     // destructor: the decoding thread stops before `stored` goes away.
@@ -39,6 +49,8 @@ struct LoadedImage {
     // Files read with ReadOptions::keep_stored, except float ones: the values as
     // the file stores them (uint8, uint16 or half, per stored_type), interleaved.
     ByteBuffer stored;
+    // ReadOptions::lazy: `stored` stays empty and its rows come from here.
+    std::shared_ptr<const StoredRows> lazy;
     PixelType stored_type = PixelType::Float;  // the file's type, mapped to the nearest
     std::string colorspace_tag;                 // the file's oiio:ColorSpace, may be empty
     int alpha_channel = -1;
@@ -52,14 +64,16 @@ struct LoadedImage {
     LoadedImage() = default;
     LoadedImage(LoadedImage&&) = default;
     LoadedImage& operator=(LoadedImage&&) = default;
-    // Copy only after finish_loading: a copy's rows would not arrive.
+    // Copy only after finish_loading: a copy's rows would not arrive (a lazy
+    // one shares its reader).
     LoadedImage(const LoadedImage&) = default;
     LoadedImage& operator=(const LoadedImage&) = default;
     ~LoadedImage() { arrival.reset(); }
 };
 
-// Waits for every row of a file read in the background (nothing when it was
-// not) and drops the arrival; throws what decoding threw.
+// Waits for every row of a file read in the background, or reads every row of
+// a lazy one into `stored` (nothing when it was neither), and drops the arrival
+// or the reader; throws what decoding threw.
 void finish_loading(LoadedImage& file);
 // The content digest load_stored sets: of the stored values (all rows must
 // have arrived), their type and shape.
@@ -80,6 +94,11 @@ struct ReadOptions {
     // their own after the header, so the caller can work on the first rows
     // (LoadedImage::arrival; other files are read at once). Not for "-".
     bool background = false;
+    // With keep_stored: leave the stored rows in the file until RowDecoder asks
+    // for them (LoadedImage::lazy), for a caller that reads each row about once
+    // and hashes nothing: strip TIFFs in 8-bit, 16-bit or half (other files are
+    // read at once). Not for "-".
+    bool lazy = false;
 };
 
 // The first subimage, level 0. Throws mip::Error("PATH: what went wrong") for a
@@ -154,6 +173,11 @@ struct ImageWriteOptions {
 // mip::UsageError for a format or type the file cannot take, mip::Error for I/O.
 void write_image(const std::string& path, ConstImageView linear, const ColorConfig& colors,
                  const ImageWriteOptions& options);
+// The writing half of write_image, for values already encoded as
+// ColorConfig::encode leaves them (options.data_type, width x height x channels,
+// interleaved, no row padding).
+void write_encoded_image(const std::string& path, int64_t width, int64_t height, int channels, const void* encoded,
+                         const ImageWriteOptions& options);
 
 // "png, tif, exr, jpg, hdr"
 std::string output_format_names();
