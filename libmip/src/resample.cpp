@@ -191,10 +191,24 @@ void resample(ConstImageView src, ImageView dst, const AxisWeights& wx, const Ax
         parallel_for(tmp.height, threads, [&](int64_t y0, int64_t y1) { horizontal(src, tmp, wx, y0, y1); });
         parallel_for(dst.height, threads, [&](int64_t y0, int64_t y1) { vertical_rows(tmp, dst, wy, y0, y1); });
     } else {
-        Image scratch = Image::uninitialized(src.width, dst.height, src.channels);
-        const ImageView tmp = scratch.view();
-        parallel_for(tmp.height, threads, [&](int64_t y0, int64_t y1) { vertical_rows(src, tmp, wy, y0, y1); });
-        parallel_for(dst.height, threads, [&](int64_t y0, int64_t y1) { horizontal(tmp, dst, wx, y0, y1); });
+        // A few output rows at a time through both passes, the vertical rows in
+        // a small buffer of each thread's: no src.width x dst.height scratch to
+        // fault in, and the source rows neighbouring outputs share stay in L2.
+        constexpr int64_t block = 4;
+        parallel_for(dst.height, threads, [&](int64_t y0, int64_t y1) {
+            Image rows = Image::uninitialized(src.width, std::min(block, y1 - y0), src.channels);
+            for (int64_t b0 = y0; b0 < y1; b0 += block) {
+                const int64_t b1 = std::min(y1, b0 + block);
+                ImageView tmp = rows.view();
+                tmp.height = b1 - b0;
+                vertical_block([&](int32_t j) { return src.row(j); }, [&](int64_t y) { return tmp.row(y - b0); },
+                               src.width * src.channels, wy, b0, b0, b1);
+                ImageView out = dst;
+                out.data = dst.row(b0);
+                out.height = b1 - b0;
+                horizontal(tmp, out, wx, 0, b1 - b0);
+            }
+        });
     }
 }
 
