@@ -32,14 +32,18 @@ namespace {
 constexpr int deflate_level = 4;
 
 // TIFF's horizontal predictor: each sample minus the same channel of the pixel
-// before it in the row, modulo the sample size.
+// before it in the row, modulo the sample size. Into a separate buffer, so the
+// loop vectorises (in place it would have to run backwards, one sample at a time).
 template <class T>
-void horizontal_difference(T* tile, int64_t width, int64_t rows, int channels)
+void horizontal_difference(const T* __restrict tile, T* __restrict out, int64_t width, int64_t rows, int channels)
 {
     for (int64_t y = 0; y < rows; ++y) {
-        T* row = tile + y * width * channels;
-        for (int64_t i = width * channels - 1; i >= channels; --i)
-            row[i] = T(row[i] - row[i - channels]);
+        const T* row = tile + y * width * channels;
+        T* o = out + y * width * channels;
+        for (int64_t i = 0; i < channels; ++i)
+            o[i] = row[i];
+        for (int64_t i = channels; i < width * channels; ++i)
+            o[i] = T(row[i] - row[i - channels]);
     }
 }
 
@@ -90,14 +94,23 @@ struct TiffTextureWriter::Impl {
                 job.compressed = std::move(job.pixels);
                 return;
             }
-            if (o.data_type == PixelType::UInt8)
-                horizontal_difference(job.pixels.data(), o.tile_width, o.tile_height, o.channels);
-            else if (o.data_type == PixelType::UInt16)
-                horizontal_difference(reinterpret_cast<uint16_t*>(job.pixels.data()), o.tile_width, o.tile_height,
-                                      o.channels);
+            // The predicted tile, in a buffer each compressing thread keeps.
+            thread_local ByteBuffer predicted;
+            const unsigned char* in = job.pixels.data();
+            if (o.data_type == PixelType::UInt8 || o.data_type == PixelType::UInt16) {
+                predicted.resize(job.pixels.size());
+                if (o.data_type == PixelType::UInt8)
+                    horizontal_difference(job.pixels.data(), predicted.data(), o.tile_width, o.tile_height,
+                                          o.channels);
+                else
+                    horizontal_difference(reinterpret_cast<const uint16_t*>(job.pixels.data()),
+                                          reinterpret_cast<uint16_t*>(predicted.data()), o.tile_width, o.tile_height,
+                                          o.channels);
+                in = predicted.data();
+            }
             job.compressed.resize(libdeflate_zlib_compress_bound(nullptr, job.pixels.size()));
-            const size_t n = libdeflate_zlib_compress(compressor, job.pixels.data(), job.pixels.size(),
-                                                      job.compressed.data(), job.compressed.size());
+            const size_t n = libdeflate_zlib_compress(compressor, in, job.pixels.size(), job.compressed.data(),
+                                                      job.compressed.size());
             job.failed = n == 0;
             job.compressed.resize(n);
             job.pixels = {};
