@@ -90,11 +90,13 @@ ResizeResult resize_file(const ResizeOptions& options)
     // files) and is decoded a band of rows at a time as the resampler needs it.
     if (!options.colorspace.empty())
         colors.resolve(options.colorspace);  // a usage error before any reading
-    // A strip TIFF's rows are read by the workers as they need them.
+    // A strip TIFF's rows are read by the workers as they need them; a PNG's
+    // are decoded on a thread of their own while the workers start on the first.
     ReadOptions read;
     read.threads = options.resample.threads;
     read.silence_codec_messages = options.silence_codec_messages;
     read.lazy = true;
+    read.background = true;
     const LoadedImage file = load_stored(options.input, read, false);
     const ColorSpace space = choose_colorspace(file, colors, options.colorspace);
     const auto [out_w, out_h] = target_size(file.width, file.height, options.size);
