@@ -4,7 +4,7 @@
 #
 # How close mkmip is to this machine's limit, and how it scales:
 #  - the limit of a job, in parts: the start-up of an empty program linked like
-#    mkmip (bench/limits: libmip, OpenImageIO, OpenColorIO, libtiff, libdeflate),
+#    mkmip (bench/limits: libmip, OpenColorIO, libtiff, libpng, OpenEXR, libdeflate),
 #    decoding the input alone, and compressing and writing the output's tiles
 #    alone (mkmip's own TIFF writer on the finished levels); mkmip's whole run
 #    against their sum;

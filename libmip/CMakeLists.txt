@@ -59,8 +59,9 @@ target_include_directories(mip PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(mip PRIVATE src)
-# OpenImageIO_Util (farmhash, for mipkit:hash) costs 15 ms at start-up, not 250.
-target_link_libraries(mip PRIVATE OpenImageIO::OpenImageIO_Util OpenColorIO::OpenColorIO
+# Not even OpenImageIO_Util: its static initialisers cost a process 20 ms and
+# 6,000 page faults (content digests are xxHash's XXH3).
+target_link_libraries(mip PRIVATE PkgConfig::XXHASH OpenColorIO::OpenColorIO
                       TIFF::TIFF PNG::PNG PkgConfig::DEFLATE OpenEXR::OpenEXR Threads::Threads ${CMAKE_DL_LIBS}
                       $<BUILD_INTERFACE:mip_warnings>)
 set_target_properties(mip PROPERTIES EXPORT_NAME mip POSITION_INDEPENDENT_CODE ON)

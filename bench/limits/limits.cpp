@@ -4,7 +4,7 @@
 // mip_limits: the parts a mkmip job cannot go below, timed alone.
 //   mip_limits empty             returns at once: the start-up of a program linked
 //                                like mkmip (libmip, OpenColorIO, libtiff, libpng,
-//                                OpenEXR, libdeflate; not OpenImageIO, which libmip
+//                                OpenEXR, libdeflate, libxxhash; not OpenImageIO, which libmip
 //                                loads only when it needs it), measured by the caller
 //   mip_limits decode FILE       decodes FILE as mkmip does (libmip's reader: its
 //                                own type, all threads; TIFF, PNG and OpenEXR with

@@ -4,7 +4,7 @@
 
 #include "mip/parallel.h"
 
-#include <OpenImageIO/hash.h>
+#include <xxhash.h>
 
 #include <cstdio>
 #include <vector>
@@ -17,8 +17,8 @@ constexpr size_t chunk_bytes = size_t(1) << 20;
 
 Digest fingerprint(const void* data, size_t bytes)
 {
-    const OIIO::farmhash::uint128_t f = OIIO::farmhash::Fingerprint128(static_cast<const char*>(data), bytes);
-    return {OIIO::farmhash::Uint128High64(f), OIIO::farmhash::Uint128Low64(f)};
+    const XXH128_hash_t h = XXH3_128bits(data, bytes);
+    return {h.high64, h.low64};
 }
 
 }  // namespace

@@ -2,8 +2,8 @@
 // Copyright the mipkit authors
 #pragma once
 
-// 128-bit content digests for cache keys: farmhash's Fingerprint128 (as shipped
-// in OpenImageIO), whose values are fixed across platforms and releases. Large
+// 128-bit content digests for cache keys: XXH3's 128-bit hash (libxxhash),
+// whose values are fixed across platforms and releases since xxHash 0.8. Large
 // buffers are cut into 1 MiB chunks fingerprinted in parallel, then the ordered
 // chunk digests are fingerprinted together: the same bytes give the same digest
 // for any thread count.
