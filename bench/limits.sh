@@ -23,8 +23,16 @@ in_process_median() {
   for ((i = 0; i < n; i++)); do "$@"; done | median
 }
 
-startup=$(timed_median "$runs" "$limits" empty)
-printf 'start-up of an empty program linked like mkmip: %.3f s\n\n' "$startup"
+# Milliseconds are below GNU time's resolution: the median of 31 runs, each
+# timed around fork and exec by Python.
+startup=$(/usr/bin/python3 -c '
+import statistics, subprocess, sys, time
+def once():
+    t = time.perf_counter()
+    subprocess.run([sys.argv[1], "empty"], check=True)
+    return time.perf_counter() - t
+print("%.4f" % statistics.median(once() for _ in range(31)))' "$limits")
+printf 'start-up of an empty program linked like mkmip: %.4f s\n\n' "$startup"
 printf '%-22s %8s %8s %8s %8s %8s %8s\n' job mkmip startup decode compress limit ratio
 json='{"runs": '$runs', "startup_s": '$startup', "jobs": ['
 first=1
