@@ -145,20 +145,23 @@ std::optional<Layout> plain_layout(TIFF* tif)
     return l;
 }
 
-// Contiguous runs of strips per thread, each with its own handle.
+// Strips taken in turn by the threads, each with its own handle: strips need
+// not cost the same to decode, so fixed halves need not balance.
 bool read_strips(const std::string& path, const Layout& l, unsigned char* dst, int threads)
 {
     const size_t row_bytes = size_t(l.width) * size_t(l.channels) * info(l.type).bytes;
     const int64_t strips = (l.height + l.rows_per_strip - 1) / l.rows_per_strip;
     std::atomic<bool> ok{true};
-    parallel_for(strips, threads, [&](int64_t s0, int64_t s1) {
+    std::atomic<int64_t> next{0};
+    const int64_t workers = std::min<int64_t>(resolve_threads(threads), strips);
+    parallel_for(workers, int(workers), [&](int64_t, int64_t) {
         TIFF* tif = open_quietly(path);
         if (!tif) {
             ok = false;
             return;
         }
         const Closer close{tif};
-        for (int64_t s = s0; s < s1 && ok; ++s) {
+        for (int64_t s; ok && (s = next.fetch_add(1)) < strips;) {
             const int64_t y = s * l.rows_per_strip;
             const int64_t rows = std::min<int64_t>(l.rows_per_strip, l.height - y);
             const tmsize_t want = tmsize_t(size_t(rows) * row_bytes);
