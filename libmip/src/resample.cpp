@@ -61,38 +61,15 @@ int64_t output_band_rows(int64_t src_width, int channels)
     return std::max<int64_t>(1, (int64_t(8) << 20) / std::max<int64_t>(1, src_width * channels * 4 * 2));
 }
 
-// Three or four channels as one 4-lane vector per tap (GCC/Clang vector
-// extension: SSE on x86-64). Each lane is the scalar loop's own sequence of
-// multiplies and adds, so the result is bit-identical to horizontal_rows<C>. A
-// 3-channel pixel is read as 4 floats, the fourth (the next pixel's first, or
-// 0 for the row's last pixel, which may end the buffer) never stored.
+// Three or four channels through detail::horizontal_row3/4 (row_kernels.h):
+// bit-identical to horizontal_rows<C>.
 template <int C>
 void horizontal_rows_v4(ConstImageView src, ImageView dst, const AxisWeights& wx, int64_t y0, int64_t y1)
 {
     static_assert(C == 3 || C == 4);
-    using v4 = float __attribute__((vector_size(16)));
-    const int32_t* index = wx.indices();
-    const float* weight = wx.weights();
-    const int32_t last = int32_t(src.width - 1);
-    for (int64_t y = y0; y < y1; ++y) {
-        const float* in = src.row(y);
-        float* out = dst.row(y);
-        for (int64_t x = 0; x < dst.width; ++x, out += C) {
-            const int64_t b = wx.begin(x), e = wx.end(x);
-            v4 acc = {0.0f, 0.0f, 0.0f, 0.0f};
-            for (int64_t k = b; k < e; ++k) {
-                const float* p = in + int64_t(index[k]) * C;
-                v4 v;
-                if (C == 4 || index[k] < last)
-                    std::memcpy(&v, p, sizeof v);
-                else
-                    v = v4{p[0], p[1], p[2], 0.0f};
-                const float w = weight[k];
-                acc += v4{w, w, w, w} * v;
-            }
-            std::memcpy(out, &acc, C * sizeof(float));
-        }
-    }
+    for (int64_t y = y0; y < y1; ++y)
+        (C == 3 ? detail::horizontal_row3 : detail::horizontal_row4)(src.row(y), src.width, dst.row(y), dst.width,
+                                                                      wx.offsets(), wx.indices(), wx.weights());
 }
 
 using HorizontalFn = void (*)(ConstImageView, ImageView, const AxisWeights&, int64_t, int64_t);

@@ -2,6 +2,8 @@
 // Copyright the mipkit authors
 #include "internal/row_kernels.h"
 
+#include <cstring>
+
 namespace mip::detail {
 
 // Clones only where the platform can choose among them at load time.
@@ -21,6 +23,72 @@ MIP_ROW_CLONES void add_scaled_row(float* __restrict out, const float* __restric
 {
     for (int64_t i = 0; i < n; ++i)
         out[i] += w * in[i];
+}
+
+namespace {
+
+using v4 = float __attribute__((vector_size(16)));
+using v8 = float __attribute__((vector_size(32)));
+
+template <int C>
+inline __attribute__((always_inline)) v4 load_pixel(const float* in, int32_t i, int32_t last)
+{
+    const float* p = in + int64_t(i) * C;
+    v4 v;
+    if (C == 4 || i < last)
+        std::memcpy(&v, p, sizeof v);
+    else
+        v = v4{p[0], p[1], p[2], 0.0f};
+    return v;
+}
+
+template <int C>
+inline __attribute__((always_inline)) void horizontal_row(const float* in, int64_t in_width, float* out,
+                                                          int64_t out_width, const int64_t* offsets,
+                                                          const int32_t* index, const float* weight)
+{
+    const int32_t last = int32_t(in_width - 1);
+    int64_t x = 0;
+    for (; x + 1 < out_width; x += 2) {
+        const int64_t b0 = offsets[x], b1 = offsets[x + 1], e1 = offsets[x + 2];
+        const int64_t n = b1 - b0;
+        if (e1 - b1 != n)
+            break;  // the rest one pixel at a time
+        v8 acc = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+        for (int64_t k = 0; k < n; ++k) {
+            const v4 p0 = load_pixel<C>(in, index[b0 + k], last), p1 = load_pixel<C>(in, index[b1 + k], last);
+            const float w0 = weight[b0 + k], w1 = weight[b1 + k];
+            const v8 v = __builtin_shufflevector(p0, p1, 0, 1, 2, 3, 4, 5, 6, 7);
+            const v4 w0v = {w0, w0, w0, w0}, w1v = {w1, w1, w1, w1};
+            acc += __builtin_shufflevector(w0v, w1v, 0, 1, 2, 3, 4, 5, 6, 7) * v;
+        }
+        float lanes[8];
+        std::memcpy(lanes, &acc, sizeof lanes);
+        std::memcpy(out + x * C, lanes, C * sizeof(float));
+        std::memcpy(out + (x + 1) * C, lanes + 4, C * sizeof(float));
+    }
+    for (; x < out_width; ++x) {
+        v4 acc = {0.0f, 0.0f, 0.0f, 0.0f};
+        for (int64_t k = offsets[x]; k < offsets[x + 1]; ++k) {
+            const float w = weight[k];
+            acc += v4{w, w, w, w} * load_pixel<C>(in, index[k], last);
+        }
+        std::memcpy(out + x * C, &acc, C * sizeof(float));
+    }
+}
+
+}  // namespace
+
+MIP_ROW_CLONES void horizontal_row3(const float* in, int64_t in_width, float* out, int64_t out_width,
+                                    const int64_t* offsets, const int32_t* index, const float* weight)
+{
+    horizontal_row<3>(in, in_width, out, out_width, offsets, index, weight);
+}
+
+MIP_ROW_CLONES void horizontal_row4(const float* in, int64_t in_width, float* out, int64_t out_width,
+                                    const int64_t* offsets, const int32_t* index, const float* weight)
+{
+    horizontal_row<4>(in, in_width, out, out_width, offsets, index, weight);
 }
 
 }  // namespace mip::detail

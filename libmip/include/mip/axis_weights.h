@@ -62,6 +62,7 @@ public:
     int64_t begin(int64_t i) const { return m_offsets[size_t(i)]; }
     int64_t end(int64_t i) const { return m_offsets[size_t(i) + 1]; }
     const int32_t* indices() const { return m_indices.data(); }
+    const int64_t* offsets() const { return m_offsets.data(); }  // begin(i) == offsets()[i]
     const float* weights() const { return m_weights.data(); }
 
 private:

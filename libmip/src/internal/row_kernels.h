@@ -2,11 +2,11 @@
 // Copyright the mipkit authors
 #pragma once
 
-// The element-wise loops of the resampler's vertical pass, compiled for AVX2 as
-// well as the baseline and picked once by the CPU (GCC target_clones). Each
-// output value is one IEEE multiply and at most one add, in the same order on
-// every path (no fused multiply-add: the build keeps -ffp-contract=off), so the
-// result is bit-identical whichever path runs.
+// The resampler's inner loops, compiled for AVX2 as well as the baseline and
+// picked once by the CPU (GCC target_clones). Each output value is the same
+// sequence of IEEE multiplies and adds on every path (no fused multiply-add:
+// the build keeps -ffp-contract=off), so the result is bit-identical whichever
+// path runs.
 
 #include <cstdint>
 
@@ -17,5 +17,16 @@ void scaled_row(float* out, const float* in, float w, int64_t n);
 
 // out[i] += w * in[i]
 void add_scaled_row(float* out, const float* in, float w, int64_t n);
+
+// One row of the horizontal pass for 3 or 4 interleaved channels: output pixel
+// x is the sum over its taps k in [offsets[x], offsets[x + 1]) of weight[k]
+// times input pixel index[k], each channel summed from 0 in tap order, as the
+// scalar loop does. Two output pixels with as many taps go through one 8-lane
+// vector. A 3-channel pixel is read as 4 floats, the fourth never stored (0 for
+// the row's last pixel, which may end the buffer).
+void horizontal_row3(const float* in, int64_t in_width, float* out, int64_t out_width, const int64_t* offsets,
+                     const int32_t* index, const float* weight);
+void horizontal_row4(const float* in, int64_t in_width, float* out, int64_t out_width, const int64_t* offsets,
+                     const int32_t* index, const float* weight);
 
 }  // namespace mip::detail
