@@ -10,6 +10,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <vector>
 
 using namespace mip;
 
@@ -184,4 +187,56 @@ TEST(Color, ColorRangeCountAndClamp)
     EXPECT_EQ(img.at(1, 0, 3), 0.0f);
     EXPECT_EQ(img.at(0, 0, 4), -9.0f);
     EXPECT_EQ(count_outside_color_range(img.view(), 3, 2), 0u);
+}
+
+TEST(Color, RowEncoderGivesTheScalarEncodersCodes)
+{
+    // ColorConfig::encode's 8-bit sRGB rows (eight at a time with AVX2) against
+    // linear_to_srgb_u8 value by value: every threshold and its neighbours, the
+    // specials, a dense sweep; 1 to 4 channels, alpha quantized, not encoded.
+    std::vector<float> values = {0.0f, -0.0f, -1.0f, 1.0f, 2.0f, std::nextafter(1.0f, 0.0f),
+                                 std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                                 std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::denorm_min(),
+                                 1e-30f, 65504.0f};
+    for (int k = 0; k < 255; ++k) {
+        const float t = float(ref::srgb_decode((k + 0.5) / 255.0));
+        for (float x : {std::nextafter(t, 0.0f), t, std::nextafter(t, 2.0f)})
+            values.push_back(x);
+    }
+    for (float x = 1e-7f; x < 1.5f; x *= 1.0003f)
+        values.push_back(x);
+    const ColorConfig colors;
+    const ColorSpace srgb = colors.resolve("srgb");
+    for (int channels = 1; channels <= 4; ++channels) {
+        const int alpha = channels == 2 || channels == 4 ? channels - 1 : -1;
+        const int64_t width = int64_t(values.size()) / channels;
+        Image img(width, 1, channels);
+        std::copy_n(values.begin(), img.size(), img.data());
+        std::vector<uint8_t> out(img.size());
+        colors.encode(img.view(), alpha, srgb, PixelType::UInt8, out.data(), 1);
+        for (size_t i = 0; i < img.size(); ++i) {
+            const bool is_alpha = alpha >= 0 && int(i % size_t(channels)) == alpha;
+            const uint8_t want = is_alpha ? quantize_u8(img.data()[i]) : linear_to_srgb_u8(img.data()[i]);
+            ASSERT_EQ(int(out[i]), int(want)) << channels << " channels, value " << img.data()[i];
+        }
+    }
+}
+
+TEST(Color, NoEncoderBucketHoldsTwoThresholds)
+{
+    // The 8-bit encoder's buckets (a float's top 16 bits) are narrower than the
+    // gaps between the decision thresholds, so one step from a bucket's code
+    // is all it takes.
+    std::vector<double> thresholds;
+    for (int k = 0; k < 255; ++k)
+        thresholds.push_back(ref::srgb_decode((k + 0.5) / 255.0));
+    for (uint32_t b = 0; b < (0x3f800000u >> 16); ++b) {
+        float lo, hi;
+        const uint32_t lo_bits = b << 16, hi_bits = (b + 1) << 16;
+        std::memcpy(&lo, &lo_bits, sizeof lo);
+        std::memcpy(&hi, &hi_bits, sizeof hi);
+        const auto first = std::lower_bound(thresholds.begin(), thresholds.end(), double(lo));
+        const auto end = std::lower_bound(thresholds.begin(), thresholds.end(), double(hi));
+        ASSERT_LE(end - first, 1) << "bucket " << b;
+    }
 }

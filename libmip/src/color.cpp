@@ -3,6 +3,7 @@
 #include "mip/color.h"
 
 #include "internal/builtin_config.h"
+#include "internal/row_kernels.h"
 #include "mip/error.h"
 #include "mip/parallel.h"
 
@@ -132,6 +133,21 @@ public:
             std::memcpy(&lowest, &bits, sizeof lowest);
             m_start[b] = uint8_t(linear_to_srgb_code<255>(lowest));
         }
+        // The same tables for detail::encode_srgb8_row: a float x is >= the
+        // double t exactly when x >= the smallest float not below t.
+        m_start32.assign(m_start.begin(), m_start.end());
+        for (size_t k = 0; k < 256; ++k) {
+            float f = float(m_thresholds[k]);
+            if (double(f) < m_thresholds[k])
+                f = std::nextafter(f, INFINITY);
+            m_above[k] = f;
+        }
+    }
+
+    // n values, as operator() encodes each (row_kernels.h).
+    void encode_row(const float* in, uint8_t* out, int64_t n) const
+    {
+        detail::encode_srgb8_row(in, out, n, m_start32.data(), uint32_t(m_start32.size() - 1), m_above.data());
     }
 
     uint8_t operator()(float x) const
@@ -157,6 +173,8 @@ private:
     static constexpr int shift = 16;                   // keep 8 exponent + 7 mantissa bits
     std::array<double, 256> m_thresholds{};
     std::vector<uint8_t> m_start;
+    std::vector<uint32_t> m_start32;
+    std::array<float, 256> m_above{};
 };
 
 const Srgb8Encoder& srgb8_encoder()
@@ -472,8 +490,28 @@ void ColorConfig::encode(ConstImageView linear, int alpha_channel, const ColorSp
     // through encoded float.
     if (space.kind == TransferKind::SRGB && out_type == PixelType::UInt8) {
         const Srgb8Encoder& encoder = srgb8_encoder();
-        encode_rows(linear, alpha_channel, static_cast<uint8_t*>(out), threads,
-                    [&encoder](float v) { return encoder(v); }, quantize_u8);
+        if (linear.pixel_stride != linear.channels) {
+            encode_rows(linear, alpha_channel, static_cast<uint8_t*>(out), threads,
+                        [&encoder](float v) { return encoder(v); }, quantize_u8);
+            return;
+        }
+        // Whole rows as colour, then the channels that are not colour again.
+        const int channels = linear.channels;
+        const std::vector<int> colour = color_channels(channels, alpha_channel);
+        std::vector<int> plain;
+        for (int c = 0; c < channels; ++c)
+            if (std::find(colour.begin(), colour.end(), c) == colour.end())
+                plain.push_back(c);
+        parallel_for(linear.height, threads, [&](int64_t y0, int64_t y1) {
+            for (int64_t y = y0; y < y1; ++y) {
+                const float* p = linear.row(y);
+                uint8_t* o = static_cast<uint8_t*>(out) + y * linear.width * channels;
+                encoder.encode_row(p, o, linear.width * channels);
+                for (int c : plain)
+                    for (int64_t x = 0; x < linear.width; ++x)
+                        o[x * channels + c] = quantize_u8(p[x * channels + c]);
+            }
+        });
         return;
     }
     if (space.kind == TransferKind::SRGB && out_type == PixelType::UInt16) {

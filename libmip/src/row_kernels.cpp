@@ -2,7 +2,13 @@
 // Copyright the mipkit authors
 #include "internal/row_kernels.h"
 
+#include <algorithm>
 #include <cstring>
+
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#define MIP_HAVE_AVX2_PATH 1
+#endif
 
 namespace mip::detail {
 
@@ -89,6 +95,60 @@ MIP_ROW_CLONES void horizontal_row4(const float* in, int64_t in_width, float* ou
                                     const int64_t* offsets, const int32_t* index, const float* weight)
 {
     horizontal_row<4>(in, in_width, out, out_width, offsets, index, weight);
+}
+
+namespace {
+
+inline uint8_t srgb8_code(float x, const uint32_t* start, uint32_t last_bucket, const float* above)
+{
+    if (!(x > 0.0f))
+        return 0;
+    if (x >= 1.0f)
+        return 255;
+    uint32_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    const uint32_t code = start[std::min(bits >> 16, last_bucket)];
+    return uint8_t(code + (x >= above[code] ? 1u : 0u));
+}
+
+#ifdef MIP_HAVE_AVX2_PATH
+__attribute__((target("avx2"))) int64_t encode_srgb8_avx2(const float* in, uint8_t* out, int64_t n,
+                                                           const uint32_t* start, uint32_t last_bucket,
+                                                           const float* above)
+{
+    const __m256i last = _mm256_set1_epi32(int(last_bucket));
+    const __m256i code255 = _mm256_set1_epi32(255);
+    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+    int64_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        const __m256 x = _mm256_loadu_ps(in + i);
+        const __m256i bucket = _mm256_min_epu32(_mm256_srli_epi32(_mm256_castps_si256(x), 16), last);
+        __m256i code = _mm256_i32gather_epi32(reinterpret_cast<const int*>(start), bucket, 4);
+        const __m256 threshold = _mm256_i32gather_ps(above, code, 4);
+        // A true comparison is all ones: subtracting it adds one.
+        code = _mm256_sub_epi32(code, _mm256_castps_si256(_mm256_cmp_ps(x, threshold, _CMP_GE_OQ)));
+        code = _mm256_and_si256(code, _mm256_castps_si256(_mm256_cmp_ps(x, zero, _CMP_GT_OQ)));
+        code = _mm256_blendv_epi8(code, code255, _mm256_castps_si256(_mm256_cmp_ps(x, one, _CMP_GE_OQ)));
+        const __m128i words = _mm_packus_epi32(_mm256_castsi256_si128(code), _mm256_extracti128_si256(code, 1));
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(out + i), _mm_packus_epi16(words, words));
+    }
+    return i;
+}
+#endif
+
+}  // namespace
+
+void encode_srgb8_row(const float* in, uint8_t* out, int64_t n, const uint32_t* start, uint32_t last_bucket,
+                      const float* above)
+{
+    int64_t i = 0;
+#ifdef MIP_HAVE_AVX2_PATH
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (avx2)
+        i = encode_srgb8_avx2(in, out, n, start, last_bucket, above);
+#endif
+    for (; i < n; ++i)
+        out[i] = srgb8_code(in[i], start, last_bucket, above);
 }
 
 }  // namespace mip::detail
