@@ -240,3 +240,26 @@ TEST(Color, NoEncoderBucketHoldsTwoThresholds)
         ASSERT_LE(end - first, 1) << "bucket " << b;
     }
 }
+
+TEST(Color, EightBitRowsDecodeEveryChannelThroughItsTable)
+{
+    // decode_codes on rows (eight codes at a time with AVX2, the rest one by
+    // one): colour channels through the exact sRGB values, alpha as code / 255,
+    // for 1-4 channels and widths that are not multiples of eight.
+    const ColorConfig colors;
+    const ColorSpace srgb = colors.resolve("srgb");
+    for (int channels = 1; channels <= 4; ++channels)
+        for (int64_t width : {1, 7, 8, 13, 301}) {
+            const int alpha = channels == 2 || channels == 4 ? channels - 1 : -1;
+            std::vector<uint8_t> codes(size_t(width * 3 * channels));
+            for (size_t i = 0; i < codes.size(); ++i)
+                codes[i] = uint8_t(i * 37 + i / 7);
+            Image out(width, 3, channels);
+            colors.decode_codes(codes.data(), 8, out.view(), alpha, srgb, 1);
+            for (size_t i = 0; i < codes.size(); ++i) {
+                const bool is_alpha = alpha >= 0 && int(i % size_t(channels)) == alpha;
+                const float want = is_alpha ? float(codes[i]) / 255.0f : float(ref::srgb_decode(codes[i] / 255.0));
+                ASSERT_EQ(out.data()[i], want) << channels << " channels, width " << width << ", value " << i;
+            }
+        }
+}

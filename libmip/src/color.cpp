@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 namespace OCIO = OCIO_NAMESPACE;
@@ -391,6 +392,18 @@ void decode_rows(const T* codes, ImageView out, const float* const* lut, int thr
         for (int64_t y = y0; y < y1; ++y) {
             const T* in = codes + size_t(y * out.width * channels);
             float* p = out.row(y);
+            if constexpr (std::is_same_v<T, uint8_t>) {
+                if (out.pixel_stride == channels) {
+                    // The whole row through the first channel's table, then the
+                    // channels with another table (alpha, say) again.
+                    detail::lookup_u8_row(in, p, out.width * channels, lut[0]);
+                    for (int c = 1; c < channels; ++c)
+                        if (lut[c] != lut[0])
+                            for (int64_t x = 0; x < out.width; ++x)
+                                p[x * channels + c] = lut[c][in[x * channels + c]];
+                    continue;
+                }
+            }
             switch (channels) {
             case 3: decode_row<T, 3>(in, p, out.width, out.pixel_stride, lut, channels); break;
             case 4: decode_row<T, 4>(in, p, out.width, out.pixel_stride, lut, channels); break;

@@ -136,7 +136,31 @@ __attribute__((target("avx2"))) int64_t encode_srgb8_avx2(const float* in, uint8
 }
 #endif
 
+#ifdef MIP_HAVE_AVX2_PATH
+__attribute__((target("avx2"))) int64_t lookup_u8_avx2(const uint8_t* in, float* out, int64_t n, const float* table)
+{
+    int64_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        const __m256i codes = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(in + i)));
+        _mm256_storeu_ps(out + i, _mm256_i32gather_ps(table, codes, 4));
+    }
+    return i;
+}
+#endif
+
 }  // namespace
+
+void lookup_u8_row(const uint8_t* in, float* out, int64_t n, const float* table)
+{
+    int64_t i = 0;
+#ifdef MIP_HAVE_AVX2_PATH
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (avx2)
+        i = lookup_u8_avx2(in, out, n, table);
+#endif
+    for (; i < n; ++i)
+        out[i] = table[in[i]];
+}
 
 void encode_srgb8_row(const float* in, uint8_t* out, int64_t n, const uint32_t* start, uint32_t last_bucket,
                       const float* above)

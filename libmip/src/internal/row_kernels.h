@@ -39,4 +39,8 @@ void horizontal_row4(const float* in, int64_t in_width, float* out, int64_t out_
 void encode_srgb8_row(const float* in, uint8_t* out, int64_t n, const uint32_t* start, uint32_t last_bucket,
                       const float* above);
 
+// out[i] = table[in[i]] for n 8-bit codes (eight at a time with AVX2 gathers
+// where the CPU has them).
+void lookup_u8_row(const uint8_t* in, float* out, int64_t n, const float* table);
+
 }  // namespace mip::detail
