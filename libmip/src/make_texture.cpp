@@ -175,14 +175,20 @@ void stream_codes_tiff(const MakeTextureOptions& options, const ColorConfig& col
     const size_t row_bytes = size_t(w) * size_t(channels) * info(file.stored_type).bytes;
     RowSums sums(w, h, channels);
     int64_t written = 0;  // level-0 rows handed to the writer
+    // Whole tile bands, so the last one may reach past `row`: a PNG still
+    // arriving is waited for up to its end.
     const auto write_through = [&](int64_t row) {
-        for (; written < std::min(row, h); written += std::min(th, h - written))
+        for (; written < std::min(row, h); written += std::min(th, h - written)) {
+            if (file.arrival)
+                file.arrival->wait(std::min(h, written + th));
             texture.write_encoded_band(file.stored.data() + size_t(written) * row_bytes, written,
                                        std::min(th, h - written));
+        }
     };
+    // Called by the filter's workers, a few rows each.
     const RowSource rows = [&](int64_t y0, ImageView out) {
-        decoder.decode(y0, out, options.threads);
-        sums.add(y0, out, options.threads);
+        decoder.decode(y0, out, 1);
+        sums.add(y0, out, 1);
     };
     // Rows level 1 has finished with (every filter's 2:1 footprint reads every
     // row, so they are summed): their level-0 tiles handed to the writer when
@@ -289,7 +295,9 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
     result.seconds_read = seconds_since(start);
     report(options, 0.25, "read");
 
+    // write_level calls it a band at a time; next_level's workers, a few rows each.
     const RowSource rows = [&](int64_t y0, ImageView out) { decoder.decode(y0, out, options.threads); };
+    const RowSource filter_rows = [&](int64_t y0, ImageView out) { decoder.decode(y0, out, 1); };
     const TextureWriteOptions write = write_options(options, space, type, file.stored_type, file.alpha_channel,
                                                     premultiplied, file.channel_names, result, file.content.hex());
     TextureFile texture(options.output, colors, write, channels, sums.mean(), options.mipmap);
@@ -320,7 +328,7 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
             if (!file.stored.empty())
                 detail::release_pages(file.stored.data() + size_t(begin) * row_bytes, size_t(end - begin) * row_bytes);
         };
-        Image level1 = next_level(w, h, channels, rows, pyramid, release);
+        Image level1 = next_level(w, h, channels, filter_rows, pyramid, release);
         file = LoadedImage();  // level 0 is written and filtered: release it
         std::vector<Image> levels = build_pyramid(std::move(level1), pyramid);
         result.seconds_filter = seconds_since(filter_start);

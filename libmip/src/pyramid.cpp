@@ -49,7 +49,7 @@ Image next_level(int64_t width, int64_t height, int channels, const RowSource& r
     const AxisWeights wx = axis_plan(width, options.filter, options.wrap_s);
     const AxisWeights wy = axis_plan(height, options.filter, options.wrap_t);
     Image out = Image::uninitialized(wx.out_size(), wy.out_size(), channels);
-    resample_rows(width, height, channels, rows, out.view(), wx, wy, options.threads, done);
+    resample_concurrent(width, height, channels, rows, out.view(), wx, wy, options.threads, done);
     return out;
 }
 

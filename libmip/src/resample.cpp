@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstring>
+#include <mutex>
 #include <vector>
 
 namespace mip {
@@ -191,6 +192,41 @@ void resample(ConstImageView src, ImageView dst, const AxisWeights& wx, const Ax
 
 namespace {
 
+// For RowsDone: the last output row that reads each source row.
+class SourceRelease {
+public:
+    // src_height 0: nothing is ever released (no RowsDone).
+    SourceRelease(const AxisWeights& wy, int64_t src_height) : m_last_use(size_t(src_height), -1)
+    {
+        if (src_height == 0)
+            return;
+        for (int64_t y = 0; y < wy.out_size(); ++y)
+            for (int64_t k = wy.begin(y); k < wy.end(y); ++k)
+                m_last_use[size_t(wy.indices()[k])] = y;
+    }
+
+    // Calls done() on the runs of source rows whose last use is in [y0, y1);
+    // rows no output reads go with the first call (y0 == 0).
+    void release(int64_t y0, int64_t y1, const RowsDone& done) const
+    {
+        const int64_t n = int64_t(m_last_use.size());
+        int64_t run = -1;
+        for (int64_t r = 0; r <= n; ++r) {
+            const int64_t last = r < n ? m_last_use[size_t(r)] : 0;
+            const bool now = r < n && (last < 0 ? y0 == 0 : last >= y0 && last < y1);
+            if (now && run < 0)
+                run = r;
+            if (!now && run >= 0) {
+                done(run, r);
+                run = -1;
+            }
+        }
+    }
+
+private:
+    std::vector<int64_t> m_last_use;  // -1: no output row reads it
+};
+
 // The band loop both resample_rows share: target(y0, n) is where output rows
 // [y0, y0 + n) go, finished(y0, view) is told when they are there.
 template <class Target, class Finished>
@@ -220,28 +256,8 @@ void stream_bands(int64_t src_width, int64_t src_height, int channels, const Row
     for (int64_t y0 = 0; y0 < out_height; y0 += band)
         most = std::max(most, rows_needed(y0, std::min(out_height, y0 + band)).size());
     Image rows_buffer = Image::uninitialized(src_width, int64_t(most), channels);
-    // The last output row that reads each source row (-1: none does).
-    std::vector<int64_t> last_use;
-    if (done) {
-        last_use.assign(size_t(src_height), -1);
-        for (int64_t y = 0; y < out_height; ++y)
-            for (int64_t k = wy.begin(y); k < wy.end(y); ++k)
-                last_use[size_t(wy.indices()[k])] = y;
-    }
-    // Calls done() on the runs of source rows whose last use is in [y0, y1).
-    const auto release = [&](int64_t y0, int64_t y1) {
-        int64_t run = -1;
-        for (int64_t r = 0; r <= src_height; ++r) {
-            const bool now = r < src_height && (last_use[size_t(r)] < 0 ? y0 == 0 : last_use[size_t(r)] >= y0 &&
-                                                                                      last_use[size_t(r)] < y1);
-            if (now && run < 0)
-                run = r;
-            if (!now && run >= 0) {
-                done(run, r);
-                run = -1;
-            }
-        }
-    };
+    const SourceRelease release_plan(wy, done ? src_height : 0);
+    const auto release = [&](int64_t y0, int64_t y1) { release_plan.release(y0, y1, done); };
     Image tmp_buffer = Image::uninitialized(src_width, std::min(band, out_height), channels);
     for (int64_t y0 = 0; y0 < out_height; y0 += band) {
         const int64_t y1 = std::min(out_height, y0 + band);
@@ -385,8 +401,15 @@ private:
 
 }  // namespace
 
-void resample_concurrent(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
-                         const RowSink& sink, const AxisWeights& wx, const AxisWeights& wy, int threads)
+namespace {
+
+// The worker loop both resample_concurrent share: target(band, y0, n) is where
+// output rows [y0, y0 + n) go (band: the worker's own buffer of sink_rows rows),
+// finished(y0, view) is told when they are there.
+template <class Target, class Finished>
+void concurrent_parts(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
+                      const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done,
+                      const Target& target, const Finished& finished)
 {
     MIP_ASSERT(src_width == wx.in_size() && src_height == wy.in_size());
     const int64_t out_w = wx.out_size(), out_h = wy.out_size();
@@ -407,6 +430,21 @@ void resample_concurrent(int64_t src_width, int64_t src_height, int channels, co
     const HorizontalFn horizontal = pick_horizontal(channels);
     const int64_t n = src_width * channels;
     std::atomic<int64_t> next{0};
+    // Parts finish in any order; done() hears of the source rows below the
+    // finished prefix, in order, one worker at a time.
+    const SourceRelease release(wy, done ? src_height : 0);
+    std::mutex progress;
+    std::vector<char> part_done(size_t(parts), 0);
+    int64_t prefix = 0;  // parts [0, prefix) finished and released
+    const auto finish_part = [&](int64_t part) {
+        std::lock_guard lock(progress);
+        part_done[size_t(part)] = 1;
+        const int64_t before = prefix;
+        while (prefix < parts && part_done[size_t(prefix)])
+            ++prefix;
+        if (done && prefix > before)
+            release.release(before * part_rows, std::min(out_h, prefix * part_rows), done);
+    };
     parallel_for(workers, workers, [&](int64_t, int64_t) {
         RowCache cache(src_width, src_height, channels, wy.is_identity() ? 1 : slots);
         Image vertical = Image::uninitialized(src_width, sink_rows, channels);
@@ -416,8 +454,7 @@ void resample_concurrent(int64_t src_width, int64_t src_height, int channels, co
             const int64_t p1 = std::min(out_h, (part + 1) * part_rows);
             for (int64_t y0 = part * part_rows; y0 < p1; y0 += sink_rows) {
                 const int64_t rows = std::min(sink_rows, p1 - y0);
-                ImageView out = band.view();
-                out.height = rows;
+                const ImageView out = target(band, y0, rows);
                 ImageView tmp = vertical.view();
                 tmp.height = rows;
                 if (wx.is_identity())
@@ -437,10 +474,42 @@ void resample_concurrent(int64_t src_width, int64_t src_height, int channels, co
                 }
                 if (!wx.is_identity())
                     horizontal(tmp, out, wx, 0, rows);
-                sink(y0, out);
+                finished(y0, out);
             }
+            finish_part(part);
         }
     });
+}
+
+}  // namespace
+
+void resample_concurrent(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
+                         const RowSink& sink, const AxisWeights& wx, const AxisWeights& wy, int threads)
+{
+    concurrent_parts(
+        src_width, src_height, channels, source, wx, wy, threads, {},
+        [](Image& band, int64_t, int64_t n) {
+            ImageView out = band.view();
+            out.height = n;
+            return out;
+        },
+        sink);
+}
+
+void resample_concurrent(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
+                         ImageView dst, const AxisWeights& wx, const AxisWeights& wy, int threads,
+                         const RowsDone& done)
+{
+    MIP_ASSERT(dst.width == wx.out_size() && dst.height == wy.out_size() && dst.channels == channels);
+    concurrent_parts(
+        src_width, src_height, channels, source, wx, wy, threads, done,
+        [&](Image&, int64_t y0, int64_t n) {
+            ImageView out = dst;
+            out.data = dst.row(y0);
+            out.height = n;
+            return out;
+        },
+        [](int64_t, ImageView) {});
 }
 
 AxisWeights axis_plan(int64_t in_size, int64_t out_size, WrapMode wrap, const ResampleOptions& options)

@@ -223,33 +223,33 @@ void ChannelSums::add(ConstImageView rows, int threads)
 
 RowSums::RowSums(int64_t width, int64_t height, int channels)
     : m_width(width), m_height(height), m_channels(channels),
-      m_per_row(size_t(height) * size_t(channels)), m_seen(size_t(height), false)
+      m_per_row(size_t(height) * size_t(channels)), m_seen(std::make_unique<std::atomic<bool>[]>(size_t(height)))
 {
 }
 
 void RowSums::add(int64_t y0, ConstImageView rows, int threads)
 {
     MIP_ASSERT(rows.width == m_width && rows.channels == m_channels && y0 >= 0 && y0 + rows.height <= m_height);
-    // Runs of rows not seen yet, each summed straight into its place.
+    // Runs of rows this call claims, each summed straight into its place.
     for (int64_t a = 0; a < rows.height;) {
-        if (m_seen[size_t(y0 + a)]) {
+        if (m_seen[size_t(y0 + a)].exchange(true)) {
             ++a;
             continue;
         }
-        int64_t b = a;
-        while (b < rows.height && !m_seen[size_t(y0 + b)])
-            m_seen[size_t(y0 + b++)] = true;
+        int64_t b = a + 1;
+        while (b < rows.height && !m_seen[size_t(y0 + b)].exchange(true))
+            ++b;
         ConstImageView run = rows;
         run.data = rows.row(a);
         run.height = b - a;
         sum_each_row(run, m_per_row.data() + size_t(y0 + a) * size_t(m_channels), threads);
-        a = b;
+        a = b + 1;  // row b, if any, was claimed earlier
     }
 }
 
 int64_t RowSums::first_missing(int64_t begin, int64_t end) const
 {
-    while (begin < end && m_seen[size_t(begin)])
+    while (begin < end && m_seen[size_t(begin)].load())
         ++begin;
     return begin;
 }

@@ -39,8 +39,9 @@ std::vector<Image> build_pyramid(Image level0, const PyramidOptions& options);
 
 // One step: the next level of `level`.
 Image next_level(ConstImageView level, const PyramidOptions& options);
-// The same step from a level read a band of rows at a time (resample.h
-// RowSource): bit-identical to next_level on the whole level.
+// The same step from a level read a few rows at a time (resample.h RowSource,
+// called from several threads at once, and RowsDone, as resample_concurrent
+// calls them): bit-identical to next_level on the whole level.
 Image next_level(int64_t width, int64_t height, int channels, const RowSource& rows, const PyramidOptions& options,
                  const RowsDone& done = {});
 

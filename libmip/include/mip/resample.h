@@ -79,6 +79,12 @@ void resample_rows(int64_t src_width, int64_t src_height, int channels, const Ro
 // depend on the thread count or on which worker took which part.
 void resample_concurrent(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
                          const RowSink& sink, const AxisWeights& wx, const AxisWeights& wy, int threads);
+// The same into dst, with done (resample_rows' RowsDone) told of the source
+// rows every output row reading them has finished with: in order, each row
+// once, from one worker at a time (so done need not be thread-safe).
+void resample_concurrent(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
+                         ImageView dst, const AxisWeights& wx, const AxisWeights& wy, int threads,
+                         const RowsDone& done = {});
 
 // Convenience: builds the plans and returns a new image.
 Image resample(ConstImageView src, int64_t out_width, int64_t out_height,

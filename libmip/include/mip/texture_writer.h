@@ -18,6 +18,7 @@
 #include "mip/wrap.h"
 
 #include <array>
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
@@ -99,13 +100,14 @@ struct ChannelSums {
 std::vector<double> mean_linear(ConstImageView image);
 
 // ChannelSums of a whole image whose rows arrive in any order, some more than
-// once (the windows of a filter reading them): each row is summed the first
-// time it arrives and the rows are added in order at the end, so total() is
-// exactly ChannelSums::add over the whole image.
+// once (the windows of a filter reading them), from several threads at once:
+// each row is summed by the first call that brings it and the rows are added in
+// order at the end, so total() is exactly ChannelSums::add over the whole image.
 class RowSums {
 public:
     RowSums(int64_t width, int64_t height, int channels);
-    // Rows [y0, y0 + rows.height); rows already summed are skipped.
+    // Rows [y0, y0 + rows.height); rows already claimed by an earlier call are
+    // skipped. Thread-safe.
     void add(int64_t y0, ConstImageView rows, int threads = 1);
     // The first row in [begin, end) not summed yet, or end.
     int64_t first_missing(int64_t begin, int64_t end) const;
@@ -115,7 +117,7 @@ private:
     int64_t m_width, m_height;
     int m_channels;
     std::vector<double> m_per_row;
-    std::vector<bool> m_seen;
+    std::unique_ptr<std::atomic<bool>[]> m_seen;  // claimed by a call to add
 };
 
 // A texture written one level at a time (level 0 first), each either from memory
