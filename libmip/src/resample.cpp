@@ -98,11 +98,10 @@ HorizontalFn pick_horizontal(int channels)
 // nor the rows in the block.
 template <class RowOf, class OutRow>
 void vertical_block(RowOf row_of, OutRow out_row, int64_t n, const AxisWeights& wy, int64_t plan_y0, int64_t y0,
-                    int64_t y1)
+                    int64_t y1, int64_t chunk = 1024)
 {
     const int32_t* index = wy.indices();
     const float* weight = wy.weights();
-    constexpr int64_t chunk = 1024;
     for (int64_t i0 = 0; i0 < n; i0 += chunk) {
         const int64_t i1 = std::min(n, i0 + chunk);
         for (int64_t y = y0; y < y1; ++y) {
@@ -420,10 +419,12 @@ void concurrent_parts(int64_t src_width, int64_t src_height, int channels, const
     const int64_t part_rows = std::max<int64_t>(16, (out_h + 8 * workers - 1) / (8 * workers));
     const int64_t parts = (out_h + part_rows - 1) / part_rows;
     constexpr int64_t sink_rows = 8;
-    // Enough slots for the distinct rows any output row reads, plus one.
+    // Output rows go through the vertical pass in pairs, which share most of
+    // their source rows: enough slots for the distinct rows any two neighbours
+    // read, plus one.
     int64_t slots = 1;
     for (int64_t y = 0; y < out_h; ++y) {
-        std::vector<int32_t> taps(wy.indices() + wy.begin(y), wy.indices() + wy.end(y));
+        std::vector<int32_t> taps(wy.indices() + wy.begin(y), wy.indices() + wy.end(std::min(out_h - 1, y + 1)));
         std::sort(taps.begin(), taps.end());
         slots = std::max<int64_t>(slots, int64_t(std::unique(taps.begin(), taps.end()) - taps.begin()) + 1);
     }
@@ -459,18 +460,22 @@ void concurrent_parts(int64_t src_width, int64_t src_height, int channels, const
                 tmp.height = rows;
                 if (wx.is_identity())
                     tmp = out;
-                for (int64_t r = 0; r < rows; ++r) {
+                for (int64_t r = 0; r < rows;) {
                     const int64_t y = y0 + r;
                     if (wy.is_identity()) {
                         std::memcpy(tmp.row(r), cache.get(int32_t(y), y, source), size_t(n) * sizeof(float));
+                        ++r;
                         continue;
                     }
-                    // The rows of this output row first, so none of them is
-                    // evicted while it is summed.
-                    for (int64_t k = wy.begin(y); k < wy.end(y); ++k)
+                    // The rows of this pair first, so none of them is evicted
+                    // while it is summed; then both outputs a column chunk at a
+                    // time, the shared rows' chunks read from L1 the second time.
+                    const int64_t pair = std::min<int64_t>(2, rows - r);
+                    for (int64_t k = wy.begin(y); k < wy.end(y + pair - 1); ++k)
                         cache.get(wy.indices()[k], y, source);
                     vertical_block([&](int32_t j) { return cache.get(j, y, source); },
-                                   [&](int64_t) { return tmp.row(r); }, n, wy, y, y, y + 1);
+                                   [&](int64_t yy) { return tmp.row(r + (yy - y)); }, n, wy, y, y, y + pair, 512);
+                    r += pair;
                 }
                 if (!wx.is_identity())
                     horizontal(tmp, out, wx, 0, rows);
