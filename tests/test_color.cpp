@@ -189,6 +189,35 @@ TEST(Color, ColorRangeCountAndClamp)
     EXPECT_EQ(count_outside_color_range(img.view(), 3, 2), 0u);
 }
 
+TEST(Color, ColorRangeOfColourOnlyRows)
+{
+    // 1-3 colour channels and no alpha go through one flat (vectorised) loop
+    // per row: values below 0 counted and set to 0; -0, NaN, +-infinity and
+    // tiny negatives as the per-pixel rule treats them.
+    const float inf = std::numeric_limits<float>::infinity();
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const std::vector<float> pattern = {-0.0f, nan, -inf, inf, -1e-38f, 0.5f, -2.0f, 1.0f, 3.0f};
+    for (int channels = 1; channels <= 3; ++channels) {
+        Image img(37, 3, channels);
+        uint64_t negative = 0;
+        for (size_t i = 0; i < img.size(); ++i) {
+            img.data()[i] = pattern[i % pattern.size()];
+            negative += img.data()[i] < 0.0f;
+        }
+        const Image before = img;
+        EXPECT_EQ(count_outside_color_range(img.view(), -1, 2), negative);
+        EXPECT_EQ(std::memcmp(before.data(), img.data(), img.size() * sizeof(float)), 0);
+        EXPECT_EQ(clamp_to_color_range(img.view(), -1, 2), negative);
+        for (size_t i = 0; i < img.size(); ++i) {
+            const float was = before.data()[i], now = img.data()[i];
+            if (was < 0.0f)
+                EXPECT_EQ(now, 0.0f) << i;
+            else
+                EXPECT_EQ(std::memcmp(&was, &now, sizeof was), 0) << i;  // NaN and -0 kept
+        }
+    }
+}
+
 TEST(Color, RowEncoderGivesTheScalarEncodersCodes)
 {
     // ColorConfig::encode's 8-bit sRGB rows (eight at a time with AVX2) against

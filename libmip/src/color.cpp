@@ -627,14 +627,19 @@ template <bool Fix>
 uint64_t range_pass(ImageView image, int alpha_channel, int threads)
 {
     const std::vector<int> cc = color_channels(image.channels, alpha_channel);
+    // Every value a colour value, packed: one flat loop per row.
+    const bool all_colour = int(cc.size()) == image.channels && image.pixel_stride == image.channels;
     // One count per row, summed in row order: the same total for any thread count.
     std::vector<uint64_t> counts(size_t(image.height), 0);
     parallel_for(image.height, threads, [&](int64_t y0, int64_t y1) {
         for (int64_t y = y0; y < y1; ++y) {
             float* p = image.row(y);
             uint64_t n = 0;
-            for (int64_t x = 0; x < image.width; ++x, p += image.pixel_stride)
-                n += range_pixel<Fix>(p, cc, alpha_channel, image.channels);
+            if (all_colour)
+                n = detail::clamp_negative_row(p, image.width * image.channels, Fix);
+            else
+                for (int64_t x = 0; x < image.width; ++x, p += image.pixel_stride)
+                    n += range_pixel<Fix>(p, cc, alpha_channel, image.channels);
             counts[size_t(y)] = n;
         }
     });

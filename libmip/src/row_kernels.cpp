@@ -31,6 +31,22 @@ MIP_ROW_CLONES void add_scaled_row(float* __restrict out, const float* __restric
         out[i] += w * in[i];
 }
 
+MIP_ROW_CLONES uint64_t clamp_negative_row(float* __restrict values, int64_t n, bool fix)
+{
+    uint64_t count = 0;
+    if (fix) {
+        for (int64_t i = 0; i < n; ++i) {
+            const bool below = values[i] < 0.0f;
+            count += below ? 1 : 0;
+            values[i] = below ? 0.0f : values[i];
+        }
+    } else {
+        for (int64_t i = 0; i < n; ++i)
+            count += values[i] < 0.0f ? 1 : 0;
+    }
+    return count;
+}
+
 namespace {
 
 using v4 = float __attribute__((vector_size(16)));

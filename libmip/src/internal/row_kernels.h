@@ -39,6 +39,9 @@ void horizontal_row4(const float* in, int64_t in_width, float* out, int64_t out_
 void encode_srgb8_row(const float* in, uint8_t* out, int64_t n, const uint32_t* start, uint32_t last_bucket,
                       const float* above);
 
+// How many of n values are below 0 (NaN is not); with fix, those become 0.
+uint64_t clamp_negative_row(float* values, int64_t n, bool fix);
+
 // out[i] = table[in[i]] for n 8-bit codes (eight at a time with AVX2 gathers
 // where the CPU has them).
 void lookup_u8_row(const uint8_t* in, float* out, int64_t n, const float* table);
