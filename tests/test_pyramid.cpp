@@ -26,7 +26,7 @@ TEST(Pyramid, TopIsOneByOneForEveryShape)
 {
     for (auto [w, h] : std::vector<std::pair<int64_t, int64_t>>{{1, 1}, {1, 9}, {13, 1}, {7, 5}, {64, 64}, {100, 3}})
         for (const FilterInfo& f : filter_table) {
-            const std::vector<Image> levels = build_pyramid(testutil::random_image(w, h, 3, 1), {f.kind});
+            const std::vector<Image> levels = build_pyramid(testutil::random_image(w, h, 3, 1), testutil::pyramid_options(f.kind));
             EXPECT_EQ(levels.back().width(), 1);
             EXPECT_EQ(levels.back().height(), 1);
             EXPECT_EQ(levels.size(), level_sizes(w, h).size());
@@ -43,7 +43,7 @@ TEST(Pyramid, ConstantStaysConstantInEveryLevel)
             Image img(37, 21, 1);
             for (size_t i = 0; i < img.size(); ++i)
                 img.data()[i] = 0.3f;
-            for (const Image& l : build_pyramid(std::move(img), {f.kind, w, w, 2}))
+            for (const Image& l : build_pyramid(std::move(img), testutil::pyramid_options(f.kind, w, w, 2)))
                 for (size_t i = 0; i < l.size(); ++i)
                     ASSERT_NEAR(l.data()[i], 0.3f, 1e-6) << f.name;
         }
@@ -91,21 +91,24 @@ TEST(Pyramid, PeriodicWrapCommutesWithCircularShift)
         for (int64_t x = 0; x < n; ++x)
             shifted.at((x + shift) % n, y, 0) = base.at(x, y, 0);
     for (const FilterInfo& f : filter_table) {
-        const auto a = build_pyramid(base, {f.kind, WrapMode::Periodic, WrapMode::Periodic, 2});
-        const auto b = build_pyramid(shifted, {f.kind, WrapMode::Periodic, WrapMode::Periodic, 2});
+        const auto a = build_pyramid(base, testutil::pyramid_options(f.kind, WrapMode::Periodic, WrapMode::Periodic, 2));
+        const auto b = build_pyramid(shifted, testutil::pyramid_options(f.kind, WrapMode::Periodic, WrapMode::Periodic, 2));
         const Image& la = a[2];
         const Image& lb = b[2];
-        for (int64_t y = 0; y < la.height(); ++y)
-            for (int64_t x = 0; x < la.width(); ++x)
+        for (int64_t y = 0; y < la.height(); ++y) {
+            for (int64_t x = 0; x < la.width(); ++x) {
                 ASSERT_NEAR(lb.at((x + 1) % la.width(), y, 0), la.at(x, y, 0), 1e-5) << f.name;
-        const auto c = build_pyramid(base, {f.kind, WrapMode::Clamp, WrapMode::Clamp, 2});
-        const auto d = build_pyramid(shifted, {f.kind, WrapMode::Clamp, WrapMode::Clamp, 2});
+            }
+        }
+        const auto c = build_pyramid(base, testutil::pyramid_options(f.kind, WrapMode::Clamp, WrapMode::Clamp, 2));
+        const auto d = build_pyramid(shifted, testutil::pyramid_options(f.kind, WrapMode::Clamp, WrapMode::Clamp, 2));
         double worst = 0;
         for (int64_t y = 0; y < c[2].height(); ++y)
             for (int64_t x = 0; x < c[2].width(); ++x)
                 worst = std::max(worst, double(std::abs(d[2].at((x + 1) % 8, y, 0) - c[2].at(x, y, 0))));
-        if (f.kind != FilterKind::Box)  // box at 2:1 never reaches across the border
+        if (f.kind != FilterKind::Box) {  // box at 2:1 never reaches across the border
             EXPECT_GT(worst, 1e-3) << f.name;
+        }
     }
 }
 
@@ -114,7 +117,7 @@ TEST(Pyramid, MatchesTheDoubleReferenceOnOddShapes)
     for (const FilterInfo& f : filter_table)
         for (const WrapInfo& w : wrap_table) {
             const Image img = testutil::random_image(23, 6, 2, 77);
-            const auto mine = build_pyramid(img, {f.kind, w.mode, WrapMode::Mirror, 2});
+            const auto mine = build_pyramid(img, testutil::pyramid_options(f.kind, w.mode, WrapMode::Mirror, 2));
             const auto theirs = ref::pyramid(testutil::to_ref(img), std::string(f.name), std::string(w.name), "mirror");
             ASSERT_EQ(mine.size(), theirs.size());
             for (size_t l = 0; l < mine.size(); ++l)

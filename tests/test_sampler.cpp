@@ -14,7 +14,7 @@ using namespace mip;
 
 namespace {
 
-std::vector<Image> pyramid_of(Image level0) { return build_pyramid(std::move(level0), {FilterKind::Box}); }
+std::vector<Image> pyramid_of(Image level0) { return build_pyramid(std::move(level0), testutil::pyramid_options(FilterKind::Box)); }
 
 float sample1(const MipLevels& src, SampleMethod m, const SamplerOptions& o, const Footprint& fp)
 {

@@ -5,6 +5,7 @@
 // Small helpers shared by the tests.
 
 #include "mip/image.h"
+#include "mip/pyramid.h"
 #include "reference.h"
 
 #include <OpenImageIO/imageio.h>
@@ -16,6 +17,19 @@
 #include <string>
 
 namespace testutil {
+
+// Pyramid options by position, as the tests spell them (PyramidOptions has a
+// callback member that brace initialisation would leave unnamed).
+inline mip::PyramidOptions pyramid_options(mip::FilterKind filter, mip::WrapMode wrap_s = mip::WrapMode::Clamp,
+                                           mip::WrapMode wrap_t = mip::WrapMode::Clamp, int threads = 0)
+{
+    mip::PyramidOptions o;
+    o.filter = filter;
+    o.wrap_s = wrap_s;
+    o.wrap_t = wrap_t;
+    o.threads = threads;
+    return o;
+}
 
 inline mip::Image random_image(int64_t w, int64_t h, int channels, uint32_t seed, float lo = 0.0f,
                                float hi = 1.0f)
