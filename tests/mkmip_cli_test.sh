@@ -150,9 +150,11 @@ if command -v iinfo >/dev/null; then
   iinfo -v "$dir/d.tx" | grep -q 'mipkit:hash=[0-9a-f]\{32\}' && ok || bad "mipkit:hash not recorded"
 fi
 
-# A progress line on a terminal for work over a second (script gives a terminal).
+# A progress line on a terminal for work over a second (script gives a terminal):
+# about 2 s of work on one thread here (the 4096^2 input used before now takes
+# barely more than the one second the line waits for).
 if command -v script >/dev/null && command -v oiiotool >/dev/null; then
-  oiiotool --pattern noise:type=uniform 4096x4096 3 -d uint8 -o "$dir/slow.tif"
+  oiiotool --pattern noise:type=uniform 6144x6144 3 -d uint8 -o "$dir/slow.tif"
   script -qec "$mkmip $dir/slow.tif -o $dir/slow.tx --filter kaiser --threads 1" /dev/null >"$dir/tty.txt" 2>&1
   grep -q 'mkmip: .*%' "$dir/tty.txt" && ok || bad "no progress line on a terminal"
   script -qec "$mkmip $dir/slow.tif -o $dir/slow.tx --filter kaiser --threads 1 -q" /dev/null >"$dir/tty.txt" 2>&1

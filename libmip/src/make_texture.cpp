@@ -202,6 +202,7 @@ void stream_codes_tiff(const MakeTextureOptions& options, const ColorConfig& col
         write_through(end);
         if (!file.arrival)
             detail::release_pages(file.stored.data() + size_t(begin) * row_bytes, size_t(end - begin) * row_bytes);
+        report(options, 0.25 + 0.6 * double(written) / double(h), "filter");
     };
     const PyramidOptions pyramid = pyramid_options(options);
     const Clock::time_point start = Clock::now();
@@ -324,9 +325,12 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
         // The stored rows level 1 has finished with go back to the system as the
         // pass moves down (a 16k RGBA half input is 2 GiB of them).
         const size_t row_bytes = size_t(w) * size_t(channels) * info(file.stored_type).bytes;
+        int64_t finished = 0;  // level-0 rows the level-1 pass is done with, for the progress line
         const auto release = [&](int64_t begin, int64_t end) {
             if (!file.stored.empty())
                 detail::release_pages(file.stored.data() + size_t(begin) * row_bytes, size_t(end - begin) * row_bytes);
+            finished = std::max(finished, end);
+            report(options, 0.5 + 0.35 * double(finished) / double(h), "filter");
         };
         Image level1 = next_level(w, h, channels, filter_rows, pyramid, release);
         file = LoadedImage();  // level 0 is written and filtered: release it

@@ -58,7 +58,8 @@ struct MakeTextureOptions {
     int64_t stream_above_bytes = int64_t(64) << 20;
     int threads = 0;
     bool silence_codec_messages = false;  // see ReadOptions
-    // Called with the fraction done and the phase ("read", "filter", "write").
+    // Called with the fraction done and the phase ("read", "filter", "write"),
+    // from the filter's worker threads too (one call at a time per job).
     std::function<void(double, std::string_view)> progress;
 };
 
