@@ -88,7 +88,7 @@ std::vector<std::pair<int64_t, double>> weights(int64_t n, int64_t m, int64_t i,
 {
     const double r = double(n) / double(m);
     const double s = r > 1 ? r : 1;
-    const double c = (i + 0.5) * r;
+    const double c = (double(i) + 0.5) * r;
     std::vector<std::pair<int64_t, double>> raw;
     double sum = 0;
     // Scan generously: every j that could be inside the support.
@@ -96,10 +96,10 @@ std::vector<std::pair<int64_t, double>> weights(int64_t n, int64_t m, int64_t i,
     for (int64_t j = lo; j <= hi; ++j) {
         double w;
         if (filter == "box") {
-            const double a = std::max<double>(j, c - s / 2), b = std::min<double>(j + 1, c + s / 2);
+            const double a = std::max(double(j), c - s / 2), b = std::min(double(j + 1), c + s / 2);
             w = b > a ? b - a : 0;
         } else {
-            const double d = j + 0.5 - c;
+            const double d = double(j) + 0.5 - c;
             w = std::fabs(d) < kernel_radius(filter) * s ? kernel(filter, d / s) : 0;
         }
         if (w != 0) {
@@ -174,7 +174,8 @@ Image supersample(const Image& in, int64_t out_w, int64_t out_h, int n, const st
                 double acc = 0;
                 for (int b = 0; b < n; ++b)
                     for (int a = 0; a < n; ++a) {
-                        const double x = (i + (a + 0.5) / n) * rx - 0.5, y = (k + (b + 0.5) / n) * ry - 0.5;
+                        const double x = (double(i) + (a + 0.5) / n) * rx - 0.5,
+                                     y = (double(k) + (b + 0.5) / n) * ry - 0.5;
                         const int64_t x0 = int64_t(std::floor(x)), y0 = int64_t(std::floor(y));
                         const double fx = x - double(x0), fy = y - double(y0);
                         acc += (1 - fx) * (1 - fy) * texel(x0, y0, c) + fx * (1 - fy) * texel(x0 + 1, y0, c) +
@@ -191,8 +192,8 @@ Image point(const Image& in, int64_t out_w, int64_t out_h)
     for (int64_t k = 0; k < out_h; ++k)
         for (int64_t i = 0; i < out_w; ++i)
             for (int c = 0; c < in.channels; ++c) {
-                const auto x = int64_t(std::floor((i + 0.5) * double(in.width) / double(out_w)));
-                const auto y = int64_t(std::floor((k + 0.5) * double(in.height) / double(out_h)));
+                const auto x = int64_t(std::floor((double(i) + 0.5) * double(in.width) / double(out_w)));
+                const auto y = int64_t(std::floor((double(k) + 0.5) * double(in.height) / double(out_h)));
                 out.at(i, k, c) = in.at(x, y, c);
             }
     return out;
