@@ -117,64 +117,46 @@ void for_each_color_value(ImageView image, int alpha_channel, int threads, F f)
 
 // The 8-bit encoder is on the hot path of every sRGB texture, so it avoids the
 // binary search: the float's top bits (exponent and 7 mantissa bits, buckets
-// less than 1% wide) index the code of the bucket's smallest value, and the
-// exact thresholds then step it up, at most once or twice. Same results as
-// linear_to_srgb_code<255>, checked for all codes by the tests.
+// less than 1% wide) index the code of the bucket's smallest value, and one
+// comparison with the exact threshold above it steps it up (no bucket holds two
+// thresholds, tested). Same results as linear_to_srgb_code<255>, checked around
+// every threshold by the tests. One value or whole rows (row_kernels.h).
 class Srgb8Encoder {
 public:
     Srgb8Encoder()
     {
-        const std::vector<double>& t = srgb_thresholds<255>();
-        std::copy(t.begin(), t.end(), m_thresholds.begin());
-        m_thresholds[255] = INFINITY;  // code 255 never steps further
         m_start.resize(size_t(one_bits >> shift) + 1);
         for (size_t b = 0; b < m_start.size(); ++b) {
             const uint32_t bits = uint32_t(b) << shift;
             float lowest;
             std::memcpy(&lowest, &bits, sizeof lowest);
-            m_start[b] = uint8_t(linear_to_srgb_code<255>(lowest));
+            m_start[b] = uint32_t(linear_to_srgb_code<255>(lowest));
         }
-        // The same tables for detail::encode_srgb8_row: a float x is >= the
-        // double t exactly when x >= the smallest float not below t.
-        m_start32.assign(m_start.begin(), m_start.end());
-        for (size_t k = 0; k < 256; ++k) {
-            float f = float(m_thresholds[k]);
-            if (double(f) < m_thresholds[k])
+        // A float x is >= the double threshold t exactly when x >= the
+        // smallest float not below t; code 255 never steps further.
+        const std::vector<double>& t = srgb_thresholds<255>();
+        for (size_t k = 0; k < 255; ++k) {
+            float f = float(t[k]);
+            if (double(f) < t[k])
                 f = std::nextafter(f, INFINITY);
             m_above[k] = f;
         }
+        m_above[255] = INFINITY;
     }
 
     // n values, as operator() encodes each (row_kernels.h).
     void encode_row(const float* in, uint8_t* out, int64_t n) const
     {
-        detail::encode_srgb8_row(in, out, n, m_start32.data(), uint32_t(m_start32.size() - 1), m_above.data());
+        detail::encode_srgb8_row(in, out, n, m_start.data(), last_bucket(), m_above.data());
     }
 
-    uint8_t operator()(float x) const
-    {
-        if (!(x > 0.0f))
-            return 0;
-        if (x >= 1.0f)
-            return 255;
-        uint32_t bits;
-        std::memcpy(&bits, &x, sizeof bits);
-        unsigned code = m_start[bits >> shift];
-        // Buckets are narrower than the gaps between thresholds, so one step is
-        // all it ever takes; the first is branch-free, the loop a safety net.
-        const double v = double(x);
-        code += unsigned(v >= m_thresholds[code]);
-        while (v >= m_thresholds[code])
-            ++code;
-        return uint8_t(code);
-    }
+    uint8_t operator()(float x) const { return detail::srgb8_code(x, m_start.data(), last_bucket(), m_above.data()); }
 
 private:
     static constexpr uint32_t one_bits = 0x3f800000u;  // 1.0f
     static constexpr int shift = 16;                   // keep 8 exponent + 7 mantissa bits
-    std::array<double, 256> m_thresholds{};
-    std::vector<uint8_t> m_start;
-    std::vector<uint32_t> m_start32;
+    uint32_t last_bucket() const { return uint32_t(m_start.size() - 1); }
+    std::vector<uint32_t> m_start;  // the code of each bucket's smallest value
     std::array<float, 256> m_above{};
 };
 

@@ -115,18 +115,6 @@ MIP_ROW_CLONES void horizontal_row4(const float* in, int64_t in_width, float* ou
 
 namespace {
 
-inline uint8_t srgb8_code(float x, const uint32_t* start, uint32_t last_bucket, const float* above)
-{
-    if (!(x > 0.0f))
-        return 0;
-    if (x >= 1.0f)
-        return 255;
-    uint32_t bits;
-    std::memcpy(&bits, &x, sizeof bits);
-    const uint32_t code = start[std::min(bits >> 16, last_bucket)];
-    return uint8_t(code + (x >= above[code] ? 1u : 0u));
-}
-
 #ifdef MIP_HAVE_AVX2_PATH
 __attribute__((target("avx2"))) int64_t encode_srgb8_avx2(const float* in, uint8_t* out, int64_t n,
                                                            const uint32_t* start, uint32_t last_bucket,

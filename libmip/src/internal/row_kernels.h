@@ -8,7 +8,9 @@
 // the build keeps -ffp-contract=off), so the result is bit-identical whichever
 // path runs.
 
+#include <algorithm>
 #include <cstdint>
+#include <cstring>
 
 namespace mip::detail {
 
@@ -38,6 +40,19 @@ void horizontal_row4(const float* in, int64_t in_width, float* out, int64_t out_
 // with AVX2 gathers where the CPU has them; the same codes either way.
 void encode_srgb8_row(const float* in, uint8_t* out, int64_t n, const uint32_t* start, uint32_t last_bucket,
                       const float* above);
+
+// One value of encode_srgb8_row (its scalar path).
+inline uint8_t srgb8_code(float x, const uint32_t* start, uint32_t last_bucket, const float* above)
+{
+    if (!(x > 0.0f))
+        return 0;
+    if (x >= 1.0f)
+        return 255;
+    uint32_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    const uint32_t code = start[std::min(bits >> 16, last_bucket)];
+    return uint8_t(code + (x >= above[code] ? 1u : 0u));
+}
 
 // How many of n values are below 0 (NaN is not); with fix, those become 0.
 uint64_t clamp_negative_row(float* values, int64_t n, bool fix);
