@@ -145,10 +145,10 @@ TEST(Resample, StridedViewsAreHonoured)
 
 namespace {
 
-// The whole result of resample_rows (into an image), of the band sink and of
-// resample_concurrent (rows copied out as the sink sees them, from any worker).
+// The whole result of resample_rows (into an image) and of resample_concurrent
+// (into an image, and rows copied out as the sink sees them, from any worker).
 struct Streamed {
-    Image rows, banded, concurrent;
+    Image rows, concurrent, sunk;
 };
 
 Streamed streamed(const Image& in, const AxisWeights& wx, const AxisWeights& wy, int threads)
@@ -167,8 +167,8 @@ Streamed streamed(const Image& in, const AxisWeights& wx, const AxisWeights& wy,
                 std::memcpy(dst.row(y0 + y), band.row(y), size_t(band.width * c) * sizeof(float));
         };
     };
-    resample_rows(in.width(), in.height(), c, source, RowSink(copy_to(s.banded)), wx, wy, threads);
-    resample_concurrent(in.width(), in.height(), c, source, copy_to(s.concurrent), wx, wy, threads);
+    resample_concurrent(in.width(), in.height(), c, source, s.concurrent.view(), wx, wy, threads);
+    resample_concurrent(in.width(), in.height(), c, source, RowSink(copy_to(s.sunk)), wx, wy, threads);
     return s;
 }
 
@@ -180,7 +180,7 @@ bool same_bytes(const Image& a, const Image& b)
 }  // namespace
 
 // The streamed passes (band by band; per worker with its own cache of source
-// rows) give the in-memory vertical-first result bit for bit, for every wrap
+// rows, into an image or a sink) give the in-memory vertical-first result bit for bit, for every wrap
 // (periodic and mirror rows wrap to the far end), channel count (3 and 4 take
 // the 4-lane horizontal pass), identity axes, magnification, 1xN and thread
 // count.
@@ -205,8 +205,8 @@ TEST(Resample, StreamedPassesMatchTheInMemoryOneBitForBit)
                                                  std::to_string(ow) + "x" + std::to_string(oh) + " c" +
                                                  std::to_string(channels) + " t" + std::to_string(threads);
                         EXPECT_TRUE(same_bytes(s.rows, memory)) << what;
-                        EXPECT_TRUE(same_bytes(s.banded, memory)) << what;
                         EXPECT_TRUE(same_bytes(s.concurrent, memory)) << what;
+                        EXPECT_TRUE(same_bytes(s.sunk, memory)) << what;
                     }
                 }
 }

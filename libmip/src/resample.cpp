@@ -226,12 +226,10 @@ private:
     std::vector<int64_t> m_last_use;  // -1: no output row reads it
 };
 
-// The band loop both resample_rows share: target(y0, n) is where output rows
-// [y0, y0 + n) go, finished(y0, view) is told when they are there.
-template <class Target, class Finished>
+// resample_rows' band loop: output rows in bands into dst, each band reading
+// the input rows its taps need.
 void stream_bands(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
-                  const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done,
-                  const Target& target, const Finished& finished)
+                  const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done, ImageView dst)
 {
     MIP_ASSERT(src_width == wx.in_size() && src_height == wy.in_size());
     const int64_t out_height = wy.out_size();
@@ -275,7 +273,9 @@ void stream_bands(int64_t src_width, int64_t src_height, int channels, const Row
         auto compact = [&](int32_t index) {
             return int64_t(std::lower_bound(needed.begin(), needed.end(), index) - needed.begin());
         };
-        const ImageView out = target(y0, y1 - y0);
+        ImageView out = dst;
+        out.data = dst.row(y0);
+        out.height = y1 - y0;
         if (wy.is_identity()) {
             // Rows map to themselves: horizontal pass only (or a copy).
             ConstImageView in = rows.view();
@@ -286,7 +286,6 @@ void stream_bands(int64_t src_width, int64_t src_height, int channels, const Row
             } else {
                 parallel_for(out.height, threads, [&](int64_t a, int64_t b) { horizontal(in, out, wx, a, b); });
             }
-            finished(y0, out);
             if (done)
                 release(y0, y1);
             continue;
@@ -304,7 +303,6 @@ void stream_bands(int64_t src_width, int64_t src_height, int channels, const Row
             if (!wx.is_identity())
                 horizontal(tmp, out, wx, a, b);
         });
-        finished(y0, out);
         if (done)
             release(y0, y1);
     }
@@ -316,32 +314,7 @@ void resample_rows(int64_t src_width, int64_t src_height, int channels, const Ro
                    const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done)
 {
     MIP_ASSERT(dst.width == wx.out_size() && dst.height == wy.out_size() && dst.channels == channels);
-    stream_bands(
-        src_width, src_height, channels, source, wx, wy, threads, done,
-        [&](int64_t y0, int64_t n) {
-            ImageView out = dst;
-            out.data = dst.row(y0);
-            out.height = n;
-            return out;
-        },
-        [](int64_t, ImageView) {});
-}
-
-void resample_rows(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
-                   const RowSink& sink, const AxisWeights& wx, const AxisWeights& wy, int threads,
-                   const RowsDone& done)
-{
-    // One band's output, reused: the whole output never exists as float.
-    Image band = Image::uninitialized(wx.out_size(), std::min(output_band_rows(src_width, channels), wy.out_size()),
-                                      channels);
-    stream_bands(
-        src_width, src_height, channels, source, wx, wy, threads, done,
-        [&](int64_t, int64_t n) {
-            ImageView out = band.view();
-            out.height = n;
-            return out;
-        },
-        sink);
+    stream_bands(src_width, src_height, channels, source, wx, wy, threads, done, dst);
 }
 
 namespace {

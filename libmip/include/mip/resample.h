@@ -55,20 +55,14 @@ using RowsDone = std::function<void(int64_t begin, int64_t end)>;
 
 // The same result as resample(..., PassOrder::VerticalFirst) on the whole source,
 // but reading the source a band of rows at a time, so the source never has to
-// exist as one float image.
+// exist as one float image; source and done are called on the calling thread.
 void resample_rows(int64_t src_width, int64_t src_height, int channels, const RowSource& source, ImageView dst,
                    const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done = {});
 
-// Told each band of output rows [y0, y0 + rows.height) once it is computed, in
-// order, on the calling thread; the band's memory is reused for the next one, so
-// the sink may change it in place but must not keep it.
+// Told of a few finished output rows [y0, y0 + rows.height) (resample_concurrent);
+// their memory is reused for the next ones, so the sink may change them in place
+// but must not keep them.
 using RowSink = std::function<void(int64_t y0, ImageView rows)>;
-
-// The same rows as resample_rows into an image, handed to sink a band at a time
-// (wx.out_size() wide): the output never has to exist as one float image either.
-void resample_rows(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
-                   const RowSink& sink, const AxisWeights& wx, const AxisWeights& wy, int threads,
-                   const RowsDone& done = {});
 
 // The same values again, for a source and sink that can be called from several
 // threads at once: the output rows are split into parts the workers take in
