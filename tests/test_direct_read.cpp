@@ -54,7 +54,9 @@ void expect_same_image(const LoadedImage& a, const LoadedImage& b, const std::st
     EXPECT_EQ(a.format_name, b.format_name) << what;
     EXPECT_TRUE(a.stored == b.stored) << what;
     ASSERT_EQ(a.pixels.size(), b.pixels.size()) << what;
-    EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)), 0) << what;
+    if (a.pixels.size() > 0) {  // memcmp of two empty images' null pointers is undefined
+        EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)), 0) << what;
+    }
 }
 
 // The direct reader takes (or declines) the file as expected, and what
