@@ -371,10 +371,6 @@ private:
     std::vector<int32_t> m_slot_of;
 };
 
-}  // namespace
-
-namespace {
-
 // The worker loop both resample_concurrent share: target(band, y0, n) is where
 // output rows [y0, y0 + n) go (band: the worker's own buffer of sink_rows rows),
 // finished(y0, view) is told when they are there.

@@ -138,9 +138,7 @@ __attribute__((target("avx2"))) int64_t encode_srgb8_avx2(const float* in, uint8
     }
     return i;
 }
-#endif
 
-#ifdef MIP_HAVE_AVX2_PATH
 __attribute__((target("avx2"))) int64_t lookup_u8_avx2(const uint8_t* in, float* out, int64_t n, const float* table)
 {
     int64_t i = 0;
@@ -150,6 +148,13 @@ __attribute__((target("avx2"))) int64_t lookup_u8_avx2(const uint8_t* in, float*
     }
     return i;
 }
+
+// Asked of the CPU once.
+bool has_avx2()
+{
+    static const bool yes = __builtin_cpu_supports("avx2");
+    return yes;
+}
 #endif
 
 }  // namespace
@@ -158,8 +163,7 @@ void lookup_u8_row(const uint8_t* in, float* out, int64_t n, const float* table)
 {
     int64_t i = 0;
 #ifdef MIP_HAVE_AVX2_PATH
-    static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (avx2)
+    if (has_avx2())
         i = lookup_u8_avx2(in, out, n, table);
 #endif
     for (; i < n; ++i)
@@ -171,8 +175,7 @@ void encode_srgb8_row(const float* in, uint8_t* out, int64_t n, const uint32_t* 
 {
     int64_t i = 0;
 #ifdef MIP_HAVE_AVX2_PATH
-    static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (avx2)
+    if (has_avx2())
         i = encode_srgb8_avx2(in, out, n, start, last_bucket, above);
 #endif
     for (; i < n; ++i)
