@@ -7,6 +7,7 @@
 
 #include <tiffio.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdarg>
 #include <cstring>
@@ -58,6 +59,17 @@ struct Layout {
     bool alpha_associated = false;
     bool srgb = false;  // Exif ColorSpace 1
     uint32_t rows_per_strip = 0;
+
+    size_t row_bytes() const { return size_t(width) * size_t(channels) * info(type).bytes; }
+    int64_t strips() const { return (height + rows_per_strip - 1) / rows_per_strip; }
+    int64_t strip_first_row(int64_t s) const { return s * rows_per_strip; }
+    int64_t strip_rows(int64_t s) const { return std::min<int64_t>(rows_per_strip, height - strip_first_row(s)); }
+    // Strip s into dst (strip_rows(s) rows); false when it does not decode.
+    bool read_strip(TIFF* tif, int64_t s, unsigned char* dst) const
+    {
+        const tmsize_t want = tmsize_t(size_t(strip_rows(s)) * row_bytes());
+        return TIFFReadEncodedStrip(tif, uint32_t(s), dst, want) == want;
+    }
 };
 
 std::optional<PixelType> sample_type(uint16_t bits, uint16_t format)
@@ -134,11 +146,10 @@ std::optional<Layout> plain_layout(TIFF* tif)
     } else if (tagged && extras != 0) {
         return std::nullopt;
     }
-    if (TIFFScanlineSize64(tif) != uint64_t(l.width) * uint64_t(l.channels) * info(l.type).bytes)
+    if (TIFFScanlineSize64(tif) != uint64_t(l.row_bytes()))
         return std::nullopt;
     l.rows_per_strip = std::min<uint32_t>(field<uint32_t>(tif, TIFFTAG_ROWSPERSTRIP, h), h);
-    if (l.rows_per_strip == 0 ||
-        int64_t(TIFFNumberOfStrips(tif)) != (l.height + l.rows_per_strip - 1) / l.rows_per_strip)
+    if (l.rows_per_strip == 0 || int64_t(TIFFNumberOfStrips(tif)) != l.strips())
         return std::nullopt;
     if (!colour_space(tif, l.srgb))
         return std::nullopt;
@@ -149,8 +160,7 @@ std::optional<Layout> plain_layout(TIFF* tif)
 // not cost the same to decode, so fixed halves need not balance.
 bool read_strips(const std::string& path, const Layout& l, unsigned char* dst, int threads)
 {
-    const size_t row_bytes = size_t(l.width) * size_t(l.channels) * info(l.type).bytes;
-    const int64_t strips = (l.height + l.rows_per_strip - 1) / l.rows_per_strip;
+    const int64_t strips = l.strips();
     std::atomic<bool> ok{true};
     std::atomic<int64_t> next{0};
     const int64_t workers = std::min<int64_t>(resolve_threads(threads), strips);
@@ -162,10 +172,7 @@ bool read_strips(const std::string& path, const Layout& l, unsigned char* dst, i
         }
         const Closer close{tif};
         for (int64_t s; ok && (s = next.fetch_add(1)) < strips;) {
-            const int64_t y = s * l.rows_per_strip;
-            const int64_t rows = std::min<int64_t>(l.rows_per_strip, l.height - y);
-            const tmsize_t want = tmsize_t(size_t(rows) * row_bytes);
-            if (TIFFReadEncodedStrip(tif, uint32_t(s), dst + size_t(y) * row_bytes, want) != want)
+            if (!l.read_strip(tif, s, dst + size_t(l.strip_first_row(s)) * l.row_bytes()))
                 ok = false;
         }
     });
@@ -189,18 +196,16 @@ public:
     void read(int64_t y0, int64_t rows, unsigned char* dst) const override
     {
         const Layout& l = m_layout;
-        const size_t row_bytes = size_t(l.width) * size_t(l.channels) * info(l.type).bytes;
+        const size_t row_bytes = l.row_bytes();
         Reader& r = reader();
         for (int64_t y = y0; y < y0 + rows;) {
             const int64_t s = y / l.rows_per_strip;
-            const int64_t first = s * l.rows_per_strip;
-            const int64_t count = std::min<int64_t>(l.rows_per_strip, l.height - first);
+            const int64_t first = l.strip_first_row(s), count = l.strip_rows(s);
             if (r.strip != s) {
-                const tmsize_t want = tmsize_t(size_t(count) * row_bytes);
                 r.strip = -1;
-                if (r.rows.size() < size_t(want))
-                    r.rows.resize(size_t(want));
-                if (TIFFReadEncodedStrip(r.tif, uint32_t(s), r.rows.data(), want) != want)
+                if (r.rows.size() < size_t(count) * row_bytes)
+                    r.rows.resize(size_t(count) * row_bytes);
+                if (!l.read_strip(r.tif, s, r.rows.data()))
                     throw Error(m_path + ": strip " + std::to_string(s) + " (rows " + std::to_string(first) + "-" +
                                 std::to_string(first + count - 1) + ") does not decode");
                 r.strip = s;
@@ -283,7 +288,7 @@ std::optional<LoadedImage> read_tiff(const std::string& path, const ReadOptions&
         out.pixels = Image::uninitialized(l.width, l.height, l.channels);
         dst = reinterpret_cast<unsigned char*>(out.pixels.data());
     } else {
-        out.stored.resize(size_t(l.width) * size_t(l.height) * size_t(l.channels) * info(l.type).bytes);
+        out.stored.resize(l.row_bytes() * size_t(l.height));
         dst = out.stored.data();
     }
     if (!read_strips(path, l, dst, resolve_threads(options.threads)))
