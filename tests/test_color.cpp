@@ -218,11 +218,20 @@ TEST(Color, ColorRangeOfColourOnlyRows)
     }
 }
 
-TEST(Color, RowEncoderGivesTheScalarEncodersCodes)
+TEST(Color, RowEncoderGivesTheExactCodes)
 {
-    // ColorConfig::encode's 8-bit sRGB rows (eight at a time with AVX2) against
-    // linear_to_srgb_u8 value by value: every threshold and its neighbours, the
-    // specials, a dense sweep; 1 to 4 channels, alpha quantized, not encoded.
+    // ColorConfig::encode's 8-bit sRGB rows (eight at a time with AVX2, the rest
+    // one by one) against round(255 * encode(x)) in double, value by value: every
+    // threshold and its neighbours, the specials (NaN and values <= 0 give 0,
+    // values >= 1 give 255), a dense sweep; 1 to 4 channels, alpha rounded
+    // linearly, not encoded.
+    const auto exact = [](float x, bool linear) {
+        if (!(x > 0.0f))
+            return 0;
+        if (x >= 1.0f)
+            return 255;
+        return int(std::floor(255.0 * (linear ? double(x) : ref::srgb_encode(double(x))) + 0.5));
+    };
     std::vector<float> values = {0.0f, -0.0f, -1.0f, 1.0f, 2.0f, std::nextafter(1.0f, 0.0f),
                                  std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
                                  std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::denorm_min(),
@@ -245,8 +254,7 @@ TEST(Color, RowEncoderGivesTheScalarEncodersCodes)
         colors.encode(img.view(), alpha, srgb, PixelType::UInt8, out.data(), 1);
         for (size_t i = 0; i < img.size(); ++i) {
             const bool is_alpha = alpha >= 0 && int(i % size_t(channels)) == alpha;
-            const uint8_t want = is_alpha ? quantize_u8(img.data()[i]) : linear_to_srgb_u8(img.data()[i]);
-            ASSERT_EQ(int(out[i]), int(want)) << channels << " channels, value " << img.data()[i];
+            ASSERT_EQ(int(out[i]), exact(img.data()[i], is_alpha)) << channels << " channels, value " << img.data()[i];
         }
     }
 }
