@@ -2,6 +2,8 @@
 // Copyright the mipkit authors
 #include "mip/resample.h"
 
+#include "internal/row_kernels.h"
+
 #include "reference.h"
 #include "test_util.h"
 
@@ -10,6 +12,8 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -235,4 +239,44 @@ TEST(Resample, EachChannelAsIfAlone)
                         }
                 }
             }
+}
+
+// The vertical kernel against the sum it is specified to compute, written out
+// in float in tap order: every length (the vector body and the scalar tail) and
+// tap count (across the groups of 16 the kernel keeps in registers), and
+// non-finite inputs, bit for bit.
+TEST(Resample, VerticalKernelSumsInTapOrder)
+{
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> value(-4.0f, 4.0f);
+    for (int64_t taps : {1, 2, 3, 12, 15, 16, 17, 33, 70}) {
+        for (int64_t n : {0, 1, 7, 8, 31, 32, 33, 95, 130}) {
+            std::vector<std::vector<float>> rows(static_cast<size_t>(taps), std::vector<float>(static_cast<size_t>(n)));
+            std::vector<float> weights(static_cast<size_t>(taps));
+            for (auto& row : rows)
+                for (float& v : row)
+                    v = value(rng);
+            for (float& w : weights)
+                w = value(rng) / float(taps);
+            if (n > 3 && taps > 2) {
+                rows[1][2] = std::numeric_limits<float>::quiet_NaN();
+                rows[2][3] = std::numeric_limits<float>::infinity();
+            }
+            std::vector<const float*> pointers;
+            for (const auto& row : rows)
+                pointers.push_back(row.data());
+            std::vector<float> out(static_cast<size_t>(n), -1.0f);
+            detail::weighted_rows(out.data(), pointers.data(), weights.data(), taps, n);
+            for (int64_t i = 0; i < n; ++i) {
+                volatile float sum = weights[0] * rows[0][size_t(i)];
+                for (int64_t k = 1; k < taps; ++k) {
+                    volatile float product = weights[size_t(k)] * rows[size_t(k)][size_t(i)];
+                    sum = sum + product;
+                }
+                const float expected = sum;
+                EXPECT_EQ(std::memcmp(&expected, &out[size_t(i)], sizeof expected), 0)
+                    << "taps " << taps << " n " << n << " i " << i << ": " << expected << " vs " << out[size_t(i)];
+            }
+        }
+    }
 }

@@ -102,6 +102,10 @@ void vertical_block(RowOf row_of, OutRow out_row, int64_t n, const AxisWeights& 
 {
     const int32_t* index = wy.indices();
     const float* weight = wy.weights();
+    // Each output row's tap rows, offset to the chunk.
+    constexpr int64_t on_stack = 32;
+    const float* few[on_stack];
+    std::vector<const float*> many;
     for (int64_t i0 = 0; i0 < n; i0 += chunk) {
         const int64_t i1 = std::min(n, i0 + chunk);
         for (int64_t y = y0; y < y1; ++y) {
@@ -111,9 +115,12 @@ void vertical_block(RowOf row_of, OutRow out_row, int64_t n, const AxisWeights& 
                 std::fill(out + i0, out + i1, 0.0f);
                 continue;
             }
-            detail::scaled_row(out + i0, row_of(index[b]) + i0, weight[b], i1 - i0);
-            for (int64_t k = b + 1; k < e; ++k)
-                detail::add_scaled_row(out + i0, row_of(index[k]) + i0, weight[k], i1 - i0);
+            if (e - b > on_stack && int64_t(many.size()) < e - b)
+                many.resize(size_t(e - b));
+            const float** rows = e - b > on_stack ? many.data() : few;
+            for (int64_t k = b; k < e; ++k)
+                rows[k - b] = row_of(index[k]) + i0;
+            detail::weighted_rows(out + i0, rows, weight + b, e - b, i1 - i0);
         }
     }
 }

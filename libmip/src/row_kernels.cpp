@@ -19,17 +19,63 @@ namespace mip::detail {
 #define MIP_ROW_CLONES
 #endif
 
-MIP_ROW_CLONES void scaled_row(float* __restrict out, const float* __restrict in, float w, int64_t n)
+namespace {
+
+using v4 = float __attribute__((vector_size(16)));
+using v8 = float __attribute__((vector_size(32)));
+
+// Always inlined into the kernels, so the note that returning a 32-byte vector
+// from a function compiled without AVX would change the ABI does not apply.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+inline __attribute__((always_inline)) v8 load8(const float* p)
 {
-    for (int64_t i = 0; i < n; ++i)
-        out[i] = w * in[i];
+    v8 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
 }
 
-MIP_ROW_CLONES void add_scaled_row(float* __restrict out, const float* __restrict in, float w, int64_t n)
+inline __attribute__((always_inline)) void store8(float* p, v8 v) { std::memcpy(p, &v, sizeof v); }
+
+}  // namespace
+
+MIP_ROW_CLONES void weighted_rows(float* __restrict out, const float* const* __restrict rows,
+                                  const float* __restrict weights, int64_t taps, int64_t n)
 {
-    for (int64_t i = 0; i < n; ++i)
-        out[i] += w * in[i];
+    // Taps in groups: each group's sums stay in registers, and are stored (and
+    // reloaded by the next group) once per group. Four vectors at a time, so the
+    // adds of one tap do not wait for each other.
+    constexpr int64_t group = 16;
+    for (int64_t k0 = 0; k0 < taps; k0 += group) {
+        const int64_t k1 = std::min(taps, k0 + group);
+        const bool first = k0 == 0;
+        const int64_t kb = first ? 1 : k0;
+        int64_t i = 0;
+        for (; i + 32 <= n; i += 32) {
+            v8 a0, a1, a2, a3;
+            if (first) {
+                const float w = weights[0];
+                const float* r = rows[0] + i;
+                a0 = w * load8(r), a1 = w * load8(r + 8), a2 = w * load8(r + 16), a3 = w * load8(r + 24);
+            } else {
+                a0 = load8(out + i), a1 = load8(out + i + 8), a2 = load8(out + i + 16), a3 = load8(out + i + 24);
+            }
+            for (int64_t k = kb; k < k1; ++k) {
+                const float w = weights[k];
+                const float* r = rows[k] + i;
+                a0 += w * load8(r), a1 += w * load8(r + 8), a2 += w * load8(r + 16), a3 += w * load8(r + 24);
+            }
+            store8(out + i, a0), store8(out + i + 8, a1), store8(out + i + 16, a2), store8(out + i + 24, a3);
+        }
+        for (; i < n; ++i) {
+            float a = first ? weights[0] * rows[0][i] : out[i];
+            for (int64_t k = kb; k < k1; ++k)
+                a += weights[k] * rows[k][i];
+            out[i] = a;
+        }
+    }
 }
+#pragma GCC diagnostic pop
 
 MIP_ROW_CLONES uint64_t clamp_negative_row(float* __restrict values, int64_t n, bool fix)
 {
@@ -48,9 +94,6 @@ MIP_ROW_CLONES uint64_t clamp_negative_row(float* __restrict values, int64_t n, 
 }
 
 namespace {
-
-using v4 = float __attribute__((vector_size(16)));
-using v8 = float __attribute__((vector_size(32)));
 
 template <int C>
 inline __attribute__((always_inline)) v4 load_pixel(const float* in, int32_t i, int32_t last)

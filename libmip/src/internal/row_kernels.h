@@ -14,11 +14,11 @@
 
 namespace mip::detail {
 
-// out[i] = w * in[i]
-void scaled_row(float* out, const float* in, float w, int64_t n);
-
-// out[i] += w * in[i]
-void add_scaled_row(float* out, const float* in, float w, int64_t n);
+// The vertical pass: out[i] = weights[0] * rows[0][i] + weights[1] * rows[1][i]
+// + ... over taps >= 1 rows, each product rounded and added in tap order to the
+// sum so far (the first product is the sum's start). The sums stay in registers
+// across up to 16 taps, stored and reloaded once per 16, not once per tap.
+void weighted_rows(float* out, const float* const* rows, const float* weights, int64_t taps, int64_t n);
 
 // One row of the horizontal pass for 3 or 4 interleaved channels: output pixel
 // x is the sum over its taps k in [offsets[x], offsets[x + 1]) of weight[k]
