@@ -128,3 +128,30 @@ TEST(AxisWeights, EmptySizesAreRejected)
     EXPECT_THROW(AxisWeights(0, 1, FilterKind::Box, WrapMode::Clamp), Error);
     EXPECT_THROW(AxisWeights(4, 0, FilterKind::Box, WrapMode::Clamp), Error);
 }
+
+// run_starts: the first input of each output whose taps read consecutive
+// inputs, else -1, by the definition; and where a 2:1 Lanczos-3 plan has them.
+TEST(AxisWeights, RunStartsMarkConsecutiveTaps)
+{
+    for (WrapMode wrap : {WrapMode::Clamp, WrapMode::Periodic, WrapMode::Mirror, WrapMode::Black})
+        for (auto [n, m] : std::vector<std::pair<int64_t, int64_t>>{{16, 8}, {64, 23}, {23, 64}, {5, 1}, {1, 1}}) {
+            const AxisWeights w(n, m, FilterKind::Lanczos3, wrap);
+            for (int64_t i = 0; i < m; ++i) {
+                bool consecutive = w.begin(i) < w.end(i);
+                for (int64_t k = w.begin(i); k < w.end(i); ++k)
+                    consecutive = consecutive && w.indices()[k] == w.indices()[w.begin(i)] + (k - w.begin(i));
+                EXPECT_EQ(w.run_starts()[i], consecutive ? w.indices()[w.begin(i)] : -1)
+                    << n << " -> " << m << " output " << i;
+            }
+        }
+    // 16 -> 8: output i reads 2i - 5 .. 2i + 6. With mirror, outputs 0-2 reach
+    // below 0 and 6-7 past 15; 3-5 read 1-12, 3-14 and 5-16 (16 mirrored).
+    const AxisWeights mirror(16, 8, FilterKind::Lanczos3, WrapMode::Mirror);
+    const std::vector<int32_t> expected{-1, -1, -1, 1, 3, -1, -1, -1};
+    EXPECT_EQ(std::vector<int32_t>(mirror.run_starts(), mirror.run_starts() + 8), expected);
+    // Black drops the outside taps: what is left is consecutive everywhere.
+    const AxisWeights black(16, 8, FilterKind::Lanczos3, WrapMode::Black);
+    for (int64_t i = 0; i < 8; ++i)
+        EXPECT_EQ(black.run_starts()[i], std::max<int32_t>(0, int32_t(2 * i - 5))) << i;
+    EXPECT_EQ(AxisWeights::identity(3).run_starts()[2], 2);
+}

@@ -221,8 +221,9 @@ TEST(Resample, StreamedPassesMatchTheInMemoryOneBitForBit)
 TEST(Resample, EachChannelAsIfAlone)
 {
     for (int channels : {2, 3, 4, 5})
-        for (WrapMode wrap : {WrapMode::Clamp, WrapMode::Periodic})
-            for (auto [n, m] : std::vector<std::pair<int64_t, int64_t>>{{64, 23}, {23, 64}, {7, 3}, {2, 1}}) {
+        for (WrapMode wrap : {WrapMode::Clamp, WrapMode::Periodic, WrapMode::Mirror, WrapMode::Black})
+            for (auto [n, m] :
+                 std::vector<std::pair<int64_t, int64_t>>{{64, 23}, {64, 32}, {23, 64}, {7, 3}, {2, 1}}) {
                 const Image in = testutil::random_image(n, 9, channels, uint32_t(n * 7 + channels), -1.0f, 3.0f);
                 const Image all = resample(in.view(), m, 4, {FilterKind::Lanczos3, wrap, wrap, 1});
                 for (int c = 0; c < channels; ++c) {

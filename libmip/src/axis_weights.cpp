@@ -128,6 +128,20 @@ AxisWeights::AxisWeights(int64_t in_size, int64_t out_size, WrapMode wrap, const
         m_max_taps = std::max(m_max_taps, taps);
         m_offsets.push_back(int64_t(m_indices.size()));
     }
+    find_runs();
+}
+
+void AxisWeights::find_runs()
+{
+    m_run_starts.assign(size_t(m_out_size), -1);
+    for (int64_t i = 0; i < m_out_size; ++i) {
+        const int64_t b = begin(i), e = end(i);
+        bool consecutive = b < e;
+        for (int64_t k = b + 1; k < e && consecutive; ++k)
+            consecutive = m_indices[size_t(k)] == m_indices[size_t(b)] + int32_t(k - b);
+        if (consecutive)
+            m_run_starts[size_t(i)] = m_indices[size_t(b)];
+    }
 }
 
 AxisWeights AxisWeights::identity(int64_t size)
@@ -145,6 +159,7 @@ AxisWeights AxisWeights::identity(int64_t size)
         w.m_offsets[size_t(i)] = i;
     for (int64_t i = 0; i < size; ++i)
         w.m_indices[size_t(i)] = int32_t(i);
+    w.find_runs();
     return w;
 }
 

@@ -70,7 +70,7 @@ void horizontal_rows_v4(ConstImageView src, ImageView dst, const AxisWeights& wx
     static_assert(C == 3 || C == 4);
     for (int64_t y = y0; y < y1; ++y)
         (C == 3 ? detail::horizontal_row3 : detail::horizontal_row4)(src.row(y), src.width, dst.row(y), dst.width,
-                                                                      wx.offsets(), wx.indices(), wx.weights());
+                                                                      wx.offsets(), wx.indices(), wx.weights(), wx.run_starts());
 }
 
 using HorizontalFn = void (*)(ConstImageView, ImageView, const AxisWeights&, int64_t, int64_t);

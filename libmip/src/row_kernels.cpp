@@ -110,7 +110,8 @@ inline __attribute__((always_inline)) v4 load_pixel(const float* in, int32_t i, 
 template <int C>
 inline __attribute__((always_inline)) void horizontal_row(const float* in, int64_t in_width, float* out,
                                                           int64_t out_width, const int64_t* offsets,
-                                                          const int32_t* index, const float* weight)
+                                                          const int32_t* index, const float* weight,
+                                                          const int32_t* run)
 {
     const int32_t last = int32_t(in_width - 1);
     int64_t x = 0;
@@ -120,12 +121,29 @@ inline __attribute__((always_inline)) void horizontal_row(const float* in, int64
         if (e1 - b1 != n)
             break;  // the rest one pixel at a time
         v8 acc = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
-        for (int64_t k = 0; k < n; ++k) {
-            const v4 p0 = load_pixel<C>(in, index[b0 + k], last), p1 = load_pixel<C>(in, index[b1 + k], last);
-            const float w0 = weight[b0 + k], w1 = weight[b1 + k];
-            const v8 v = __builtin_shufflevector(p0, p1, 0, 1, 2, 3, 4, 5, 6, 7);
-            const v4 w0v = {w0, w0, w0, w0}, w1v = {w1, w1, w1, w1};
-            acc += __builtin_shufflevector(w0v, w1v, 0, 1, 2, 3, 4, 5, 6, 7) * v;
+        const int32_t r0 = run[x], r1 = run[x + 1];
+        // Both runs of consecutive pixels, neither reaching the last one (whose
+        // fourth float a 3-channel load would read past the row).
+        if (r0 >= 0 && r1 >= 0 && (C == 4 || (r0 + n <= last && r1 + n <= last))) {
+            const float* p0 = in + int64_t(r0) * C;
+            const float* p1 = in + int64_t(r1) * C;
+            for (int64_t k = 0; k < n; ++k, p0 += C, p1 += C) {
+                v4 q0, q1;
+                std::memcpy(&q0, p0, sizeof q0);
+                std::memcpy(&q1, p1, sizeof q1);
+                const float w0 = weight[b0 + k], w1 = weight[b1 + k];
+                const v8 v = __builtin_shufflevector(q0, q1, 0, 1, 2, 3, 4, 5, 6, 7);
+                const v4 w0v = {w0, w0, w0, w0}, w1v = {w1, w1, w1, w1};
+                acc += __builtin_shufflevector(w0v, w1v, 0, 1, 2, 3, 4, 5, 6, 7) * v;
+            }
+        } else {
+            for (int64_t k = 0; k < n; ++k) {
+                const v4 p0 = load_pixel<C>(in, index[b0 + k], last), p1 = load_pixel<C>(in, index[b1 + k], last);
+                const float w0 = weight[b0 + k], w1 = weight[b1 + k];
+                const v8 v = __builtin_shufflevector(p0, p1, 0, 1, 2, 3, 4, 5, 6, 7);
+                const v4 w0v = {w0, w0, w0, w0}, w1v = {w1, w1, w1, w1};
+                acc += __builtin_shufflevector(w0v, w1v, 0, 1, 2, 3, 4, 5, 6, 7) * v;
+            }
         }
         float lanes[8];
         std::memcpy(lanes, &acc, sizeof lanes);
@@ -145,15 +163,17 @@ inline __attribute__((always_inline)) void horizontal_row(const float* in, int64
 }  // namespace
 
 MIP_ROW_CLONES void horizontal_row3(const float* in, int64_t in_width, float* out, int64_t out_width,
-                                    const int64_t* offsets, const int32_t* index, const float* weight)
+                                    const int64_t* offsets, const int32_t* index, const float* weight,
+                                    const int32_t* run)
 {
-    horizontal_row<3>(in, in_width, out, out_width, offsets, index, weight);
+    horizontal_row<3>(in, in_width, out, out_width, offsets, index, weight, run);
 }
 
 MIP_ROW_CLONES void horizontal_row4(const float* in, int64_t in_width, float* out, int64_t out_width,
-                                    const int64_t* offsets, const int32_t* index, const float* weight)
+                                    const int64_t* offsets, const int32_t* index, const float* weight,
+                                    const int32_t* run)
 {
-    horizontal_row<4>(in, in_width, out, out_width, offsets, index, weight);
+    horizontal_row<4>(in, in_width, out, out_width, offsets, index, weight, run);
 }
 
 namespace {

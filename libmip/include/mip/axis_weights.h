@@ -64,6 +64,11 @@ public:
     const int32_t* indices() const { return m_indices.data(); }
     const int64_t* offsets() const { return m_offsets.data(); }  // begin(i) == offsets()[i]
     const float* weights() const { return m_weights.data(); }
+    // Per output i: indices()[begin(i)] when its taps read consecutive inputs
+    // (index[begin(i) + k] == index[begin(i)] + k, as every tap away from a
+    // wrapped edge does), else -1. Lets the horizontal pass step a pointer
+    // instead of loading each tap's index.
+    const int32_t* run_starts() const { return m_run_starts.data(); }
 
 private:
     AxisWeights() = default;
@@ -75,6 +80,8 @@ private:
     std::vector<int64_t> m_offsets;  // out_size + 1
     std::vector<int32_t> m_indices;  // resolved input index of each tap
     std::vector<float> m_weights;
+    std::vector<int32_t> m_run_starts;  // out_size
+    void find_runs();
 };
 
 }  // namespace mip

@@ -25,11 +25,13 @@ void weighted_rows(float* out, const float* const* rows, const float* weights, i
 // times input pixel index[k], each channel summed from 0 in tap order, as the
 // scalar loop does. Two output pixels with as many taps go through one 8-lane
 // vector. A 3-channel pixel is read as 4 floats, the fourth never stored (0 for
-// the row's last pixel, which may end the buffer).
+// the row's last pixel, which may end the buffer). run[x] (AxisWeights::
+// run_starts) is the first input pixel when x's taps are consecutive, else -1:
+// such pixels step a pointer instead of loading each tap's index.
 void horizontal_row3(const float* in, int64_t in_width, float* out, int64_t out_width, const int64_t* offsets,
-                     const int32_t* index, const float* weight);
+                     const int32_t* index, const float* weight, const int32_t* run);
 void horizontal_row4(const float* in, int64_t in_width, float* out, int64_t out_width, const int64_t* offsets,
-                     const int32_t* index, const float* weight);
+                     const int32_t* index, const float* weight, const int32_t* run);
 
 // 8-bit sRGB codes of n linear values, from the tables of color.cpp's encoder:
 // start[b] is the code of the smallest value in bucket b (a float's bits >> 16,
