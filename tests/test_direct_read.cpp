@@ -33,6 +33,7 @@
 #include <atomic>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <thread>
 #include <vector>
@@ -366,7 +367,12 @@ TEST(DirectRead, DamagedFilesAreStillErrors)
         ReadOptions o;
         o.keep_stored = true;
         o.threads = 2;
-        EXPECT_FALSE(detail::read_direct(path, o).has_value()) << f.name;
+        // A TIFF's strips are the direct reader's to judge (DamagedStripFailsTheWholeRead);
+        // the others leave the error to OIIO.
+        if (std::string(f.name).find(".tif") != std::string::npos)
+            EXPECT_THROW(detail::read_direct(path, o), Error) << f.name;
+        else
+            EXPECT_FALSE(detail::read_direct(path, o).has_value()) << f.name;
         try {
             read_image(path, o);
             ADD_FAILURE() << f.name << " read without an error";
@@ -530,5 +536,44 @@ TEST(DirectRead, LazyTiffRowsAreTheStoredRows)
         const std::string what = e.what();
         EXPECT_EQ(what.rfind(path + ": strip 31 (rows 248-255) does not decode", 0), 0u) << what;
         EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+}
+
+// Read whole, a strip that does not decode fails the read, naming the first
+// such strip, whatever the threads; it is not handed to OIIO's reader, which
+// goes on with what it decoded (zeroed deflate data in the middle of a file).
+TEST(DirectRead, DamagedStripFailsTheWholeRead)
+{
+    using T = OIIO::TypeDesc;
+    const std::string path = write_with_oiio({"d_damaged.tif", 256, 256, 3, T::UINT8, "zip", -1, false, "", 8, false});
+    const LoadedImage whole = read_image(path, [] {
+        ReadOptions o;
+        o.keep_stored = true;
+        return o;
+    }());
+    ASSERT_FALSE(whole.stored.empty());
+    {
+        std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+        f.seekp(std::streamoff(std::filesystem::file_size(path) / 2));
+        const std::string zeros(4000, '\0');
+        f.write(zeros.data(), std::streamsize(zeros.size()));
+    }
+    std::string first;
+    for (int threads : {1, 2, 3}) {
+        ReadOptions o;
+        o.keep_stored = true;
+        o.threads = threads;
+        try {
+            read_image(path, o);
+            ADD_FAILURE() << "a damaged strip decoded, threads " << threads;
+        } catch (const Error& e) {
+            const std::string what = e.what();
+            EXPECT_EQ(what.rfind(path + ": strip ", 0), 0u) << what;
+            EXPECT_NE(what.find(") does not decode"), std::string::npos) << what;
+            EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+            if (first.empty())
+                first = what;
+            EXPECT_EQ(what, first) << "threads " << threads;
+        }
     }
 }

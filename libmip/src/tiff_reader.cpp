@@ -70,6 +70,12 @@ struct Layout {
         const tmsize_t want = tmsize_t(size_t(strip_rows(s)) * row_bytes());
         return TIFFReadEncodedStrip(tif, uint32_t(s), dst, want) == want;
     }
+    // The error for strip s of the file at path.
+    Error strip_error(const std::string& path, int64_t s) const
+    {
+        return Error(path + ": strip " + std::to_string(s) + " (rows " + std::to_string(strip_first_row(s)) + "-" +
+                     std::to_string(strip_first_row(s) + strip_rows(s) - 1) + ") does not decode");
+    }
 };
 
 std::optional<PixelType> sample_type(uint16_t bits, uint16_t format)
@@ -157,26 +163,30 @@ std::optional<Layout> plain_layout(TIFF* tif)
 }
 
 // Strips taken in turn by the threads, each with its own handle: strips need
-// not cost the same to decode, so fixed halves need not balance.
-bool read_strips(const std::string& path, const Layout& l, unsigned char* dst, int threads)
+// not cost the same to decode, so fixed halves need not balance. A strip that
+// does not decode is an error (libtiff said why; OIIO's reader would go on
+// with what it got), the first one reached named.
+void read_strips(const std::string& path, const Layout& l, unsigned char* dst, int threads)
 {
     const int64_t strips = l.strips();
-    std::atomic<bool> ok{true};
+    std::atomic<int64_t> failed{strips};  // the lowest strip that did not decode
     std::atomic<int64_t> next{0};
     const int64_t workers = std::min<int64_t>(resolve_threads(threads), strips);
     parallel_for(workers, int(workers), [&](int64_t, int64_t) {
         TIFF* tif = open_quietly(path);
-        if (!tif) {
-            ok = false;
-            return;
-        }
+        if (!tif)
+            throw Error(path + ": cannot open it again to read its strips");
         const Closer close{tif};
-        for (int64_t s; ok && (s = next.fetch_add(1)) < strips;) {
-            if (!l.read_strip(tif, s, dst + size_t(l.strip_first_row(s)) * l.row_bytes()))
-                ok = false;
+        for (int64_t s; failed == strips && (s = next.fetch_add(1)) < strips;) {
+            if (!l.read_strip(tif, s, dst + size_t(l.strip_first_row(s)) * l.row_bytes())) {
+                int64_t seen = failed;
+                while (s < seen && !failed.compare_exchange_weak(seen, s)) {
+                }
+            }
         }
     });
-    return ok;
+    if (failed < strips)
+        throw l.strip_error(path, failed);
 }
 
 // ReadOptions::lazy: strips decoded when RowDecoder asks for their rows, by
@@ -206,8 +216,7 @@ public:
                 if (r.rows.size() < size_t(count) * row_bytes)
                     r.rows.resize(size_t(count) * row_bytes);
                 if (!l.read_strip(r.tif, s, r.rows.data()))
-                    throw Error(m_path + ": strip " + std::to_string(s) + " (rows " + std::to_string(first) + "-" +
-                                std::to_string(first + count - 1) + ") does not decode");
+                    throw l.strip_error(m_path, s);
                 r.strip = s;
             }
             const int64_t n = std::min(y0 + rows, first + count) - y;
@@ -291,8 +300,7 @@ std::optional<LoadedImage> read_tiff(const std::string& path, const ReadOptions&
         out.stored.resize(l.row_bytes() * size_t(l.height));
         dst = out.stored.data();
     }
-    if (!read_strips(path, l, dst, resolve_threads(options.threads)))
-        return std::nullopt;
+    read_strips(path, l, dst, resolve_threads(options.threads));
     return out;
 }
 
