@@ -29,6 +29,7 @@ add_library(mip
   src/oiio_backend.cpp
   src/texture_writer.cpp
   src/make_texture.cpp
+  src/stored_bands.cpp
   src/memory.cpp
   src/json.cpp
   src/temp_file.cpp

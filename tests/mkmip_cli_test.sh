@@ -159,6 +159,16 @@ if command -v script >/dev/null && command -v oiiotool >/dev/null; then
   grep -q 'mkmip: .*%' "$dir/tty.txt" && ok || bad "no progress line on a terminal"
   script -qec "$mkmip $dir/slow.tif -o $dir/slow.tx --filter kaiser --threads 1 -q" /dev/null >"$dir/tty.txt" 2>&1
   grep -q 'mkmip: .*%' "$dir/tty.txt" && bad "progress line despite -q" || ok
+  # The same input, large enough to stream, is read as the pass needs its
+  # strips: with its middle strips damaged, the job fails there, in one line,
+  # leaving no output and an existing one as it was.
+  cp "$dir/slow.tif" "$dir/damaged.tif"
+  head -c 200000 /dev/zero | dd of="$dir/damaged.tif" bs=4096 seek=$(( $(stat -c %s "$dir/slow.tif") / 8192 )) conv=notrunc status=none
+  check damaged-strip 1 "^mkmip: $dir/damaged.tif: strip [0-9]+ \\(rows [0-9]+-[0-9]+\\) does not decode" -- "$dir/damaged.tif" -o "$dir/damaged.tx"
+  absent damaged-strip "$dir/damaged.tx"
+  echo keep >"$dir/keep.tx"
+  check damaged-keeps-existing 1 '' -- "$dir/damaged.tif" -o "$dir/keep.tx"
+  [ "$(cat "$dir/keep.tx")" = keep ] && ok || bad "existing output clobbered by a damaged input"
 fi
 
 # OpenImageIO's own tools read the result as a MIP-mapped texture (when installed).

@@ -7,6 +7,7 @@
 
 #include "mip/alpha_coverage.h"
 #include "mip/error.h"
+#include "mip/hash.h"
 #include "mip/make_texture.h"
 #include "mip/nonfinite.h"
 #include "test_util.h"
@@ -15,6 +16,7 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -338,6 +340,40 @@ TEST(Pipeline, Detection)
     EXPECT_EQ(read_levels(job.output)[0].c, 4);
 }
 
+// The digest of bytes fed in pieces is the whole buffer's, whatever the pieces
+// (lengths either side of the 1 MiB chunks, empty pieces, one byte at a time
+// across a chunk boundary), and depends on every byte and the length.
+TEST(Pipeline, DigestStreamMatchesTheWholeBuffer)
+{
+    std::mt19937 rng(11);
+    constexpr size_t mib = size_t(1) << 20;
+    for (size_t bytes : {size_t(0), size_t(1), mib - 1, mib, mib + 1, 3 * mib + mib / 2}) {
+        std::vector<unsigned char> data(bytes);
+        for (unsigned char& b : data)
+            b = static_cast<unsigned char>(rng());
+        const Digest whole = digest(data.data(), data.size(), 2);
+        DigestStream stream;
+        for (size_t at = 0; at < bytes;) {
+            size_t n = std::min<size_t>(bytes - at, rng() % 300000);
+            if (at + 8 > mib && at < mib + 8)
+                n = std::min<size_t>(n, 1);  // byte by byte over the first boundary
+            stream.add(data.data() + at, n);
+            at += n;
+        }
+        EXPECT_EQ(stream.finish(), whole) << bytes << " bytes";
+        if (bytes > 0) {
+            DigestStream changed;
+            data[bytes / 2] ^= 1;
+            changed.add(data.data(), data.size());
+            EXPECT_NE(changed.finish(), whole) << bytes << " bytes";
+        }
+    }
+    DigestStream empty, zero;
+    const unsigned char nul = 0;
+    zero.add(&nul, 1);
+    EXPECT_NE(empty.finish(), zero.finish());
+}
+
 TEST(Pipeline, HashesAndUpdateDecisions)
 {
     const std::string input = scratch("u.png");
@@ -531,20 +567,36 @@ TEST(Pipeline, StreamingReleasesRowsWithoutChangingBytes)
     }
     write_image(scratch("wide8.png"), w, h, 1, codes, OIIO::TypeDesc::UINT8);
     write_image(scratch("wide16.exr"), w, h, 1, halves, OIIO::TypeDesc::HALF);
-    for (const char* input : {"wide8.png", "wide16.exr"})
+    // A strip TIFF is read lazily by the streamed pass, a tile band at a time,
+    // and hashed as its tiles are written: the same bytes and the same key
+    // (mipkit:hash) for tile heights across strips, on any number of threads.
+    write_image(scratch("wide8.tif"), w, h, 1, codes, OIIO::TypeDesc::UINT8);
+    int64_t case_number = 0;
+    for (const char* input : {"wide8.png", "wide16.exr", "wide8.tif"})
         for (FilterKind filter : {FilterKind::Lanczos3, FilterKind::Box})
         for (WrapMode wrap : {WrapMode::Periodic, WrapMode::Mirror, WrapMode::Clamp}) {
             MakeTextureOptions job;
             job.input = scratch(input);
             job.filter = filter;
             job.wrap_s = job.wrap_t = wrap;
+            job.tile_height = std::array<int, 3>{64, 16, 96}[size_t(case_number % 3)];
             job.output = scratch("wide_mem.tx");
             job.stream_above_bytes = -1;
-            make_texture(job);
+            const MakeTextureResult mem = make_texture(job);
             job.output = scratch("wide_str.tx");
             job.stream_above_bytes = 0;
-            make_texture(job);
+            job.threads = int(1 + case_number++ % 3);
+            const MakeTextureResult str = make_texture(job);
             ASSERT_TRUE(file_bytes(scratch("wide_mem.tx")) == file_bytes(scratch("wide_str.tx")))
                 << input << " " << to_string(filter) << " " << to_string(wrap);
+            EXPECT_EQ(mem.hash, str.hash) << input;
         }
+    // What the TIFF's lazy pass recorded is what an update finds up to date.
+    MakeTextureOptions again;
+    again.input = scratch("wide8.tif");
+    again.output = scratch("wide_str.tx");
+    again.stream_above_bytes = 0;
+    make_texture(again);
+    again.update = true;
+    EXPECT_TRUE(make_texture(again).skipped);
 }

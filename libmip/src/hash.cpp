@@ -6,7 +6,9 @@
 
 #include <xxhash.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <new>
 #include <vector>
 
 namespace mip {
@@ -48,5 +50,51 @@ Digest digest(const void* data, size_t bytes, int threads)
 }
 
 Digest digest(std::string_view text) { return fingerprint(text.data(), text.size()); }
+
+// XXH3's streaming form gives the one-shot value, so each chunk is hashed as
+// its bytes come.
+struct DigestStream::State {
+    XXH3_state_t* xxh = XXH3_createState();
+    State()
+    {
+        if (!xxh)
+            throw std::bad_alloc();
+        XXH3_128bits_reset(xxh);
+    }
+    ~State() { XXH3_freeState(xxh); }
+};
+
+DigestStream::DigestStream() : m_state(std::make_unique<State>()) {}
+DigestStream::~DigestStream() = default;
+
+void DigestStream::add(const void* data, size_t bytes)
+{
+    const char* p = static_cast<const char*>(data);
+    m_total += bytes;
+    while (bytes > 0) {
+        const size_t n = std::min(bytes, chunk_bytes - m_in_chunk);
+        XXH3_128bits_update(m_state->xxh, p, n);
+        m_in_chunk += n;
+        p += n;
+        bytes -= n;
+        if (m_in_chunk == chunk_bytes) {
+            const XXH128_hash_t h = XXH3_128bits_digest(m_state->xxh);
+            m_parts.push_back(h.high64);
+            m_parts.push_back(h.low64);
+            XXH3_128bits_reset(m_state->xxh);
+            m_in_chunk = 0;
+        }
+    }
+}
+
+Digest DigestStream::finish()
+{
+    // The last chunk, possibly empty, then the length, as digest() has them.
+    const XXH128_hash_t h = XXH3_128bits_digest(m_state->xxh);
+    m_parts.push_back(h.high64);
+    m_parts.push_back(h.low64);
+    m_parts.push_back(m_total);
+    return fingerprint(m_parts.data(), m_parts.size() * sizeof(uint64_t));
+}
 
 }  // namespace mip

@@ -347,26 +347,33 @@ void RowDecoder::decode(int64_t y0, ImageView out, int threads) const
     MIP_ASSERT(y0 >= 0 && y0 + out.height <= m_image.height);
     if (m_image.arrival)
         m_image.arrival->wait(y0 + out.height);
-    const int alpha = m_image.alpha_channel;
     const size_t row_values = size_t(m_image.width) * size_t(m_image.channels);
     const size_t row_bytes = row_values * info(m_image.stored_type).bytes;
     // Row y0 as stored: in the LoadedImage, or read from the file.
-    const unsigned char* first = nullptr;
     if (m_image.lazy) {
         // This thread's rows; the buffer stays for its next call.
         thread_local ByteBuffer rows;
         if (rows.size() < size_t(out.height) * row_bytes)
             rows.resize(size_t(out.height) * row_bytes);
         m_image.lazy->read(y0, out.height, rows.data());
-        first = rows.data();
+        decode_stored(rows.data(), out, threads);
     } else if (!m_image.stored.empty()) {
-        first = m_image.stored.data() + size_t(y0) * row_bytes;
-    }
-    if (!first) {
+        decode_stored(m_image.stored.data() + size_t(y0) * row_bytes, out, threads);
+    } else {
         for (int64_t y = 0; y < out.height; ++y)
             std::copy_n(m_image.pixels.row(y0 + y), row_values, out.row(y));
-        m_colors.to_linear(out, alpha, m_space, m_image.stored_type, threads);
-    } else if (m_image.stored_type == PixelType::Half) {
+        m_colors.to_linear(out, m_image.alpha_channel, m_space, m_image.stored_type, threads);
+        finish_rows(out, threads);
+    }
+}
+
+void RowDecoder::decode_stored(const unsigned char* first, ImageView out, int threads) const
+{
+    MIP_ASSERT(out.width == m_image.width && out.channels == m_image.channels && out.pixel_stride == out.channels);
+    MIP_ASSERT(m_image.stored_type != PixelType::Float);
+    const int alpha = m_image.alpha_channel;
+    const size_t row_values = size_t(m_image.width) * size_t(m_image.channels);
+    if (m_image.stored_type == PixelType::Half) {
         const half* in = reinterpret_cast<const half*>(first);
         parallel_for(out.height, threads, [&](int64_t a, int64_t b) {
             for (int64_t y = a; y < b; ++y) {
@@ -380,6 +387,12 @@ void RowDecoder::decode(int64_t y0, ImageView out, int threads) const
     } else {
         m_colors.decode_codes(first, m_image.stored_type == PixelType::UInt8 ? 8 : 16, out, alpha, m_space, threads);
     }
+    finish_rows(out, threads);
+}
+
+void RowDecoder::finish_rows(ImageView out, int threads) const
+{
+    const size_t row_values = size_t(m_image.width) * size_t(m_image.channels);
     if (m_zero_nonfinite)
         parallel_for(out.height, threads, [&](int64_t a, int64_t b) {
             for (int64_t y = a; y < b; ++y) {
@@ -390,7 +403,7 @@ void RowDecoder::decode(int64_t y0, ImageView out, int threads) const
             }
         });
     if (m_premultiply)
-        premultiply(out, alpha, threads);
+        premultiply(out, m_image.alpha_channel, threads);
 }
 
 LoadedImage load_stored(const std::string& path, const ReadOptions& options, bool hash)
@@ -411,19 +424,26 @@ Digest content_digest(const LoadedImage& file, int threads)
     // The content key: the stored values and what they mean (shape, type).
     const void* data = file.stored.empty() ? static_cast<const void*>(file.pixels.data()) : file.stored.data();
     const size_t bytes = file.stored.empty() ? file.pixels.size() * sizeof(float) : file.stored.size();
-    const Digest values = digest(data, bytes, threads);
+    return content_digest(file, digest(data, bytes, threads));
+}
+
+Digest content_digest(const LoadedImage& file, const Digest& values)
+{
     return digest(values.hex() + " " + std::to_string(file.width) + "x" + std::to_string(file.height) + "x" +
                   std::to_string(file.channels) + " " + std::string(to_string(file.stored_type)) +
                   " alpha=" + std::to_string(file.alpha_channel) +
                   (file.alpha_associated ? " associated" : " straight") + " tag=" + file.colorspace_tag);
 }
 
-void finish_loading(LoadedImage& file)
+void finish_loading(LoadedImage& file, int threads)
 {
     if (file.lazy) {
-        ByteBuffer rows(size_t(file.width) * size_t(file.height) * size_t(file.channels) *
-                        info(file.stored_type).bytes);
-        file.lazy->read(0, file.height, rows.data());
+        const size_t row_bytes = size_t(file.width) * size_t(file.channels) * info(file.stored_type).bytes;
+        ByteBuffer rows(row_bytes * size_t(file.height));
+        // Each thread a run of rows (a strip across two runs is decoded twice).
+        parallel_for(file.height, threads, [&](int64_t y0, int64_t y1) {
+            file.lazy->read(y0, y1 - y0, rows.data() + size_t(y0) * row_bytes);
+        });
         file.stored = std::move(rows);
         file.lazy.reset();
     }

@@ -4,6 +4,7 @@
 #include "mip/text_file.h"
 
 #include "internal/release_pages.h"
+#include "internal/stored_bands.h"
 #include "internal/temp_file.h"
 #include "mip/alpha_coverage.h"
 #include "mip/color.h"
@@ -22,6 +23,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace mip {
@@ -143,7 +145,7 @@ bool codes_kept(const LoadedImage& file, const ColorSpace& space, PixelType type
 {
     const bool exact_space = space.kind == TransferKind::SRGB || space.kind == TransferKind::Linear ||
                              space.kind == TransferKind::Raw;
-    return !file.stored.empty() && type == file.stored_type && exact_space &&
+    return (!file.stored.empty() || file.lazy) && type == file.stored_type && exact_space &&
            !(premultiplied && !file.alpha_associated);
 }
 
@@ -159,12 +161,15 @@ bool one_pass_tiff(const MakeTextureOptions& options, const LoadedImage& file, c
 
 // Large 8- or 16-bit inputs written as TIFF from their own codes (see
 // stream_texture): one pass over level 0 instead of three. Level 1 is filtered
-// from decoded bands, the same decoded rows give the average colour (RowSums:
+// from decoded rows, the same decoded rows give the average colour (RowSums:
 // the same sums as the scan would), and level 0's tiles are handed to the
 // compression workers as the filter moves down, so both cores have work. A PNG
 // may still be arriving (ReadOptions::background): the filter waits for its
-// rows, and its hash comes at the end. TIFF takes the average and the hashes in
-// its description until level 0's directory is written.
+// rows, and its hash comes at the end. A strip TIFF is read as the filter first
+// asks for its rows (ReadOptions::lazy), a tile band at a time (StoredBands),
+// hashed in order as its tiles are written, each band's buffer reused once
+// both the filter and the tiles are done with it. TIFF takes the average and
+// the hashes in its description until level 0's directory is written.
 // Every byte written is the same as stream_texture's and the in-memory path's.
 void stream_codes_tiff(const MakeTextureOptions& options, const ColorConfig& colors, const ColorSpace& space,
                        PixelType type, bool premultiplied, LoadedImage& file, const RowDecoder& decoder,
@@ -174,45 +179,88 @@ void stream_codes_tiff(const MakeTextureOptions& options, const ColorConfig& col
     const int channels = file.channels;
     const size_t row_bytes = size_t(w) * size_t(channels) * info(file.stored_type).bytes;
     RowSums sums(w, h, channels);
+    std::optional<detail::StoredBands> bands;
+    std::optional<DigestStream> hash;
+    std::vector<int64_t> rows_done;  // per band: the rows level 1 has finished with
+    if (file.lazy) {
+        bands.emplace(*file.lazy, h, row_bytes, th);
+        hash.emplace();
+        rows_done.assign(size_t(bands->bands()), 0);
+    }
     int64_t written = 0;  // level-0 rows handed to the writer
+    // A band goes back to the pool once its tiles are written and level 1 is
+    // done with all its rows.
+    const auto try_release = [&](int64_t b) {
+        if (!bands->released(b) && std::min(h, (b + 1) * th) <= written && rows_done[size_t(b)] == bands->rows_in(b))
+            bands->release(b);
+    };
     // Whole tile bands, so the last one may reach past `row`: a PNG still
     // arriving is waited for up to its end.
     const auto write_through = [&](int64_t row) {
         for (; written < std::min(row, h); written += std::min(th, h - written)) {
+            const int64_t n = std::min(th, h - written);
             if (file.arrival)
-                file.arrival->wait(std::min(h, written + th));
-            texture.write_encoded_band(file.stored.data() + size_t(written) * row_bytes, written,
-                                       std::min(th, h - written));
+                file.arrival->wait(written + n);
+            // A band no filter tap read (none, for a 2:1 step) is read here.
+            const unsigned char* p = bands ? bands->row(written) : file.stored.data() + size_t(written) * row_bytes;
+            texture.write_encoded_band(p, written, n);
+            if (hash)
+                hash->add(p, size_t(n) * row_bytes);
         }
     };
     // Called by the filter's workers, a few rows each.
     const RowSource rows = [&](int64_t y0, ImageView out) {
-        decoder.decode(y0, out, 1);
+        if (bands) {
+            for (int64_t y = 0; y < out.height; ++y) {
+                ImageView one = out;
+                one.data = out.row(y);
+                one.height = 1;
+                decoder.decode_stored(bands->row(y0 + y), one, 1);
+            }
+        } else {
+            decoder.decode(y0, out, 1);
+        }
         sums.add(y0, out, 1);
     };
     // Rows level 1 has finished with (every filter's 2:1 footprint reads every
-    // row, so they are summed): their level-0 tiles handed to the writer when
-    // they continue what is written (a wrapped filter finishes with the last rows
-    // early; those wait), then given back to the system, except while a PNG is
-    // still arriving: its hash is taken over all its rows at the end.
+    // row, so they are summed), in order, one call at a time: their level-0
+    // tiles handed to the writer when they continue what is written (a wrapped
+    // filter finishes with the last rows early; those wait), then given back to
+    // the system, except while a PNG is still arriving: its hash is taken over
+    // all its rows at the end.
     const auto done = [&](int64_t begin, int64_t end) {
         MIP_ASSERT(sums.first_missing(begin, end) == end);
-        if (begin > written)
-            return;
-        write_through(end);
-        if (!file.arrival)
-            detail::release_pages(file.stored.data() + size_t(begin) * row_bytes, size_t(end - begin) * row_bytes);
-        report(options, 0.25 + 0.6 * double(written) / double(h), "filter");
+        const int64_t before = written;
+        if (bands)
+            for (int64_t b = begin / th; b * th < end; ++b)
+                rows_done[size_t(b)] += std::min(end, (b + 1) * th) - std::max(begin, b * th);
+        if (begin <= written) {
+            write_through(end);
+            if (!file.arrival && !bands)
+                detail::release_pages(file.stored.data() + size_t(begin) * row_bytes,
+                                      size_t(end - begin) * row_bytes);
+            report(options, 0.25 + 0.6 * double(written) / double(h), "filter");
+        }
+        if (bands) {
+            for (int64_t b = begin / th; b * th < end; ++b)
+                try_release(b);
+            for (int64_t b = before / th; b * th < written; ++b)
+                try_release(b);
+        }
     };
     const PyramidOptions pyramid = pyramid_options(options);
     const Clock::time_point start = Clock::now();
     texture.begin_level(w, h);
     Image level1 = next_level(w, h, channels, rows, pyramid, done);
     write_through(h);
-    // A PNG read in the background has arrived by now: its hash, the key.
+    // A PNG read in the background has arrived by now, and a lazy TIFF's rows
+    // have all been hashed: the key.
     if (file.arrival) {
         finish_loading(file);
         file.content = content_digest(file, options.threads);
+        set_key(result, options, colors, space, type, file.content);
+    } else if (hash) {
+        file.content = content_digest(file, hash->finish());
         set_key(result, options, colors, space, type, file.content);
     }
     const TextureWriteOptions write = write_options(options, space, type, file.stored_type, file.alpha_channel,
@@ -220,6 +268,7 @@ void stream_codes_tiff(const MakeTextureOptions& options, const ColorConfig& col
     texture.set_level0_metadata(sums.total().mean(), write.metadata);
     texture.end_level();
     result.level_sizes.emplace_back(w, h);
+    bands.reset();
     file = LoadedImage();  // level 0 is written and filtered: release it
     std::vector<Image> levels = build_pyramid(std::move(level1), pyramid);
     result.seconds_filter = seconds_since(start);
@@ -381,6 +430,8 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
     ReadOptions read{options.threads, options.silence_codec_messages};
     read.background = plain && !options.update && options.mipmap && format == FileFormat::Tiff &&
                       options.stream_above_bytes >= 0;
+    // A strip TIFF going that way is read as the pass asks for its rows.
+    read.lazy = read.background;
     LoadedImage file = load_stored(options.input, read, false);
     const ColorSpace space =
         options.normal_map ? colors.resolve("raw") : choose_colorspace(file, colors, options.colorspace);
@@ -395,10 +446,11 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
     const bool premultiplied = file.alpha_channel >= 0 && !data;
     const double float_bytes = double(file.width) * double(file.height) * file.channels * sizeof(float);
     const bool stream = plain && options.stream_above_bytes >= 0 && float_bytes > double(options.stream_above_bytes);
-    if (file.arrival && !(stream && one_pass_tiff(options, file, space, type, premultiplied)))
-        finish_loading(file);
-    // Rows still arriving: the one-pass path sets the key once they are in.
-    if (!file.arrival) {
+    if ((file.arrival || file.lazy) && !(stream && one_pass_tiff(options, file, space, type, premultiplied)))
+        finish_loading(file, options.threads);
+    // Rows still arriving or still in the file: the one-pass path sets the key
+    // once they are in.
+    if (!file.arrival && !file.lazy) {
         file.content = content_digest(file, options.threads);
         set_key(result, options, colors, space, type, file.content);
     }

@@ -10,8 +10,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace mip {
 
@@ -24,5 +26,24 @@ struct Digest {
 
 Digest digest(const void* data, size_t bytes, int threads = 1);
 Digest digest(std::string_view text);
+
+// digest(data, bytes) of bytes that come in pieces, in order (a file's rows as
+// they are read): the same value as the whole buffer at once.
+class DigestStream {
+public:
+    DigestStream();
+    ~DigestStream();
+    DigestStream(const DigestStream&) = delete;
+    DigestStream& operator=(const DigestStream&) = delete;
+    void add(const void* data, size_t bytes);
+    Digest finish();  // once; nothing added after
+
+private:
+    struct State;
+    std::unique_ptr<State> m_state;  // the chunk being hashed
+    size_t m_in_chunk = 0;           // its bytes so far
+    uint64_t m_total = 0;
+    std::vector<uint64_t> m_parts;   // the finished chunks' digests
+};
 
 }  // namespace mip

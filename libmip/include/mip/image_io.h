@@ -72,12 +72,15 @@ struct LoadedImage {
 };
 
 // Waits for every row of a file read in the background, or reads every row of
-// a lazy one into `stored` (nothing when it was neither), and drops the arrival
-// or the reader; throws what decoding threw.
-void finish_loading(LoadedImage& file);
+// a lazy one into `stored` (on `threads` threads; nothing when it was neither),
+// and drops the arrival or the reader; throws what decoding threw.
+void finish_loading(LoadedImage& file, int threads = 1);
 // The content digest load_stored sets: of the stored values (all rows must
 // have arrived), their type and shape.
 Digest content_digest(const LoadedImage& file, int threads);
+// The same from the digest of the stored values, taken by the caller (e.g. as
+// the rows were read: DigestStream).
+Digest content_digest(const LoadedImage& file, const Digest& values);
 
 struct ReadOptions {
     int threads = 0;
@@ -118,8 +121,12 @@ public:
     int channels() const;
     // Rows [y0, y0 + out.height) into out (width x rows).
     void decode(int64_t y0, ImageView out, int threads) const;
+    // out.height rows as the file stores them, contiguous at `stored` (rows of
+    // a lazy image the caller read itself), into out.
+    void decode_stored(const unsigned char* stored, ImageView out, int threads) const;
 
 private:
+    void finish_rows(ImageView out, int threads) const;  // non-finite values, premultiplication
     const LoadedImage& m_image;
     const ColorConfig& m_colors;
     ColorSpace m_space;
