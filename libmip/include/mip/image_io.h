@@ -99,8 +99,8 @@ struct ReadOptions {
     bool background = false;
     // With keep_stored: leave the stored rows in the file until RowDecoder asks
     // for them (LoadedImage::lazy), for a caller that reads each row about once
-    // and hashes nothing: strip TIFFs in 8-bit, 16-bit or half (other files are
-    // read at once). Not for "-".
+    // (resample; mkmip's one-pass path, which hashes them as they come): strip
+    // TIFFs in 8-bit, 16-bit or half (other files are read at once). Not for "-".
     bool lazy = false;
 };
 
