@@ -116,13 +116,17 @@ PyramidOptions pyramid_options(const MakeTextureOptions& options)
     return pyramid;
 }
 
-// Levels 1 and below, held as float, after a streamed level 0.
-void write_levels(TextureFile& texture, const std::vector<Image>& levels, MakeTextureResult& result)
+// Levels 1 and below, held as float, after a streamed level 0. Each is given
+// back once written, while the writer's workers still compress its last tiles
+// (level 1 of a 4096^2 RGB input is 50 MB: unmapped at exit, it would be
+// work for one core after the other has finished).
+void write_levels(TextureFile& texture, std::vector<Image> levels, MakeTextureResult& result)
 {
     const Clock::time_point start = Clock::now();
-    for (const Image& level : levels) {
+    for (Image& level : levels) {
         texture.write_level(level.view());
         result.level_sizes.emplace_back(level.width(), level.height());
+        level = Image();
     }
     result.seconds_write += seconds_since(start);
 }
@@ -272,7 +276,7 @@ void stream_codes_tiff(const MakeTextureOptions& options, const ColorConfig& col
     file = LoadedImage();  // level 0 is written and filtered: release it
     std::vector<Image> levels = build_pyramid(std::move(level1), pyramid);
     result.seconds_filter = seconds_since(start);
-    write_levels(texture, levels, result);
+    write_levels(texture, std::move(levels), result);
 }
 
 // Large inputs: level 0 stays in its stored type and is decoded a band of rows
@@ -385,7 +389,7 @@ MakeTextureResult stream_texture(const MakeTextureOptions& options, const ColorC
         file = LoadedImage();  // level 0 is written and filtered: release it
         std::vector<Image> levels = build_pyramid(std::move(level1), pyramid);
         result.seconds_filter = seconds_since(filter_start);
-        write_levels(texture, levels, result);
+        write_levels(texture, std::move(levels), result);
     }
     return finish(texture);
 }
