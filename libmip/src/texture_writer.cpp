@@ -468,20 +468,16 @@ void TextureFile::write_level(int64_t width, int64_t height, const RowSource& so
     const size_t pixel_bytes = size_t(m->channels) * info(o.data_type).bytes;
     Image band = Image::uninitialized(width, std::min(th, height), m->channels);
     std::vector<unsigned char> encoded(size_t(width) * size_t(band.height()) * pixel_bytes);
-    // The TIFF writer's workers compress the bands already handed over while
-    // this thread encodes the next (and it compresses too when they fall
-    // behind): threads of its own here would only contend with them.
-    const int threads = m->tiff ? 1 : o.threads;
     for (int64_t y0 = 0; y0 < height; y0 += th) {
         const int64_t rows = std::min(th, height - y0);
         ImageView view = band.view();
         view.height = rows;
         source(y0, view);
         if (o.clamp_to_range)
-            m->stats.clamped += clamp_to_color_range(view, o.alpha_channel, threads);
+            m->stats.clamped += clamp_to_color_range(view, o.alpha_channel, o.threads);
         if (o.data_type == PixelType::Half)
             m->stats.clamped += clamp_half_range(view);
-        m->colors.encode(view, o.alpha_channel, o.colorspace, o.data_type, encoded.data(), threads);
+        m->colors.encode(view, o.alpha_channel, o.colorspace, o.data_type, encoded.data(), o.threads);
         write_encoded_band(encoded.data(), y0, rows);
     }
     end_level();
