@@ -10,12 +10,14 @@
 #    against their sum;
 #  - mkmip box on 1024^2, 2048^2, 4096^2 and 8192^2 inputs (time per pixel should
 #    stay flat), and 1 against 2 threads on the 4096^2 job.
-# Medians of RUNS runs (default 5), mkmip and its limit's parts in turn, and
-# the two thread counts in turn (at least 7 runs each); JSON in
-# out/bench-limits.json.
+# Medians of RUNS runs (default 5; at least 7 for the half-second jobs of the
+# limit and thread rows), mkmip and its limit's parts in turn, and the two
+# thread counts in turn; JSON in out/bench-limits.json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${RUNS:-5}
+# Jobs of half a second on a shared machine: at least 7 runs of each.
+short_runs=$((runs > 7 ? runs : 7))
 . bench/lib.sh
 bench_setup openimageio-tools
 
@@ -38,7 +40,7 @@ for job in "photo5k.png box" "photo5k.png lanczos3" "photo4k.tif box" "photo4k.t
   # mkmip and the parts of its limit in turn, so a slow spell of the shared
   # machine falls on both.
   : >"$work/lt.txt"; : >"$work/ld.txt"; : >"$work/lc.txt"
-  for ((i = 0; i < runs; i++)); do
+  for ((i = 0; i < short_runs; i++)); do
     run_timed "$work/l.tx" "$mkmip" "$input" -o "$work/l.tx" --filter "$filter" -d uint8 --tile 64 64 --compression zip | cut -d' ' -f1 >>"$work/lt.txt"
     "$limits" decode "$input" >>"$work/ld.txt"
     "$limits" compress "$work/l.tx" >>"$work/lc.txt"
@@ -64,17 +66,16 @@ for n in 1k 2k 4k 8k; do
   first=0
   json+='{"input": "photo'$n'.tif", "pixels": '$px', "mkmip_s": '$t', "ns_per_pixel": '$ns'}'
 done
-# 1 and 2 threads in turn, at least 7 runs of each (half a second apiece).
-thread_runs=$((runs > 7 ? runs : 7))
+# 1 and 2 threads in turn.
 : >"$work/t1.txt"; : >"$work/t2.txt"
-for ((i = 0; i < thread_runs; i++)); do
+for ((i = 0; i < short_runs; i++)); do
   for t in 1 2; do
     run_timed "$work/t.tx" "$mkmip" "$work/photo4k.tif" -o "$work/t.tx" --filter box -d uint8 --tile 64 64 --compression zip --threads $t | cut -d' ' -f1 >>"$work/t$t.txt"
   done
 done
 t1=$(median <"$work/t1.txt") t2=$(median <"$work/t2.txt")
 speedup=$(ratio "$t1" "$t2")
-printf '\nphoto4k.tif box: 1 thread %.2f s, 2 threads %.2f s, speed-up %s (medians of %d runs, alternated)\n' "$t1" "$t2" "$speedup" "$thread_runs"
-json+='], "threads": {"runs": '$thread_runs', "one_s": '$t1', "two_s": '$t2', "speedup": '$speedup'}}'
+printf '\nphoto4k.tif box: 1 thread %.2f s, 2 threads %.2f s, speed-up %s (medians of %d runs, alternated)\n' "$t1" "$t2" "$speedup" "$short_runs"
+json+='], "threads": {"runs": '$short_runs', "one_s": '$t1', "two_s": '$t2', "speedup": '$speedup'}}'
 echo "$json" >out/bench-limits.json
-echo "bench: medians of $runs runs; ratio = mkmip / (start-up + decode + compress); JSON in out/bench-limits.json"
+echo "bench: medians of $short_runs runs ($runs for scaling); ratio = mkmip / (start-up + decode + compress); JSON in out/bench-limits.json"
