@@ -195,7 +195,8 @@ void stream_codes_tiff(const MakeTextureOptions& options, const ColorConfig& col
     // A band goes back to the pool once its tiles are written and level 1 is
     // done with all its rows.
     const auto try_release = [&](int64_t b) {
-        if (!bands->released(b) && std::min(h, (b + 1) * th) <= written && rows_done[size_t(b)] == bands->rows_in(b))
+        const bool tiles_written = std::min(h, (b + 1) * th) <= written;
+        if (!bands->released(b) && tiles_written && rows_done[size_t(b)] == bands->rows_in(b))
             bands->release(b);
     };
     // Whole tile bands, so the last one may reach past `row`: a PNG still

@@ -69,8 +69,8 @@ void horizontal_rows_v4(ConstImageView src, ImageView dst, const AxisWeights& wx
 {
     static_assert(C == 3 || C == 4);
     for (int64_t y = y0; y < y1; ++y)
-        (C == 3 ? detail::horizontal_row3 : detail::horizontal_row4)(src.row(y), src.width, dst.row(y), dst.width,
-                                                                      wx.offsets(), wx.indices(), wx.weights(), wx.run_starts());
+        (C == 3 ? detail::horizontal_row3 : detail::horizontal_row4)(
+            src.row(y), src.width, dst.row(y), dst.width, wx.offsets(), wx.indices(), wx.weights(), wx.run_starts());
 }
 
 using HorizontalFn = void (*)(ConstImageView, ImageView, const AxisWeights&, int64_t, int64_t);
@@ -88,7 +88,7 @@ HorizontalFn pick_horizontal(int channels)
 }
 
 // Vertical pass over output rows [y0, y1): each output row is a weighted sum of
-// whole input rows, a loop the compiler vectorises. Output row y (plan row
+// whole input rows (detail::weighted_rows). Output row y (plan row
 // plan_y0 + (y - y0)) goes to out_row(y); input row j is row_of(j). Both the
 // in-memory pass and the streamed one use this, so their arithmetic is the same
 // by construction.

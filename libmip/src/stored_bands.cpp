@@ -51,14 +51,6 @@ const unsigned char* StoredBands::row(int64_t y)
     return band.buffer->data() + size_t(y - b * m_band_rows) * m_row_bytes;
 }
 
-const unsigned char* StoredBands::band(int64_t b) const
-{
-    std::lock_guard lock(m_mutex);
-    const Band& band = m_bands[size_t(b)];
-    MIP_ASSERT(band.state == State::Ready);
-    return band.buffer->data();
-}
-
 void StoredBands::release(int64_t b)
 {
     std::lock_guard lock(m_mutex);

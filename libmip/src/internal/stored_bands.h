@@ -23,15 +23,13 @@ class StoredBands {
 public:
     StoredBands(const StoredRows& source, int64_t height, size_t row_bytes, int64_t band_rows);
 
-    int64_t band_rows() const { return m_band_rows; }
     int64_t bands() const { return int64_t(m_bands.size()); }
     int64_t rows_in(int64_t band) const;  // band_rows but for the last band
 
     // Row y's stored bytes, its band read first if no thread has yet; valid
-    // until the band is released. Throws what reading threw (to every caller).
+    // until the band is released, and the band's later rows follow it.
+    // Throws what reading threw (to every caller).
     const unsigned char* row(int64_t y);
-    // The band's rows, contiguous; it must have been read (row() of one of them).
-    const unsigned char* band(int64_t b) const;
     // The band's buffer goes back to the pool; none of its rows is asked for again.
     void release(int64_t b);
     bool released(int64_t b) const;
