@@ -124,7 +124,7 @@ void write_levels(TextureFile& texture, std::vector<Image> levels, MakeTextureRe
 {
     const Clock::time_point start = Clock::now();
     for (Image& level : levels) {
-        texture.write_level(level.view());
+        texture.write_level_in_place(level.view());
         result.level_sizes.emplace_back(level.width(), level.height());
         level = Image();
     }

@@ -461,18 +461,37 @@ void TextureFile::end_level()
 
 void TextureFile::write_level(int64_t width, int64_t height, const RowSource& source)
 {
-    begin_level(width, height);
-    // A band of tile rows at a time: decoded, clamped (counted), encoded, written.
-    const TextureWriteOptions& o = m->options;
-    const int64_t th = o.tile_height;
-    const size_t pixel_bytes = size_t(m->channels) * info(o.data_type).bytes;
-    Image band = Image::uninitialized(width, std::min(th, height), m->channels);
-    std::vector<unsigned char> encoded(size_t(width) * size_t(band.height()) * pixel_bytes);
-    for (int64_t y0 = 0; y0 < height; y0 += th) {
-        const int64_t rows = std::min(th, height - y0);
+    Image band = Image::uninitialized(width, std::min<int64_t>(m->options.tile_height, height), m->channels);
+    write_bands(width, height, [&](int64_t y0, int64_t rows) {
         ImageView view = band.view();
         view.height = rows;
         source(y0, view);
+        return view;
+    });
+}
+
+void TextureFile::write_level_in_place(ImageView level)
+{
+    MIP_ASSERT(level.pixel_stride == level.channels && level.row_stride == level.width * level.channels);
+    write_bands(level.width, level.height, [&](int64_t y0, int64_t rows) {
+        ImageView view = level;
+        view.data = level.row(y0);
+        view.height = rows;
+        return view;
+    });
+}
+
+void TextureFile::write_bands(int64_t width, int64_t height, const std::function<ImageView(int64_t, int64_t)>& band)
+{
+    begin_level(width, height);
+    // A band of tile rows at a time: clamped (counted), encoded, written.
+    const TextureWriteOptions& o = m->options;
+    const int64_t th = o.tile_height;
+    const size_t pixel_bytes = size_t(m->channels) * info(o.data_type).bytes;
+    std::vector<unsigned char> encoded(size_t(width) * size_t(std::min(th, height)) * pixel_bytes);
+    for (int64_t y0 = 0; y0 < height; y0 += th) {
+        const int64_t rows = std::min(th, height - y0);
+        const ImageView view = band(y0, rows);
         if (o.clamp_to_range)
             m->stats.clamped += clamp_to_color_range(view, o.alpha_channel, o.threads);
         if (o.data_type == PixelType::Half)

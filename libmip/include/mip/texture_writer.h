@@ -19,6 +19,7 @@
 
 #include <array>
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -135,6 +136,9 @@ public:
 
     void write_level(ConstImageView level);
     void write_level(int64_t width, int64_t height, const RowSource& rows);
+    // The same from a level the caller is done with: clamped in place as
+    // writing clamps it, and encoded straight from its rows (no copy).
+    void write_level_in_place(ImageView level);
     // A level already encoded as the file stores it: width x height interleaved
     // values of options.data_type in options.colorspace, written as they are (no
     // clamping). For level 0 of an 8- or 16-bit input kept in its own encoding.
@@ -154,6 +158,9 @@ public:
     TextureWriteStats finish();
 
 private:
+    // begin_level, each band of tile rows as band(y0, rows) gives it (its
+    // values may be clamped in place), end_level.
+    void write_bands(int64_t width, int64_t height, const std::function<ImageView(int64_t, int64_t)>& band);
     struct Impl;
     std::unique_ptr<Impl> m;
 };
