@@ -228,24 +228,23 @@ void stream_codes_tiff(const MakeTextureOptions& options, const ColorConfig& col
         sums.add(y0, out, 1);
     };
     // Rows level 1 has finished with (every filter's 2:1 footprint reads every
-    // row, so they are summed), in order, one call at a time: their level-0
-    // tiles handed to the writer when they continue what is written (a wrapped
-    // filter finishes with the last rows early; those wait), then given back to
-    // the system, except while a PNG is still arriving: its hash is taken over
-    // all its rows at the end.
+    // row, so they are summed), in order, one call at a time: level-0 tiles
+    // handed to the writer down to them, then the rows given back to the
+    // system, except while a PNG is still arriving: its hash is taken over all
+    // its rows at the end.
     const auto done = [&](int64_t begin, int64_t end) {
         MIP_ASSERT(sums.first_missing(begin, end) == end);
         const int64_t before = written;
         if (bands)
             for (int64_t b = begin / th; b * th < end; ++b)
                 rows_done[size_t(b)] += std::min(end, (b + 1) * th) - std::max(begin, b * th);
-        if (begin <= written) {
-            write_through(end);
-            if (!file.arrival && !bands)
-                detail::release_pages(file.stored.data() + size_t(begin) * row_bytes,
-                                      size_t(end - begin) * row_bytes);
-            report(options, 0.25 + 0.6 * double(written) / double(h), "filter");
-        }
+        // Tiles need only the stored rows, so they are written through `end`
+        // even where the filter is not yet done with rows above `begin` (a
+        // periodic wrap's first rows, last read by the last outputs).
+        write_through(end);
+        if (!file.arrival && !bands)
+            detail::release_pages(file.stored.data() + size_t(begin) * row_bytes, size_t(end - begin) * row_bytes);
+        report(options, 0.25 + 0.6 * double(written) / double(h), "filter");
         if (bands) {
             for (int64_t b = begin / th; b * th < end; ++b)
                 try_release(b);
