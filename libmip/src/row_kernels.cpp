@@ -107,6 +107,14 @@ inline __attribute__((always_inline)) v4 load_pixel(const float* in, int32_t i, 
     return v;
 }
 
+// acc += {w0 x4, w1 x4} * {p0, p1}: one tap of an output pixel pair.
+inline __attribute__((always_inline)) void add_pair(v8& acc, v4 p0, v4 p1, float w0, float w1)
+{
+    const v8 v = __builtin_shufflevector(p0, p1, 0, 1, 2, 3, 4, 5, 6, 7);
+    const v4 w0v = {w0, w0, w0, w0}, w1v = {w1, w1, w1, w1};
+    acc += __builtin_shufflevector(w0v, w1v, 0, 1, 2, 3, 4, 5, 6, 7) * v;
+}
+
 template <int C>
 inline __attribute__((always_inline)) void horizontal_row(const float* in, int64_t in_width, float* out,
                                                           int64_t out_width, const int64_t* offsets,
@@ -131,19 +139,12 @@ inline __attribute__((always_inline)) void horizontal_row(const float* in, int64
                 v4 q0, q1;
                 std::memcpy(&q0, p0, sizeof q0);
                 std::memcpy(&q1, p1, sizeof q1);
-                const float w0 = weight[b0 + k], w1 = weight[b1 + k];
-                const v8 v = __builtin_shufflevector(q0, q1, 0, 1, 2, 3, 4, 5, 6, 7);
-                const v4 w0v = {w0, w0, w0, w0}, w1v = {w1, w1, w1, w1};
-                acc += __builtin_shufflevector(w0v, w1v, 0, 1, 2, 3, 4, 5, 6, 7) * v;
+                add_pair(acc, q0, q1, weight[b0 + k], weight[b1 + k]);
             }
         } else {
-            for (int64_t k = 0; k < n; ++k) {
-                const v4 p0 = load_pixel<C>(in, index[b0 + k], last), p1 = load_pixel<C>(in, index[b1 + k], last);
-                const float w0 = weight[b0 + k], w1 = weight[b1 + k];
-                const v8 v = __builtin_shufflevector(p0, p1, 0, 1, 2, 3, 4, 5, 6, 7);
-                const v4 w0v = {w0, w0, w0, w0}, w1v = {w1, w1, w1, w1};
-                acc += __builtin_shufflevector(w0v, w1v, 0, 1, 2, 3, 4, 5, 6, 7) * v;
-            }
+            for (int64_t k = 0; k < n; ++k)
+                add_pair(acc, load_pixel<C>(in, index[b0 + k], last), load_pixel<C>(in, index[b1 + k], last),
+                         weight[b0 + k], weight[b1 + k]);
         }
         float lanes[8];
         std::memcpy(lanes, &acc, sizeof lanes);
