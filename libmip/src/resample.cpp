@@ -379,12 +379,13 @@ private:
 };
 
 // The worker loop both resample_concurrent share: target(band, y0, n) is where
-// output rows [y0, y0 + n) go (band: the worker's own buffer of sink_rows rows),
-// finished(y0, view) is told when they are there.
+// output rows [y0, y0 + n) go (band: the worker's own buffer of sink_rows rows,
+// allocated when own_band says the target uses it), finished(y0, view) is told
+// when they are there.
 template <class Target, class Finished>
 void concurrent_parts(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
                       const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done,
-                      const Target& target, const Finished& finished)
+                      bool own_band, const Target& target, const Finished& finished)
 {
     MIP_ASSERT(src_width == wx.in_size() && src_height == wy.in_size());
     const int64_t out_w = wx.out_size(), out_h = wy.out_size();
@@ -399,8 +400,9 @@ void concurrent_parts(int64_t src_width, int64_t src_height, int channels, const
     // their source rows: enough slots for the distinct rows any two neighbours
     // read, plus one.
     int64_t slots = 1;
+    std::vector<int32_t> taps;
     for (int64_t y = 0; y < out_h; ++y) {
-        std::vector<int32_t> taps(wy.indices() + wy.begin(y), wy.indices() + wy.end(std::min(out_h - 1, y + 1)));
+        taps.assign(wy.indices() + wy.begin(y), wy.indices() + wy.end(std::min(out_h - 1, y + 1)));
         std::sort(taps.begin(), taps.end());
         slots = std::max<int64_t>(slots, int64_t(std::unique(taps.begin(), taps.end()) - taps.begin()) + 1);
     }
@@ -425,7 +427,7 @@ void concurrent_parts(int64_t src_width, int64_t src_height, int channels, const
     parallel_for(workers, workers, [&](int64_t, int64_t) {
         RowCache cache(src_width, src_height, channels, wy.is_identity() ? 1 : slots);
         Image vertical = Image::uninitialized(src_width, sink_rows, channels);
-        Image band = Image::uninitialized(out_w, sink_rows, channels);
+        Image band = own_band ? Image::uninitialized(out_w, sink_rows, channels) : Image();
         for (int64_t part; (part = next.fetch_add(1)) < parts;) {
             cache.clear();
             const int64_t p1 = std::min(out_h, (part + 1) * part_rows);
@@ -468,7 +470,7 @@ void resample_concurrent(int64_t src_width, int64_t src_height, int channels, co
                          const RowSink& sink, const AxisWeights& wx, const AxisWeights& wy, int threads)
 {
     concurrent_parts(
-        src_width, src_height, channels, source, wx, wy, threads, {},
+        src_width, src_height, channels, source, wx, wy, threads, {}, true,
         [](Image& band, int64_t, int64_t n) {
             ImageView out = band.view();
             out.height = n;
@@ -483,7 +485,7 @@ void resample_concurrent(int64_t src_width, int64_t src_height, int channels, co
 {
     MIP_ASSERT(dst.width == wx.out_size() && dst.height == wy.out_size() && dst.channels == channels);
     concurrent_parts(
-        src_width, src_height, channels, source, wx, wy, threads, done,
+        src_width, src_height, channels, source, wx, wy, threads, done, false,
         [&](Image&, int64_t y0, int64_t n) {
             ImageView out = dst;
             out.data = dst.row(y0);
