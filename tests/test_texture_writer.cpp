@@ -15,7 +15,10 @@
 #include <OpenImageIO/ustring.h>
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
+#include <csignal>
 #include <random>
 #include <filesystem>
 #include <fstream>
@@ -167,10 +170,49 @@ TEST(TextureWriter, FailureLeavesAnExistingOutputUntouched)
     EXPECT_THROW(make_texture(bad), Error);
 }
 
+TEST(TextureWriter, AWriteFailingMidLevelLeavesNoFile)
+{
+    // The file system refuses the rest after 16 KiB (a full disk, a quota): the
+    // tiles' writer fails while other threads still compress tiles made from
+    // the level. An Error naming the output and the reason, no output, no
+    // temporary file.
+    const std::string dir = scratch("full");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    rlimit old{};
+    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+    const auto previous = std::signal(SIGXFSZ, SIG_IGN);  // write() then fails with EFBIG
+    rlimit small = old;
+    small.rlim_cur = 16 * 1024;
+    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+    for (const char* name : {"full.tx", "full.exr"})
+        for (int threads : {1, 3}) {
+            MakeTextureOptions job;
+            job.input = testutil::data_dir() + "/photo_500.png";
+            job.output = dir + "/" + name;
+            job.filter = FilterKind::Lanczos3;
+            job.compression = "none";
+            job.threads = threads;
+            try {
+                make_texture(job);
+                ADD_FAILURE() << name << " written past the file size limit, threads " << threads;
+            } catch (const Error& e) {
+                const std::string what = e.what();
+                EXPECT_NE(what.find(job.output), std::string::npos) << what;
+                EXPECT_NE(what.find("File too large"), std::string::npos) << what;  // why, not libtiff's scanline
+            }
+            EXPECT_TRUE(fs::is_empty(dir)) << name << ", threads " << threads;
+        }
+    setrlimit(RLIMIT_FSIZE, &old);
+    std::signal(SIGXFSZ, previous);
+}
+
 TEST(TextureWriter, EveryTiffCompressionStoresTheSamePixels)
 {
-    // zip and none go through mipkit's parallel TIFF writer, lzw and packbits
-    // through OIIO's: all must hold the same levels and values.
+    // zip and none go through mipkit's parallel TIFF writer (none: libtiff
+    // writes the tiles as given), lzw and packbits through libtiff's encoders
+    // as the tiles are written, in order: all must hold the same levels and
+    // values.
     auto levels_of = [](const std::string& path) {
         std::vector<std::vector<float>> out;
         auto in = OIIO::ImageInput::open(path);

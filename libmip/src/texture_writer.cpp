@@ -417,6 +417,10 @@ TextureFile::~TextureFile()
 
 void TextureFile::write_level(ConstImageView level)
 {
+    if (m->format == FileFormat::Tiff) {
+        write_tiles(level);
+        return;
+    }
     write_level(level.width, level.height, [&](int64_t y0, ImageView rows) {
         for (int64_t y = 0; y < rows.height; ++y)
             std::copy_n(level.row(y0 + y), size_t(level.width * level.channels), rows.row(y));
@@ -473,6 +477,10 @@ void TextureFile::write_level(int64_t width, int64_t height, const RowSource& so
 void TextureFile::write_level_in_place(ImageView level)
 {
     MIP_ASSERT(level.pixel_stride == level.channels && level.row_stride == level.width * level.channels);
+    if (m->format == FileFormat::Tiff) {
+        write_tiles(level);
+        return;
+    }
     write_bands(level.width, level.height, [&](int64_t y0, int64_t rows) {
         ImageView view = level;
         view.data = level.row(y0);
@@ -499,6 +507,35 @@ void TextureFile::write_bands(int64_t width, int64_t height, const std::function
         m->colors.encode(view, o.alpha_channel, o.colorspace, o.data_type, encoded.data(), o.threads);
         write_encoded_band(encoded.data(), y0, rows);
     }
+    end_level();
+}
+
+void TextureFile::write_tiles(ConstImageView level)
+{
+    MIP_ASSERT(level.pixel_stride == level.channels);
+    begin_level(level.width, level.height);
+    // Each tile's part of the level clamped (counted), encoded and compressed by
+    // one thread, from a copy the size of a tile: the level itself is left as
+    // it is, and no band of encoded rows goes from one core's cache to another's.
+    const TextureWriteOptions& o = m->options;
+    const int channels = m->channels;
+    const detail::TiffTextureWriter::TileSource source = [&](int64_t x0, int64_t y0, int64_t cols, int64_t rows,
+                                                             unsigned char* out) {
+        thread_local std::vector<float> part;
+        part.resize(size_t(cols * rows) * size_t(channels));
+        for (int64_t y = 0; y < rows; ++y)
+            std::copy_n(level.row(y0 + y) + x0 * level.pixel_stride, size_t(cols * channels),
+                        part.data() + size_t(y * cols * channels));
+        const ImageView view{part.data(), cols, rows, channels, channels, cols * channels};
+        uint64_t clamped = 0;
+        if (o.clamp_to_range)
+            clamped += clamp_to_color_range(view, o.alpha_channel, 1);
+        if (o.data_type == PixelType::Half)
+            clamped += clamp_half_range(view);
+        m->colors.encode(view, o.alpha_channel, o.colorspace, o.data_type, out, 1);
+        return clamped;
+    };
+    m->stats.clamped += m->tiff->write_tiles(source);
     end_level();
 }
 

@@ -13,11 +13,13 @@
 #include <tiffio.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <condition_variable>
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
 #include <deque>
+#include <exception>
 #include <mutex>
 #include <thread>
 
@@ -49,13 +51,20 @@ void horizontal_difference(const T* __restrict tile, T* __restrict out, int64_t 
 
 }  // namespace
 
-// One tile to compress: the padded pixels in, the deflate stream out.
+// One tile to compress: the padded pixels in (or made from a TileSource by the
+// compressing thread), the deflate stream out. Jobs are reused once written,
+// buffers and all (a fresh pair of buffers per tile was a third of a 2-thread
+// job's page faults, in the threads' own malloc arenas).
 struct TileJob {
-    ByteBuffer pixels;  // every byte written by copy_padded_tile: not zero-filled first
+    ByteBuffer pixels;  // every byte written before use: not zero-filled first
     ByteBuffer compressed;
+    const TiffTextureWriter::TileSource* source = nullptr;  // null: pixels given
+    int64_t x0 = 0, y0 = 0, cols = 0, rows = 0;             // the part source makes
+    uint64_t counted = 0;                                   // what source returned
     uint32_t index = 0;  // TIFF tile number
     bool done = false;   // guarded by Impl::mutex
     bool failed = false;
+    std::exception_ptr error;  // what failed, when it threw
 };
 
 struct TiffTextureWriter::Impl {
@@ -77,21 +86,53 @@ struct TiffTextureWriter::Impl {
     std::condition_variable work_ready, job_done;
     std::deque<TileJob*> queue;                      // not yet taken by anyone
     std::deque<std::unique_ptr<TileJob>> pending;    // submitted, not yet written (caller only)
+    std::vector<std::unique_ptr<TileJob>> spare;     // written, to be reused (caller only)
     bool stopping = false;
     size_t max_pending = 256;
+    uint64_t counted = 0;  // the sources' counts of the tiles written
 
     [[noreturn]] void fail(const std::string& what) const
     {
         throw Error(shown + ": " + what + (error.empty() ? "" : ": " + error));
     }
 
+    // A write the system refused says why (libtiff's own text for it names a
+    // scanline of a tiled file: "Write error at scanline 4294967295").
+    [[noreturn]] void fail_write(const std::string& what, int errno_value) const
+    {
+        if (errno_value == 0)
+            fail(what);
+        throw Error(shown + ": " + what + ": " + std::strerror(errno_value));
+    }
+
+    // A source's tile, zero-padded past the level's right and bottom edges.
+    void make(TileJob& job) const
+    {
+        const TiffTextureOptions& o = options;
+        const size_t tile_row = size_t(o.tile_width) * pixel_bytes;
+        job.pixels.resize(tile_row * size_t(o.tile_height));
+        if (job.cols == o.tile_width) {
+            job.counted = (*job.source)(job.x0, job.y0, job.cols, job.rows, job.pixels.data());
+            std::memset(job.pixels.data() + size_t(job.rows) * tile_row, 0,
+                        size_t(o.tile_height - job.rows) * tile_row);
+        } else {
+            thread_local ByteBuffer part;
+            part.resize(size_t(job.cols * job.rows) * pixel_bytes);
+            job.counted = (*job.source)(job.x0, job.y0, job.cols, job.rows, part.data());
+            copy_padded_tile(part.data(), job.cols, job.rows, 0, o.tile_width, o.tile_height, pixel_bytes,
+                             job.pixels.data());
+        }
+    }
+
     void compress(TileJob& job, libdeflate_compressor* compressor) const
     {
         const TiffTextureOptions& o = options;
         try {
+            if (job.source)
+                make(job);
             // Uncompressed, or compressed by libtiff when written (LZW, PackBits).
             if (o.compression != COMPRESSION_ADOBE_DEFLATE) {
-                job.compressed = std::move(job.pixels);
+                std::swap(job.compressed, job.pixels);
                 return;
             }
             // The predicted tile, in a buffer each compressing thread keeps.
@@ -113,9 +154,9 @@ struct TiffTextureWriter::Impl {
                                                       job.compressed.size());
             job.failed = n == 0;
             job.compressed.resize(n);
-            job.pixels = {};
         } catch (...) {
             job.failed = true;
+            job.error = std::current_exception();
         }
     }
 
@@ -134,6 +175,19 @@ struct TiffTextureWriter::Impl {
             job->done = true;
             job_done.notify_all();
         }
+    }
+
+    std::unique_ptr<TileJob> new_job()
+    {
+        if (spare.empty())
+            return std::make_unique<TileJob>();
+        std::unique_ptr<TileJob> job = std::move(spare.back());
+        spare.pop_back();
+        job->done = job->failed = false;
+        job->source = nullptr;
+        job->counted = 0;
+        job->error = nullptr;
+        return job;
     }
 
     void submit(std::unique_ptr<TileJob> job)
@@ -161,14 +215,19 @@ struct TiffTextureWriter::Impl {
                     if (!front.done)
                         break;
                 }
+                if (front.error)
+                    std::rethrow_exception(front.error);
                 if (front.failed)
                     fail("cannot compress a tile");
                 const tmsize_t n = tmsize_t(front.compressed.size());
+                errno = 0;
                 const bool raw = options.compression == COMPRESSION_ADOBE_DEFLATE ||
                                  options.compression == COMPRESSION_NONE;
                 if ((raw ? TIFFWriteRawTile(tif, front.index, front.compressed.data(), n)
                          : TIFFWriteEncodedTile(tif, front.index, front.compressed.data(), n)) < 0)
-                    fail("cannot write a tile");
+                    fail_write("cannot write a tile", errno);
+                counted += front.counted;
+                spare.push_back(std::move(pending.front()));
                 pending.pop_front();
             }
             if (pending.empty() || (!all && pending.size() <= max_pending))
@@ -260,13 +319,42 @@ void TiffTextureWriter::write_band(const unsigned char* pixels, int64_t y0, int6
     // At most a few bands of level 0 in flight.
     m->max_pending = size_t(std::max<int64_t>(64, 4 * tiles));
     for (int64_t t = 0; t < tiles; ++t) {
-        auto job = std::make_unique<TileJob>();
+        std::unique_ptr<TileJob> job = m->new_job();
         job->pixels.resize(tile_bytes);
         copy_padded_tile(pixels, m->width, rows, t * tw, tw, th, m->pixel_bytes, job->pixels.data());
         job->index = TIFFComputeTile(m->tif, uint32_t(t * tw), uint32_t(y0), 0, 0);
         m->submit(std::move(job));
     }
     m->drain(false);
+}
+
+uint64_t TiffTextureWriter::write_tiles(const TileSource& source)
+{
+    const TiffTextureOptions& o = m->options;
+    const int64_t tw = o.tile_width, th = o.tile_height;
+    const int64_t tiles = (m->width + tw - 1) / tw;
+    m->max_pending = size_t(std::max<int64_t>(64, 4 * tiles));
+    m->counted = 0;
+    try {
+        for (int64_t y0 = 0; y0 < m->height; y0 += th) {
+            for (int64_t t = 0; t < tiles; ++t) {
+                std::unique_ptr<TileJob> job = m->new_job();
+                job->source = &source;
+                job->x0 = t * tw;
+                job->y0 = y0;
+                job->cols = std::min(tw, m->width - job->x0);
+                job->rows = std::min(th, m->height - y0);
+                job->index = TIFFComputeTile(m->tif, uint32_t(job->x0), uint32_t(y0), 0, 0);
+                m->submit(std::move(job));
+            }
+            m->drain(false);
+        }
+        m->drain(true);
+    } catch (...) {
+        m->stop_workers();  // none may still be reading `source`
+        throw;
+    }
+    return m->counted;
 }
 
 void TiffTextureWriter::end_level()

@@ -161,6 +161,9 @@ private:
     // begin_level, each band of tile rows as band(y0, rows) gives it (its
     // values may be clamped in place), end_level.
     void write_bands(int64_t width, int64_t height, const std::function<ImageView(int64_t, int64_t)>& band);
+    // TIFF: begin_level, every tile made by the writer's thread that compresses
+    // it, end_level.
+    void write_tiles(ConstImageView level);
     struct Impl;
     std::unique_ptr<Impl> m;
 };

@@ -13,6 +13,7 @@
 #include "mip/pixel_type.h"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,6 +51,16 @@ public:
     // One band of encoded rows [y0, y0 + rows), rows == tile height except at the
     // bottom, interleaved, width x rows values of data_type.
     void write_band(const unsigned char* pixels, int64_t y0, int64_t rows);
+    // Writes the pixels of one tile's part of the level, cols x rows at (x0, y0),
+    // as the file stores them, packed (cols pixels a row) into out, and returns
+    // how many values it clamped. Called on any of the writer's threads, for
+    // several tiles at once.
+    using TileSource =
+        std::function<uint64_t(int64_t x0, int64_t y0, int64_t cols, int64_t rows, unsigned char* out)>;
+    // Every tile of the level begun, each made by the thread that compresses it
+    // (no band of encoded rows handed from one thread to another); returns the
+    // sum of the source's counts. The level still needs end_level().
+    uint64_t write_tiles(const TileSource& source);
     void end_level();
     // Replaces the ImageDescription of the level being written and those after.
     void set_description(const std::string& text);
