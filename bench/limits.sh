@@ -9,7 +9,8 @@
 #    alone (mkmip's own TIFF writer on the finished levels); mkmip's whole run
 #    against their sum;
 #  - mkmip box on 1024^2, 2048^2, 4096^2 and 8192^2 inputs (time per pixel should
-#    stay flat), and 1 against 2 threads on the 4096^2 job.
+#    stay flat), and 1 against 2 threads on the 4096^2 job, beside two
+#    1-thread jobs run at once (the most two cores give this work).
 # Medians of RUNS runs (default 5; at least 7 for the half-second jobs of the
 # limit and thread rows), mkmip and its limit's parts in turn, and the two
 # thread counts in turn; JSON in out/bench-limits.json.
@@ -66,16 +67,32 @@ for n in 1k 2k 4k 8k; do
   first=0
   json+='{"input": "photo'$n'.tif", "pixels": '$px', "mkmip_s": '$t', "ns_per_pixel": '$ns'}'
 done
-# 1 and 2 threads in turn.
-: >"$work/t1.txt"; : >"$work/t2.txt"
+# 1 and 2 threads in turn, and the machine's own ceiling for the speed-up: two
+# independent 1-thread jobs at once (nothing shared but the hardware), whose
+# throughput over one job alone is what its two cores give this work.
+: >"$work/t1.txt"; : >"$work/t2.txt"; : >"$work/tp.txt"
 for ((i = 0; i < short_runs; i++)); do
   for t in 1 2; do
     run_timed "$work/t.tx" "$mkmip" "$work/photo4k.tif" -o "$work/t.tx" --filter box -d uint8 --tile 64 64 --compression zip --threads $t | cut -d' ' -f1 >>"$work/t$t.txt"
   done
+  rm -f "$work/ta.tx" "$work/tb.tx"
+  # Both started together, timed until the second ends (argv: mkmip input out-a
+  # out-b options...).
+  /usr/bin/python3 -c '
+import subprocess, sys, time
+mkmip, image, outs, options = sys.argv[1], sys.argv[2], sys.argv[3:5], sys.argv[5:]
+t = time.perf_counter()
+jobs = [subprocess.Popen([mkmip, image, "-o", out] + options) for out in outs]
+if any(j.wait() for j in jobs):
+    sys.exit("bench: a job of the pair failed")
+print("%.4f" % (time.perf_counter() - t))' "$mkmip" "$work/photo4k.tif" "$work/ta.tx" "$work/tb.tx" \
+    --filter box -d uint8 --tile 64 64 --compression zip --threads 1 -q >>"$work/tp.txt"
 done
-t1=$(median <"$work/t1.txt") t2=$(median <"$work/t2.txt")
+t1=$(median <"$work/t1.txt") t2=$(median <"$work/t2.txt") tp=$(median <"$work/tp.txt")
 speedup=$(ratio "$t1" "$t2")
+ceiling=$(awk -v a="$t1" -v p="$tp" 'BEGIN {printf "%.2f", 2 * a / p}')
 printf '\nphoto4k.tif box: 1 thread %.2f s, 2 threads %.2f s, speed-up %s (medians of %d runs, alternated)\n' "$t1" "$t2" "$speedup" "$short_runs"
-json+='], "threads": {"runs": '$short_runs', "one_s": '$t1', "two_s": '$t2', "speedup": '$speedup'}}'
+printf 'two 1-thread jobs at once: %.2f s, %sx the throughput of one alone (the speed-up two cores give this work)\n' "$tp" "$ceiling"
+json+='], "threads": {"runs": '$short_runs', "one_s": '$t1', "two_s": '$t2', "speedup": '$speedup', "pair_s": '$tp', "ceiling": '$ceiling'}}'
 echo "$json" >out/bench-limits.json
 echo "bench: medians of $short_runs runs ($runs for scaling); ratio = mkmip / (start-up + decode + compress); JSON in out/bench-limits.json"

@@ -54,6 +54,9 @@ if lim:
     for j in lim["jobs"]:
         add(f"mkmip / (start-up + decode + compress), {j['input']} {j['filter']}", j["ratio"], 1.5)
     add("mkmip 2 threads speed-up over 1, photo4k.tif box", lim["threads"]["speedup"], 1.8, better_low=False)
+    if "ceiling" in lim["threads"]:
+        rows.append({"what": "  the machine's ceiling: two 1-thread jobs at once / one alone",
+                     "value": lim["threads"]["ceiling"], "target": None, "met": None, "sense": ""})
     sc = lim.get("scaling", [])
     if len(sc) >= 2:
         ns = [s["ns_per_pixel"] for s in sc]
