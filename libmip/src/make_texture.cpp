@@ -117,9 +117,8 @@ PyramidOptions pyramid_options(const MakeTextureOptions& options)
 }
 
 // Levels 1 and below, held as float, after a streamed level 0. Each is given
-// back once written, while the writer's workers still compress its last tiles
-// (level 1 of a 4096^2 RGB input is 50 MB: unmapped at exit, it would be
-// work for one core after the other has finished).
+// back as soon as it is written (level 1 of a 4096^2 RGB input is 50 MB, whose
+// unmapping at exit would be work for one core after the other has finished).
 void write_levels(TextureFile& texture, std::vector<Image> levels, MakeTextureResult& result)
 {
     const Clock::time_point start = Clock::now();

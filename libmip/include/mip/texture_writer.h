@@ -134,10 +134,13 @@ public:
     TextureFile(const TextureFile&) = delete;
     TextureFile& operator=(const TextureFile&) = delete;
 
+    // TIFF: each tile's part of the level is copied, clamped, encoded and
+    // compressed by one of the writer's threads; the level is not changed.
     void write_level(ConstImageView level);
     void write_level(int64_t width, int64_t height, const RowSource& rows);
-    // The same from a level the caller is done with: clamped in place as
-    // writing clamps it, and encoded straight from its rows (no copy).
+    // The same from a level the caller is done with. OpenEXR: clamped in place
+    // as writing clamps it, and encoded straight from its rows (no copy of the
+    // level); TIFF: as write_level.
     void write_level_in_place(ImageView level);
     // A level already encoded as the file stores it: width x height interleaved
     // values of options.data_type in options.colorspace, written as they are (no
