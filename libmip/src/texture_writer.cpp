@@ -512,7 +512,7 @@ void TextureFile::write_bands(int64_t width, int64_t height, const std::function
 
 void TextureFile::write_tiles(ConstImageView level)
 {
-    MIP_ASSERT(level.pixel_stride == level.channels);
+    MIP_ASSERT(level.channels == m->channels && level.pixel_stride == level.channels);
     begin_level(level.width, level.height);
     // Each tile's part of the level clamped (counted), encoded and compressed by
     // one thread, from a copy the size of a tile: the level itself is left as
