@@ -317,6 +317,19 @@ struct TextureFile::Impl {
         }
     }
 
+    // Linear values as the file stores them: clamped to the colour range and to
+    // half's (counted, in place), then encoded into out. Returns the count.
+    uint64_t clamp_and_encode(ImageView view, unsigned char* out, int threads) const
+    {
+        uint64_t clamped = 0;
+        if (options.clamp_to_range)
+            clamped += clamp_to_color_range(view, options.alpha_channel, threads);
+        if (options.data_type == PixelType::Half)
+            clamped += clamp_half_range(view);
+        colors.encode(view, options.alpha_channel, options.colorspace, options.data_type, out, threads);
+        return clamped;
+    }
+
     // The "wrapmodes" every writer records, as OIIO's TextureSystem reads them.
     std::string wrap_modes() const
     {
@@ -499,12 +512,7 @@ void TextureFile::write_bands(int64_t width, int64_t height, const std::function
     std::vector<unsigned char> encoded(size_t(width) * size_t(std::min(th, height)) * pixel_bytes);
     for (int64_t y0 = 0; y0 < height; y0 += th) {
         const int64_t rows = std::min(th, height - y0);
-        const ImageView view = band(y0, rows);
-        if (o.clamp_to_range)
-            m->stats.clamped += clamp_to_color_range(view, o.alpha_channel, o.threads);
-        if (o.data_type == PixelType::Half)
-            m->stats.clamped += clamp_half_range(view);
-        m->colors.encode(view, o.alpha_channel, o.colorspace, o.data_type, encoded.data(), o.threads);
+        m->stats.clamped += m->clamp_and_encode(band(y0, rows), encoded.data(), o.threads);
         write_encoded_band(encoded.data(), y0, rows);
     }
     end_level();
@@ -517,7 +525,6 @@ void TextureFile::write_tiles(ConstImageView level)
     // Each tile's part of the level clamped (counted), encoded and compressed by
     // one thread, from a copy the size of a tile: the level itself is left as
     // it is, and no band of encoded rows goes from one core's cache to another's.
-    const TextureWriteOptions& o = m->options;
     const int channels = m->channels;
     const detail::TiffTextureWriter::TileSource source = [&](int64_t x0, int64_t y0, int64_t cols, int64_t rows,
                                                              unsigned char* out) {
@@ -526,14 +533,7 @@ void TextureFile::write_tiles(ConstImageView level)
         for (int64_t y = 0; y < rows; ++y)
             std::copy_n(level.row(y0 + y) + x0 * level.pixel_stride, size_t(cols * channels),
                         part.data() + size_t(y * cols * channels));
-        const ImageView view{part.data(), cols, rows, channels, channels, cols * channels};
-        uint64_t clamped = 0;
-        if (o.clamp_to_range)
-            clamped += clamp_to_color_range(view, o.alpha_channel, 1);
-        if (o.data_type == PixelType::Half)
-            clamped += clamp_half_range(view);
-        m->colors.encode(view, o.alpha_channel, o.colorspace, o.data_type, out, 1);
-        return clamped;
+        return m->clamp_and_encode({part.data(), cols, rows, channels, channels, cols * channels}, out, 1);
     };
     m->stats.clamped += m->tiff->write_tiles(source);
     end_level();

@@ -203,9 +203,43 @@ struct TiffTextureWriter::Impl {
         pending.push_back(std::move(job));
     }
 
+    // Every tile of the band [y0, y0 + rows), each job set up by fill (its
+    // pixels, or what makes them), then the finished ones written.
+    template <class Fill>
+    void submit_band(int64_t y0, int64_t rows, const Fill& fill)
+    {
+        const int64_t tw = options.tile_width;
+        const int64_t tiles = (width + tw - 1) / tw;
+        // At most a few bands in flight.
+        max_pending = size_t(std::max<int64_t>(64, 4 * tiles));
+        for (int64_t t = 0; t < tiles; ++t) {
+            std::unique_ptr<TileJob> job = new_job();
+            job->x0 = t * tw;
+            job->y0 = y0;
+            job->cols = std::min(tw, width - job->x0);
+            job->rows = rows;
+            job->index = TIFFComputeTile(tif, uint32_t(job->x0), uint32_t(y0), 0, 0);
+            fill(*job);
+            submit(std::move(job));
+        }
+        drain(false);
+    }
+
     // Writes finished tiles from the front; with `all`, or while more than
     // max_pending wait, the caller compresses queued tiles itself or waits.
+    // On an error the workers are stopped first: none is still reading what a
+    // job points to.
     void drain(bool all)
+    {
+        try {
+            drain_or_throw(all);
+        } catch (...) {
+            stop_workers();
+            throw;
+        }
+    }
+
+    void drain_or_throw(bool all)
     {
         for (;;) {
             while (!pending.empty()) {
@@ -312,48 +346,21 @@ void TiffTextureWriter::begin_level(int64_t width, int64_t height)
 
 void TiffTextureWriter::write_band(const unsigned char* pixels, int64_t y0, int64_t rows)
 {
-    const TiffTextureOptions& o = m->options;
-    const int64_t tw = o.tile_width, th = o.tile_height;
-    const int64_t tiles = (m->width + tw - 1) / tw;
-    const size_t tile_bytes = size_t(tw * th) * m->pixel_bytes;
-    // At most a few bands of level 0 in flight.
-    m->max_pending = size_t(std::max<int64_t>(64, 4 * tiles));
-    for (int64_t t = 0; t < tiles; ++t) {
-        std::unique_ptr<TileJob> job = m->new_job();
-        job->pixels.resize(tile_bytes);
-        copy_padded_tile(pixels, m->width, rows, t * tw, tw, th, m->pixel_bytes, job->pixels.data());
-        job->index = TIFFComputeTile(m->tif, uint32_t(t * tw), uint32_t(y0), 0, 0);
-        m->submit(std::move(job));
-    }
-    m->drain(false);
+    const size_t tile_bytes = size_t(m->options.tile_width * m->options.tile_height) * m->pixel_bytes;
+    m->submit_band(y0, rows, [&](TileJob& job) {
+        job.pixels.resize(tile_bytes);
+        copy_padded_tile(pixels, m->width, rows, job.x0, m->options.tile_width, m->options.tile_height,
+                         m->pixel_bytes, job.pixels.data());
+    });
 }
 
 uint64_t TiffTextureWriter::write_tiles(const TileSource& source)
 {
-    const TiffTextureOptions& o = m->options;
-    const int64_t tw = o.tile_width, th = o.tile_height;
-    const int64_t tiles = (m->width + tw - 1) / tw;
-    m->max_pending = size_t(std::max<int64_t>(64, 4 * tiles));
     m->counted = 0;
-    try {
-        for (int64_t y0 = 0; y0 < m->height; y0 += th) {
-            for (int64_t t = 0; t < tiles; ++t) {
-                std::unique_ptr<TileJob> job = m->new_job();
-                job->source = &source;
-                job->x0 = t * tw;
-                job->y0 = y0;
-                job->cols = std::min(tw, m->width - job->x0);
-                job->rows = std::min(th, m->height - y0);
-                job->index = TIFFComputeTile(m->tif, uint32_t(job->x0), uint32_t(y0), 0, 0);
-                m->submit(std::move(job));
-            }
-            m->drain(false);
-        }
-        m->drain(true);
-    } catch (...) {
-        m->stop_workers();  // none may still be reading `source`
-        throw;
-    }
+    for (int64_t y0 = 0; y0 < m->height; y0 += m->options.tile_height)
+        m->submit_band(y0, std::min(m->options.tile_height, m->height - y0),
+                       [&](TileJob& job) { job.source = &source; });
+    m->drain(true);  // on an error, drain stops the workers: none reads `source` after
     return m->counted;
 }
 
