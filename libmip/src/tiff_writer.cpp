@@ -59,7 +59,7 @@ struct TileJob {
     ByteBuffer pixels;  // every byte written before use: not zero-filled first
     ByteBuffer compressed;
     const TiffTextureWriter::TileSource* source = nullptr;  // null: pixels given
-    int64_t x0 = 0, y0 = 0, cols = 0, rows = 0;             // the part source makes
+    int64_t x0 = 0, y0 = 0, cols = 0, rows = 0;             // the tile's part of the level
     uint64_t counted = 0;                                   // what source returned
     uint32_t index = 0;  // TIFF tile number
     bool done = false;   // guarded by Impl::mutex
