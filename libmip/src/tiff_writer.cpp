@@ -53,7 +53,7 @@ void horizontal_difference(const T* __restrict tile, T* __restrict out, int64_t 
 
 // One tile to compress: the padded pixels in (or made from a TileSource by the
 // compressing thread), the deflate stream out. Jobs are reused once written,
-// buffers and all (a fresh pair of buffers per tile was a third of a 2-thread
+// buffers and all (a fresh pair of buffers per tile was a fifth of a 2-thread
 // job's page faults, in the threads' own malloc arenas).
 struct TileJob {
     ByteBuffer pixels;  // every byte written before use: not zero-filled first
