@@ -177,6 +177,30 @@ TEST(Pipeline, NegativeLobesClampedColourDataUntouchedHalfRange)
     for (const Level& l : read_levels(half_job.output))
         for (float v : l.px)
             EXPECT_EQ(v, 65504.0f);
+
+    // The same into a half TIFF, whose tiles are clamped and counted by the
+    // threads that compress them (16x16 tiles: 4 of level 0's 40x24 texels
+    // are a partial tile's): every value of every level, once.
+    std::vector<float> wide(40 * 24 * 3, 1e6f);
+    write_image(scratch("wide_big.exr"), 40, 24, 3, wide, OIIO::TypeDesc::FLOAT);
+    for (int threads : {1, 3}) {
+        MakeTextureOptions tiff_job;
+        tiff_job.input = scratch("wide_big.exr");
+        tiff_job.output = scratch("wide_big.tx");
+        tiff_job.data_type = PixelType::Half;
+        tiff_job.tile_width = tiff_job.tile_height = 16;
+        tiff_job.threads = threads;
+        uint64_t texels = 0;
+        for (int64_t w = 40, h = 24;; w = std::max<int64_t>(1, w / 2), h = std::max<int64_t>(1, h / 2)) {
+            texels += uint64_t(w * h);
+            if (w == 1 && h == 1)
+                break;
+        }
+        EXPECT_EQ(make_texture(tiff_job).clamped, texels * 3u) << threads << " threads";
+        for (const Level& l : read_levels(tiff_job.output))
+            for (float v : l.px)
+                EXPECT_EQ(v, 65504.0f);
+    }
 }
 
 TEST(Pipeline, ColourUnderZeroAlphaNeverBleeds)
