@@ -63,8 +63,8 @@ struct TileJob {
     uint64_t counted = 0;                                   // what source returned
     uint32_t index = 0;  // TIFF tile number
     bool done = false;   // guarded by Impl::mutex
-    bool failed = false;
-    std::exception_ptr error;  // what failed, when it threw
+    bool empty = false;        // deflate gave no bytes
+    std::exception_ptr error;  // what making or compressing the tile threw
 };
 
 struct TiffTextureWriter::Impl {
@@ -152,10 +152,9 @@ struct TiffTextureWriter::Impl {
             job.compressed.resize(libdeflate_zlib_compress_bound(nullptr, job.pixels.size()));
             const size_t n = libdeflate_zlib_compress(compressor, in, job.pixels.size(), job.compressed.data(),
                                                       job.compressed.size());
-            job.failed = n == 0;
+            job.empty = n == 0;
             job.compressed.resize(n);
         } catch (...) {
-            job.failed = true;
             job.error = std::current_exception();
         }
     }
@@ -183,7 +182,7 @@ struct TiffTextureWriter::Impl {
             return std::make_unique<TileJob>();
         std::unique_ptr<TileJob> job = std::move(spare.back());
         spare.pop_back();
-        job->done = job->failed = false;
+        job->done = job->empty = false;
         job->source = nullptr;
         job->counted = 0;
         job->error = nullptr;
@@ -251,7 +250,7 @@ struct TiffTextureWriter::Impl {
                 }
                 if (front.error)
                     std::rethrow_exception(front.error);
-                if (front.failed)
+                if (front.empty)
                     fail("cannot compress a tile");
                 const tmsize_t n = tmsize_t(front.compressed.size());
                 errno = 0;
