@@ -179,8 +179,8 @@ TEST(Pipeline, NegativeLobesClampedColourDataUntouchedHalfRange)
             EXPECT_EQ(v, 65504.0f);
 
     // The same into a half TIFF, whose tiles are clamped and counted by the
-    // threads that compress them (16x16 tiles: 4 of level 0's 40x24 texels
-    // are a partial tile's): every value of every level, once.
+    // threads that compress them (16x16 tiles, so 40x24 ends in a partial
+    // column and row of them): every value of every level, once.
     std::vector<float> wide(40 * 24 * 3, 1e6f);
     write_image(scratch("wide_big.exr"), 40, 24, 3, wide, OIIO::TypeDesc::FLOAT);
     for (int threads : {1, 3}) {
