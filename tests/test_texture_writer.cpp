@@ -4,6 +4,7 @@
 // Round trips through the real libraries: what mkmip writes, OpenImageIO reads
 // as a tiled MIP-mapped texture, and its TextureSystem samples.
 
+#include "mip/color.h"
 #include "mip/error.h"
 #include "mip/make_texture.h"
 #include "mip/pyramid.h"
@@ -17,11 +18,14 @@
 
 #include <sys/resource.h>
 
+#include <atomic>
 #include <cmath>
 #include <csignal>
 #include <random>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <thread>
 
 using namespace mip;
 using testutil::scratch;
@@ -205,6 +209,46 @@ TEST(TextureWriter, AWriteFailingMidLevelLeavesNoFile)
         }
     setrlimit(RLIMIT_FSIZE, &old);
     std::signal(SIGXFSZ, previous);
+}
+
+TEST(TextureWriter, TilesCompressedByAHelpingThreadMakeTheSameFile)
+{
+    // Level 0's bands written by one thread while another takes waiting tiles
+    // off the writer's queue (help_compress, as a filter worker ahead of the
+    // bands does): the same bytes as a file written without it.
+    const int64_t w = 300, h = 260;
+    std::mt19937 rng(3);
+    std::vector<unsigned char> codes(size_t(w * h * 3));
+    for (size_t i = 0; i < codes.size(); ++i)
+        codes[i] = (rng() & 7) ? (unsigned char)((i / 3 % 300) ^ (i / 900)) : (unsigned char)rng();
+    const ColorConfig colors = ColorConfig::load("");
+    const auto written = [&](const std::string& name, int threads, bool helper) {
+        TextureWriteOptions o;
+        o.tile_width = o.tile_height = 16;
+        o.colorspace = colors.resolve("srgb");
+        o.threads = threads;
+        const std::string path = scratch(name);
+        fs::remove(path);
+        TextureFile file(path, colors, o, 3, {0.5, 0.5, 0.5}, false);
+        std::atomic<bool> stop{false};
+        std::thread help([&] {
+            while (helper && !stop)
+                file.help_compress();
+        });
+        file.begin_level(w, h);
+        for (int64_t y0 = 0; y0 < h; y0 += 16)
+            file.write_encoded_band(codes.data() + size_t(y0 * w * 3), y0, std::min<int64_t>(16, h - y0));
+        file.end_level();
+        stop = true;
+        help.join();
+        file.finish();
+        std::ifstream in(path, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    const std::string alone = written("help_none.tx", 1, false);
+    ASSERT_GT(alone.size(), 1000u);
+    for (int threads : {1, 2, 3})
+        EXPECT_EQ(written("help_" + std::to_string(threads) + ".tx", threads, true), alone) << threads << " threads";
 }
 
 TEST(TextureWriter, EveryTiffCompressionStoresTheSamePixels)

@@ -469,6 +469,8 @@ void TextureFile::write_encoded_band(const unsigned char* encoded, int64_t y0, i
         m->exr->write_band(m->level, encoded, y0, rows);
 }
 
+bool TextureFile::help_compress() { return m->tiff && m->tiff->help(); }
+
 void TextureFile::end_level()
 {
     if (m->tiff)

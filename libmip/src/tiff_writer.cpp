@@ -21,6 +21,7 @@
 #include <deque>
 #include <exception>
 #include <mutex>
+#include <new>
 #include <thread>
 
 namespace mip::detail {
@@ -47,6 +48,17 @@ void horizontal_difference(const T* __restrict tile, T* __restrict out, int64_t 
         for (int64_t i = channels; i < width * channels; ++i)
             o[i] = T(row[i] - row[i - channels]);
     }
+}
+
+// Each thread's own compressor (libdeflate's are not shared between threads):
+// the writer's workers, the caller, and any thread that helps (help()).
+libdeflate_compressor* thread_compressor()
+{
+    struct Free {
+        void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+    };
+    thread_local std::unique_ptr<libdeflate_compressor, Free> compressor(libdeflate_alloc_compressor(deflate_level));
+    return compressor.get();
 }
 
 }  // namespace
@@ -81,7 +93,6 @@ struct TiffTextureWriter::Impl {
     // in submission order, so the file is the same for any thread count. A
     // tile's bytes depend only on its pixels and the level.
     std::vector<std::thread> workers;
-    std::vector<libdeflate_compressor*> compressors;  // [0] the caller's, then one per worker
     std::mutex mutex;
     std::condition_variable work_ready, job_done;
     std::deque<TileJob*> queue;                      // not yet taken by anyone
@@ -124,7 +135,7 @@ struct TiffTextureWriter::Impl {
         }
     }
 
-    void compress(TileJob& job, libdeflate_compressor* compressor) const
+    void compress(TileJob& job) const
     {
         const TiffTextureOptions& o = options;
         try {
@@ -150,6 +161,9 @@ struct TiffTextureWriter::Impl {
                 in = predicted.data();
             }
             job.compressed.resize(libdeflate_zlib_compress_bound(nullptr, job.pixels.size()));
+            libdeflate_compressor* compressor = thread_compressor();
+            if (!compressor)
+                throw std::bad_alloc();
             const size_t n = libdeflate_zlib_compress(compressor, in, job.pixels.size(), job.compressed.data(),
                                                       job.compressed.size());
             job.empty = n == 0;
@@ -159,7 +173,7 @@ struct TiffTextureWriter::Impl {
         }
     }
 
-    void worker(libdeflate_compressor* compressor)
+    void worker()
     {
         std::unique_lock lock(mutex);
         for (;;) {
@@ -169,11 +183,26 @@ struct TiffTextureWriter::Impl {
             TileJob* job = queue.front();
             queue.pop_front();
             lock.unlock();
-            compress(*job, compressor);
+            compress(*job);
             lock.lock();
             job->done = true;
             job_done.notify_all();
         }
+    }
+
+    bool help()
+    {
+        std::unique_lock lock(mutex);
+        if (queue.empty())
+            return false;
+        TileJob* job = queue.front();
+        queue.pop_front();
+        lock.unlock();
+        compress(*job);
+        lock.lock();
+        job->done = true;
+        job_done.notify_all();
+        return true;
     }
 
     std::unique_ptr<TileJob> new_job()
@@ -192,7 +221,7 @@ struct TiffTextureWriter::Impl {
     void submit(std::unique_ptr<TileJob> job)
     {
         if (workers.empty()) {
-            compress(*job, compressors[0]);
+            compress(*job);
             job->done = true;
         } else {
             std::lock_guard lock(mutex);
@@ -270,7 +299,7 @@ struct TiffTextureWriter::Impl {
                 TileJob* job = queue.front();
                 queue.pop_front();
                 lock.unlock();
-                compress(*job, compressors[0]);
+                compress(*job);
                 lock.lock();
                 job->done = true;
             } else {
@@ -309,19 +338,13 @@ TiffTextureWriter::TiffTextureWriter(const std::string& path, const std::string&
         m->fail("cannot create output");
     // threads - 1 workers beside the caller, which helps when it waits.
     const int threads = resolve_threads(options.threads);
-    m->compressors.push_back(libdeflate_alloc_compressor(deflate_level));
-    for (int k = 1; k < threads; ++k) {
-        libdeflate_compressor* c = libdeflate_alloc_compressor(deflate_level);
-        m->compressors.push_back(c);
-        m->workers.emplace_back([this, c] { m->worker(c); });
-    }
+    for (int k = 1; k < threads; ++k)
+        m->workers.emplace_back([this] { m->worker(); });
 }
 
 TiffTextureWriter::~TiffTextureWriter()
 {
     m->stop_workers();
-    for (libdeflate_compressor* c : m->compressors)
-        libdeflate_free_compressor(c);
     if (m->tif)
         TIFFClose(m->tif);
 }
@@ -362,6 +385,8 @@ uint64_t TiffTextureWriter::write_tiles(const TileSource& source)
     m->drain(true);  // on an error, drain stops the workers: none reads `source` after
     return m->counted;
 }
+
+bool TiffTextureWriter::help() { return m->help(); }
 
 void TiffTextureWriter::end_level()
 {

@@ -152,6 +152,10 @@ public:
     void begin_level(int64_t width, int64_t height);
     void write_encoded_band(const unsigned char* encoded, int64_t y0, int64_t rows);
     void end_level();
+    // Compresses one TIFF tile of those bands still waiting for a thread, on
+    // the calling one (any thread, while another writes bands): false when
+    // there is none (or the file is OpenEXR). A HelpWork for resample_concurrent.
+    bool help_compress();
     // The mean of level 0 when the constructor was given none, and the metadata
     // (replacing options.metadata) when it was not known either: TIFF only (its
     // description is written with the directory, at the end of level 0), before

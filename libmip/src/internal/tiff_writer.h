@@ -61,6 +61,9 @@ public:
     // (no band of encoded rows handed from one thread to another); returns the
     // sum of the source's counts. The level still needs end_level().
     uint64_t write_tiles(const TileSource& source);
+    // Compresses one tile waiting for a thread, on the calling one (any thread,
+    // while another writes bands): false when none is waiting.
+    bool help();
     void end_level();
     // Replaces the ImageDescription of the level being written and those after.
     void set_description(const std::string& text);
