@@ -2,6 +2,8 @@
 // Copyright the mipkit authors
 #include "mip/resample.h"
 
+#include "mip/error.h"
+
 #include "internal/row_kernels.h"
 
 #include "reference.h"
@@ -10,11 +12,14 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 using namespace mip;
@@ -213,6 +218,102 @@ TEST(Resample, StreamedPassesMatchTheInMemoryOneBitForBit)
                         EXPECT_TRUE(same_bytes(s.sunk, memory)) << what;
                     }
                 }
+}
+
+// resample_concurrent's RowsDone: told of every source row once, in order, by
+// one worker at a time, while a slow done() does not let the workers run far
+// ahead of it: they call help() instead, and the rows read but not yet handed
+// to done() stay a few parts' worth (here at most half the source; without the
+// bound the workers read all 4096 rows during done()'s first calls). The
+// result is the in-memory one, bit for bit.
+TEST(Resample, ConcurrentDoneHearsEachRowOnceWhileWorkersHelp)
+{
+    const int64_t w = 48, h = 4096;
+    const Image in = testutil::random_image(w, h, 1, 11, -0.5f, 2.0f);
+    const AxisWeights wx(w, w / 2, FilterKind::Lanczos3, WrapMode::Clamp);
+    const AxisWeights wy(h, h / 2, FilterKind::Lanczos3, WrapMode::Clamp);
+    Image memory(w / 2, h / 2, 1);
+    resample(in.view(), memory.view(), wx, wy, 1, PassOrder::VerticalFirst);
+    for (int threads : {2, 3}) {
+        std::atomic<int64_t> deepest{-1};  // the lowest source row read yet
+        const RowSource source = [&](int64_t y0, ImageView out) {
+            int64_t seen = deepest.load();
+            while (y0 + out.height - 1 > seen && !deepest.compare_exchange_weak(seen, y0 + out.height - 1)) {
+            }
+            for (int64_t y = 0; y < out.height; ++y)
+                std::memcpy(out.row(y), in.row(y0 + y), size_t(w) * sizeof(float));
+        };
+        std::atomic<bool> inside{false};
+        int64_t next = 0, held = 0;
+        bool in_order = true, alone = true;
+        const RowsDone done = [&](int64_t begin, int64_t end) {
+            alone = alone && !inside.exchange(true);
+            in_order = in_order && begin == next && end > begin;
+            next = end;
+            held = std::max(held, deepest.load() + 1 - begin);
+            std::this_thread::sleep_for(std::chrono::milliseconds(4));
+            inside = false;
+        };
+        // A caller with 200 pieces of work of 0.2 ms each.
+        std::atomic<int> helped{0};
+        const HelpWork help = [&] {
+            if (++helped > 200)
+                return false;
+            std::this_thread::sleep_for(std::chrono::microseconds(200));
+            return true;
+        };
+        Image out(w / 2, h / 2, 1);
+        resample_concurrent(w, h, 1, source, out.view(), wx, wy, threads, done, help);
+        EXPECT_TRUE(same_bytes(out, memory)) << threads << " threads";
+        EXPECT_TRUE(in_order) << threads << " threads";
+        EXPECT_TRUE(alone) << threads << " threads";
+        EXPECT_EQ(next, h) << threads << " threads";
+        EXPECT_GT(helped.load(), 0) << threads << " threads";
+        EXPECT_LE(held, h / 2) << threads << " threads";
+    }
+}
+
+// A done() or a source that throws ends resample_concurrent with its error,
+// and done() is not called again: the workers waiting for done() to move on
+// are woken and start no more parts.
+TEST(Resample, ConcurrentDoneThatThrowsEndsTheResample)
+{
+    const int64_t w = 16, h = 2048;
+    const Image in = testutil::random_image(w, h, 1, 5);
+    const AxisWeights wx(w, w / 2, FilterKind::Box, WrapMode::Clamp);
+    const AxisWeights wy(h, h / 2, FilterKind::Box, WrapMode::Clamp);
+    const RowSource source = [&](int64_t y0, ImageView out) {
+        for (int64_t y = 0; y < out.height; ++y)
+            std::memcpy(out.row(y), in.row(y0 + y), size_t(w) * sizeof(float));
+    };
+    for (int threads : {2, 3}) {
+        int calls = 0;
+        const RowsDone done = [&](int64_t, int64_t) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            if (++calls == 1)
+                throw Error("done failed");
+        };
+        Image out(w / 2, h / 2, 1);
+        EXPECT_THROW(resample_concurrent(w, h, 1, source, out.view(), wx, wy, threads, done, [] { return false; }),
+                     Error)
+            << threads << " threads";
+        EXPECT_EQ(calls, 1) << threads << " threads";
+        // A source failing part-way (a damaged file) while done() is slow.
+        calls = 0;
+        const RowSource failing = [&](int64_t y0, ImageView rows) {
+            if (y0 >= 700)
+                throw Error("row " + std::to_string(y0) + " unreadable");
+            source(y0, rows);
+        };
+        const RowsDone slow = [&](int64_t, int64_t) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            ++calls;
+        };
+        EXPECT_THROW(resample_concurrent(w, h, 1, failing, out.view(), wx, wy, threads, slow, [] { return false; }),
+                     Error)
+            << threads << " threads";
+        EXPECT_LE(calls, 6) << threads << " threads";  // rows below 700 only, 128 to a part
+    }
 }
 
 // Channels never mix: an RGB(A) image resampled at once is, channel by

@@ -254,7 +254,8 @@ void stream_codes_tiff(const MakeTextureOptions& options, const ColorConfig& col
     const PyramidOptions pyramid = pyramid_options(options);
     const Clock::time_point start = Clock::now();
     texture.begin_level(w, h);
-    Image level1 = next_level(w, h, channels, rows, pyramid, done);
+    // A filter worker ahead of done() compresses level-0 tiles meanwhile.
+    Image level1 = next_level(w, h, channels, rows, pyramid, done, [&] { return texture.help_compress(); });
     write_through(h);
     // A PNG read in the background has arrived by now, and a lazy TIFF's rows
     // have all been hashed: the key.

@@ -44,12 +44,12 @@ Image next_level(ConstImageView level, const PyramidOptions& options)
 }
 
 Image next_level(int64_t width, int64_t height, int channels, const RowSource& rows, const PyramidOptions& options,
-                 const RowsDone& done)
+                 const RowsDone& done, const HelpWork& help)
 {
     const AxisWeights wx = axis_plan(width, options.filter, options.wrap_s);
     const AxisWeights wy = axis_plan(height, options.filter, options.wrap_t);
     Image out = Image::uninitialized(wx.out_size(), wy.out_size(), channels);
-    resample_concurrent(width, height, channels, rows, out.view(), wx, wy, options.threads, done);
+    resample_concurrent(width, height, channels, rows, out.view(), wx, wy, options.threads, done, help);
     return out;
 }
 

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <cstring>
 #include <mutex>
 #include <vector>
@@ -378,6 +379,88 @@ private:
     std::vector<int32_t> m_slot_of;
 };
 
+// The order resample_concurrent's parts are handed to done() in. Parts
+// finish in any order; done() hears of those below the finished prefix, in
+// order, one worker at a time. A worker that finishes a part while another is
+// in done() leaves the new prefix to it and goes on (done() may take a while:
+// writing tiles, compressing some) instead of waiting with a core idle. A part
+// more than `ahead` parts past what done() has been told of waits for it, its
+// worker doing the caller's work (help) meanwhile if there is any, so the rows
+// held for done() stay a few parts' worth.
+class PartProgress {
+public:
+    // tell(from, to): parts [from, to) are finished (empty: nothing to tell).
+    PartProgress(int64_t parts, std::function<void(int64_t, int64_t)> tell, const HelpWork& help, int64_t ahead)
+        : m_done(size_t(parts), 0), m_tell(std::move(tell)), m_help(help), m_ahead(ahead)
+    {
+    }
+
+    // Before a worker starts `part`. Every part before it has been taken by a
+    // worker that is not waiting (its part is nearer), so `released` moves on.
+    // False once a worker has failed: no more parts are started.
+    bool wait_turn(int64_t part)
+    {
+        if (!m_tell)
+            return true;
+        std::unique_lock lock(m_mutex);
+        while (part >= m_released + m_ahead && !m_failed) {
+            lock.unlock();
+            const bool helped = m_help && m_help();
+            lock.lock();
+            if (!helped && part >= m_released + m_ahead && !m_failed)
+                m_told.wait(lock);
+        }
+        return !m_failed;
+    }
+
+    void finish(int64_t part)
+    {
+        std::unique_lock lock(m_mutex);
+        m_done[size_t(part)] = 1;
+        while (m_prefix < int64_t(m_done.size()) && m_done[size_t(m_prefix)])
+            ++m_prefix;
+        if (!m_tell || m_telling || m_failed)
+            return;
+        m_telling = true;
+        while (m_released < m_prefix) {
+            const int64_t from = m_released, to = m_prefix;
+            m_released = to;
+            lock.unlock();
+            try {
+                m_tell(from, to);
+            } catch (...) {
+                lock.lock();
+                m_telling = false;
+                throw;  // the worker's failure: fail()
+            }
+            lock.lock();
+            m_told.notify_all();
+        }
+        m_telling = false;
+    }
+
+    // Whatever a worker throws (the source, done(), help) ends the pass: no
+    // worker waits for the part the failed one was doing, and done() is not
+    // called again.
+    void fail()
+    {
+        std::lock_guard lock(m_mutex);
+        m_failed = true;
+        m_told.notify_all();
+    }
+
+private:
+    std::mutex m_mutex;
+    std::condition_variable m_told;  // m_released moved on, or a worker failed
+    std::vector<char> m_done;        // per part
+    int64_t m_prefix = 0;            // parts [0, m_prefix) finished
+    int64_t m_released = 0;          // parts [0, m_released) told
+    bool m_telling = false, m_failed = false;
+    std::function<void(int64_t, int64_t)> m_tell;
+    const HelpWork& m_help;
+    int64_t m_ahead;
+};
+
 // The worker loop both resample_concurrent share: target(band, y0, n) is where
 // output rows [y0, y0 + n) go (band: the worker's own buffer of sink_rows rows,
 // allocated when own_band says the target uses it), finished(y0, view) is told
@@ -385,7 +468,7 @@ private:
 template <class Target, class Finished>
 void concurrent_parts(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
                       const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done,
-                      bool own_band, const Target& target, const Finished& finished)
+                      const HelpWork& help, bool own_band, const Target& target, const Finished& finished)
 {
     MIP_ASSERT(src_width == wx.in_size() && src_height == wy.in_size());
     const int64_t out_w = wx.out_size(), out_h = wy.out_size();
@@ -409,57 +492,64 @@ void concurrent_parts(int64_t src_width, int64_t src_height, int channels, const
     const HorizontalFn horizontal = pick_horizontal(channels);
     const int64_t n = src_width * channels;
     std::atomic<int64_t> next{0};
-    // Parts finish in any order; done() hears of the source rows below the
-    // finished prefix, in order, one worker at a time.
+    // done() hears of the source rows every output row of the parts told of has
+    // finished with.
     const SourceRelease release(wy, done ? src_height : 0);
-    std::mutex progress;
-    std::vector<char> part_done(size_t(parts), 0);
-    int64_t prefix = 0;  // parts [0, prefix) finished and released
-    const auto finish_part = [&](int64_t part) {
-        std::lock_guard lock(progress);
-        part_done[size_t(part)] = 1;
-        const int64_t before = prefix;
-        while (prefix < parts && part_done[size_t(prefix)])
-            ++prefix;
-        if (done && prefix > before)
-            release.release(before * part_rows, std::min(out_h, prefix * part_rows), done);
+    std::function<void(int64_t, int64_t)> tell;
+    if (done)
+        tell = [&](int64_t from, int64_t to) {
+            release.release(from * part_rows, std::min(out_h, to * part_rows), done);
+        };
+    PartProgress progress(parts, std::move(tell), help, 2 * int64_t(workers));
+    // One part of the output, through the worker's own cache and buffers.
+    const auto run_part = [&](int64_t part, RowCache& cache, Image& vertical, Image& band) {
+        cache.clear();
+        const int64_t p1 = std::min(out_h, (part + 1) * part_rows);
+        for (int64_t y0 = part * part_rows; y0 < p1; y0 += sink_rows) {
+            const int64_t rows = std::min(sink_rows, p1 - y0);
+            const ImageView out = target(band, y0, rows);
+            ImageView tmp = vertical.view();
+            tmp.height = rows;
+            if (wx.is_identity())
+                tmp = out;
+            for (int64_t r = 0; r < rows;) {
+                const int64_t y = y0 + r;
+                if (wy.is_identity()) {
+                    std::memcpy(tmp.row(r), cache.get(int32_t(y), y, source), size_t(n) * sizeof(float));
+                    ++r;
+                    continue;
+                }
+                // The rows of this pair first, so none of them is evicted
+                // while it is summed; then both outputs a column chunk at a
+                // time, the shared rows' chunks read from L1 the second time.
+                const int64_t pair = std::min<int64_t>(2, rows - r);
+                for (int64_t k = wy.begin(y); k < wy.end(y + pair - 1); ++k)
+                    cache.get(wy.indices()[k], y, source);
+                vertical_block([&](int32_t j) { return cache.get(j, y, source); },
+                               [&](int64_t yy) { return tmp.row(r + (yy - y)); }, n, wy, y, y, y + pair, 512);
+                r += pair;
+            }
+            if (!wx.is_identity())
+                horizontal(tmp, out, wx, 0, rows);
+            finished(y0, out);
+        }
     };
     parallel_for(workers, workers, [&](int64_t, int64_t) {
         RowCache cache(src_width, src_height, channels, wy.is_identity() ? 1 : slots);
         Image vertical = Image::uninitialized(src_width, sink_rows, channels);
         Image band = own_band ? Image::uninitialized(out_w, sink_rows, channels) : Image();
-        for (int64_t part; (part = next.fetch_add(1)) < parts;) {
-            cache.clear();
-            const int64_t p1 = std::min(out_h, (part + 1) * part_rows);
-            for (int64_t y0 = part * part_rows; y0 < p1; y0 += sink_rows) {
-                const int64_t rows = std::min(sink_rows, p1 - y0);
-                const ImageView out = target(band, y0, rows);
-                ImageView tmp = vertical.view();
-                tmp.height = rows;
-                if (wx.is_identity())
-                    tmp = out;
-                for (int64_t r = 0; r < rows;) {
-                    const int64_t y = y0 + r;
-                    if (wy.is_identity()) {
-                        std::memcpy(tmp.row(r), cache.get(int32_t(y), y, source), size_t(n) * sizeof(float));
-                        ++r;
-                        continue;
-                    }
-                    // The rows of this pair first, so none of them is evicted
-                    // while it is summed; then both outputs a column chunk at a
-                    // time, the shared rows' chunks read from L1 the second time.
-                    const int64_t pair = std::min<int64_t>(2, rows - r);
-                    for (int64_t k = wy.begin(y); k < wy.end(y + pair - 1); ++k)
-                        cache.get(wy.indices()[k], y, source);
-                    vertical_block([&](int32_t j) { return cache.get(j, y, source); },
-                                   [&](int64_t yy) { return tmp.row(r + (yy - y)); }, n, wy, y, y, y + pair, 512);
-                    r += pair;
-                }
-                if (!wx.is_identity())
-                    horizontal(tmp, out, wx, 0, rows);
-                finished(y0, out);
+        try {
+            for (int64_t part; (part = next.fetch_add(1)) < parts && progress.wait_turn(part);) {
+                run_part(part, cache, vertical, band);
+                progress.finish(part);
             }
-            finish_part(part);
+            // No part left: the caller's work until there is none (a core left
+            // idle here is not soon given back to the process).
+            while (help && help()) {
+            }
+        } catch (...) {
+            progress.fail();
+            throw;
         }
     });
 }
@@ -470,7 +560,7 @@ void resample_concurrent(int64_t src_width, int64_t src_height, int channels, co
                          const RowSink& sink, const AxisWeights& wx, const AxisWeights& wy, int threads)
 {
     concurrent_parts(
-        src_width, src_height, channels, source, wx, wy, threads, {}, true,
+        src_width, src_height, channels, source, wx, wy, threads, {}, {}, true,
         [](Image& band, int64_t, int64_t n) {
             ImageView out = band.view();
             out.height = n;
@@ -481,11 +571,11 @@ void resample_concurrent(int64_t src_width, int64_t src_height, int channels, co
 
 void resample_concurrent(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
                          ImageView dst, const AxisWeights& wx, const AxisWeights& wy, int threads,
-                         const RowsDone& done)
+                         const RowsDone& done, const HelpWork& help)
 {
     MIP_ASSERT(dst.width == wx.out_size() && dst.height == wy.out_size() && dst.channels == channels);
     concurrent_parts(
-        src_width, src_height, channels, source, wx, wy, threads, done, false,
+        src_width, src_height, channels, source, wx, wy, threads, done, help, false,
         [&](Image&, int64_t y0, int64_t n) {
             ImageView out = dst;
             out.data = dst.row(y0);

@@ -41,8 +41,8 @@ std::vector<Image> build_pyramid(Image level0, const PyramidOptions& options);
 Image next_level(ConstImageView level, const PyramidOptions& options);
 // The same step from a level read a few rows at a time (resample.h RowSource,
 // called from several threads at once, and RowsDone, as resample_concurrent
-// calls them): bit-identical to next_level on the whole level.
+// calls them, and HelpWork): bit-identical to next_level on the whole level.
 Image next_level(int64_t width, int64_t height, int channels, const RowSource& rows, const PyramidOptions& options,
-                 const RowsDone& done = {});
+                 const RowsDone& done = {}, const HelpWork& help = {});
 
 }  // namespace mip

@@ -73,12 +73,19 @@ using RowSink = std::function<void(int64_t y0, ImageView rows)>;
 // depend on the thread count or on which worker took which part.
 void resample_concurrent(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
                          const RowSink& sink, const AxisWeights& wx, const AxisWeights& wy, int threads);
+// Work a caller can hand to a resampler's workers: does a piece of it on the
+// calling thread and returns true, or returns false when there is none.
+using HelpWork = std::function<bool()>;
+
 // The same into dst, with done (resample_rows' RowsDone) told of the source
 // rows every output row reading them has finished with: in order, each row
-// once, from one worker at a time (so done need not be thread-safe).
+// once, from one worker at a time (so done need not be thread-safe). A worker
+// that has got a few parts ahead of done() calls help (when given) before it
+// starts another part, or waits, so the rows done() has not yet been told of
+// stay a few parts' worth.
 void resample_concurrent(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
                          ImageView dst, const AxisWeights& wx, const AxisWeights& wy, int threads,
-                         const RowsDone& done = {});
+                         const RowsDone& done = {}, const HelpWork& help = {});
 
 // Convenience: builds the plans and returns a new image.
 Image resample(ConstImageView src, int64_t out_width, int64_t out_height,
