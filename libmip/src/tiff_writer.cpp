@@ -173,6 +173,19 @@ struct TiffTextureWriter::Impl {
         }
     }
 
+    // Takes the first queued job (lock held, queue not empty) and compresses
+    // it with the lock released.
+    void compress_next(std::unique_lock<std::mutex>& lock)
+    {
+        TileJob* job = queue.front();
+        queue.pop_front();
+        lock.unlock();
+        compress(*job);
+        lock.lock();
+        job->done = true;
+        job_done.notify_all();
+    }
+
     void worker()
     {
         std::unique_lock lock(mutex);
@@ -180,13 +193,7 @@ struct TiffTextureWriter::Impl {
             work_ready.wait(lock, [&] { return stopping || !queue.empty(); });
             if (queue.empty())
                 return;  // stopping, nothing left
-            TileJob* job = queue.front();
-            queue.pop_front();
-            lock.unlock();
-            compress(*job);
-            lock.lock();
-            job->done = true;
-            job_done.notify_all();
+            compress_next(lock);
         }
     }
 
@@ -195,13 +202,7 @@ struct TiffTextureWriter::Impl {
         std::unique_lock lock(mutex);
         if (queue.empty())
             return false;
-        TileJob* job = queue.front();
-        queue.pop_front();
-        lock.unlock();
-        compress(*job);
-        lock.lock();
-        job->done = true;
-        job_done.notify_all();
+        compress_next(lock);
         return true;
     }
 
@@ -295,16 +296,10 @@ struct TiffTextureWriter::Impl {
             if (pending.empty() || (!all && pending.size() <= max_pending))
                 return;
             std::unique_lock lock(mutex);
-            if (!queue.empty()) {
-                TileJob* job = queue.front();
-                queue.pop_front();
-                lock.unlock();
-                compress(*job);
-                lock.lock();
-                job->done = true;
-            } else {
+            if (!queue.empty())
+                compress_next(lock);
+            else
                 job_done.wait(lock, [&] { return pending.front()->done; });
-            }
         }
     }
 
