@@ -396,7 +396,8 @@ public:
     }
 
     // Before a worker starts `part`. Every part before it has been taken by a
-    // worker that is not waiting (its part is nearer), so `released` moves on.
+    // worker that is not waiting (its part is nearer), so what done() has been
+    // told of moves on.
     // False once a worker has failed: no more parts are started.
     bool wait_turn(int64_t part)
     {
@@ -454,7 +455,7 @@ private:
     std::condition_variable m_told;  // m_released moved on, or a worker failed
     std::vector<char> m_done;        // per part
     int64_t m_prefix = 0;            // parts [0, m_prefix) finished
-    int64_t m_released = 0;          // parts [0, m_released) told
+    int64_t m_released = 0;          // parts [0, m_released) told, or being told
     bool m_telling = false, m_failed = false;
     std::function<void(int64_t, int64_t)> m_tell;
     const HelpWork& m_help;
@@ -546,8 +547,10 @@ void concurrent_parts(int64_t src_width, int64_t src_height, int channels, const
                 run_part(part, cache, vertical, band);
                 progress.finish(part);
             }
-            // No part left: the caller's work until there is none (a core left
-            // idle here is not soon given back to the process).
+            // No part left: the caller's work until there is none. A thread
+            // that sleeps here is not the only cost: this machine's scheduler
+            // was seen leaving its core idle for tens of milliseconds while two
+            // of the process's threads took turns on the other.
             while (help && help()) {
             }
         } catch (...) {
