@@ -298,21 +298,27 @@ TEST(Resample, ConcurrentDoneThatThrowsEndsTheResample)
                      Error)
             << threads << " threads";
         EXPECT_EQ(calls, 1) << threads << " threads";
-        // A source failing part-way (a damaged file) while done() is slow.
-        calls = 0;
+        // A source failing part-way (a damaged file) while done() is slow:
+        // done() is told only of rows every output reading them has finished
+        // with, in order from row 0, so never of row 700 or any row after it
+        // (the parts after the failed one never finish the prefix).
+        int64_t told = 0;
+        bool in_order = true;
         const RowSource failing = [&](int64_t y0, ImageView rows) {
             if (y0 >= 700)
                 throw Error("row " + std::to_string(y0) + " unreadable");
             source(y0, rows);
         };
-        const RowsDone slow = [&](int64_t, int64_t) {
+        const RowsDone slow = [&](int64_t begin, int64_t end) {
+            in_order = in_order && begin == told;
+            told = end;
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
-            ++calls;
         };
         EXPECT_THROW(resample_concurrent(w, h, 1, failing, out.view(), wx, wy, threads, slow, [] { return false; }),
                      Error)
             << threads << " threads";
-        EXPECT_LE(calls, 6) << threads << " threads";  // rows below 700 only, 128 to a part
+        EXPECT_TRUE(in_order) << threads << " threads";
+        EXPECT_LE(told, 700) << threads << " threads";
     }
 }
 
