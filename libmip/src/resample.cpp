@@ -416,11 +416,13 @@ public:
 
     void finish(int64_t part)
     {
+        if (!m_tell)
+            return;
         std::unique_lock lock(m_mutex);
         m_done[size_t(part)] = 1;
         while (m_prefix < int64_t(m_done.size()) && m_done[size_t(m_prefix)])
             ++m_prefix;
-        if (!m_tell || m_telling || m_failed)
+        if (m_telling || m_failed)
             return;
         m_telling = true;
         while (m_released < m_prefix) {
