@@ -3,6 +3,7 @@
 add_executable(mip_tests
   reference.cpp
   test_filter.cpp
+  test_parallel.cpp
   test_axis_weights.cpp
   test_resample.cpp
   test_color.cpp

@@ -22,9 +22,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
+#include <atomic>
 #include <optional>
-#include <thread>
 
 namespace mip {
 
@@ -583,17 +582,10 @@ BatchResult make_textures(const std::vector<MakeTextureOptions>& jobs, int threa
     const int total = resolve_threads(threads);
     const int workers = int(std::min<size_t>(size_t(total), std::max<size_t>(jobs.size(), 1)));
     const int per_job = std::max(1, total / std::max(workers, 1));
-    std::mutex next_mutex;
-    size_t next = 0;
-    auto worker = [&] {
-        while (true) {
-            size_t i;
-            {
-                std::lock_guard lock(next_mutex);
-                if (next >= jobs.size())
-                    return;
-                i = next++;
-            }
+    std::atomic<size_t> next{0};
+    // Each worker takes the next job until none is left.
+    parallel_for(workers, workers, [&](int64_t, int64_t) {
+        for (size_t i; (i = next.fetch_add(1)) < jobs.size();) {
             MakeTextureOptions job = jobs[i];
             job.threads = per_job;
             try {
@@ -604,13 +596,7 @@ BatchResult make_textures(const std::vector<MakeTextureOptions>& jobs, int threa
                     batch.errors[i] = "failed";
             }
         }
-    };
-    std::vector<std::thread> pool;
-    for (int k = 1; k < workers; ++k)
-        pool.emplace_back(worker);
-    worker();
-    for (std::thread& t : pool)
-        t.join();
+    });
     return batch;
 }
 

@@ -7,6 +7,7 @@
 #include <png.h>
 
 #include "mip/error.h"
+#include "mip/parallel.h"
 
 #include <atomic>
 #include <condition_variable>
@@ -14,7 +15,6 @@
 #include <cstdio>
 #include <memory>
 #include <mutex>
-#include <thread>
 #include <vector>
 
 namespace mip::detail {
@@ -107,7 +107,7 @@ public:
     BackgroundRows(std::unique_ptr<Reader> reader, std::vector<png_bytep> rows, std::string path)
         : m_reader(std::move(reader)), m_rows(std::move(rows)), m_path(std::move(path))
     {
-        m_thread = std::thread([this] {
+        m_task = Task([this] {
             const bool ok = read_rows(m_reader->png, m_reader->info, m_rows.data(), int64_t(m_rows.size()),
                                       &BackgroundRows::progress, this, &m_stop);
             std::lock_guard lock(m_mutex);
@@ -120,7 +120,7 @@ public:
     ~BackgroundRows() override
     {
         m_stop = true;
-        m_thread.join();
+        m_task.wait();
     }
     void wait(int64_t rows) const override
     {
@@ -151,7 +151,7 @@ private:
     bool m_complete = false;
     bool m_failed = false;
     std::atomic<bool> m_stop{false};
-    std::thread m_thread;
+    Task m_task;
 };
 
 }  // namespace

@@ -22,7 +22,6 @@
 #include <exception>
 #include <mutex>
 #include <new>
-#include <thread>
 
 namespace mip::detail {
 
@@ -92,7 +91,7 @@ struct TiffTextureWriter::Impl {
     // (filtering the next level, decoding the next band); the caller writes them
     // in submission order, so the file is the same for any thread count. A
     // tile's bytes depend only on its pixels and the level.
-    std::vector<std::thread> workers;
+    std::vector<Task> workers;
     std::mutex mutex;
     std::condition_variable work_ready, job_done;
     std::deque<TileJob*> queue;                      // not yet taken by anyone
@@ -311,8 +310,8 @@ struct TiffTextureWriter::Impl {
             queue.clear();  // abandoned on error: nobody writes them
         }
         work_ready.notify_all();
-        for (std::thread& t : workers)
-            t.join();
+        for (Task& t : workers)
+            t.wait();
         workers.clear();
     }
 };
