@@ -65,6 +65,8 @@ target_include_directories(mip PRIVATE src)
 target_link_libraries(mip PRIVATE PkgConfig::XXHASH OpenColorIO::OpenColorIO
                       TIFF::TIFF PNG::PNG PkgConfig::DEFLATE OpenEXR::OpenEXR Threads::Threads ${CMAKE_DL_LIBS}
                       $<BUILD_INTERFACE:mip_warnings>)
+# Its headers are C++20: so must be every user's compilation.
+target_compile_features(mip PUBLIC cxx_std_20)
 set_target_properties(mip PROPERTIES EXPORT_NAME mip POSITION_INDEPENDENT_CODE ON)
 
 # The OpenImageIO backend, a module dlopen()ed by the core: found beside an
@@ -92,6 +94,7 @@ add_library(mip::mip_strip ALIAS mip_strip)
 target_include_directories(mip_strip PRIVATE src)
 target_link_libraries(mip_strip PUBLIC mip PRIVATE OpenImageIO::OpenImageIO Threads::Threads
                       $<BUILD_INTERFACE:mip_warnings>)
+target_compile_features(mip_strip PUBLIC cxx_std_20)
 set_target_properties(mip_strip PROPERTIES EXPORT_NAME mip_strip POSITION_INDEPENDENT_CODE ON)
 
 include(CMakePackageConfigHelpers)
@@ -111,4 +114,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mipkitConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/mipkitConfigVersion.cmake
               ${PROJECT_SOURCE_DIR}/cmake/DropMissingIncludes.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mipkit)
+# For builds that do not use CMake: pkg-config --cflags --libs --static mipkit.
+file(RELATIVE_PATH MIP_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+configure_file(${PROJECT_SOURCE_DIR}/cmake/mipkit.pc.in ${CMAKE_CURRENT_BINARY_DIR}/mipkit.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mipkit.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(FILES ${MIP_OCIO_CONFIG} DESTINATION ${CMAKE_INSTALL_DATADIR}/mipkit/ocio)

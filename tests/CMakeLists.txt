@@ -50,3 +50,8 @@ if(MIP_BUILD_TOOLS)
   add_test(NAME resample_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resample_cli_test.sh $<TARGET_FILE:resample>
            ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/resample_cli)
 endif()
+
+# An installed mipkit, used as a user's project uses it.
+add_test(NAME consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh ${PROJECT_BINARY_DIR}
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer)
+set_tests_properties(consumer PROPERTIES TIMEOUT 300)
