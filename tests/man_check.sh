@@ -12,7 +12,10 @@ for tool in "$@"; do
   name=$(basename "$tool")
   page=$man/$name.1
   if [ ! -f "$page" ]; then echo "FAIL $name: no $page"; fail=$((fail+1)); continue; fi
-  if command -v groff >/dev/null; then
+  # dev.sh installs groff-base: without it the lint would pass unseen.
+  if ! command -v groff >/dev/null; then
+    echo "FAIL $page: groff is not installed, so the page cannot be linted"; fail=$((fail+1))
+  else
     warnings=$(groff -t -man -ww -z "$page" 2>&1)
     if [ -n "$warnings" ]; then echo "FAIL $page: groff warnings:"; echo "$warnings"; fail=$((fail+1)); else pass=$((pass+1)); fi
   fi

@@ -47,7 +47,12 @@ check truncated-input 1 "^mkmip: $dir/truncated.png: " -- "$dir/truncated.png" -
 head -c 20000 /dev/urandom >"$dir/noise.png"
 check corrupt-input 1 "^mkmip: $dir/noise.png: " -- "$dir/noise.png" -o "$out"
 cp "$good" "$dir/unreadable.png" && chmod 000 "$dir/unreadable.png"
-if [ "$(id -u)" != 0 ]; then
+# Root may read any file, so as root (CI) the job runs as nobody instead.
+if [ "$(id -u)" = 0 ]; then
+  printf '#!/bin/sh\nexec setpriv --reuid=65534 --regid=65534 --clear-groups "%s" "$@"\n' "$tool" >"$dir/as_nobody"
+  chmod 755 "$dir/as_nobody"
+  tool=$dir/as_nobody check unreadable-input 1 "^mkmip: $dir/unreadable.png: cannot open" -- "$dir/unreadable.png" -o "$out"
+else
   check unreadable-input 1 "^mkmip: $dir/unreadable.png: cannot open" -- "$dir/unreadable.png" -o "$out"
 fi
 check unwritable-output 1 "^mkmip: $dir/no/such/dir/t.tx: " -- "$good" -o "$dir/no/such/dir/t.tx"

@@ -268,7 +268,10 @@ TEST(Resample, ConcurrentDoneHearsEachRowOnceWhileWorkersHelp)
         EXPECT_TRUE(in_order) << threads << " threads";
         EXPECT_TRUE(alone) << threads << " threads";
         EXPECT_EQ(next, h) << threads << " threads";
-        EXPECT_GT(helped.load(), 0) << threads << " threads";
+        // The caller's work is all done by the time the pass returns: help was
+        // called until it said there was none (200 pieces, then false for
+        // each worker that asked again).
+        EXPECT_GT(helped.load(), 200) << threads << " threads";
         EXPECT_LE(held, h / 2) << threads << " threads";
     }
 }

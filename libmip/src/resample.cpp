@@ -503,9 +503,8 @@ void concurrent_parts(int64_t src_width, int64_t src_height, int channels, const
         tell = [&](int64_t from, int64_t to) {
             release.release(from * part_rows, std::min(out_h, to * part_rows), done);
         };
-    // Parts up to `workers` past what done() has been told of: the 4096^2 RGB
-    // mkmip job peaks at 86 MB (83 MB when a finished part waited for done();
-    // 99 MB with twice the distance, no faster).
+    // Parts up to `workers` past what done() has been told of, so the rows held
+    // for done() stay a few parts' worth (the trade is in bench/README.md).
     PartProgress progress(parts, std::move(tell), help, int64_t(workers));
     // One part of the output, through the worker's own cache and buffers.
     const auto run_part = [&](int64_t part, RowCache& cache, Image& vertical, Image& band) {
@@ -549,10 +548,8 @@ void concurrent_parts(int64_t src_width, int64_t src_height, int channels, const
                 run_part(part, cache, vertical, band);
                 progress.finish(part);
             }
-            // No part left: the caller's work until there is none. A thread
-            // that sleeps here is not the only cost: this machine's scheduler
-            // was seen leaving its core idle for tens of milliseconds while two
-            // of the process's threads took turns on the other.
+            // No part left: the caller's work until there is none, rather
+            // than sleeping with work waiting.
             while (help && help()) {
             }
         } catch (...) {

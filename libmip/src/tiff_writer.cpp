@@ -27,10 +27,8 @@ namespace mip::detail {
 
 namespace {
 
-// libdeflate level 4: on the 4096^2 photo of bench/, the size of maketx's zlib
-// level 6 tiles (7.43 MB against 7.41 MB) in 20 % less time than libdeflate
-// level 6 (7.10 MB); levels 1-3 were no faster end to end (the job is no longer
-// bound by compression there) and up to 15 % larger.
+// libdeflate level 4: tiles the size of maketx's zlib level 6 in less time
+// than libdeflate's level 6 (the measurements: bench/README.md).
 constexpr int deflate_level = 4;
 
 // TIFF's horizontal predictor: each sample minus the same channel of the pixel

@@ -53,8 +53,8 @@ struct MakeTextureOptions {
     // its stored values instead (0: always, -1: never). Detection, normal maps,
     // alpha coverage and --nan fill need the whole float image and never stream.
     // 64 MiB (a 2048^2 RGBA level 0): above it, streaming halves peak memory
-    // (4096^2 RGB: 244 MB instead of 472 MB) in the same time; small textures
-    // keep the in-memory path, a few percent faster for PNG.
+    // in the same time; small textures keep the in-memory path, a few percent
+    // faster for PNG (bench/README.md).
     int64_t stream_above_bytes = int64_t(64) << 20;
     int threads = 0;
     bool silence_codec_messages = false;  // see ReadOptions

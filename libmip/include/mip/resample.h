@@ -82,7 +82,8 @@ using HelpWork = std::function<bool()>;
 // once, from one worker at a time (so done need not be thread-safe). A worker
 // that has got a few parts ahead of done() calls help (when given) before it
 // starts another part, or waits, so the rows done() has not yet been told of
-// stay a few parts' worth.
+// stay a few parts' worth; a worker with no part left calls help until it
+// returns false, so the caller's work is done when this returns.
 void resample_concurrent(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
                          ImageView dst, const AxisWeights& wx, const AxisWeights& wy, int threads,
                          const RowsDone& done = {}, const HelpWork& help = {});

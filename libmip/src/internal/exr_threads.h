@@ -5,8 +5,7 @@
 // OpenEXR decodes and compresses chunks on its global thread pool; a file's
 // numThreads argument only sets how many chunks are in flight. With no pool
 // (OpenEXR's default, which OpenImageIO used to change for us when it was
-// linked) everything runs on the calling thread: the 16k EXR job took 45 s
-// instead of 35.
+// linked) everything runs on the calling thread (bench/README.md has the cost).
 
 #include <OpenEXR/ImfThreading.h>
 

@@ -5,10 +5,9 @@
 // What libmip does through OpenImageIO, behind one interface implemented in a
 // module (mip_oiio.so, src/oiio_module.cpp) that is loaded on first use.
 //
-// Linking libOpenImageIO costs a process about 0.25 s before main: Debian's
-// library pulls in some 260 shared libraries, and the dynamic loader relocates
-// each of them (an empty program linked to it: 0.26 s; linked to libtiff,
-// libpng, OpenEXR and OpenColorIO instead: 5 ms). mkmip and resample read and
+// Linking libOpenImageIO costs a process a quarter of a second before main:
+// Debian's library pulls in some 260 shared libraries, and the dynamic loader
+// relocates each of them (bench/limits.sh measures it). mkmip and resample read and
 // write TIFF, PNG and OpenEXR with those codecs directly (direct_read.h and the
 // writers) and load the module only for other formats, for files the direct
 // readers decline, and to report errors in OIIO's words.
