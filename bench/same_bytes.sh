@@ -10,7 +10,9 @@
 # wrap, every data type, TIFF and OpenEXR, three tile shapes) at 1, 2 and 3
 # threads, every output compared with cmp. BIG_DIR (bench/lib.sh's inputs)
 # adds the 4096^2 TIFF and the 5120x2880 PNG. Prints the number of outputs
-# compared and each one that differs; exits 1 if any does.
+# compared and each one that differs; exits 1 if any does. With
+# ALLOW_RECOMPRESSED=1, files whose bytes differ but whose pixels idiff finds
+# identical (a change of compressor) are counted apart instead.
 set -euo pipefail
 old=$(cd "$1" && pwd); new=$(cd "$2" && pwd); big=${3:-}
 cd "$(dirname "$0")/.."
@@ -28,7 +30,7 @@ o data/photo_500.png --resize 97x131 -d half -o "$work/in/odd_half.exr"
 o data/photo_500.png --resize 64x40 --mulc 40 -d float -o "$work/in/hdr.exr"
 cp data/photo_500.png data/cutout_301x203.png "$work/in/"
 
-n=0; bad=0; failed=0
+n=0; bad=0; failed=0; recompressed=0
 # run NAME ARGS...: the same mkmip or resample command with both builds.
 run() {
   local name=$1 tool=$2; shift 2
@@ -40,7 +42,11 @@ run() {
     echo "differs: $name: exit $rc_a vs $rc_b"; bad=$((bad + 1))
   elif [ $rc_a != 0 ]; then
     failed=$((failed + 1))
-  elif ! cmp -s "$work/a/$name" "$work/b/$name"; then
+  elif cmp -s "$work/a/$name" "$work/b/$name"; then
+    :
+  elif [ "${ALLOW_RECOMPRESSED:-}" ] && idiff -a "$work/a/$name" "$work/b/$name" >/dev/null 2>&1; then
+    recompressed=$((recompressed + 1))
+  else
     echo "differs: $name: $tool $*"; bad=$((bad + 1))
   fi
   rm -f "$work/a/$name" "$work/b/$name"
@@ -85,5 +91,5 @@ if [ -n "$big" ]; then
   done
 fi
 
-echo "same_bytes: $n jobs, $bad differ ($failed failed alike with both builds)"
+echo "same_bytes: $n jobs, $bad differ ($failed failed alike with both builds${ALLOW_RECOMPRESSED:+, $recompressed with the same pixels in other bytes})"
 [ $bad = 0 ]

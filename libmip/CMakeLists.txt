@@ -44,6 +44,7 @@ add_library(mip
   src/line_coverage.cpp
   src/text_file.cpp
   src/tiff_tags.cpp
+  src/tiff_deflate.cpp
   src/tiff_writer.cpp
   src/tiff_image_writer.cpp
   src/tiff_reader.cpp

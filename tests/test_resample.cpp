@@ -154,10 +154,10 @@ TEST(Resample, StridedViewsAreHonoured)
 
 namespace {
 
-// The whole result of resample_rows (into an image) and of resample_concurrent
-// (into an image, and rows copied out as the sink sees them, from any worker).
+// The whole result of resample_concurrent (into an image, and rows copied out
+// as the sink sees them, from any worker).
 struct Streamed {
-    Image rows, concurrent, sunk;
+    Image concurrent, sunk;
 };
 
 Streamed streamed(const Image& in, const AxisWeights& wx, const AxisWeights& wy, int threads)
@@ -167,9 +167,7 @@ Streamed streamed(const Image& in, const AxisWeights& wx, const AxisWeights& wy,
         for (int64_t y = 0; y < out.height; ++y)
             std::memcpy(out.row(y), in.row(y0 + y), size_t(in.width() * c) * sizeof(float));
     };
-    Streamed s{Image(wx.out_size(), wy.out_size(), c), Image(wx.out_size(), wy.out_size(), c),
-               Image(wx.out_size(), wy.out_size(), c)};
-    resample_rows(in.width(), in.height(), c, source, s.rows.view(), wx, wy, threads);
+    Streamed s{Image(wx.out_size(), wy.out_size(), c), Image(wx.out_size(), wy.out_size(), c)};
     const auto copy_to = [&](Image& dst) {
         return [&dst, c](int64_t y0, ImageView band) {
             for (int64_t y = 0; y < band.height; ++y)
@@ -188,8 +186,8 @@ bool same_bytes(const Image& a, const Image& b)
 
 }  // namespace
 
-// The streamed passes (band by band; per worker with its own cache of source
-// rows, into an image or a sink) give the in-memory vertical-first result bit for bit, for every wrap
+// The streamed pass (per worker with its own cache of source rows, into an
+// image or a sink) give the in-memory vertical-first result bit for bit, for every wrap
 // (periodic and mirror rows wrap to the far end), channel count (3 and 4 take
 // the 4-lane horizontal pass), identity axes, magnification, 1xN and thread
 // count.
@@ -213,7 +211,6 @@ TEST(Resample, StreamedPassesMatchTheInMemoryOneBitForBit)
                         const std::string what = std::to_string(w) + "x" + std::to_string(h) + "->" +
                                                  std::to_string(ow) + "x" + std::to_string(oh) + " c" +
                                                  std::to_string(channels) + " t" + std::to_string(threads);
-                        EXPECT_TRUE(same_bytes(s.rows, memory)) << what;
                         EXPECT_TRUE(same_bytes(s.concurrent, memory)) << what;
                         EXPECT_TRUE(same_bytes(s.sunk, memory)) << what;
                     }

@@ -325,3 +325,37 @@ TEST(Compare, ReferenceKernelAndRows)
     for (const CompareRow& r : real)
         EXPECT_NEAR(r.psnr, -20 * std::log10(r.rmse), 1e-9) << r.method;
 }
+
+// A zip TIFF output (its strips compressed on the pool) holds exactly the
+// values of the uncompressed one, as OpenImageIO decodes them, for 8-bit,
+// 16-bit (both predicted) and float, a last strip shorter than the others,
+// and the same bytes at 1 and 3 threads.
+TEST(Resize, ZipTiffStripsHoldTheUncompressedValuesAtAnyThreadCount)
+{
+    for (const char* type : {"uint8", "uint16", "float"}) {
+        ResizeOptions job;
+        job.input = testutil::data_dir() + "/photo_500.png";
+        job.size = {301, 203, 0, 0};  // 4 strips of 64 rows, the last of 11
+        job.data_type = parse_pixel_type(type);
+        job.compression = "none";
+        job.output = scratch(std::string("strips_none_") + type + ".tif");
+        resize_file(job);
+        std::string bytes[2];
+        for (int k = 0; k < 2; ++k) {
+            job.compression = "zip";
+            job.resample.threads = k == 0 ? 1 : 3;
+            job.output = scratch(std::string("strips_zip_") + type + std::to_string(k) + ".tif");
+            resize_file(job);
+            bytes[k] = testutil::read_file(job.output);
+        }
+        EXPECT_EQ(bytes[0], bytes[1]) << type;
+        int w = 0, h = 0;
+        const std::vector<float> plain = read_floats(scratch(std::string("strips_none_") + type + ".tif"), &w, &h);
+        const std::vector<float> zipped = read_floats(job.output);
+        EXPECT_EQ(w, 301);
+        EXPECT_EQ(h, 203);
+        EXPECT_EQ(plain, zipped) << type;
+        // It did compress.
+        EXPECT_LT(bytes[0].size(), fs::file_size(scratch(std::string("strips_none_") + type + ".tif"))) << type;
+    }
+}

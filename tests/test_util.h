@@ -13,6 +13,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 
@@ -52,6 +54,13 @@ inline ref::Image to_ref(const mip::Image& img)
 // Where the data/ folder of the source tree is (set by CMake).
 inline std::string data_dir() { return MIP_TEST_DATA_DIR; }
 inline std::string scratch_dir() { return MIP_TEST_SCRATCH_DIR; }
+
+// A whole file's bytes.
+inline std::string read_file(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
 
 // A path in the scratch directory (created on first use).
 inline std::string scratch(const std::string& name)

@@ -298,6 +298,7 @@ void write_encoded_image(const std::string& path, int64_t width, int64_t height,
     spec.colorspace_tag = options.colorspace.tag();
     spec.compression = options.compression;
     spec.extension = ext;
+    spec.threads = options.threads;
 
     std::optional<std::string> why;
     try {

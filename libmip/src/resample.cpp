@@ -57,12 +57,6 @@ void horizontal_rows(ConstImageView src, ImageView dst, const AxisWeights& wx, i
     }
 }
 
-// Output rows per band of the streamed pass: about 8 MiB of vertical-pass rows.
-int64_t output_band_rows(int64_t src_width, int channels)
-{
-    return std::max<int64_t>(1, (int64_t(8) << 20) / std::max<int64_t>(1, src_width * channels * 4 * 2));
-}
-
 // Three or four channels through detail::horizontal_row3/4 (row_kernels.h):
 // bit-identical to horizontal_rows<C>.
 template <int C>
@@ -91,8 +85,8 @@ HorizontalFn pick_horizontal(int channels)
 // Vertical pass over output rows [y0, y1): each output row is a weighted sum of
 // whole input rows (detail::weighted_rows). Output row y (plan row
 // plan_y0 + (y - y0)) goes to out_row(y); input row j is row_of(j). Both the
-// in-memory pass and the streamed one use this, so their arithmetic is the same
-// by construction.
+// in-memory pass and the concurrent one use this, so their arithmetic is the
+// same by construction.
 // Column chunks outside, rows inside: the input rows a block of output rows
 // shares are read from L2 by each of them rather than from memory. Each value
 // still sums its taps in order, so the result depends on neither the chunking
@@ -234,96 +228,7 @@ private:
     std::vector<int64_t> m_last_use;  // -1: no output row reads it
 };
 
-// resample_rows' band loop: output rows in bands into dst, each band reading
-// the input rows its taps need.
-void stream_bands(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
-                  const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done, ImageView dst)
-{
-    MIP_ASSERT(src_width == wx.in_size() && src_height == wy.in_size());
-    const int64_t out_height = wy.out_size();
-    // Output rows in bands; each band fetches the input rows its taps need (as
-    // runs of consecutive rows), then runs the same passes as resample().
-    const int64_t band = std::min(out_height, output_band_rows(src_width, channels));
-    const HorizontalFn horizontal = pick_horizontal(channels);
-    // The input rows each band of output rows needs, sorted and distinct.
-    const auto rows_needed = [&](int64_t y0, int64_t y1) {
-        std::vector<int32_t> needed;
-        for (int64_t y = y0; y < y1; ++y)
-            for (int64_t k = wy.begin(y); k < wy.end(y); ++k)
-                needed.push_back(wy.indices()[k]);
-        std::sort(needed.begin(), needed.end());
-        needed.erase(std::unique(needed.begin(), needed.end()), needed.end());
-        return needed;
-    };
-    // One buffer for the input rows and one for the vertical pass, sized for the
-    // largest band and reused: fresh allocations per band cost page faults.
-    size_t most = 1;
-    for (int64_t y0 = 0; y0 < out_height; y0 += band)
-        most = std::max(most, rows_needed(y0, std::min(out_height, y0 + band)).size());
-    Image rows_buffer = Image::uninitialized(src_width, int64_t(most), channels);
-    const SourceRelease release_plan(wy, done ? src_height : 0);
-    const auto release = [&](int64_t y0, int64_t y1) { release_plan.release(y0, y1, done); };
-    Image tmp_buffer = Image::uninitialized(src_width, std::min(band, out_height), channels);
-    for (int64_t y0 = 0; y0 < out_height; y0 += band) {
-        const int64_t y1 = std::min(out_height, y0 + band);
-        const std::vector<int32_t> needed = rows_needed(y0, y1);
-        const Image& rows = rows_buffer;
-        for (size_t i = 0; i < needed.size();) {
-            size_t j = i + 1;
-            while (j < needed.size() && needed[j] == needed[j - 1] + 1)
-                ++j;
-            ImageView run = rows_buffer.view();
-            run.data = rows_buffer.row(int64_t(i));
-            run.height = int64_t(j - i);
-            source(needed[i], run);
-            i = j;
-        }
-        auto compact = [&](int32_t index) {
-            return int64_t(std::lower_bound(needed.begin(), needed.end(), index) - needed.begin());
-        };
-        ImageView out = dst;
-        out.data = dst.row(y0);
-        out.height = y1 - y0;
-        if (wy.is_identity()) {
-            // Rows map to themselves: horizontal pass only (or a copy).
-            ConstImageView in = rows.view();
-            in.height = out.height;
-            if (wx.is_identity()) {
-                for (int64_t y = 0; y < out.height; ++y)
-                    std::memcpy(out.row(y), in.row(y), size_t(src_width * channels) * sizeof(float));
-            } else {
-                parallel_for(out.height, threads, [&](int64_t a, int64_t b) { horizontal(in, out, wx, a, b); });
-            }
-            if (done)
-                release(y0, y1);
-            continue;
-        }
-        // Vertical pass from the compact rows, output row by output row.
-        ImageView tmp = tmp_buffer.view();
-        tmp.height = out.height;
-        if (wx.is_identity())
-            tmp = out;
-        // Each thread's rows through both passes (a horizontal row needs only its
-        // own vertical row).
-        parallel_for(out.height, threads, [&](int64_t a, int64_t b) {
-            vertical_block([&](int32_t j) { return static_cast<const float*>(rows.row(compact(j))); },
-                           [&](int64_t r) { return tmp.row(r); }, src_width * channels, wy, y0 + a, a, b);
-            if (!wx.is_identity())
-                horizontal(tmp, out, wx, a, b);
-        });
-        if (done)
-            release(y0, y1);
-    }
-}
-
 }  // namespace
-
-void resample_rows(int64_t src_width, int64_t src_height, int channels, const RowSource& source, ImageView dst,
-                   const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done)
-{
-    MIP_ASSERT(dst.width == wx.out_size() && dst.height == wy.out_size() && dst.channels == channels);
-    stream_bands(src_width, src_height, channels, source, wx, wy, threads, done, dst);
-}
 
 namespace {
 

@@ -2,11 +2,63 @@
 // Copyright the mipkit authors
 #include "internal/tiff_image_writer.h"
 
+#include "internal/tiff_deflate.h"
 #include "internal/tiff_tags.h"
 
+#include "mip/buffer.h"
+#include "mip/parallel.h"
+
 #include <algorithm>
+#include <vector>
 
 namespace mip::detail {
+
+namespace {
+
+// Strips encoded by libtiff as they are written (uncompressed, LZW, PackBits).
+bool write_strips(TIFF* tif, const PlainImageSpec& spec, const unsigned char* pixels, int64_t rows_per_strip,
+                  size_t row_bytes)
+{
+    for (int64_t y = 0, strip = 0; y < spec.height; y += rows_per_strip, ++strip) {
+        const int64_t rows = std::min(rows_per_strip, spec.height - y);
+        // libtiff reads the rows (its predictor works on a copy of them).
+        if (TIFFWriteEncodedStrip(tif, uint32_t(strip), const_cast<unsigned char*>(pixels) + size_t(y) * row_bytes,
+                                  tmsize_t(size_t(rows) * row_bytes)) < 0)
+            return false;
+    }
+    return true;
+}
+
+// Zip strips compressed on the pool, a few per thread at a time, and written
+// in order: the file is the same for any thread count.
+bool write_deflated_strips(TIFF* tif, const PlainImageSpec& spec, const unsigned char* pixels,
+                           int64_t rows_per_strip, size_t row_bytes)
+{
+    const int64_t strips = (spec.height + rows_per_strip - 1) / rows_per_strip;
+    const int threads = resolve_threads(spec.threads);
+    const int64_t batch = std::min<int64_t>(strips, 4 * int64_t(threads));
+    std::vector<ByteBuffer> compressed(static_cast<size_t>(batch));
+    std::vector<char> made(static_cast<size_t>(batch));
+    for (int64_t first = 0; first < strips; first += batch) {
+        const int64_t count = std::min(batch, strips - first);
+        parallel_for(count, threads, [&](int64_t b, int64_t e) {
+            for (int64_t i = b; i < e; ++i) {
+                const int64_t y = (first + i) * rows_per_strip;
+                made[size_t(i)] = deflate_block(pixels + size_t(y) * row_bytes, spec.width,
+                                                std::min(rows_per_strip, spec.height - y), spec.channels,
+                                                spec.data_type, compressed[size_t(i)]);
+            }
+        });
+        for (int64_t i = 0; i < count; ++i) {
+            ByteBuffer& c = compressed[size_t(i)];
+            if (!made[size_t(i)] || TIFFWriteRawStrip(tif, uint32_t(first + i), c.data(), tmsize_t(c.size())) < 0)
+                return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace
 
 std::optional<std::string> write_tiff_image(const std::string& path, const PlainImageSpec& spec,
                                             const unsigned char* pixels)
@@ -28,18 +80,14 @@ std::optional<std::string> write_tiff_image(const std::string& path, const Plain
                     spec.alpha_associated, *compression);
     constexpr int64_t rows_per_strip = 64;
     TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, uint32_t(std::min(rows_per_strip, spec.height)));
-    bool ok = true;
-    for (int64_t y = 0, strip = 0; ok && y < spec.height; y += rows_per_strip, ++strip) {
-        const int64_t rows = std::min(rows_per_strip, spec.height - y);
-        // libtiff reads the rows (its predictor works on a copy of them).
-        ok = TIFFWriteEncodedStrip(tif, uint32_t(strip), const_cast<unsigned char*>(pixels) + size_t(y) * row_bytes,
-                                   tmsize_t(size_t(rows) * row_bytes)) >= 0;
-    }
-    ok = ok && TIFFWriteDirectory(tif);
-    if (ok && spec.colorspace_tag == "sRGB")
-        ok = link_exif_srgb(tif);
+    const bool ok = *compression == COMPRESSION_ADOBE_DEFLATE
+                        ? write_deflated_strips(tif, spec, pixels, rows_per_strip, row_bytes)
+                        : write_strips(tif, spec, pixels, rows_per_strip, row_bytes);
+    bool written = ok && TIFFWriteDirectory(tif);
+    if (written && spec.colorspace_tag == "sRGB")
+        written = link_exif_srgb(tif);
     TIFFClose(tif);
-    if (!ok || !error.empty())
+    if (!written || !error.empty())
         return error.empty() ? std::string("cannot write") : error;
     return std::string();
 }

@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "internal/tiff_writer.h"
 
+#include "internal/tiff_deflate.h"
 #include "internal/tiff_tags.h"
 #include "internal/tile_copy.h"
 
@@ -9,7 +10,6 @@
 #include "mip/error.h"
 #include "mip/parallel.h"
 
-#include <libdeflate.h>
 #include <tiffio.h>
 
 #include <algorithm>
@@ -24,41 +24,6 @@
 #include <new>
 
 namespace mip::detail {
-
-namespace {
-
-// libdeflate level 4: tiles the size of maketx's zlib level 6 in less time
-// than libdeflate's level 6 (the measurements: bench/README.md).
-constexpr int deflate_level = 4;
-
-// TIFF's horizontal predictor: each sample minus the same channel of the pixel
-// before it in the row, modulo the sample size. Into a separate buffer, so the
-// loop vectorises (in place it would have to run backwards, one sample at a time).
-template <class T>
-void horizontal_difference(const T* __restrict tile, T* __restrict out, int64_t width, int64_t rows, int channels)
-{
-    for (int64_t y = 0; y < rows; ++y) {
-        const T* row = tile + y * width * channels;
-        T* o = out + y * width * channels;
-        for (int64_t i = 0; i < channels; ++i)
-            o[i] = row[i];
-        for (int64_t i = channels; i < width * channels; ++i)
-            o[i] = T(row[i] - row[i - channels]);
-    }
-}
-
-// Each thread's own compressor (libdeflate's are not shared between threads):
-// the writer's workers, the caller, and any thread that helps (help()).
-libdeflate_compressor* thread_compressor()
-{
-    struct Free {
-        void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
-    };
-    thread_local std::unique_ptr<libdeflate_compressor, Free> compressor(libdeflate_alloc_compressor(deflate_level));
-    return compressor.get();
-}
-
-}  // namespace
 
 // One tile to compress: the padded pixels in (or made from a TileSource by the
 // compressing thread), the deflate stream out. Jobs are reused once written,
@@ -143,28 +108,8 @@ struct TiffTextureWriter::Impl {
                 std::swap(job.compressed, job.pixels);
                 return;
             }
-            // The predicted tile, in a buffer each compressing thread keeps.
-            thread_local ByteBuffer predicted;
-            const unsigned char* in = job.pixels.data();
-            if (o.data_type == PixelType::UInt8 || o.data_type == PixelType::UInt16) {
-                predicted.resize(job.pixels.size());
-                if (o.data_type == PixelType::UInt8)
-                    horizontal_difference(job.pixels.data(), predicted.data(), o.tile_width, o.tile_height,
-                                          o.channels);
-                else
-                    horizontal_difference(reinterpret_cast<const uint16_t*>(job.pixels.data()),
-                                          reinterpret_cast<uint16_t*>(predicted.data()), o.tile_width, o.tile_height,
-                                          o.channels);
-                in = predicted.data();
-            }
-            job.compressed.resize(libdeflate_zlib_compress_bound(nullptr, job.pixels.size()));
-            libdeflate_compressor* compressor = thread_compressor();
-            if (!compressor)
-                throw std::bad_alloc();
-            const size_t n = libdeflate_zlib_compress(compressor, in, job.pixels.size(), job.compressed.data(),
-                                                      job.compressed.size());
-            job.empty = n == 0;
-            job.compressed.resize(n);
+            job.empty = !deflate_block(job.pixels.data(), o.tile_width, o.tile_height, o.channels, o.data_type,
+                                       job.compressed);
         } catch (...) {
             job.error = std::current_exception();
         }

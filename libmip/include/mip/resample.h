@@ -37,7 +37,8 @@ AxisWeights axis_plan(int64_t in_size, int64_t out_size, WrapMode wrap, const Re
 
 // Which pass goes first when both axes change. Cheapest picks from the sizes and
 // tap counts; VerticalFirst is what the pyramid uses, so that a level computed
-// from a streamed source (resample_rows) is bit-identical to one computed in memory.
+// from a streamed source (resample_concurrent) is bit-identical to one computed
+// in memory.
 enum class PassOrder { Cheapest, VerticalFirst };
 
 // dst must be wx.out_size() x wy.out_size() with src's channel count; src must be
@@ -48,16 +49,10 @@ void resample(ConstImageView src, ImageView dst, const AxisWeights& wx, const Ax
 // Fills out (src width x out.height rows) with source rows [y0, y0 + out.height).
 using RowSource = std::function<void(int64_t y0, ImageView out)>;
 
-// Told, after each band of output rows, the source rows [begin, end) that no
-// later output row reads (each source row exactly once, wrapped rows included),
-// so a caller holding the source can release them as it goes.
+// Told the source rows [begin, end) that no later output row reads (each
+// source row exactly once, wrapped rows included), so a caller holding the
+// source can release them as it goes.
 using RowsDone = std::function<void(int64_t begin, int64_t end)>;
-
-// The same result as resample(..., PassOrder::VerticalFirst) on the whole source,
-// but reading the source a band of rows at a time, so the source never has to
-// exist as one float image; source and done are called on the calling thread.
-void resample_rows(int64_t src_width, int64_t src_height, int channels, const RowSource& source, ImageView dst,
-                   const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done = {});
 
 // Told of a few finished output rows [y0, y0 + rows.height) (resample_concurrent);
 // their memory is reused for the next ones, so the sink may change them in place
@@ -69,15 +64,15 @@ using RowSink = std::function<void(int64_t y0, ImageView rows)>;
 // turn, each computing its rows from a few source rows it decodes itself
 // (source is called for one row at a time, sink for a few consecutive rows, both
 // concurrently for different rows, and the sink's rows in no particular order).
-// Every value is computed as resample_rows computes it, so the result does not
-// depend on the thread count or on which worker took which part.
+// Every value is resample(..., PassOrder::VerticalFirst)'s, bit for bit, so the
+// result does not depend on the thread count or on which worker took which part.
 void resample_concurrent(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
                          const RowSink& sink, const AxisWeights& wx, const AxisWeights& wy, int threads);
 // Work a caller can hand to a resampler's workers: does a piece of it on the
 // calling thread and returns true, or returns false when there is none.
 using HelpWork = std::function<bool()>;
 
-// The same into dst, with done (resample_rows' RowsDone) told of the source
+// The same into dst, with done (RowsDone) told of the source
 // rows every output row reading them has finished with: in order, each row
 // once, from one worker at a time (so done need not be thread-safe). A worker
 // that has got a few parts ahead of done() calls help (when given) before it

@@ -23,6 +23,7 @@ struct PlainImageSpec {
     std::string colorspace_tag;
     std::string compression;  // empty: the format's default
     std::string extension;    // ".png", ".tif", ... choosing the writer
+    int threads = 0;          // for compressing strips (0: all hardware threads)
 };
 
 }  // namespace mip::detail
