@@ -43,6 +43,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET GLOBAL libdeflate)
 # Content digests (mip/hash.h).
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET GLOBAL libxxhash)
+# mip/json.h: machine-readable outputs (ordered_json keeps key order).
+find_package(nlohmann_json 3 CONFIG REQUIRED)
 # OpenEXR textures are written with OpenEXR directly, a band of tiles per call,
 # so OpenEXR compresses them in parallel (OIIO hands it one tile at a time).
 find_package(OpenEXR CONFIG REQUIRED)

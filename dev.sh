@@ -13,7 +13,7 @@ build=${BUILD_DIR:-build}
 
 packages=(cmake ninja-build g++ pkg-config
           libopenimageio-dev libopencolorio-dev libopenexr-dev libimath-dev
-          libcli11-dev libgtest-dev libtiff-dev libdeflate-dev libxxhash-dev openimageio-tools groff-base python3
+          libcli11-dev nlohmann-json3-dev libgtest-dev libtiff-dev libdeflate-dev libxxhash-dev openimageio-tools groff-base python3
           fonts-dejavu-core)
 
 install_packages() {

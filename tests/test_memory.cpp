@@ -131,15 +131,15 @@ TEST(Memory, FilesWrittenByMkmip)
 TEST(Memory, JsonHasTheDocumentedKeys)
 {
     const MemoryReport r = account(pyramid_shapes(8, 4, false), {4, 0, 0, BlockFormat::None});
-    const Json j = Json::parse(to_json(r, false).dump());
-    ASSERT_EQ(j.at("levels").as_array().size(), 4u);
-    const Json& l1 = j.at("levels").as_array()[1];
+    const Json j = parse_json(to_json(r, false).dump(2));
+    ASSERT_EQ(j.at("levels").size(), 4u);
+    const Json& l1 = j.at("levels")[1];
     for (const char* key : {"level", "width", "height", "texels", "bytes", "tiles", "padded_bytes"})
-        EXPECT_TRUE(l1.find(key)) << key;
-    EXPECT_EQ(l1.at("width").as_int(), 4);
-    EXPECT_EQ(l1.at("height").as_int(), 2);
-    EXPECT_EQ(j.at("level0_bytes").as_int(), 128);
-    EXPECT_EQ(j.at("total_bytes").as_int(), 128 + 32 + 8 + 4);
-    EXPECT_EQ(j.at("total_padded_bytes").as_int(), 172);
-    EXPECT_DOUBLE_EQ(j.at("overhead").as_double(), 172.0 / 128.0 - 1.0);
+        EXPECT_TRUE(l1.contains(key)) << key;
+    EXPECT_EQ(l1.at("width").get<int64_t>(), 4);
+    EXPECT_EQ(l1.at("height").get<int64_t>(), 2);
+    EXPECT_EQ(j.at("level0_bytes").get<int64_t>(), 128);
+    EXPECT_EQ(j.at("total_bytes").get<int64_t>(), 128 + 32 + 8 + 4);
+    EXPECT_EQ(j.at("total_padded_bytes").get<int64_t>(), 172);
+    EXPECT_DOUBLE_EQ(j.at("overhead").get<double>(), 172.0 / 128.0 - 1.0);
 }

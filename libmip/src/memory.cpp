@@ -126,27 +126,27 @@ Json to_json(const MemoryReport& report, bool ripmap)
     for (size_t i = 0; i < report.levels.size(); ++i) {
         const LevelCost& c = report.levels[i];
         Json l = Json::object();
-        l.set("level", int64_t(i));
+        l["level"] = int64_t(i);
         if (ripmap) {
-            l.set("level_x", c.shape.level_x);
-            l.set("level_y", c.shape.level_y);
+            l["level_x"] = c.shape.level_x;
+            l["level_y"] = c.shape.level_y;
         }
-        l.set("width", c.shape.width);
-        l.set("height", c.shape.height);
-        l.set("texels", c.texels);
-        l.set("bytes", c.bytes);
-        l.set("tiles", c.tiles);
-        l.set("padded_bytes", c.padded_bytes);
+        l["width"] = c.shape.width;
+        l["height"] = c.shape.height;
+        l["texels"] = c.texels;
+        l["bytes"] = c.bytes;
+        l["tiles"] = c.tiles;
+        l["padded_bytes"] = c.padded_bytes;
         levels.push_back(std::move(l));
     }
     Json out = Json::object();
-    out.set("levels", std::move(levels));
-    out.set("level0_bytes", report.level0_bytes);
-    out.set("total_texels", report.total_texels);
-    out.set("total_bytes", report.total_bytes);
-    out.set("total_tiles", report.total_tiles);
-    out.set("total_padded_bytes", report.total_padded_bytes);
-    out.set("overhead", report.overhead);
+    out["levels"] = std::move(levels);
+    out["level0_bytes"] = report.level0_bytes;
+    out["total_texels"] = report.total_texels;
+    out["total_bytes"] = report.total_bytes;
+    out["total_tiles"] = report.total_tiles;
+    out["total_padded_bytes"] = report.total_padded_bytes;
+    out["overhead"] = report.overhead;
     return out;
 }
 

@@ -179,72 +179,72 @@ std::string strip_table(const StripResult& r)
 Json strip_json(const StripResult& r, const StripOptions& o)
 {
     Json out = Json::object();
-    out.set("scene", r.scene);
-    out.set("texture", r.texture.empty() ? Json() : Json(r.texture));
-    out.set("reference", r.reference);
+    out["scene"] = r.scene;
+    out["texture"] = r.texture.empty() ? Json() : Json(r.texture);
+    out["reference"] = r.reference;
     Json size = Json::array();
     size.push_back(r.reference_band.pixels.width());
     size.push_back(r.reference_band.pixels.height());
-    out.set("size", std::move(size));
+    out["size"] = std::move(size);
     if (r.scene == "plane") {
         Json cam = Json::object();
-        cam.set("height", o.camera.height);
-        cam.set("pitch", o.camera.pitch_deg);
-        cam.set("fov", o.camera.fov_deg);
-        cam.set("repeat", o.camera.repeat);
-        out.set("camera", std::move(cam));
-        out.set("horizon", r.horizon);
-        out.set("lod", o.lod == LodFormula::Max ? "max" : "length");
+        cam["height"] = o.camera.height;
+        cam["pitch"] = o.camera.pitch_deg;
+        cam["fov"] = o.camera.fov_deg;
+        cam["repeat"] = o.camera.repeat;
+        out["camera"] = std::move(cam);
+        out["horizon"] = r.horizon;
+        out["lod"] = o.lod == LodFormula::Max ? "max" : "length";
     }
-    out.set("measured_rows", r.measured_rows);
+    out["measured_rows"] = r.measured_rows;
     const std::string cost_key = r.cost_unit + "_per_pixel";
     Json methods = Json::array();
     for (const StripBand& b : r.bands) {
         Json m = Json::object();
-        m.set("name", b.name);
-        m.set("rmse", b.rmse);
-        m.set("psnr", std::isfinite(b.psnr) ? Json(b.psnr) : Json());
+        m["name"] = b.name;
+        m["rmse"] = b.rmse;
+        m["psnr"] = std::isfinite(b.psnr) ? Json(b.psnr) : Json();
         Json parts = Json::object();
         for (size_t i = 0; i < 3; ++i)
-            parts.set(r.part_names[i], b.part_rmse[i]);
-        m.set("rmse_thirds", std::move(parts));
-        m.set("ms", b.ms);
-        m.set(cost_key, b.cost_per_pixel);
+            parts[r.part_names[i]] = b.part_rmse[i];
+        m["rmse_thirds"] = std::move(parts);
+        m["ms"] = b.ms;
+        m[cost_key] = b.cost_per_pixel;
         if (b.tiles) {
-            m.set("tiles_read", b.tiles->tiles_read);
-            m.set("bytes_read", b.tiles->bytes_read);
+            m["tiles_read"] = b.tiles->tiles_read;
+            m["bytes_read"] = b.tiles->bytes_read;
         }
         methods.push_back(std::move(m));
     }
-    out.set("methods", std::move(methods));
+    out["methods"] = std::move(methods);
     Json pareto = Json::array();
     for (size_t i : pareto_front(r))
         pareto.push_back(r.bands[i].name);
-    out.set("pareto", std::move(pareto));
-    out.set("reference_ms", r.reference_band.ms);
+    out["pareto"] = std::move(pareto);
+    out["reference_ms"] = r.reference_band.ms;
     if (r.reference_band.tiles)
-        out.set("reference_tiles_read", r.reference_band.tiles->tiles_read);
+        out["reference_tiles_read"] = r.reference_band.tiles->tiles_read;
     if (r.tiles) {
         const TileCacheStats& s = *r.tiles;
-        out.set("tiles_read", s.tiles_read);
-        out.set("tiles_total", s.tiles_in_file);
-        out.set("bytes_read", s.bytes_read);
+        out["tiles_read"] = s.tiles_read;
+        out["tiles_total"] = s.tiles_in_file;
+        out["bytes_read"] = s.bytes_read;
         Json cache = Json::object();
-        cache.set("file", r.texture);
-        cache.set("tiles_read", s.tiles_read);
-        cache.set("tiles_in_file", s.tiles_in_file);
-        cache.set("bytes_read", s.bytes_read);
-        cache.set("peak_resident_bytes", s.peak_resident_bytes);
-        cache.set("evictions", s.evictions);
-        cache.set("max_bytes", o.cache_bytes);
-        out.set("tile_cache", std::move(cache));
+        cache["file"] = r.texture;
+        cache["tiles_read"] = s.tiles_read;
+        cache["tiles_in_file"] = s.tiles_in_file;
+        cache["bytes_read"] = s.bytes_read;
+        cache["peak_resident_bytes"] = s.peak_resident_bytes;
+        cache["evictions"] = s.evictions;
+        cache["max_bytes"] = o.cache_bytes;
+        out["tile_cache"] = std::move(cache);
     } else {
-        out.set("tiles_read", Json());
-        out.set("tiles_total", Json());
-        out.set("bytes_read", Json());
+        out["tiles_read"] = Json();
+        out["tiles_total"] = Json();
+        out["bytes_read"] = Json();
     }
     if (r.reference == "exact")
-        out.set("reference_capped_pixels", r.capped_pixels);
+        out["reference_capped_pixels"] = r.capped_pixels;
     return out;
 }
 

@@ -138,7 +138,7 @@ int run_size(const Options& o)
         throw mip::Error(o.size + ": " + e.what());
     }
     if (o.json)
-        std::printf("%s\n", mip::to_json(r, o.ripmap).dump().c_str());
+        std::printf("%s\n", mip::to_json(r, o.ripmap).dump(2).c_str());
     else
         std::printf("%s", mip::format_table(r, o.ripmap).c_str());
     return 0;
@@ -163,14 +163,14 @@ int run_files(const Options& o)
         if (o.json) {
             mip::Json j = mip::to_json(r, false);
             mip::Json entry = mip::Json::object();
-            entry.set("file", file);
-            entry.set("file_bytes", h.file_bytes);
-            entry.set("channels", h.channels);
-            entry.set("data_type", h.data_type);
-            entry.set("tile_width", h.tile_width);
-            entry.set("tile_height", h.tile_height);
-            for (const auto& [k, v] : j.as_object())
-                entry.set(k, v);
+            entry["file"] = file;
+            entry["file_bytes"] = h.file_bytes;
+            entry["channels"] = h.channels;
+            entry["data_type"] = h.data_type;
+            entry["tile_width"] = h.tile_width;
+            entry["tile_height"] = h.tile_height;
+            for (auto it = j.begin(); it != j.end(); ++it)
+                entry[it.key()] = it.value();
             all.push_back(std::move(entry));
         } else {
             std::printf("%s: %s, %d channel%s %s, %zu level%s, %s; %llu bytes on disk\n", file.c_str(),
@@ -183,7 +183,7 @@ int run_files(const Options& o)
         }
     }
     if (o.json)
-        std::printf("%s\n", all.dump().c_str());
+        std::printf("%s\n", all.dump(2).c_str());
     return 0;
 }
 
@@ -193,32 +193,36 @@ int run_touched(const Options& o)
 {
     const mip::Json strip = [&] {
         try {
-            return mip::Json::parse(read_text(o.touched));
+            return mip::parse_json(read_text(o.touched));
         } catch (const mip::Error& e) {
             const std::string what = e.what();
             throw mip::Error(what.rfind(o.touched, 0) == 0 ? what : o.touched + ": " + what);
         }
     }();
-    const mip::Json* cache = strip.find("tile_cache");
-    if (!cache || !cache->is_object())
+    const auto cache = strip.find("tile_cache");
+    if (cache == strip.end() || !cache->is_object())
         throw mip::Error(o.touched + ": not a texstrip --json report (no \"tile_cache\" object)");
-    uint64_t tiles_read = 0, tiles_in_file = 0, bytes_read = 0;
-    std::string file;
-    try {
-        file = cache->at("file").as_string();
-        tiles_read = uint64_t(cache->at("tiles_read").as_int());
-        tiles_in_file = uint64_t(cache->at("tiles_in_file").as_int());
-        bytes_read = uint64_t(cache->at("bytes_read").as_int());
-    } catch (const mip::Error& e) {
-        throw mip::Error(o.touched + ": " + e.what());
-    }
+    // A member of tile_cache, or an error naming it.
+    const auto member = [&](const char* key, bool text) -> const mip::Json& {
+        const auto it = cache->find(key);
+        if (it == cache->end())
+            throw mip::Error(o.touched + ": tile_cache has no \"" + key + "\"");
+        if (text ? !it->is_string() : !it->is_number_unsigned())
+            throw mip::Error(o.touched + ": tile_cache's \"" + key + "\" is not " +
+                             (text ? "a string" : "a count"));
+        return *it;
+    };
+    const std::string file = member("file", true).get<std::string>();
+    const uint64_t tiles_read = member("tiles_read", false).get<uint64_t>();
+    const uint64_t tiles_in_file = member("tiles_in_file", false).get<uint64_t>();
+    const uint64_t bytes_read = member("bytes_read", false).get<uint64_t>();
     // The full pyramid, from the texture's own header when it is at hand.
     mip::Json out = mip::Json::object();
-    out.set("file", file);
-    out.set("tiles_read", tiles_read);
-    out.set("tiles_in_file", tiles_in_file);
-    out.set("bytes_read", bytes_read);
-    out.set("tile_fraction", tiles_in_file ? double(tiles_read) / double(tiles_in_file) : 0.0);
+    out["file"] = file;
+    out["tiles_read"] = tiles_read;
+    out["tiles_in_file"] = tiles_in_file;
+    out["bytes_read"] = bytes_read;
+    out["tile_fraction"] = tiles_in_file ? double(tiles_read) / double(tiles_in_file) : 0.0;
     uint64_t resident = 0, full = 0, file_bytes = 0;
     bool have_header = false;
     try {
@@ -229,14 +233,14 @@ int run_touched(const Options& o)
         full = r.total_padded_bytes;
         file_bytes = h.file_bytes;
         have_header = true;
-        out.set("resident_bytes", resident);
-        out.set("full_pyramid_bytes", full);
-        out.set("file_bytes", file_bytes);
+        out["resident_bytes"] = resident;
+        out["full_pyramid_bytes"] = full;
+        out["file_bytes"] = file_bytes;
     } catch (const mip::Error&) {
         // The texture is not at hand (another machine's report): tiles and bytes read only.
     }
     if (o.json) {
-        std::printf("%s\n", out.dump().c_str());
+        std::printf("%s\n", out.dump(2).c_str());
         return 0;
     }
     std::printf("%s\n", file.c_str());

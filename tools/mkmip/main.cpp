@@ -233,31 +233,31 @@ uint64_t peak_memory_bytes()
 mip::Json describe(const mip::MakeTextureResult& r)
 {
     mip::Json j = mip::Json::object();
-    j.set("input", r.input);
-    j.set("output", r.output);
+    j["input"] = r.input;
+    j["output"] = r.output;
     mip::Json levels = mip::Json::array();
     for (auto [w, h] : r.level_sizes)
-        levels.push_back(mip::Json::Array{mip::Json(w), mip::Json(h)});
-    j.set("levels", std::move(levels));
-    j.set("channels", r.channels);
-    j.set("data_type", std::string(mip::to_string(r.data_type)));
-    j.set("colorspace", r.colorspace);
-    j.set("filter", r.filter);
-    j.set("hash", r.hash);
-    j.set("options", r.options);
-    j.set("skipped", r.skipped);
+        levels.push_back(mip::Json::array({w, h}));
+    j["levels"] = std::move(levels);
+    j["channels"] = r.channels;
+    j["data_type"] = std::string(mip::to_string(r.data_type));
+    j["colorspace"] = r.colorspace;
+    j["filter"] = r.filter;
+    j["hash"] = r.hash;
+    j["options"] = r.options;
+    j["skipped"] = r.skipped;
     mip::Json seconds = mip::Json::object();
-    seconds.set("read", r.seconds_read);
-    seconds.set("filter", r.seconds_filter);
-    seconds.set("write", r.seconds_write);
-    j.set("seconds", std::move(seconds));
-    j.set("clamped", r.clamped);
-    j.set("nonfinite", r.nonfinite);
-    j.set("replaced", r.replaced);
+    seconds["read"] = r.seconds_read;
+    seconds["filter"] = r.seconds_filter;
+    seconds["write"] = r.seconds_write;
+    j["seconds"] = std::move(seconds);
+    j["clamped"] = r.clamped;
+    j["nonfinite"] = r.nonfinite;
+    j["replaced"] = r.replaced;
     mip::Json detected = mip::Json::array();
     for (const std::string& d : r.detected)
         detected.push_back(d);
-    j.set("detected", std::move(detected));
+    j["detected"] = std::move(detected);
     return j;
 }
 
@@ -320,9 +320,9 @@ int run(const Options& o)
             ++failed;
             std::fprintf(stderr, "mkmip: %s\n", batch.errors[i].c_str());
             mip::Json j = mip::Json::object();
-            j.set("input", jobs[i].input);
-            j.set("output", jobs[i].output);
-            j.set("error", batch.errors[i]);
+            j["input"] = jobs[i].input;
+            j["output"] = jobs[i].output;
+            j["error"] = batch.errors[i];
             files.push_back(std::move(j));
             continue;
         }
@@ -335,17 +335,17 @@ int run(const Options& o)
         }
         rules.emplace_back(r.output, r.dependencies);
         mip::Json j = describe(r);
-        j.set("peak_memory_bytes", peak_memory_bytes());
+        j["peak_memory_bytes"] = peak_memory_bytes();
         files.push_back(std::move(j));
     }
     if (!o.depfile.empty() && !rules.empty())
         mip::write_depfile(o.depfile, rules);
     if (o.json) {
         mip::Json doc = mip::Json::object();
-        doc.set("files", std::move(files));
-        doc.set("failed", failed);
-        doc.set("peak_memory_bytes", peak_memory_bytes());
-        std::printf("%s\n", doc.dump().c_str());
+        doc["files"] = std::move(files);
+        doc["failed"] = failed;
+        doc["peak_memory_bytes"] = peak_memory_bytes();
+        std::printf("%s\n", doc.dump(2).c_str());
     }
     return failed ? 1 : 0;
 }

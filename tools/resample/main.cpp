@@ -168,24 +168,24 @@ int run_compare(const Options& o)
     const auto rows = mip::compare_methods(image.pixels.view(), w, h, image.alpha_channel, space, colors, options);
     if (o.json) {
         mip::Json out = mip::Json::object();
-        out.set("input", o.input);
-        out.set("width", image.pixels.width());
-        out.set("height", image.pixels.height());
-        out.set("out_width", w);
-        out.set("out_height", h);
-        out.set("colorspace", space.name);
-        out.set("reference", "kaiser-windowed sinc, radius 8, beta 8, double precision");
+        out["input"] = o.input;
+        out["width"] = image.pixels.width();
+        out["height"] = image.pixels.height();
+        out["out_width"] = w;
+        out["out_height"] = h;
+        out["colorspace"] = space.name;
+        out["reference"] = "kaiser-windowed sinc, radius 8, beta 8, double precision";
         mip::Json list = mip::Json::array();
         for (const mip::CompareRow& r : rows) {
             mip::Json row = mip::Json::object();
-            row.set("filter", r.method);
-            row.set("ms", r.ms);
-            row.set("rmse", r.rmse);
-            row.set("psnr", std::isfinite(r.psnr) ? mip::Json(r.psnr) : mip::Json());
+            row["filter"] = r.method;
+            row["ms"] = r.ms;
+            row["rmse"] = r.rmse;
+            row["psnr"] = std::isfinite(r.psnr) ? mip::Json(r.psnr) : mip::Json();
             list.push_back(std::move(row));
         }
-        out.set("filters", std::move(list));
-        std::printf("%s\n", out.dump().c_str());
+        out["filters"] = std::move(list);
+        std::printf("%s\n", out.dump(2).c_str());
         return 0;
     }
     std::printf("%s %lldx%lld -> %lldx%lld (%s), against a Kaiser-windowed sinc (radius 8, beta 8) in double\n",

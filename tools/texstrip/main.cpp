@@ -142,7 +142,7 @@ int run(const Options& o)
         w.threads = o.threads;
         mip::write_image(o.output, image.view(), colors, w);
     }
-    const std::string json = mip::strip_json(result, s).dump() + "\n";
+    const std::string json = mip::strip_json(result, s).dump(2) + "\n";
     if (!o.json.empty() && o.json != "-")
         mip::write_text_file(o.json, json, "JSON report");
     if (!o.plot.empty())
