@@ -6,54 +6,55 @@
 set(MIP_OCIO_CONFIG ${PROJECT_SOURCE_DIR}/data/ocio/config.ocio)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MIP_OCIO_CONFIG})
 file(READ ${MIP_OCIO_CONFIG} MIP_OCIO_CONFIG_TEXT)
-configure_file(src/builtin_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp @ONLY)
+configure_file(src/color/builtin_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp @ONLY)
 configure_file(include/mip/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/mip/version.h @ONLY)
 
-# The core: no OpenImageIO at link time (a program linked to Debian's
+# Sources by layer, bottom first (libmip/README.md): core, resample, color, io,
+# texture, jobs, strip. The core: no OpenImageIO at link time (a program linked to Debian's
 # libOpenImageIO spends 0.25 s in the dynamic loader before main). TIFF, PNG
 # and OpenEXR are read and written with their codecs directly; everything else
-# goes through the module mip_oiio, loaded on first use (src/internal/oiio_backend.h).
+# goes through the module mip_oiio, loaded on first use (src/io/oiio_backend.h).
 add_library(mip
-  src/error.cpp
-  src/wrap.cpp
-  src/filter.cpp
-  src/parallel.cpp
-  src/pixel_type.cpp
-  src/image.cpp
-  src/axis_weights.cpp
-  src/resample.cpp
-  src/row_kernels.cpp
-  src/color.cpp
-  src/pyramid.cpp
-  src/image_io.cpp
-  src/oiio_backend.cpp
-  src/texture_writer.cpp
-  src/make_texture.cpp
-  src/stored_bands.cpp
-  src/memory.cpp
-  src/json.cpp
-  src/temp_file.cpp
-  src/hash.cpp
-  src/nonfinite.cpp
-  src/alpha_coverage.cpp
-  src/normal_map.cpp
-  src/detect.cpp
-  src/sampler.cpp
-  src/checker.cpp
-  src/plane_view.cpp
-  src/line_coverage.cpp
-  src/text_file.cpp
-  src/tiff_tags.cpp
-  src/tiff_deflate.cpp
-  src/tiff_writer.cpp
-  src/tiff_image_writer.cpp
-  src/tiff_reader.cpp
-  src/png_reader.cpp
-  src/png_writer.cpp
-  src/exr_writer.cpp
-  src/exr_reader.cpp
-  src/resize.cpp
-  src/compare.cpp
+  src/core/error.cpp
+  src/core/wrap.cpp
+  src/core/filter.cpp
+  src/core/parallel.cpp
+  src/core/pixel_type.cpp
+  src/core/image.cpp
+  src/core/json.cpp
+  src/core/temp_file.cpp
+  src/core/hash.cpp
+  src/core/nonfinite.cpp
+  src/core/text_file.cpp
+  src/resample/axis_weights.cpp
+  src/resample/resample.cpp
+  src/resample/row_kernels.cpp
+  src/color/color.cpp
+  src/io/image_io.cpp
+  src/io/oiio_backend.cpp
+  src/io/stored_bands.cpp
+  src/io/tiff_tags.cpp
+  src/io/tiff_deflate.cpp
+  src/io/tiff_writer.cpp
+  src/io/tiff_image_writer.cpp
+  src/io/tiff_reader.cpp
+  src/io/png_reader.cpp
+  src/io/png_writer.cpp
+  src/io/exr_writer.cpp
+  src/io/exr_reader.cpp
+  src/texture/pyramid.cpp
+  src/texture/texture_writer.cpp
+  src/texture/memory.cpp
+  src/texture/alpha_coverage.cpp
+  src/texture/normal_map.cpp
+  src/texture/detect.cpp
+  src/jobs/make_texture.cpp
+  src/jobs/resize.cpp
+  src/jobs/compare.cpp
+  src/strip/sampler.cpp
+  src/strip/checker.cpp
+  src/strip/plane_view.cpp
+  src/strip/line_coverage.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp)
 add_library(mip::mip ALIAS mip)
 target_include_directories(mip PUBLIC
@@ -72,7 +73,7 @@ set_target_properties(mip PROPERTIES EXPORT_NAME mip POSITION_INDEPENDENT_CODE O
 
 # The OpenImageIO backend, a module dlopen()ed by the core: found beside an
 # installed program, else in this build tree, else under the install prefix.
-add_library(mip_oiio MODULE src/oiio_module.cpp)
+add_library(mip_oiio MODULE src/io/oiio_module.cpp)
 target_include_directories(mip_oiio PRIVATE src)
 target_link_libraries(mip_oiio PRIVATE mip OpenImageIO::OpenImageIO mip_warnings)
 set_target_properties(mip_oiio PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
@@ -80,17 +81,17 @@ set_target_properties(mip_oiio PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${C
 set(MIP_OIIO_MODULE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/mipkit)
 file(RELATIVE_PATH MIP_OIIO_MODULE_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_LIBDIR}/mipkit/mip_oiio.so)
-set_source_files_properties(src/oiio_backend.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(src/io/oiio_backend.cpp PROPERTIES COMPILE_DEFINITIONS
   "MIP_OIIO_MODULE_BUILD_PATH=\"${CMAKE_CURRENT_BINARY_DIR}/mip_oiio.so\";MIP_OIIO_MODULE_INSTALL_PATH=\"${CMAKE_INSTALL_FULL_LIBDIR}/mipkit/mip_oiio.so\";MIP_OIIO_MODULE_FROM_BINDIR=\"${MIP_OIIO_MODULE_FROM_BINDIR}\"")
 install(TARGETS mip_oiio LIBRARY DESTINATION ${MIP_OIIO_MODULE_INSTALL_DIR})
 
 # texstrip's pieces that read texture files tile by tile and label images
 # through OpenImageIO directly.
 add_library(mip_strip
-  src/tile_cache.cpp
-  src/sampler_tiles.cpp
-  src/strip.cpp
-  src/strip_report.cpp)
+  src/strip/tile_cache.cpp
+  src/strip/sampler_tiles.cpp
+  src/strip/strip.cpp
+  src/strip/strip_report.cpp)
 add_library(mip::mip_strip ALIAS mip_strip)
 target_include_directories(mip_strip PRIVATE src)
 target_link_libraries(mip_strip PUBLIC mip PRIVATE OpenImageIO::OpenImageIO Threads::Threads

@@ -55,3 +55,6 @@ endif()
 add_test(NAME consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh ${PROJECT_BINARY_DIR}
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer)
 set_tests_properties(consumer PROPERTIES TIMEOUT 300)
+
+# Layers include only themselves and the layers below (libmip/README.md).
+add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers_check.sh ${PROJECT_SOURCE_DIR}/libmip)

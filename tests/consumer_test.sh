@@ -13,7 +13,7 @@ mkdir -p "$work"
 prefix=$work/prefix
 cmake --install "$build" --prefix "$prefix" >/dev/null
 fail() { echo "consumer_test: $*" >&2; exit 1; }
-[ -f "$prefix/include/mip/make_texture.h" ] || fail "headers not installed"
+[ -f "$prefix/include/mip/jobs/make_texture.h" ] || fail "headers not installed"
 check() {  # check PROGRAM
   "$1" "$src/data/photo_500.png" "$work/out.tx" >"$work/said.txt" || fail "$1 failed"
   grep -qx 'consumer: 9 levels, level 0 500x500' "$work/said.txt" || fail "$1 said: $(cat "$work/said.txt")"

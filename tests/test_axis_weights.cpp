@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
-#include "mip/axis_weights.h"
-#include "mip/error.h"
+#include "mip/resample/axis_weights.h"
+#include "mip/core/error.h"
 
 #include "reference.h"
 

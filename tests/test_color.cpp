@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
-#include "mip/color.h"
+#include "mip/color/color.h"
 
-#include "mip/error.h"
+#include "mip/core/error.h"
 #include "reference.h"
 
 #include <gtest/gtest.h>

@@ -8,14 +8,14 @@
 // OIIO's answer either way. OIIO is the independent reference here: each file is
 // also read through the OIIO module.
 
-#include "internal/exr_reader.h"
-#include "internal/file_magic.h"
-#include "internal/oiio_backend.h"
-#include "internal/png_reader.h"
-#include "internal/png_writer.h"
-#include "internal/tiff_reader.h"
-#include "mip/error.h"
-#include "mip/image_io.h"
+#include "io/exr_reader.h"
+#include "io/file_magic.h"
+#include "io/oiio_backend.h"
+#include "io/png_reader.h"
+#include "io/png_writer.h"
+#include "io/tiff_reader.h"
+#include "mip/core/error.h"
+#include "mip/io/image_io.h"
 #include "test_util.h"
 
 #include <Imath/half.h>

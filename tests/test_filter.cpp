@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
-#include "mip/filter.h"
+#include "mip/core/filter.h"
 
 #include "reference.h"
 

@@ -5,9 +5,9 @@
 // ordered_json): keys in insertion order, numbers that read back exactly,
 // non-finite values as null, and parse errors as one mip::Error.
 
-#include "mip/json.h"
+#include "mip/core/json.h"
 
-#include "mip/error.h"
+#include "mip/core/error.h"
 
 #include <gtest/gtest.h>
 

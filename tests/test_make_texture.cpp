@@ -5,8 +5,8 @@
 // back through OpenImageIO, against the independent double-precision reference of
 // the published semantics (tests/reference.cpp), for every filter and wrap mode.
 
-#include "mip/error.h"
-#include "mip/make_texture.h"
+#include "mip/core/error.h"
+#include "mip/jobs/make_texture.h"
 #include "reference.h"
 #include "test_util.h"
 

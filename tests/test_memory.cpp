@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
-#include "mip/memory.h"
+#include "mip/texture/memory.h"
 
-#include "mip/image_io.h"
-#include "mip/make_texture.h"
+#include "mip/io/image_io.h"
+#include "mip/jobs/make_texture.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

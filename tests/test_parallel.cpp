@@ -4,7 +4,7 @@
 // The pool (mip/parallel.h): fixed partitions, every range on a thread of its
 // own at once, threads made once and reused, errors carried to the caller.
 
-#include "mip/parallel.h"
+#include "mip/core/parallel.h"
 
 #include <gtest/gtest.h>
 

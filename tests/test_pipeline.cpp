@@ -5,11 +5,11 @@
 // coverage, normal maps, detection, recorded hashes and update decisions,
 // dependency files, batches, tiny inputs.
 
-#include "mip/alpha_coverage.h"
-#include "mip/error.h"
-#include "mip/hash.h"
-#include "mip/make_texture.h"
-#include "mip/nonfinite.h"
+#include "mip/texture/alpha_coverage.h"
+#include "mip/core/error.h"
+#include "mip/core/hash.h"
+#include "mip/jobs/make_texture.h"
+#include "mip/core/nonfinite.h"
 #include "test_util.h"
 
 #include <Imath/half.h>

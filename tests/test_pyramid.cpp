@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
-#include "mip/pyramid.h"
+#include "mip/texture/pyramid.h"
 
 #include "reference.h"
 #include "test_util.h"

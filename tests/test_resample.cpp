@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
-#include "mip/resample.h"
+#include "mip/resample/resample.h"
 
-#include "mip/error.h"
+#include "mip/core/error.h"
 
-#include "internal/row_kernels.h"
+#include "resample/row_kernels.h"
 
 #include "reference.h"
 #include "test_util.h"

@@ -5,9 +5,9 @@
 // every filter up and down and every wrap mode, supersampling, point sampling,
 // sRGB 8-bit within one code, clamping after negative lobes, and compare mode.
 
-#include "mip/compare.h"
-#include "mip/error.h"
-#include "mip/resize.h"
+#include "mip/jobs/compare.h"
+#include "mip/core/error.h"
+#include "mip/jobs/resize.h"
 #include "reference.h"
 #include "test_util.h"
 

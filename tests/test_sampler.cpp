@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
-#include "mip/sampler.h"
+#include "mip/strip/sampler.h"
 
-#include "mip/pyramid.h"
+#include "mip/texture/pyramid.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

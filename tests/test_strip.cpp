@@ -6,17 +6,17 @@
 // references here are closed forms, hand counts and brute-force integrals that
 // share no code with what they check.
 
-#include "mip/checker.h"
-#include "mip/error.h"
-#include "mip/color.h"
-#include "mip/line_coverage.h"
-#include "mip/plane_view.h"
-#include "mip/pyramid.h"
-#include "mip/sampler.h"
-#include "mip/strip.h"
-#include "mip/strip_report.h"
-#include "mip/texture_writer.h"
-#include "mip/tile_cache.h"
+#include "mip/strip/checker.h"
+#include "mip/core/error.h"
+#include "mip/color/color.h"
+#include "mip/strip/line_coverage.h"
+#include "mip/strip/plane_view.h"
+#include "mip/texture/pyramid.h"
+#include "mip/strip/sampler.h"
+#include "mip/strip/strip.h"
+#include "mip/strip/strip_report.h"
+#include "mip/texture/texture_writer.h"
+#include "mip/strip/tile_cache.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

@@ -4,11 +4,11 @@
 // Round trips through the real libraries: what mkmip writes, OpenImageIO reads
 // as a tiled MIP-mapped texture, and its TextureSystem samples.
 
-#include "mip/color.h"
-#include "mip/error.h"
-#include "mip/make_texture.h"
-#include "mip/pyramid.h"
-#include "mip/texture_writer.h"
+#include "mip/color/color.h"
+#include "mip/core/error.h"
+#include "mip/jobs/make_texture.h"
+#include "mip/texture/pyramid.h"
+#include "mip/texture/texture_writer.h"
 #include "test_util.h"
 
 #include <OpenImageIO/imageio.h>

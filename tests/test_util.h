@@ -4,8 +4,8 @@
 
 // Small helpers shared by the tests.
 
-#include "mip/image.h"
-#include "mip/pyramid.h"
+#include "mip/core/image.h"
+#include "mip/texture/pyramid.h"
 #include "reference.h"
 
 #include <OpenImageIO/imageio.h>

@@ -17,9 +17,9 @@
 //                                seconds
 // In-process times exclude start-up, so a job's limit is the sum of the three.
 
-#include "internal/tiff_writer.h"
-#include "mip/image_io.h"
-#include "mip/parallel.h"
+#include "io/tiff_writer.h"
+#include "mip/io/image_io.h"
+#include "mip/core/parallel.h"
 
 #include <tiffio.h>
 

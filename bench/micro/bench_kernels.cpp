@@ -8,10 +8,10 @@
 // machine's memory bandwidth.
 //   build/bench/micro/mip_micro --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
-#include "mip/color.h"
-#include "mip/pyramid.h"
-#include "mip/resample.h"
-#include "mip/sampler.h"
+#include "mip/color/color.h"
+#include "mip/texture/pyramid.h"
+#include "mip/resample/resample.h"
+#include "mip/strip/sampler.h"
 
 #include <benchmark/benchmark.h>
 

@@ -4,8 +4,8 @@
 // Uses libmip as an installed library: resamples in memory and makes a
 // texture file, and checks what must hold whatever the build.
 // consumer INPUT.png OUTPUT.tx
-#include <mip/make_texture.h>
-#include <mip/resample.h>
+#include <mip/jobs/make_texture.h>
+#include <mip/resample/resample.h>
 
 #include <cmath>
 #include <cstdio>

@@ -6,7 +6,7 @@
 // enum tables, and one main loop that maps errors to exit statuses (0 ok, 1 a
 // failed job, 2 a usage error) with one line "tool: message" on stderr.
 
-#include "mip/error.h"
+#include "mip/core/error.h"
 
 #include <CLI/CLI.hpp>
 

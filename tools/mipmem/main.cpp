@@ -5,11 +5,11 @@
 // formats, for a size or for existing texture files, and of the tiles a texstrip
 // render touched. The accounting is in libmip (mip/memory.h).
 
-#include "mip/error.h"
-#include "mip/image_io.h"
-#include "mip/json.h"
-#include "mip/memory.h"
-#include "mip/pixel_type.h"
+#include "mip/core/error.h"
+#include "mip/io/image_io.h"
+#include "mip/core/json.h"
+#include "mip/texture/memory.h"
+#include "mip/core/pixel_type.h"
 #include "mip/version.h"
 
 #include "common/cli.h"

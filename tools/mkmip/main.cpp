@@ -4,15 +4,15 @@
 // mkmip: image in, tiled MIP-mapped texture out. All the work is in libmip
 // (mip/make_texture.h); this file is the command line.
 
-#include "mip/error.h"
-#include "mip/filter.h"
-#include "mip/make_texture.h"
-#include "mip/pixel_type.h"
-#include "mip/texture_writer.h"
+#include "mip/core/error.h"
+#include "mip/core/filter.h"
+#include "mip/jobs/make_texture.h"
+#include "mip/core/pixel_type.h"
+#include "mip/texture/texture_writer.h"
 #include "mip/version.h"
-#include "mip/json.h"
-#include "mip/nonfinite.h"
-#include "mip/wrap.h"
+#include "mip/core/json.h"
+#include "mip/core/nonfinite.h"
+#include "mip/core/wrap.h"
 
 #include "common/cli.h"
 

@@ -5,16 +5,16 @@
 // pipelines, with mipkit's exact filter semantics. The work is in libmip
 // (mip/resize.h, mip/compare.h); this file is the command line.
 
-#include "mip/color.h"
-#include "mip/compare.h"
-#include "mip/error.h"
-#include "mip/filter.h"
-#include "mip/image_io.h"
-#include "mip/json.h"
-#include "mip/pixel_type.h"
-#include "mip/resize.h"
+#include "mip/color/color.h"
+#include "mip/jobs/compare.h"
+#include "mip/core/error.h"
+#include "mip/core/filter.h"
+#include "mip/io/image_io.h"
+#include "mip/core/json.h"
+#include "mip/core/pixel_type.h"
+#include "mip/jobs/resize.h"
 #include "mip/version.h"
-#include "mip/wrap.h"
+#include "mip/core/wrap.h"
 
 #include "common/cli.h"
 

@@ -6,14 +6,14 @@
 // each method's error and cost. The work is in libmip (mip/strip.h,
 // mip/strip_report.h); this file is the command line.
 
-#include "mip/color.h"
-#include "mip/error.h"
-#include "mip/image_io.h"
-#include "mip/pixel_type.h"
-#include "mip/sampler.h"
-#include "mip/strip.h"
-#include "mip/strip_report.h"
-#include "mip/text_file.h"
+#include "mip/color/color.h"
+#include "mip/core/error.h"
+#include "mip/io/image_io.h"
+#include "mip/core/pixel_type.h"
+#include "mip/strip/sampler.h"
+#include "mip/strip/strip.h"
+#include "mip/strip/strip_report.h"
+#include "mip/core/text_file.h"
 #include "mip/version.h"
 
 #include "common/cli.h"

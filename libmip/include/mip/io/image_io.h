@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// Reading images through OpenImageIO, as stored: no colour transform, alpha left
+// as the file has it (readers that would premultiply in encoded values are asked
+// not to), integer codes normalised to [0, 1].
+
+#include "mip/core/buffer.h"
+#include "mip/color/color.h"
+#include "mip/core/hash.h"
+#include "mip/core/image.h"
+#include "mip/core/pixel_type.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mip {
+
+// Rows of a file still being decoded on a thread of their own
+// (ReadOptions::background): the caller starts on the first rows while the
+// rest arrive.
+class RowArrival {
+public:
+    virtual ~RowArrival() = default;  // stops the decoding and waits for it
+    // Blocks until rows [0, rows) are decoded. Throws mip::Error("PATH: ...")
+    // when decoding failed.
+    virtual void wait(int64_t rows) const = 0;
+};
+
+// Stored rows still in the file, read on demand: from any number of threads at
+// once (each has its own handle and its last strip). Throws mip::Error("PATH:
+// ...") when the rows do not decode.
+class StoredRows {
+public:
+    virtual ~StoredRows() = default;
+    // Rows [y0, y0 + rows) as the file stores them, interleaved, into dst.
+    virtual void read(int64_t y0, int64_t rows, unsigned char* dst) const = 0;
+};
+
+struct LoadedImage {
+    // Set while rows are still arriving. First member, and reset first by the
+    // destructor: the decoding thread stops before `stored` goes away.
+    std::shared_ptr<const RowArrival> arrival;
+    Image pixels;  // empty when the stored values are kept instead (ReadOptions)
+    // Files read with ReadOptions::keep_stored, except float ones: the values as
+    // the file stores them (uint8, uint16 or half, per stored_type), interleaved.
+    ByteBuffer stored;
+    // ReadOptions::lazy: `stored` stays empty and its rows come from here.
+    std::shared_ptr<const StoredRows> lazy;
+    PixelType stored_type = PixelType::Float;  // the file's type, mapped to the nearest
+    std::string colorspace_tag;                 // the file's oiio:ColorSpace, may be empty
+    int alpha_channel = -1;
+    bool alpha_associated = false;  // colour already multiplied by alpha in the file
+    std::vector<std::string> channel_names;
+    std::string format_name;        // OIIO's name of the file format
+    int64_t width = 0, height = 0;
+    int channels = 0;
+    Digest content;  // set by load_stored: of the stored values, their type and shape
+
+    LoadedImage() = default;
+    LoadedImage(LoadedImage&&) = default;
+    LoadedImage& operator=(LoadedImage&&) = default;
+    // Copy only after finish_loading: a copy's rows would not arrive (a lazy
+    // one shares its reader).
+    LoadedImage(const LoadedImage&) = default;
+    LoadedImage& operator=(const LoadedImage&) = default;
+    ~LoadedImage() { arrival.reset(); }
+};
+
+// Waits for every row of a file read in the background, or reads every row of
+// a lazy one into `stored` (on `threads` threads; nothing when it was neither),
+// and drops the arrival or the reader; throws what decoding threw.
+void finish_loading(LoadedImage& file, int threads = 1);
+// The content digest load_stored sets: of the stored values (all rows must
+// have arrived), their type and shape.
+Digest content_digest(const LoadedImage& file, int threads);
+// The same from the digest of the stored values, taken by the caller (e.g. as
+// the rows were read: DigestStream).
+Digest content_digest(const LoadedImage& file, const Digest& values);
+
+struct ReadOptions {
+    int threads = 0;
+    // Some codecs (libpng) print their own complaints on stderr besides the error
+    // OIIO returns. A command-line tool that reports errors in one line sets this
+    // to drop them; it redirects the process's stderr while reading, so a library
+    // user with other threads printing should leave it off.
+    bool silence_codec_messages = false;
+    // Keep 8-bit, 16-bit and half files in their own type instead of float (a
+    // quarter to a half of the memory), for RowDecoder to decode a band at a
+    // time through exact tables.
+    bool keep_stored = false;
+    // With keep_stored: decode the rows of a non-interlaced PNG on a thread of
+    // their own after the header, so the caller can work on the first rows
+    // (LoadedImage::arrival; other files are read at once). Not for "-".
+    bool background = false;
+    // With keep_stored: leave the stored rows in the file until RowDecoder asks
+    // for them (LoadedImage::lazy), for a caller that reads each row about once
+    // (resample; mkmip's one-pass path, which hashes them as they come): strip
+    // TIFFs in 8-bit, 16-bit or half (other files are read at once). Not for "-".
+    bool lazy = false;
+};
+
+// The first subimage, level 0. Throws mip::Error("PATH: what went wrong") for a
+// missing, unreadable, truncated or corrupt file. "-" reads standard input (the
+// format is recognised from the content).
+LoadedImage read_image(const std::string& path, const ReadOptions& options = {});
+
+// Decodes bands of rows of a loaded image (kept stored or float) to linear
+// light, colour premultiplied by alpha when asked, non-finite values replaced by
+// zero when asked. Used for whole images and for streaming large ones.
+class RowDecoder {
+public:
+    RowDecoder(const LoadedImage& image, const ColorConfig& colors, const ColorSpace& space, bool premultiply,
+               bool zero_nonfinite);
+    int64_t width() const;
+    int64_t height() const;
+    int channels() const;
+    // Rows [y0, y0 + out.height) into out (width x rows).
+    void decode(int64_t y0, ImageView out, int threads) const;
+    // out.height rows as the file stores them, contiguous at `stored` (rows of
+    // a lazy image the caller read itself), into out.
+    void decode_stored(const unsigned char* stored, ImageView out, int threads) const;
+
+private:
+    void finish_rows(ImageView out, int threads) const;  // non-finite values, premultiplication
+    const LoadedImage& m_image;
+    const ColorConfig& m_colors;
+    ColorSpace m_space;
+    bool m_premultiply;
+    bool m_zero_nonfinite;
+};
+
+// read_image keeping the stored values, plus (when asked) the content digest.
+LoadedImage load_stored(const std::string& path, const ReadOptions& options, bool hash = true);
+// The colour space of a loaded file: colorspace if not empty, else its tag if
+// known, else srgb for integer files and linear for half and float ones.
+ColorSpace choose_colorspace(const LoadedImage& file, const ColorConfig& colors, const std::string& colorspace);
+
+// An image decoded to linear light, colour premultiplied by alpha (except data).
+struct LinearImage {
+    Image pixels;
+    ColorSpace space;               // what the stored values were encoded in
+    PixelType stored_type = PixelType::Float;
+    int alpha_channel = -1;
+    bool premultiplied = false;     // colour is premultiplied by alpha now
+    bool was_associated = false;    // the file stored premultiplied colour
+    std::vector<std::string> channel_names;
+    Digest content;                 // of the stored pixel values, their type and shape
+};
+
+// read_image, then choose the colour space (colorspace if not empty, else the
+// file's tag if known, else srgb for integer files and linear for float ones),
+// decode to linear and premultiply straight alpha in linear light ("raw" data is
+// neither decoded nor premultiplied). Throws mip::UsageError for an unknown
+// colour space, mip::Error for a bad file.
+LinearImage load_linear(const std::string& path, const ColorConfig& colors, const std::string& colorspace,
+                        const ReadOptions& options);
+// The decoding half of load_linear, for a file already loaded (its stored copy
+// is released).
+LinearImage decode_linear(LoadedImage&& file, const ColorConfig& colors, const ColorSpace& space, int threads);
+
+struct ImageWriteOptions {
+    PixelType data_type = PixelType::UInt8;
+    ColorSpace colorspace;           // the encoding of the stored values
+    int alpha_channel = -1;
+    bool alpha_associated = false;   // how the values handed in relate to alpha
+    std::vector<std::string> channel_names;
+    std::string format;              // "png", "tif", "exr", "jpg"...; empty: from the path
+    std::string compression;         // passed to OIIO; empty: the format's default
+    int threads = 0;
+};
+
+// Writes a plain (scanline) image: encodes the linear values and writes them
+// through OIIO under a temporary name renamed into place when complete. "-"
+// writes to standard output (options.format is then required). Throws
+// mip::UsageError for a format or type the file cannot take, mip::Error for I/O.
+void write_image(const std::string& path, ConstImageView linear, const ColorConfig& colors,
+                 const ImageWriteOptions& options);
+// The writing half of write_image, for values already encoded as
+// ColorConfig::encode leaves them (options.data_type, width x height x channels,
+// interleaved, no row padding).
+void write_encoded_image(const std::string& path, int64_t width, int64_t height, int channels, const void* encoded,
+                         const ImageWriteOptions& options);
+
+// "png, tif, exr, jpg, hdr"
+std::string output_format_names();
+// The type to write when the caller asked for none: `wanted` if the format
+// (from `format`, else from the path's extension) stores it, else the nearest it
+// does. Throws mip::UsageError for an unknown format.
+PixelType storable_image_type(const std::string& path, const std::string& format, PixelType wanted);
+// Whether that format stores premultiplied (associated) alpha: TIFF and OpenEXR
+// do, PNG and JPEG store straight alpha.
+bool output_alpha_associated(const std::string& path, const std::string& format);
+
+// What a texture file's header says, without decoding pixels.
+struct TextureHeader {
+    std::string format_name;
+    int channels = 0;
+    uint64_t pixel_bytes = 0;  // bytes per texel, all channels, as stored
+    std::string data_type;     // OIIO's name of the stored type
+    uint64_t tile_width = 0;   // 0: scanline file
+    uint64_t tile_height = 0;
+    std::vector<std::pair<uint64_t, uint64_t>> level_sizes;  // subimage 0, every MIP level
+    uint64_t file_bytes = 0;
+};
+
+// Throws mip::Error("PATH: ...") for a file OIIO cannot read as an image.
+TextureHeader read_texture_header(const std::string& path);
+
+}  // namespace mip

@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// The mkmip job, as a library call: read (image_io) -> decode to linear and
+// premultiply (color) -> repair non-finite values, detect constant, opaque and
+// monochrome images -> pyramid (resample), with normal renormalisation and alpha
+// coverage -> encode, clamp and write tiles (texture_writer).
+//
+// Outputs are reproducible: the same input, options and mipkit version give the
+// same bytes for any thread count. Each file records mipkit:hash, a digest of the
+// input's pixels, every option that changes the output file, and the version
+// (plus the OCIO config's content when an OCIO colour space is used); update mode
+// skips a job whose output already records the same hash.
+
+#include "mip/core/filter.h"
+#include "mip/core/nonfinite.h"
+#include "mip/core/pixel_type.h"
+#include "mip/texture/texture_writer.h"
+#include "mip/core/wrap.h"
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace mip {
+
+struct MakeTextureOptions {
+    std::string input;
+    std::string output;
+    FilterKind filter = FilterKind::Box;
+    WrapMode wrap_s = WrapMode::Clamp;
+    WrapMode wrap_t = WrapMode::Clamp;
+    int tile_width = 64;
+    int tile_height = 64;
+    std::optional<PixelType> data_type;  // default: the input's (half for .exr from integers)
+    std::string compression = "zip";
+    std::string colorspace;   // of the input; empty: its tag, else by data type
+    std::string colorconfig;  // OCIO config file; empty: $OCIO, else built-in
+    bool mipmap = true;
+    NanPolicy nan = NanPolicy::Error;
+    std::optional<float> alpha_coverage;  // alpha-test threshold to preserve
+    bool normal_map = false;
+    bool constant_detect = false;
+    bool opaque_detect = false;
+    bool monochrome_detect = false;
+    bool update = false;  // skip when the output records the same hash
+    // Inputs whose float copy would exceed this many bytes stream level 0 from
+    // its stored values instead (0: always, -1: never). Detection, normal maps,
+    // alpha coverage and --nan fill need the whole float image and never stream.
+    // 64 MiB (a 2048^2 RGBA level 0): above it, streaming halves peak memory
+    // in the same time; small textures keep the in-memory path, a few percent
+    // faster for PNG (bench/README.md).
+    int64_t stream_above_bytes = int64_t(64) << 20;
+    int threads = 0;
+    bool silence_codec_messages = false;  // see ReadOptions
+    // Called with the fraction done and the phase ("read", "filter", "write"),
+    // from the filter's worker threads too (one call at a time per job).
+    std::function<void(double, std::string_view)> progress;
+};
+
+struct MakeTextureResult {
+    std::string input, output;
+    std::vector<std::pair<int64_t, int64_t>> level_sizes;
+    int channels = 0;
+    PixelType data_type = PixelType::UInt8;
+    std::string colorspace;      // the name used
+    std::string filter;
+    std::string hash;            // mipkit:hash, hex
+    std::string options;         // mipkit:options, the options that shape the file
+    bool skipped = false;        // update mode found it up to date
+    bool premultiplied = false;  // mkmip multiplied colour by alpha
+    uint64_t nonfinite = 0;      // NaN/Inf found in the input
+    uint64_t replaced = 0;       // of those, replaced (--nan black/fill)
+    uint64_t clamped = 0;        // stored values clamped into range
+    std::vector<std::string> detected;       // "constant", "opaque", "monochrome"
+    std::vector<std::string> dependencies;   // files the output depends on
+    double seconds_read = 0, seconds_filter = 0, seconds_write = 0;
+};
+
+// Checks every option that does not need the input (format, compression, tile
+// size, data type, filter), throwing mip::UsageError, before any work is done.
+void validate(const MakeTextureOptions& options);
+
+// Throws mip::UsageError for bad options, mip::Error for bad files.
+MakeTextureResult make_texture(const MakeTextureOptions& options);
+
+// Many jobs spread over the cores: up to `threads` jobs at once (0: all cores),
+// each with its share of the threads. One result per job, in order; a failed job
+// has its message in errors[i] (and an empty result) while the others go on.
+struct BatchResult {
+    std::vector<MakeTextureResult> results;
+    std::vector<std::string> errors;  // empty string: succeeded
+};
+BatchResult make_textures(const std::vector<MakeTextureOptions>& jobs, int threads);
+
+// One "OUTPUT: DEP DEP..." rule per output, in make syntax (spaces, # and $
+// escaped), written atomically.
+void write_depfile(const std::string& path,
+                   const std::vector<std::pair<std::string, std::vector<std::string>>>& rules);
+
+}  // namespace mip

@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// texstrip's renders and measures: one band per method of a scene, a reference
+// band, and each method's error against it and cost.
+//
+// Scenes:
+//  - plane: the ground plane of mip/plane_view.h, textured with a file (read
+//    through a TileCache) or, without one, with a procedural checkerboard:
+//    checkerboard_size texels square, checkerboard_checks checks across, white
+//    (1) and black (0), MIP-mapped with the box filter. The checkerboard's
+//    reference is exact (mip/checker.h): the mean of the checkerboard over each
+//    pixel's footprint in texture space. A file's reference is ssN (N =
+//    reference_spp): the mean of a sqrt(N) x sqrt(N) grid of bilinear level-0
+//    lookups through the exact projection of each sample. Above the horizon is
+//    a constant sky; a pixel cut by the horizon mixes sky and plane by area,
+//    the plane's part there being infinitely far (its mean, for the exact
+//    reference). Errors are over the rows that see the plane, split into thirds
+//    by row: far (nearest the horizon), middle, near.
+//  - lines: mip/line_coverage.h's lines, black (0) on white (1); the reference
+//    is exact area coverage. Errors are over the band, split by the three rows
+//    of line widths.
+// Texture methods are those of mip/sampler.h; ssN on the plane projects each of
+// its samples exactly (the sampler's own ssN uses the centre's derivatives).
+// Values are linear RGB. Bands are rendered in passes of strip_pass_rows rows.
+// With a texture file every band has its own tile cache, started cold, so its
+// time includes its own reads and its tile counts are its own; the cache is
+// trimmed to its bound between passes. Pixels are computed
+// independently, so every band is identical for any thread count.
+
+#include "mip/color/color.h"
+#include "mip/core/image.h"
+#include "mip/strip/plane_view.h"
+#include "mip/strip/sampler.h"
+#include "mip/strip/tile_cache.h"
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mip {
+
+enum class StripScene { Plane, Lines };
+
+struct StripSceneInfo {
+    StripScene scene;
+    std::string_view name;
+    std::string_view description;
+};
+
+inline constexpr std::array<StripSceneInfo, 2> strip_scene_table{{
+    {StripScene::Plane, "plane", "a textured ground plane receding to the horizon"},
+    {StripScene::Lines, "lines", "thin dark lines at several angles and widths on white"},
+}};
+
+std::optional<StripScene> parse_strip_scene(std::string_view name);
+std::string strip_scene_names(std::string_view separator = ", ");
+
+enum class LineMethod { Area, Point, SS4, SS16, SS64, GuptaSproull };
+
+struct LineMethodInfo {
+    LineMethod method;
+    std::string_view name;
+    int samples;  // point tests per pixel for point and ssN, 0 otherwise
+    std::string_view description;
+};
+
+inline constexpr std::array<LineMethodInfo, 6> line_method_table{{
+    {LineMethod::Area, "area", 0, "exact area coverage (the reference)"},
+    {LineMethod::Point, "point", 1, "the pixel centre, inside or not"},
+    {LineMethod::SS4, "ss4", 4, "2x2 point tests per pixel"},
+    {LineMethod::SS16, "ss16", 16, "4x4 point tests per pixel"},
+    {LineMethod::SS64, "ss64", 64, "8x8 point tests per pixel"},
+    {LineMethod::GuptaSproull, "gupta-sproull", 0, "coverage looked up by distance to the centre line"},
+}};
+
+std::optional<LineMethod> parse_line_method(std::string_view name);
+const LineMethodInfo& info(LineMethod method);
+
+// The scene's methods, in table order, without its reference (for --methods).
+std::vector<std::string> default_strip_methods(StripScene scene);
+// Every name --methods accepts for the scene.
+std::string strip_method_names(StripScene scene, std::string_view separator = ", ");
+
+inline constexpr int64_t checkerboard_size = 256;
+inline constexpr int checkerboard_checks = 8;
+inline constexpr int strip_pass_rows = 16;
+inline constexpr float strip_sky[3] = {0.35f, 0.55f, 0.85f};
+
+struct StripOptions {
+    StripScene scene = StripScene::Plane;
+    std::string texture;   // plane: a texture file; empty for the checkerboard
+    PlaneCamera camera;    // camera.width x camera.rows is the band size (both scenes)
+    LodFormula lod = LodFormula::Max;
+    int reference_spp = 1024;        // a square number
+    std::vector<std::string> methods;  // empty: default_strip_methods
+    int threads = 0;
+    uint64_t cache_bytes = uint64_t(256) << 20;
+};
+
+struct StripBand {
+    std::string name;
+    Image pixels;  // width x rows, RGB, linear
+    double ms = 0;
+    double rmse = 0;
+    double psnr = 0;  // dB against a peak of 1; infinite when rmse is 0
+    std::array<double, 3> part_rmse{};
+    double cost_per_pixel = 0;  // texel fetches (plane) or coverage evaluations (lines) per pixel
+    std::optional<TileCacheStats> tiles;  // a texture file: this band's own cache, started cold
+};
+
+struct StripResult {
+    std::string scene;
+    std::string texture;    // the file, or "checkerboard"
+    std::string reference;  // "exact", "ssN" or "area"
+    std::array<std::string, 3> part_names;
+    std::string cost_unit;  // "texels" or "samples"
+    std::vector<StripBand> bands;
+    StripBand reference_band;
+    // A texture file: tiles_read counts the distinct tiles any band read,
+    // bytes_read all bytes read over the run, peak_resident_bytes the largest
+    // band's, tiles_in_file the file's.
+    std::optional<TileCacheStats> tiles;
+    double horizon = -1;                  // plane: screen y of the horizon
+    int64_t measured_rows = 0;
+    uint64_t capped_pixels = 0;           // exact reference: footprints cut at the depth cap
+};
+
+// Throws mip::UsageError for unknown methods or a bad camera, mip::Error for an
+// unreadable texture.
+StripResult render_strip(const StripOptions& options, const ColorConfig& colors);
+
+}  // namespace mip

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// Exact memory accounting of MIP pyramids and ripmaps: texels, bytes, tiles and
+// the bytes whole tiles (or whole 4x4 compression blocks) really occupy. All
+// arithmetic is checked 64-bit: an overflow throws mip::Error, it never wraps.
+//
+// Level sizes are mkmip's: max(1, floor(n/2)) per axis down to 1x1. A ripmap has
+// every pair (max(1, w >> i), max(1, h >> j)). Overhead is total bytes / level-0
+// bytes - 1 (1/3 for a square power-of-two pyramid in the limit, untiled).
+
+#include "mip/core/error.h"
+#include "mip/core/json.h"
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mip {
+
+// Throws mip::Error("... overflows ...") instead of wrapping.
+uint64_t checked_add(uint64_t a, uint64_t b);
+uint64_t checked_mul(uint64_t a, uint64_t b);
+
+enum class BlockFormat { None, BC1, BC2, BC3, BC4, BC5, BC6H, BC7 };
+
+struct BlockFormatInfo {
+    BlockFormat format;
+    std::string_view name;
+    int block_bytes;  // per 4x4 block; 0 for None
+};
+
+inline constexpr std::array<BlockFormatInfo, 8> block_format_table{{
+    {BlockFormat::None, "none", 0},
+    {BlockFormat::BC1, "bc1", 8},
+    {BlockFormat::BC2, "bc2", 16},
+    {BlockFormat::BC3, "bc3", 16},
+    {BlockFormat::BC4, "bc4", 8},
+    {BlockFormat::BC5, "bc5", 16},
+    {BlockFormat::BC6H, "bc6h", 16},
+    {BlockFormat::BC7, "bc7", 16},
+}};
+
+const BlockFormatInfo& info(BlockFormat format);
+std::optional<BlockFormat> parse_block_format(std::string_view name);
+
+struct LevelShape {
+    uint64_t width = 0;
+    uint64_t height = 0;
+    int level_x = 0;  // ripmap indices; both equal the MIP level for pyramids
+    int level_y = 0;
+};
+
+struct StorageOptions {
+    uint64_t pixel_bytes = 4;   // bytes per texel (all channels), uncompressed
+    uint64_t tile_width = 0;    // 0: untiled
+    uint64_t tile_height = 0;
+    BlockFormat block = BlockFormat::None;  // replaces pixel_bytes when set
+};
+
+struct LevelCost {
+    LevelShape shape;
+    uint64_t texels = 0;
+    uint64_t bytes = 0;         // texels x pixel bytes; for blocks, texels x block bytes / 16
+    uint64_t tiles = 0;         // 0 when untiled
+    uint64_t padded_bytes = 0;  // whole tiles, or whole blocks
+};
+
+struct MemoryReport {
+    std::vector<LevelCost> levels;
+    uint64_t level0_bytes = 0;
+    uint64_t total_texels = 0;
+    uint64_t total_bytes = 0;
+    uint64_t total_tiles = 0;
+    uint64_t total_padded_bytes = 0;
+    double overhead = 0;  // total_bytes / level0_bytes - 1
+};
+
+// Level shapes of a pyramid (ripmap: all pairs), at most max_levels per axis
+// (0: down to 1). Throws mip::UsageError for empty sizes.
+std::vector<LevelShape> pyramid_shapes(uint64_t width, uint64_t height, bool ripmap, int max_levels = 0);
+
+// The cost of storing the given levels. Throws mip::UsageError for tiles that do
+// not hold whole blocks, mip::Error on overflow.
+MemoryReport account(const std::vector<LevelShape>& levels, const StorageOptions& storage);
+
+// {"levels": [{"level", "width", "height", "texels", "bytes", "tiles",
+// "padded_bytes"} ...], "level0_bytes", "total_bytes", "total_padded_bytes",
+// "overhead"}; ripmap levels also carry "level_x" and "level_y".
+Json to_json(const MemoryReport& report, bool ripmap);
+
+// The human table: one row per level (size, texels, bytes, tiles, padded bytes,
+// cumulative share of the total bytes) and the totals.
+std::string format_table(const MemoryReport& report, bool ripmap);
+
+}  // namespace mip

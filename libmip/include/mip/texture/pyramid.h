@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// MIP pyramids. Level k+1 has size max(1, floor(w/2)) x max(1, floor(h/2)) of
+// level k, down to 1x1, and is resampled from level k's float values (never from
+// quantised stored values) with the filter and the wrap mode of each axis. An axis
+// that has reached 1 is not resampled again. Inputs are linear light, with colour
+// already premultiplied by alpha where there is alpha.
+
+#include "mip/core/filter.h"
+#include "mip/core/image.h"
+#include "mip/resample/resample.h"
+#include "mip/core/wrap.h"
+
+#include <cstdint>
+#include <functional>
+#include <utility>
+#include <vector>
+
+namespace mip {
+
+struct PyramidOptions {
+    FilterKind filter = FilterKind::Box;
+    WrapMode wrap_s = WrapMode::Clamp;  // horizontal
+    WrapMode wrap_t = WrapMode::Clamp;  // vertical
+    int threads = 0;
+    int max_levels = 0;  // 0: down to 1x1
+    // Called on every level (level 0 first) once it is complete and before the
+    // next is computed from it, e.g. to renormalise normal vectors.
+    std::function<void(ImageView level, int index)> after_level;
+};
+
+// Sizes of every level of a w x h pyramid, level 0 first.
+std::vector<std::pair<int64_t, int64_t>> level_sizes(int64_t width, int64_t height);
+
+// Level 0 is the input itself (moved in); levels 1.. follow.
+std::vector<Image> build_pyramid(Image level0, const PyramidOptions& options);
+
+// One step: the next level of `level`.
+Image next_level(ConstImageView level, const PyramidOptions& options);
+// The same step from a level read a few rows at a time (resample.h RowSource,
+// called from several threads at once, and RowsDone, as resample_concurrent
+// calls them, and HelpWork): bit-identical to next_level on the whole level.
+Image next_level(int64_t width, int64_t height, int channels, const RowSource& rows, const PyramidOptions& options,
+                 const RowsDone& done = {}, const HelpWork& help = {});
+
+}  // namespace mip

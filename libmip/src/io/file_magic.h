@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// Which direct reader to try for a file, by its first bytes (each reader
+// checks the file again, and declines what it does not take).
+
+#include "mip/io/image_io.h"
+
+#include <fstream>
+#include <optional>
+#include <string>
+
+namespace mip::detail {
+
+enum class Magic { Tiff, Png, OpenExr, Other };
+
+inline Magic sniff_format(const std::string& path)
+{
+    unsigned char b[4] = {};
+    std::ifstream in(path, std::ios::binary);
+    in.read(reinterpret_cast<char*>(b), sizeof b);
+    if (in.gcount() < 4)
+        return Magic::Other;
+    // Classic (42) and BigTIFF (43), either byte order.
+    if ((b[0] == 'I' && b[1] == 'I' && (b[2] == 42 || b[2] == 43) && b[3] == 0) ||
+        (b[0] == 'M' && b[1] == 'M' && b[2] == 0 && (b[3] == 42 || b[3] == 43)))
+        return Magic::Tiff;
+    if (b[0] == 0x89 && b[1] == 'P' && b[2] == 'N' && b[3] == 'G')
+        return Magic::Png;
+    if (b[0] == 0x76 && b[1] == 0x2f && b[2] == 0x31 && b[3] == 0x01)
+        return Magic::OpenExr;
+    return Magic::Other;
+}
+
+// The file through the direct reader its first bytes name (tiff_reader.h,
+// png_reader.h, exr_reader.h); nullopt when none takes it (then OIIO reads it).
+std::optional<LoadedImage> read_direct(const std::string& path, const ReadOptions& options);
+
+}  // namespace mip::detail

@@ -1,0 +1,209 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "io/png_reader.h"
+
+#include "io/png_errors.h"
+
+#include <png.h>
+
+#include "mip/core/error.h"
+#include "mip/core/parallel.h"
+
+#include <atomic>
+#include <condition_variable>
+#include <csetjmp>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace mip::detail {
+
+namespace {
+
+struct PngHeader {
+    int64_t width = 0, height = 0;
+    int channels = 0;
+    int bytes = 1;  // per sample after the expansions
+    bool colour_chunks = false;  // gAMA, cHRM or iCCP
+    bool srgb = false;
+};
+
+// libpng reports errors by longjmp (png_errors.h): the calls that can fail live
+// in read_header and read_rows, which hold nothing that needs destroying.
+bool read_header(png_structp png, png_infop info, PngHeader& h)
+{
+    if (setjmp(png_jmpbuf(png)))
+        return false;
+    png_read_info(png, info);
+    const png_uint_32 w = png_get_image_width(png, info), ht = png_get_image_height(png, info);
+    const int depth = png_get_bit_depth(png, info);
+    const int type = png_get_color_type(png, info);
+    // OIIO's expansions: palette to RGB, tRNS to alpha, low-bit grey to 8 bits;
+    // 16-bit samples in the machine's byte order.
+    if (type == PNG_COLOR_TYPE_PALETTE)
+        png_set_palette_to_rgb(png);
+    if (type == PNG_COLOR_TYPE_GRAY && depth < 8)
+        png_set_expand_gray_1_2_4_to_8(png);
+    if (png_get_valid(png, info, PNG_INFO_tRNS))
+        png_set_tRNS_to_alpha(png);
+    if (depth == 16)
+        png_set_swap(png);
+    png_set_interlace_handling(png);
+    png_read_update_info(png, info);
+    h.width = w;
+    h.height = ht;
+    h.channels = png_get_channels(png, info);
+    h.bytes = png_get_bit_depth(png, info) == 16 ? 2 : 1;
+    h.srgb = png_get_valid(png, info, PNG_INFO_sRGB) != 0;
+    h.colour_chunks = png_get_valid(png, info, PNG_INFO_gAMA | PNG_INFO_cHRM | PNG_INFO_iCCP) != 0;
+    return png_get_rowbytes(png, info) == size_t(w) * size_t(h.channels) * size_t(h.bytes);
+}
+
+// Every row in order, reporting progress every 16 rows, then the chunks after
+// the image data; false on a libpng error or when told to stop.
+using RowProgress = void (*)(void* user, int64_t rows);
+bool read_rows(png_structp png, png_infop info, png_bytepp rows, int64_t count, RowProgress progress, void* user,
+               const std::atomic<bool>* stop)
+{
+    if (setjmp(png_jmpbuf(png)))
+        return false;
+    if (!progress) {
+        png_read_image(png, rows);
+    } else {
+        for (int64_t y = 0; y < count; ++y) {
+            if (stop->load(std::memory_order_relaxed))
+                return false;
+            png_read_row(png, rows[y], nullptr);
+            if (y % 16 == 15)
+                progress(user, y + 1);
+        }
+    }
+    png_read_end(png, info);
+    return true;
+}
+
+// An open file and libpng's state for it, released together.
+struct Reader {
+    std::FILE* file = nullptr;
+    png_structp png = nullptr;
+    png_infop info = nullptr;
+    char error[png_error_size] = {};
+    Reader() = default;
+    Reader(const Reader&) = delete;
+    Reader& operator=(const Reader&) = delete;
+    ~Reader()
+    {
+        if (png)
+            png_destroy_read_struct(&png, info ? &info : nullptr, nullptr);
+        if (file)
+            std::fclose(file);
+    }
+};
+
+// The rows of one file decoded on a thread of their own (ReadOptions::background).
+class BackgroundRows final : public RowArrival {
+public:
+    BackgroundRows(std::unique_ptr<Reader> reader, std::vector<png_bytep> rows, std::string path)
+        : m_reader(std::move(reader)), m_rows(std::move(rows)), m_path(std::move(path))
+    {
+        m_task = Task([this] {
+            const bool ok = read_rows(m_reader->png, m_reader->info, m_rows.data(), int64_t(m_rows.size()),
+                                      &BackgroundRows::progress, this, &m_stop);
+            std::lock_guard lock(m_mutex);
+            (ok ? m_complete : m_failed) = true;
+            if (ok)
+                m_ready = int64_t(m_rows.size());
+            m_changed.notify_all();
+        });
+    }
+    ~BackgroundRows() override
+    {
+        m_stop = true;
+        m_task.wait();
+    }
+    void wait(int64_t rows) const override
+    {
+        std::unique_lock lock(m_mutex);
+        // All rows also means the chunks after them were read.
+        const auto arrived = [&] { return rows < int64_t(m_rows.size()) ? m_ready >= rows : m_complete; };
+        m_changed.wait(lock, [&] { return arrived() || m_failed; });
+        if (!arrived())
+            throw Error(m_path + ": cannot read pixels (truncated or corrupt?)" +
+                        (m_reader->error[0] ? ": " + std::string(m_reader->error) : std::string()));
+    }
+
+private:
+    static void progress(void* user, int64_t rows)
+    {
+        auto* self = static_cast<BackgroundRows*>(user);
+        std::lock_guard lock(self->m_mutex);
+        self->m_ready = rows;
+        self->m_changed.notify_all();
+    }
+
+    std::unique_ptr<Reader> m_reader;
+    std::vector<png_bytep> m_rows;
+    std::string m_path;
+    mutable std::mutex m_mutex;
+    mutable std::condition_variable m_changed;
+    int64_t m_ready = 0;
+    bool m_complete = false;
+    bool m_failed = false;
+    std::atomic<bool> m_stop{false};
+    Task m_task;
+};
+
+}  // namespace
+
+std::optional<LoadedImage> read_png(const std::string& path, const ReadOptions& options)
+{
+    if (!options.keep_stored)
+        return std::nullopt;
+    auto r = std::make_unique<Reader>();
+    r->file = std::fopen(path.c_str(), "rb");
+    if (!r->file)
+        return std::nullopt;
+    png_byte signature[8];
+    if (std::fread(signature, 1, 8, r->file) != 8 || png_sig_cmp(signature, 0, 8) != 0)
+        return std::nullopt;
+    r->png = png_create_read_struct(PNG_LIBPNG_VER_STRING, r->error, png_jump_on_error, png_ignore_warning);
+    if (!r->png)
+        return std::nullopt;
+    r->info = png_create_info_struct(r->png);
+    if (!r->info)
+        return std::nullopt;
+    png_init_io(r->png, r->file);
+    png_set_sig_bytes(r->png, 8);
+    PngHeader h;
+    if (!read_header(r->png, r->info, h) || h.width <= 0 || h.height <= 0 || h.channels < 1 || h.channels > 4 ||
+        (h.colour_chunks && !h.srgb))
+        return std::nullopt;
+
+    LoadedImage out;
+    out.stored_type = h.bytes == 2 ? PixelType::UInt16 : PixelType::UInt8;
+    out.width = h.width;
+    out.height = h.height;
+    out.channels = h.channels;
+    out.colorspace_tag = "sRGB";
+    out.format_name = "png";
+    out.alpha_channel = h.channels == 2 || h.channels == 4 ? h.channels - 1 : -1;
+    out.alpha_associated = false;
+    static const std::vector<std::string> names[] = {{"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
+    out.channel_names = names[h.channels - 1];
+    const size_t row_bytes = size_t(h.width) * size_t(h.channels) * size_t(h.bytes);
+    out.stored.resize(row_bytes * size_t(h.height));
+    std::vector<png_bytep> rows(size_t(h.height));
+    for (size_t y = 0; y < rows.size(); ++y)
+        rows[y] = out.stored.data() + y * row_bytes;
+    // Interlaced files fill every row in each of their passes: read at once.
+    if (options.background && png_get_interlace_type(r->png, r->info) == PNG_INTERLACE_NONE) {
+        out.arrival = std::make_shared<BackgroundRows>(std::move(r), std::move(rows), path);
+        return out;
+    }
+    if (!read_rows(r->png, r->info, rows.data(), int64_t(rows.size()), nullptr, nullptr, nullptr))
+        return std::nullopt;
+    return out;
+}
+
+}  // namespace mip::detail

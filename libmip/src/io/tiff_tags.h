@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// The TIFF tags mipkit's two libtiff writers (tiled textures, plain images)
+// share, set as OpenImageIO's TIFF writer sets them, so its reader (and
+// mipkit's, tiff_reader.h) sees the same image: sample layout, alpha, the
+// compression codes by name, and sRGB as Exif ColorSpace 1.
+
+#include "mip/core/pixel_type.h"
+
+#include <tiffio.h>
+
+#include <cstdarg>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace mip::detail {
+
+// "none", "zip", "lzw", "packbits" -> libtiff's code; nullopt for other names.
+std::optional<uint16_t> tiff_compression(std::string_view name);
+
+// Size, sample type, photometric (RGB for three or more colour channels, else
+// grey), planar, orientation, ExtraSamples (the alpha's association, other
+// extras unspecified), compression and the horizontal predictor (integer
+// samples under deflate or LZW).
+void set_tiff_layout(TIFF* tif, int64_t width, int64_t height, PixelType type, int channels, int alpha_channel,
+                     bool alpha_associated, uint16_t compression);
+
+// After directory 0 has been written: an Exif directory with ColorSpace 1,
+// linked from a rewritten directory 0 (the Exif IFD must follow the directory
+// that points at it). Leaves the handle at a fresh directory after the last.
+bool link_exif_srgb(TIFF* tif);
+
+// libtiff handlers: record the first error in *user (a std::string), ignore warnings.
+int record_tiff_error(TIFF*, void* user, const char* module, const char* fmt, va_list ap);
+int ignore_tiff_warning(TIFF*, void*, const char*, const char*, va_list);
+
+}  // namespace mip::detail

@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "mip/jobs/compare.h"
+
+#include "mip/core/error.h"
+#include "mip/core/filter.h"
+#include "mip/core/parallel.h"
+#include "mip/jobs/resize.h"
+#include "mip/core/wrap.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace mip {
+
+double reference_kernel(double x)
+{
+    if (std::abs(x) >= reference_radius)
+        return 0.0;
+    const double t = x / reference_radius;
+    return sinc(x) * bessel_i0(reference_beta * std::sqrt(1.0 - t * t)) / bessel_i0(reference_beta);
+}
+
+namespace {
+
+struct DoubleTaps {
+    std::vector<std::vector<std::pair<int64_t, double>>> taps;  // per output, wrapped
+};
+
+DoubleTaps reference_taps(int64_t n, int64_t m, WrapMode wrap)
+{
+    DoubleTaps out;
+    out.taps.resize(size_t(m));
+    const double r = double(n) / double(m), s = std::max(1.0, r);
+    for (int64_t i = 0; i < m; ++i) {
+        const double c = (double(i) + 0.5) * r;
+        const int64_t lo = int64_t(std::floor(c - reference_radius * s)) - 1;
+        const int64_t hi = int64_t(std::ceil(c + reference_radius * s)) + 1;
+        std::vector<std::pair<int64_t, double>> raw;
+        double sum = 0;
+        for (int64_t j = lo; j <= hi; ++j) {
+            const double w = reference_kernel((double(j) + 0.5 - c) / s);
+            if (w != 0.0) {
+                raw.emplace_back(j, w);
+                sum += w;
+            }
+        }
+        for (auto [j, w] : raw) {
+            const int64_t k = wrap_index(wrap, j, n);
+            if (k >= 0)
+                out.taps[size_t(i)].emplace_back(k, w / sum);
+        }
+    }
+    return out;
+}
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+Image reference_resample(ConstImageView linear, int64_t out_width, int64_t out_height, WrapMode wrap_x,
+                         WrapMode wrap_y, int threads)
+{
+    const int ch = linear.channels;
+    const DoubleTaps tx = reference_taps(linear.width, out_width, wrap_x);
+    const DoubleTaps ty = reference_taps(linear.height, out_height, wrap_y);
+    std::vector<double> mid(size_t(out_width * linear.height * ch));
+    parallel_for(linear.height, threads, [&](int64_t y0, int64_t y1) {
+        for (int64_t y = y0; y < y1; ++y)
+            for (int64_t x = 0; x < out_width; ++x)
+                for (int c = 0; c < ch; ++c) {
+                    double acc = 0;
+                    for (auto [j, w] : tx.taps[size_t(x)])
+                        acc += w * double(linear.pixel(j, y)[c]);
+                    mid[size_t((y * out_width + x) * ch + c)] = acc;
+                }
+    });
+    Image out(out_width, out_height, ch);
+    parallel_for(out_height, threads, [&](int64_t y0, int64_t y1) {
+        for (int64_t y = y0; y < y1; ++y)
+            for (int64_t x = 0; x < out_width; ++x)
+                for (int c = 0; c < ch; ++c) {
+                    double acc = 0;
+                    for (auto [j, w] : ty.taps[size_t(y)])
+                        acc += w * mid[size_t((j * out_width + x) * ch + c)];
+                    out.at(x, y, c) = float(acc);
+                }
+    });
+    return out;
+}
+
+std::vector<CompareRow> compare_methods(ConstImageView linear, int64_t out_width, int64_t out_height,
+                                        int alpha_channel, const ColorSpace& space, const ColorConfig& colors,
+                                        const CompareOptions& options)
+{
+    const bool data = space.kind == TransferKind::Raw;
+    auto encoded = [&](Image img) {
+        if (!data)
+            clamp_to_color_range(img.view(), alpha_channel, options.threads);
+        colors.from_linear(img.view(), alpha_channel, space, options.threads);
+        return img;
+    };
+    const Image reference = encoded(reference_resample(linear, out_width, out_height, options.wrap_x,
+                                                       options.wrap_y, options.threads));
+
+    struct Method {
+        std::string name;
+        ResampleOptions resample;
+    };
+    std::vector<Method> methods;
+    ResampleOptions base;
+    base.wrap_x = options.wrap_x;
+    base.wrap_y = options.wrap_y;
+    base.threads = options.threads;
+    for (const FilterInfo& f : filter_table) {
+        Method m{std::string(f.name), base};
+        m.resample.filter = f.kind;
+        methods.push_back(m);
+    }
+    Method point{"point", base};
+    point.resample.method = ResampleMethod::Point;
+    methods.push_back(point);
+    for (int n : options.supersamples) {
+        Method m{"supersample " + std::to_string(n), base};
+        m.resample.method = ResampleMethod::Supersample;
+        m.resample.samples = n;
+        methods.push_back(m);
+    }
+
+    std::vector<CompareRow> rows;
+    for (const Method& m : methods) {
+        Image out(out_width, out_height, linear.channels);
+        std::vector<double> times;
+        for (int run = 0; run < std::max(1, options.repeats); ++run) {
+            const auto t0 = std::chrono::steady_clock::now();
+            resample_linear(linear, out.view(), alpha_channel, data, m.resample);
+            times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        }
+        const Image result = encoded(std::move(out));
+        double sum = 0;
+        for (size_t i = 0; i < result.size(); ++i) {
+            const double d = double(result.data()[i]) - double(reference.data()[i]);
+            sum += d * d;
+        }
+        CompareRow row;
+        row.method = m.name;
+        row.ms = median(times);
+        row.rmse = std::sqrt(sum / double(result.size()));
+        row.psnr = row.rmse > 0 ? 20.0 * std::log10(1.0 / row.rmse) : std::numeric_limits<double>::infinity();
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+}  // namespace mip

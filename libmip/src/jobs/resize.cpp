@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "mip/jobs/resize.h"
+
+#include "mip/core/error.h"
+#include "mip/io/image_io.h"
+#include "mip/texture/texture_writer.h"
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace mip {
+
+namespace {
+
+int64_t scaled(int64_t n, double factor, const char* axis)
+{
+    if (!(factor > 0) || !std::isfinite(factor))
+        throw UsageError(std::string("scale of the ") + axis + " must be a positive number");
+    const double v = std::floor(double(n) * factor + 0.5);
+    if (v < 1)
+        throw UsageError(std::string("scale ") + std::to_string(factor) + " makes the " + axis + " of " +
+                         std::to_string(n) + " round to zero");
+    if (v > double(std::numeric_limits<int32_t>::max()))
+        throw UsageError(std::string("scale ") + std::to_string(factor) + " makes the " + axis + " too large");
+    return int64_t(v);
+}
+
+}  // namespace
+
+std::pair<int64_t, int64_t> target_size(int64_t in_width, int64_t in_height, const SizeRequest& r)
+{
+    const bool by_scale = r.scale_x != 0 || r.scale_y != 0;
+    if (by_scale && (r.width != 0 || r.height != 0))
+        throw UsageError("give either a scale or a size, not both");
+    if (by_scale)
+        return {scaled(in_width, r.scale_x, "width"), scaled(in_height, r.scale_y, "height")};
+    if (r.width < 0 || r.height < 0)
+        throw UsageError("sizes must be positive");
+    if (r.width > std::numeric_limits<int32_t>::max() || r.height > std::numeric_limits<int32_t>::max())
+        throw UsageError("size too large");
+    if (r.width > 0 && r.height > 0)
+        return {r.width, r.height};
+    if (r.width > 0)
+        return {r.width, scaled(in_height, double(r.width) / double(in_width), "height")};
+    if (r.height > 0)
+        return {scaled(in_width, double(r.height) / double(in_height), "width"), r.height};
+    throw UsageError("no output size (--size, --scale, --width or --height)");
+}
+
+uint64_t resample_linear(ConstImageView linear, ImageView out, int alpha_channel, bool data,
+                         const ResampleOptions& options)
+{
+    const AxisWeights wx = axis_plan(linear.width, out.width, options.wrap_x, options);
+    const AxisWeights wy = axis_plan(linear.height, out.height, options.wrap_y, options);
+    resample(linear, out, wx, wy, options.threads);
+    return data ? 0 : clamp_to_color_range(out, alpha_channel, options.threads);
+}
+
+ResizeResult resize_file(const ResizeOptions& options)
+{
+    if (options.input.empty())
+        throw UsageError("no input file");
+    if (options.output.empty())
+        throw UsageError("no output file (-o)");
+    // Check everything that does not need the pixels first.
+    const PixelType probe = options.data_type.value_or(PixelType::UInt8);
+    if (options.output == "-" && options.format.empty())
+        throw UsageError("-o -: give the format of standard output with --format (" + output_format_names() + ")");
+    // Throws for an unknown format, and says what an asked-for type would become.
+    if (storable_image_type(options.output, options.format, probe) != probe && options.data_type)
+        throw UsageError(options.output + ": cannot store " + std::string(to_string(probe)) + " in that format");
+    if (!options.compression.empty()) {
+        // The tiled-texture formats' compressions apply to plain files as well.
+        const std::string name = options.format.empty() ? options.output : "x." + options.format;
+        const std::optional<FileFormat> f = format_for_path(name);
+        if (!f || !supports_compression(*f, options.compression))
+            throw UsageError(options.output + ": compression '" + options.compression +
+                             "' is not one of that format's" +
+                             (f ? " (" + std::string(info(*f).compressions) + ")" : " (only tif and exr take one)"));
+    }
+    const ColorConfig colors = ColorConfig::load(options.colorconfig);
+    if (options.size.width == 0 && options.size.height == 0 && options.size.scale_x == 0 &&
+        options.size.scale_y == 0)
+        throw UsageError("no output size (--size, --scale, --width or --height)");
+
+    // The input stays in its stored type (a quarter of float's memory for 8-bit
+    // files) and is decoded a band of rows at a time as the resampler needs it.
+    if (!options.colorspace.empty())
+        colors.resolve(options.colorspace);  // a usage error before any reading
+    // A strip TIFF's rows are read by the workers as they need them; a PNG's
+    // are decoded on a thread of their own while the workers start on the first.
+    ReadOptions read;
+    read.threads = options.resample.threads;
+    read.silence_codec_messages = options.silence_codec_messages;
+    read.lazy = true;
+    read.background = true;
+    const LoadedImage file = load_stored(options.input, read, false);
+    const ColorSpace space = choose_colorspace(file, colors, options.colorspace);
+    const auto [out_w, out_h] = target_size(file.width, file.height, options.size);
+    const int alpha = file.alpha_channel;
+    const bool data = space.kind == TransferKind::Raw;
+    const bool premultiplied = alpha >= 0 && !data;
+    const RowDecoder decoder(file, colors, space, premultiplied && !file.alpha_associated, false);
+
+    // Filtered premultiplied (data as it is), then stored in the output format's
+    // own alpha convention, encoded a band at a time as the resampler finishes
+    // them: the output exists only as the values the file takes.
+    const bool store_associated = output_alpha_associated(options.output, options.format);
+    ImageWriteOptions write;
+    write.data_type = options.data_type.value_or(storable_image_type(options.output, options.format, file.stored_type));
+    write.colorspace = space;
+    write.alpha_channel = alpha;
+    write.alpha_associated = premultiplied ? store_associated : file.alpha_associated;
+    write.channel_names = file.channel_names;
+    write.format = options.format;
+    write.compression = options.compression;
+    write.threads = options.resample.threads;
+    const size_t row_bytes = size_t(out_w) * size_t(file.channels) * info(write.data_type).bytes;
+    ByteBuffer encoded(row_bytes * size_t(out_h));
+    ResizeResult result;
+    {
+        const int threads = options.resample.threads;
+        const AxisWeights wx = axis_plan(file.width, out_w, options.resample.wrap_x, options.resample);
+        const AxisWeights wy = axis_plan(file.height, out_h, options.resample.wrap_y, options.resample);
+        // Both run on the workers, for a few rows at a time.
+        std::atomic<uint64_t> clamped{0};
+        const RowSink sink = [&](int64_t y0, ImageView rows) {
+            if (!data)
+                clamped += clamp_to_color_range(rows, alpha, 1);
+            if (premultiplied && !store_associated)
+                unpremultiply(rows, alpha, 1);
+            colors.encode(rows, alpha, space, write.data_type, encoded.data() + size_t(y0) * row_bytes, 1);
+        };
+        resample_concurrent(file.width, file.height, file.channels,
+                            [&](int64_t y0, ImageView rows) { decoder.decode(y0, rows, 1); }, sink, wx, wy, threads);
+        result.clamped = clamped;
+    }
+    write_encoded_image(options.output, out_w, out_h, file.channels, encoded.data(), write);
+
+    result.in_width = file.width;
+    result.in_height = file.height;
+    result.out_width = out_w;
+    result.out_height = out_h;
+    result.channels = file.channels;
+    result.data_type = write.data_type;
+    result.colorspace = space.name;
+    return result;
+}
+
+}  // namespace mip

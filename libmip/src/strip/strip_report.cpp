@@ -1,0 +1,338 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "mip/strip/strip_report.h"
+
+#include "io/error_text.h"
+#include "mip/core/error.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+
+namespace mip {
+
+namespace {
+
+std::string format(const char* fmt, double v)
+{
+    char buf[64];
+    std::snprintf(buf, sizeof buf, fmt, v);
+    return buf;
+}
+
+// A font OIIO can render with: DejaVu Sans (fonts-dejavu-core) where it is,
+// else OIIO's own search.
+std::string label_font()
+{
+    for (const char* path : {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+                             "/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf",
+                             "/usr/share/fonts/truetype/freefont/FreeSans.ttf"}) {
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(path, ec))
+            return path;
+    }
+    return {};
+}
+
+void copy_band(const Image& band, Image& out, int64_t x0, int64_t y0)
+{
+    for (int64_t y = 0; y < band.height(); ++y)
+        std::copy_n(band.row(y), band.width() * 3, out.row(y0 + y) + x0 * 3);
+}
+
+// |a - b| averaged over RGB, through a black-red-yellow-white ramp.
+void copy_error_band(const Image& a, const Image& b, Image& out, int64_t x0, int64_t y0)
+{
+    for (int64_t y = 0; y < a.height(); ++y) {
+        const float* p = a.row(y);
+        const float* q = b.row(y);
+        float* o = out.row(y0 + y) + x0 * 3;
+        for (int64_t x = 0; x < a.width(); ++x, p += 3, q += 3, o += 3) {
+            const double e = (std::abs(double(p[0]) - q[0]) + std::abs(double(p[1]) - q[1]) +
+                              std::abs(double(p[2]) - q[2])) / 3;
+            const double t = std::clamp(e / strip_error_scale, 0.0, 1.0);
+            for (int c = 0; c < 3; ++c)
+                o[c] = float(std::clamp(3 * t - c, 0.0, 1.0));
+        }
+    }
+}
+
+struct Label {
+    int64_t top;
+    std::string line1, line2;
+};
+
+void draw_labels(Image& image, const std::vector<Label>& labels, int64_t band_rows)
+{
+    OIIO::ImageSpec spec(int(image.width()), int(image.height()), 3, OIIO::TypeDesc::FLOAT);
+    OIIO::ImageBuf buf(spec, image.data());
+    const std::string font = label_font();
+    const int size = int(std::clamp<int64_t>(band_rows / 5, 9, 16));
+    const float white[3] = {1.0f, 1.0f, 1.0f};
+    const float grey[3] = {0.6f, 0.6f, 0.6f};
+    if (band_rows < size + 4)
+        return;  // no room for a line of text: the margin stays blank
+    for (const Label& l : labels) {
+        const OIIO::ROI roi(0, int(strip_label_width), int(l.top), int(l.top + band_rows));
+        const int y1 = int(l.top) + size + 3;
+        if (!OIIO::ImageBufAlgo::render_text(buf, 6, y1, l.line1, size, font, white,
+                                             OIIO::ImageBufAlgo::TextAlignX::Left,
+                                             OIIO::ImageBufAlgo::TextAlignY::Baseline, 0, roi))
+            throw Error("cannot draw the labels (" + detail::first_line(buf.geterror()) +
+                        "); install a font such as fonts-dejavu-core, or use --no-labels");
+        if (!l.line2.empty() && y1 + size + 2 <= l.top + band_rows)
+            OIIO::ImageBufAlgo::render_text(buf, 6, y1 + size + 3, l.line2, size * 4 / 5, font, grey,
+                                            OIIO::ImageBufAlgo::TextAlignX::Left,
+                                            OIIO::ImageBufAlgo::TextAlignY::Baseline, 0, roi);
+    }
+}
+
+// No times in the image: they vary from run to run, the pixels must not.
+std::string error_text(const StripBand& b)
+{
+    return "rmse " + format("%.3g", b.rmse) + ", " + format("%.3g", b.cost_per_pixel) + " per px";
+}
+
+}  // namespace
+
+Image compose_strip(const StripResult& r, const StripImageOptions& o)
+{
+    const int64_t w = r.reference_band.pixels.width(), h = r.reference_band.pixels.height();
+    const int64_t margin = o.labels ? strip_label_width : 0;
+    const int64_t count = int64_t(r.bands.size()) * (o.error_bands ? 2 : 1) + 1;
+    Image out(margin + w, count * h, 3);
+    for (int64_t y = 0; y < out.height(); ++y)
+        std::fill_n(out.row(y), margin * 3, 0.015f);
+    std::vector<Label> labels;
+    int64_t top = 0;
+    for (const StripBand& b : r.bands) {
+        copy_band(b.pixels, out, margin, top);
+        labels.push_back({top, b.name, error_text(b)});
+        top += h;
+        if (o.error_bands) {
+            copy_error_band(b.pixels, r.reference_band.pixels, out, margin, top);
+            labels.push_back({top, "|" + b.name + " - ref|", "black 0, white " + format("%g", strip_error_scale)});
+            top += h;
+        }
+    }
+    copy_band(r.reference_band.pixels, out, margin, top);
+    labels.push_back({top, "reference: " + r.reference, format("%.3g per px", r.reference_band.cost_per_pixel)});
+    if (o.labels)
+        draw_labels(out, labels, h);
+    return out;
+}
+
+std::string strip_table(const StripResult& r)
+{
+    std::string t;
+    const int64_t w = r.reference_band.pixels.width(), h = r.reference_band.pixels.height();
+    if (r.scene == "plane") {
+        t += "texstrip: plane, " + (r.texture == "checkerboard"
+                                        ? "procedural checkerboard (" + std::to_string(checkerboard_size) + "x" +
+                                              std::to_string(checkerboard_size) + " texels, " +
+                                              std::to_string(checkerboard_checks) + "x" +
+                                              std::to_string(checkerboard_checks) + " checks)"
+                                        : r.texture);
+        t += ", " + std::to_string(w) + "x" + std::to_string(h) + ", horizon at y = " + format("%.2f", r.horizon);
+    } else {
+        t += "texstrip: lines, " + std::to_string(w) + "x" + std::to_string(h);
+    }
+    t += ", reference " + r.reference + "; rmse in linear light over " + std::to_string(r.measured_rows) + " rows\n";
+    char line[256];
+    const std::string cost = r.cost_unit + "/px";
+    const auto tiles = [](const StripBand& b) { return b.tiles ? std::to_string(b.tiles->tiles_read) : std::string(); };
+    std::snprintf(line, sizeof line, "%-14s %10s %8s %10s %10s %10s %10s %11s %s\n", "method", "rmse", "psnr_db",
+                  r.part_names[0].c_str(), r.part_names[1].c_str(), r.part_names[2].c_str(), "ms", cost.c_str(),
+                  r.tiles ? "tiles" : "");
+    t += line;
+    for (const StripBand& b : r.bands) {
+        std::snprintf(line, sizeof line, "%-14s %10.3e %8.2f %10.3e %10.3e %10.3e %10.1f %11.2f %s\n", b.name.c_str(),
+                      b.rmse, b.psnr, b.part_rmse[0], b.part_rmse[1], b.part_rmse[2], b.ms, b.cost_per_pixel,
+                      tiles(b).c_str());
+        t += line;
+    }
+    std::snprintf(line, sizeof line, "%-14s %10s %8s %10s %10s %10s %10.1f %11.2f %s\n",
+                  ("(" + r.reference + ")").c_str(), "-", "-", "-", "-", "-", r.reference_band.ms,
+                  r.reference_band.cost_per_pixel, tiles(r.reference_band).c_str());
+    t += line;
+    if (r.tiles) {
+        const TileCacheStats& s = *r.tiles;
+        std::snprintf(line, sizeof line,
+                      "tiles: %llu of the file's %llu read by some band (%.1f%%); %llu bytes read over the run "
+                      "(each band from a cold cache); at most %.1f MB decoded at once\n",
+                      (unsigned long long)s.tiles_read, (unsigned long long)s.tiles_in_file,
+                      s.tiles_in_file ? 100.0 * double(s.tiles_read) / double(s.tiles_in_file) : 0.0,
+                      (unsigned long long)s.bytes_read, double(s.peak_resident_bytes) / 1e6);
+        t += line;
+    }
+    if (r.capped_pixels)
+        t += "note: " + std::to_string(r.capped_pixels) +
+             " pixel footprints were deeper than 2^22 checks; their far part was taken at the checkerboard's mean\n";
+    return t;
+}
+
+Json strip_json(const StripResult& r, const StripOptions& o)
+{
+    Json out = Json::object();
+    out["scene"] = r.scene;
+    out["texture"] = r.texture.empty() ? Json() : Json(r.texture);
+    out["reference"] = r.reference;
+    Json size = Json::array();
+    size.push_back(r.reference_band.pixels.width());
+    size.push_back(r.reference_band.pixels.height());
+    out["size"] = std::move(size);
+    if (r.scene == "plane") {
+        Json cam = Json::object();
+        cam["height"] = o.camera.height;
+        cam["pitch"] = o.camera.pitch_deg;
+        cam["fov"] = o.camera.fov_deg;
+        cam["repeat"] = o.camera.repeat;
+        out["camera"] = std::move(cam);
+        out["horizon"] = r.horizon;
+        out["lod"] = o.lod == LodFormula::Max ? "max" : "length";
+    }
+    out["measured_rows"] = r.measured_rows;
+    const std::string cost_key = r.cost_unit + "_per_pixel";
+    Json methods = Json::array();
+    for (const StripBand& b : r.bands) {
+        Json m = Json::object();
+        m["name"] = b.name;
+        m["rmse"] = b.rmse;
+        m["psnr"] = std::isfinite(b.psnr) ? Json(b.psnr) : Json();
+        Json parts = Json::object();
+        for (size_t i = 0; i < 3; ++i)
+            parts[r.part_names[i]] = b.part_rmse[i];
+        m["rmse_thirds"] = std::move(parts);
+        m["ms"] = b.ms;
+        m[cost_key] = b.cost_per_pixel;
+        if (b.tiles) {
+            m["tiles_read"] = b.tiles->tiles_read;
+            m["bytes_read"] = b.tiles->bytes_read;
+        }
+        methods.push_back(std::move(m));
+    }
+    out["methods"] = std::move(methods);
+    Json pareto = Json::array();
+    for (size_t i : pareto_front(r))
+        pareto.push_back(r.bands[i].name);
+    out["pareto"] = std::move(pareto);
+    out["reference_ms"] = r.reference_band.ms;
+    if (r.reference_band.tiles)
+        out["reference_tiles_read"] = r.reference_band.tiles->tiles_read;
+    if (r.tiles) {
+        const TileCacheStats& s = *r.tiles;
+        out["tiles_read"] = s.tiles_read;
+        out["tiles_total"] = s.tiles_in_file;
+        out["bytes_read"] = s.bytes_read;
+        Json cache = Json::object();
+        cache["file"] = r.texture;
+        cache["tiles_read"] = s.tiles_read;
+        cache["tiles_in_file"] = s.tiles_in_file;
+        cache["bytes_read"] = s.bytes_read;
+        cache["peak_resident_bytes"] = s.peak_resident_bytes;
+        cache["evictions"] = s.evictions;
+        cache["max_bytes"] = o.cache_bytes;
+        out["tile_cache"] = std::move(cache);
+    } else {
+        out["tiles_read"] = Json();
+        out["tiles_total"] = Json();
+        out["bytes_read"] = Json();
+    }
+    if (r.reference == "exact")
+        out["reference_capped_pixels"] = r.capped_pixels;
+    return out;
+}
+
+std::vector<size_t> pareto_front(const StripResult& r)
+{
+    std::vector<size_t> order(r.bands.size());
+    std::iota(order.begin(), order.end(), size_t(0));
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+        return r.bands[a].ms < r.bands[b].ms || (r.bands[a].ms == r.bands[b].ms && r.bands[a].rmse < r.bands[b].rmse);
+    });
+    std::vector<size_t> front;
+    double best = INFINITY;
+    for (size_t i : order)
+        if (r.bands[i].rmse < best) {
+            front.push_back(i);
+            best = r.bands[i].rmse;
+        }
+    return front;
+}
+
+std::string strip_plot_svg(const StripResult& r)
+{
+    constexpr double W = 720, H = 460, left = 80, right = 30, top = 40, bottom = 60;
+    double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+    const auto lx = [](double ms) { return std::log10(std::max(ms, 1e-3)); };
+    const auto ly = [](double e) { return std::log10(std::max(e, 1e-9)); };
+    for (const StripBand& b : r.bands) {
+        xmin = std::min(xmin, lx(b.ms));
+        xmax = std::max(xmax, lx(b.ms));
+        ymin = std::min(ymin, ly(b.rmse));
+        ymax = std::max(ymax, ly(b.rmse));
+    }
+    if (r.bands.empty())
+        xmin = ymin = 0, xmax = ymax = 1;
+    xmin = std::floor(xmin), xmax = std::max(std::ceil(xmax), xmin + 1);
+    ymin = std::floor(ymin), ymax = std::max(std::ceil(ymax), ymin + 1);
+    const auto px = [&](double v) { return left + (v - xmin) / (xmax - xmin) * (W - left - right); };
+    const auto py = [&](double v) { return top + (ymax - v) / (ymax - ymin) * (H - top - bottom); };
+    std::string s;
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" viewBox=\"0 0 %g %g\" "
+                  "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
+                  W, H, W, H);
+    s += buf;
+    const std::string title = "texstrip " + r.scene + ": error against " + r.reference + " vs render time";
+    std::snprintf(buf, sizeof buf, "<text x=\"%g\" y=\"24\" font-size=\"14\">%s</text>\n", left, title.c_str());
+    s += buf;
+    // Axes, with a tick and grid line at every power of ten.
+    for (double d = xmin; d <= xmax + 1e-9; d += 1) {
+        std::snprintf(buf, sizeof buf,
+                      "<line x1=\"%.1f\" y1=\"%g\" x2=\"%.1f\" y2=\"%g\" stroke=\"#ddd\"/>"
+                      "<text x=\"%.1f\" y=\"%g\" text-anchor=\"middle\">%g</text>\n",
+                      px(d), top, px(d), H - bottom, px(d), H - bottom + 16, std::pow(10.0, d));
+        s += buf;
+    }
+    for (double d = ymin; d <= ymax + 1e-9; d += 1) {
+        std::snprintf(buf, sizeof buf,
+                      "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#ddd\"/>"
+                      "<text x=\"%g\" y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n",
+                      left, py(d), W - right, py(d), left - 6, py(d) + 4, int(d));
+        s += buf;
+    }
+    std::snprintf(buf, sizeof buf,
+                  "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"none\" stroke=\"black\"/>\n"
+                  "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">render time of the band (ms, log)</text>\n"
+                  "<text x=\"18\" y=\"%g\" text-anchor=\"middle\" transform=\"rotate(-90 18 %g)\">rmse, linear light "
+                  "(log)</text>\n",
+                  left, top, W - left - right, H - top - bottom, (left + W - right) / 2, H - 18, (top + H - bottom) / 2,
+                  (top + H - bottom) / 2);
+    s += buf;
+    std::string points;
+    for (size_t i : pareto_front(r)) {
+        std::snprintf(buf, sizeof buf, "%.1f,%.1f ", px(lx(r.bands[i].ms)), py(ly(r.bands[i].rmse)));
+        points += buf;
+    }
+    s += "<polyline fill=\"none\" stroke=\"#c33\" stroke-width=\"2\" points=\"" + points + "\"/>\n";
+    for (const StripBand& b : r.bands) {
+        std::snprintf(buf, sizeof buf,
+                      "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"#236\"/>"
+                      "<text x=\"%.1f\" y=\"%.1f\">%s</text>\n",
+                      px(lx(b.ms)), py(ly(b.rmse)), px(lx(b.ms)) + 6, py(ly(b.rmse)) - 6, b.name.c_str());
+        s += buf;
+    }
+    s += "<text x=\"" + format("%g", W - right) + "\" y=\"" + format("%g", H - 4) +
+         "\" text-anchor=\"end\" fill=\"#c33\">red: Pareto front (nothing else is both faster and more accurate)</text>\n";
+    s += "</svg>\n";
+    return s;
+}
+
+}  // namespace mip

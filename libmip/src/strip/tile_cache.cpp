@@ -1,0 +1,221 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "mip/strip/tile_cache.h"
+
+#include "mip/core/error.h"
+#include "io/error_text.h"
+#include "io/oiio_type.h"
+#include "mip/core/pixel_type.h"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <tuple>
+
+namespace mip {
+
+namespace {
+
+using detail::first_line;
+
+// Counts every byte OpenImageIO reads from the file.
+class CountingFile final : public OIIO::Filesystem::IOFile {
+public:
+    explicit CountingFile(const std::string& path) : IOFile(path, OIIO::Filesystem::IOProxy::Read) {}
+    size_t read(void* buf, size_t size) override
+    {
+        const size_t n = IOFile::read(buf, size);
+        m_bytes += n;
+        return n;
+    }
+    size_t pread(void* buf, size_t size, int64_t offset) override
+    {
+        const size_t n = IOFile::pread(buf, size, offset);
+        m_bytes += n;
+        return n;
+    }
+    uint64_t bytes() const { return m_bytes.load(); }
+
+private:
+    std::atomic<uint64_t> m_bytes{0};
+};
+
+}  // namespace
+
+struct TileCache::Reader {
+    std::unique_ptr<CountingFile> file;
+    std::unique_ptr<OIIO::ImageInput> input;
+    OIIO::TypeDesc stored;
+    std::vector<unsigned char> buffer;
+};
+
+TileCache::TileCache(const std::string& path, const ColorConfig& colors, uint64_t max_bytes)
+    : m_path(path), m_colors(colors), m_max_bytes(max_bytes), m_reader(std::make_unique<Reader>())
+{
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw Error(path + ": no such file");
+    m_reader->file = std::make_unique<CountingFile>(path);
+    if (!m_reader->file->opened())
+        throw Error(path + ": cannot open for reading");
+    m_reader->input = OIIO::ImageInput::open(path, nullptr, m_reader->file.get());
+    if (!m_reader->input)
+        throw Error(path + ": not a texture OIIO can read: " + first_line(OIIO::geterror()));
+    OIIO::ImageInput& in = *m_reader->input;
+    const OIIO::ImageSpec spec0 = in.spec_dimensions(0, 0);
+    const OIIO::ImageSpec& full = in.spec();
+    if (spec0.tile_width <= 0 || spec0.tile_height <= 0)
+        throw Error(path + ": not tiled (make a texture with mkmip first)");
+    if (spec0.tile_depth > 1 || spec0.depth > 1)
+        throw Error(path + ": volume textures are not supported");
+    m_channels = spec0.nchannels;
+    m_alpha_channel = full.alpha_channel;
+    m_tile_width = spec0.tile_width;
+    m_tile_height = spec0.tile_height;
+    m_reader->stored = spec0.format;
+
+    const std::string wraps = full.get_string_attribute("wrapmodes");
+    if (!wraps.empty()) {
+        const size_t comma = wraps.find(',');
+        const auto ws = parse_wrap(wraps.substr(0, comma));
+        const auto wt = parse_wrap(comma == std::string::npos ? wraps : wraps.substr(comma + 1));
+        if (!ws || !wt)
+            throw Error(path + ": unknown wrapmodes '" + wraps + "'");
+        m_wrap_s = *ws;
+        m_wrap_t = *wt;
+    }
+    const PixelType type = detail::nearest_pixel_type(spec0.format);
+    const std::string tag = full.get_string_attribute("oiio:ColorSpace");
+    if (tag.empty())
+        m_space = colors.resolve(info(type).is_integer ? "srgb" : "linear");
+    else if (auto space = colors.from_tag(tag))
+        m_space = *space;
+    else
+        throw Error(path + ": unknown colour space '" + tag + "'");
+
+    for (int l = 0;; ++l) {
+        const OIIO::ImageSpec s = in.spec_dimensions(0, l);
+        if (s.width <= 0 || s.height <= 0)
+            break;
+        if (s.tile_width != m_tile_width || s.tile_height != m_tile_height || s.nchannels != m_channels)
+            throw Error(path + ": level " + std::to_string(l) + " has a different tile size or channel count");
+        Level lv;
+        lv.width = s.width;
+        lv.height = s.height;
+        lv.tiles_x = (lv.width + m_tile_width - 1) / m_tile_width;
+        lv.tiles_y = (lv.height + m_tile_height - 1) / m_tile_height;
+        const size_t n = size_t(lv.tiles_x * lv.tiles_y);
+        lv.slots = std::make_unique<Slot[]>(n);
+        lv.owned.resize(n);
+        lv.ever_read.resize(n);
+        m_levels.push_back(std::move(lv));
+    }
+    if (m_levels.empty())
+        throw Error(path + ": has no image");
+}
+
+TileCache::~TileCache() = default;
+
+const float* TileCache::load(int l, int64_t tx, int64_t ty) const
+{
+    std::lock_guard lock(m_mutex);
+    Level& lv = m_levels[size_t(l)];
+    const size_t index = size_t(ty * lv.tiles_x + tx);
+    if (const float* ready = lv.slots[index].data.load(std::memory_order_acquire))
+        return ready;  // another thread read it first
+    Reader& r = *m_reader;
+    const int64_t texels = m_tile_width * m_tile_height;
+    auto tile = std::make_unique<float[]>(size_t(texels * m_channels));
+    const ImageView view{tile.get(), m_tile_width, m_tile_height, m_channels, m_channels, m_tile_width * m_channels};
+    const int x = int(tx * m_tile_width), y = int(ty * m_tile_height);
+    const int xend = int(std::min(lv.width, int64_t(x) + m_tile_width));
+    const int yend = int(std::min(lv.height, int64_t(y) + m_tile_height));
+    // Edge tiles land in the top-left of a whole tile; the rest is never read.
+    const auto read = [&](OIIO::TypeDesc want, void* data) {
+        const OIIO::stride_t xstride = OIIO::stride_t(want.size()) * m_channels;
+        return r.input->read_tiles(0, l, x, xend, y, yend, 0, 1, 0, m_channels, want, data, xstride,
+                                   xstride * m_tile_width);
+    };
+    const PixelType type = detail::nearest_pixel_type(r.stored);
+    bool ok;
+    if (type == PixelType::UInt8 || type == PixelType::UInt16) {
+        const int bits = type == PixelType::UInt8 ? 8 : 16;
+        r.buffer.resize(size_t(texels * m_channels * (bits / 8)));
+        const OIIO::TypeDesc want = bits == 8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
+        ok = read(want, r.buffer.data());
+        if (ok)
+            m_colors.decode_codes(r.buffer.data(), bits, view, m_alpha_channel, m_space, 1);
+    } else {
+        ok = read(OIIO::TypeDesc::FLOAT, tile.get());
+        if (ok)
+            m_colors.to_linear(view, m_alpha_channel, m_space, type, 1);
+    }
+    if (!ok)
+        throw Error(m_path + ": cannot read tile (" + std::to_string(x) + ", " + std::to_string(y) + ") of level " +
+                    std::to_string(l) + ": " + first_line(r.input->geterror()));
+    const float* data = tile.get();
+    lv.owned[index] = std::move(tile);
+    lv.ever_read[index] = true;
+    lv.slots[index].data.store(data, std::memory_order_release);
+    ++m_tiles_read;
+    m_resident += uint64_t(texels * m_channels) * sizeof(float);
+    m_peak = std::max(m_peak, m_resident);
+    return data;
+}
+
+void TileCache::collect()
+{
+    std::lock_guard lock(m_mutex);
+    if (m_resident > m_max_bytes) {
+        // (pass last used, level, index), oldest first: an order that depends
+        // only on what the passes touched.
+        std::vector<std::tuple<uint64_t, int, size_t>> resident;
+        for (size_t l = 0; l < m_levels.size(); ++l)
+            for (size_t i = 0; i < m_levels[l].owned.size(); ++i)
+                if (m_levels[l].owned[i])
+                    resident.emplace_back(m_levels[l].slots[i].last_used.load(std::memory_order_relaxed), int(l), i);
+        std::sort(resident.begin(), resident.end());
+        const uint64_t tile_bytes = uint64_t(m_tile_width * m_tile_height * m_channels) * sizeof(float);
+        for (const auto& [used, l, i] : resident) {
+            if (m_resident <= m_max_bytes)
+                break;
+            Level& lv = m_levels[size_t(l)];
+            lv.slots[i].data.store(nullptr, std::memory_order_relaxed);
+            lv.owned[i].reset();
+            m_resident -= tile_bytes;
+            ++m_evictions;
+        }
+    }
+    ++m_pass;
+}
+
+TileCacheStats TileCache::stats() const
+{
+    std::lock_guard lock(m_mutex);
+    TileCacheStats s;
+    s.tiles_read = m_tiles_read;
+    for (const Level& lv : m_levels)
+        s.tiles_in_file += uint64_t(lv.tiles_x * lv.tiles_y);
+    s.bytes_read = m_reader->file->bytes();
+    s.peak_resident_bytes = m_peak;
+    s.evictions = m_evictions;
+    return s;
+}
+
+void TileCache::mark_read(std::vector<bool>& seen) const
+{
+    std::lock_guard lock(m_mutex);
+    size_t i = 0;
+    for (const Level& lv : m_levels)
+        for (bool read : lv.ever_read) {
+            if (i >= seen.size())
+                seen.resize(i + 1);
+            if (read)
+                seen[i] = true;
+            ++i;
+        }
+}
+
+}  // namespace mip
