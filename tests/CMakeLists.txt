@@ -1,27 +1,37 @@
 # SPDX-License-Identifier: Apache-2.0
 # Copyright the mipkit authors
+# One file per concept, in the folders of libmip's layers.
 add_executable(mip_tests
   reference.cpp
-  test_filter.cpp
-  test_parallel.cpp
-  test_axis_weights.cpp
-  test_resample.cpp
-  test_color.cpp
-  test_pyramid.cpp
-  test_texture_writer.cpp
-  test_make_texture.cpp
-  test_memory.cpp
-  test_json.cpp
-  test_resize.cpp
-  test_pipeline.cpp
-  test_sampler.cpp
-  test_strip.cpp
-  test_direct_read.cpp)
+  core/test_filter.cpp
+  core/test_hash.cpp
+  core/test_json.cpp
+  core/test_nonfinite.cpp
+  core/test_parallel.cpp
+  resample/test_axis_weights.cpp
+  resample/test_resample.cpp
+  color/test_color.cpp
+  io/test_direct_read.cpp
+  texture/test_alpha.cpp
+  texture/test_detect.cpp
+  texture/test_memory.cpp
+  texture/test_normal_map.cpp
+  texture/test_pyramid.cpp
+  texture/test_texture_writer.cpp
+  jobs/test_clamping.cpp
+  jobs/test_make_texture.cpp
+  jobs/test_nan_policy.cpp
+  jobs/test_resize.cpp
+  jobs/test_streaming.cpp
+  jobs/test_update.cpp
+  strip/test_sampler.cpp
+  strip/test_strip.cpp)
 target_compile_definitions(mip_tests PRIVATE
   MIP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   MIP_TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
-# White-box tests of internal pieces (the direct readers, the OIIO module) see libmip/src.
-target_include_directories(mip_tests PRIVATE ${PROJECT_SOURCE_DIR}/libmip/src)
+# White-box tests of internal pieces (the direct readers, the OIIO module) see libmip/src;
+# every test sees the shared helpers here (test_util.h, reference.h, job_util.h).
+target_include_directories(mip_tests PRIVATE ${PROJECT_SOURCE_DIR}/libmip/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mip_tests PRIVATE mip::mip mip::mip_strip GTest::gtest_main OpenImageIO::OpenImageIO
                       TIFF::TIFF PNG::PNG OpenEXR::OpenEXR ${CMAKE_DL_LIBS} mip_warnings)
 add_dependencies(mip_tests mip_oiio)  # loaded at run time

@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+//
+// Tiny and skinny inputs, and level 0 streamed from its stored values: the same bytes as in memory.
+
+#include "mip/texture/alpha_coverage.h"
+#include "mip/core/error.h"
+#include "mip/core/hash.h"
+#include "mip/jobs/make_texture.h"
+#include "mip/core/nonfinite.h"
+#include "job_util.h"
+#include "test_util.h"
+
+#include <Imath/half.h>
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+
+using namespace mip;
+using namespace jobtest;
+
+TEST(Streaming, TinyAndSkinnyInputs)
+{
+    write_image(scratch("one.exr"), 1, 1, 3, std::vector<float>{0.1f, 0.2f, 0.3f}, OIIO::TypeDesc::FLOAT);
+    MakeTextureOptions job;
+    job.input = scratch("one.exr");
+    job.output = scratch("one.tx");
+    EXPECT_EQ(make_texture(job).level_sizes.size(), 1u);
+    std::vector<float> strip(1 * 37 * 3, 0.5f);
+    write_image(scratch("strip.exr"), 1, 37, 3, strip, OIIO::TypeDesc::FLOAT);
+    job.input = scratch("strip.exr");
+    job.output = scratch("strip.exr.tx");
+    const auto sizes = make_texture(job).level_sizes;
+    ASSERT_EQ(sizes.size(), 6u);  // 37 18 9 4 2 1
+    EXPECT_EQ(sizes.back(), std::make_pair(int64_t(1), int64_t(1)));
+}
+
+TEST(Streaming, StreamingLevelZeroWritesTheSameBytes)
+{
+    // A half RGBA EXR with HDR values and straight-alpha PNGs of odd sizes.
+    const int w = 97, h = 61;
+    std::vector<float> px(size_t(w * h * 4));
+    std::mt19937 rng(12);
+    std::uniform_real_distribution<float> u(0.0f, 3.0f);
+    for (size_t i = 0; i < px.size(); ++i)
+        px[i] = (i % 4 == 3) ? std::min(1.0f, u(rng) / 2) : u(rng);
+    px[777] = std::numeric_limits<float>::quiet_NaN();
+    const std::string hdr = scratch("stream.exr");
+    write_image(hdr, w, h, 4, px, OIIO::TypeDesc::HALF, 3);
+    const std::vector<std::string> inputs{testutil::data_dir() + "/photo_500.png",
+                                          testutil::data_dir() + "/cutout_301x203.png", hdr};
+    int compared = 0;
+    for (const std::string& input : inputs)
+        for (FilterKind f : {FilterKind::Box, FilterKind::Lanczos3, FilterKind::Kaiser})
+            for (WrapMode wrap : {WrapMode::Periodic, WrapMode::Black, WrapMode::Mirror})
+                for (const char* ext : {".tx", ".exr"}) {
+                    MakeTextureOptions job;
+                    job.input = input;
+                    job.filter = f;
+                    job.wrap_s = wrap;
+                    job.wrap_t = WrapMode::Clamp;
+                    job.nan = NanPolicy::Black;
+                    job.tile_width = 32;
+                    job.tile_height = 16;
+                    job.output = scratch(std::string("mem") + ext);
+                    job.stream_above_bytes = -1;
+                    const MakeTextureResult mem = make_texture(job);
+                    job.output = scratch(std::string("str") + ext);
+                    job.stream_above_bytes = 0;
+                    const MakeTextureResult str = make_texture(job);
+                    ASSERT_EQ(testutil::read_file(scratch(std::string("mem") + ext)), testutil::read_file(job.output))
+                        << input << " " << to_string(f) << " " << to_string(wrap) << " " << ext;
+                    EXPECT_EQ(mem.level_sizes, str.level_sizes);
+                    EXPECT_EQ(mem.clamped, str.clamped);
+                    EXPECT_EQ(mem.replaced, str.replaced);
+                    ++compared;
+                }
+    EXPECT_EQ(compared, 54);
+    // Streaming fails on NaN like the in-memory path, naming the same position.
+    MakeTextureOptions strict;
+    strict.input = hdr;
+    strict.output = scratch("strict.exr");
+    strict.stream_above_bytes = 0;
+    std::string streamed, in_memory;
+    try {
+        make_texture(strict);
+    } catch (const Error& e) {
+        streamed = e.what();
+    }
+    strict.stream_above_bytes = -1;
+    try {
+        make_texture(strict);
+    } catch (const Error& e) {
+        in_memory = e.what();
+    }
+    EXPECT_FALSE(streamed.empty());
+    EXPECT_EQ(streamed, in_memory);
+    EXPECT_FALSE(fs::exists(strict.output));
+}
+
+TEST(Streaming, StreamingReleasesRowsWithoutChangingBytes)
+{
+    // Wide enough that level 1 is filtered in several bands, so the stored rows
+    // are released as the pass moves down; periodic and mirror wraps make the
+    // first rows needed again at the bottom. 8-bit and half inputs; an odd height.
+    const int w = 4096, h = 1203;
+    std::vector<uint8_t> codes(size_t(w) * size_t(h));
+    std::vector<Imath::half> halves(codes.size());
+    std::mt19937 rng(5);
+    std::uniform_int_distribution<int> u(0, 255);
+    for (size_t i = 0; i < codes.size(); ++i) {
+        codes[i] = uint8_t(u(rng));
+        halves[i] = Imath::half(float(codes[i]) / 64.0f);
+    }
+    write_image(scratch("wide8.png"), w, h, 1, codes, OIIO::TypeDesc::UINT8);
+    write_image(scratch("wide16.exr"), w, h, 1, halves, OIIO::TypeDesc::HALF);
+    // A strip TIFF is read lazily by the streamed pass, a tile band at a time,
+    // and hashed as its tiles are written: the same bytes and the same key
+    // (mipkit:hash) for tile heights across strips, on any number of threads.
+    write_image(scratch("wide8.tif"), w, h, 1, codes, OIIO::TypeDesc::UINT8);
+    int64_t case_number = 0;
+    for (const char* input : {"wide8.png", "wide16.exr", "wide8.tif"})
+        for (FilterKind filter : {FilterKind::Lanczos3, FilterKind::Box})
+        for (WrapMode wrap : {WrapMode::Periodic, WrapMode::Mirror, WrapMode::Clamp}) {
+            MakeTextureOptions job;
+            job.input = scratch(input);
+            job.filter = filter;
+            job.wrap_s = job.wrap_t = wrap;
+            job.tile_height = std::array<int, 3>{64, 16, 96}[size_t(case_number % 3)];
+            job.output = scratch("wide_mem.tx");
+            job.stream_above_bytes = -1;
+            const MakeTextureResult mem = make_texture(job);
+            job.output = scratch("wide_str.tx");
+            job.stream_above_bytes = 0;
+            job.threads = int(1 + case_number++ % 3);
+            const MakeTextureResult str = make_texture(job);
+            ASSERT_TRUE(testutil::read_file(scratch("wide_mem.tx")) == testutil::read_file(scratch("wide_str.tx")))
+                << input << " " << to_string(filter) << " " << to_string(wrap);
+            EXPECT_EQ(mem.hash, str.hash) << input;
+        }
+    // What the TIFF's lazy pass recorded is what an update finds up to date.
+    MakeTextureOptions again;
+    again.input = scratch("wide8.tif");
+    again.output = scratch("wide_str.tx");
+    again.stream_above_bytes = 0;
+    make_texture(again);
+    again.update = true;
+    EXPECT_TRUE(make_texture(again).skipped);
+}
