@@ -48,6 +48,11 @@ add_library(mip
   src/texture/alpha_coverage.cpp
   src/texture/normal_map.cpp
   src/texture/detect.cpp
+  src/jobs/job_options.cpp
+  src/jobs/level0_source.cpp
+  src/jobs/level0_pass.cpp
+  src/jobs/stream_texture.cpp
+  src/jobs/texture_in_memory.cpp
   src/jobs/make_texture.cpp
   src/jobs/resize.cpp
   src/jobs/compare.cpp

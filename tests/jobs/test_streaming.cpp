@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -153,4 +154,66 @@ TEST(Streaming, StreamingReleasesRowsWithoutChangingBytes)
     make_texture(again);
     again.update = true;
     EXPECT_TRUE(make_texture(again).skipped);
+}
+
+// Every kind of level-0 source the streamed pass takes, against the in-memory
+// path: a 16-bit strip TIFF (read lazily, a band at a time), an 8-bit PNG
+// (decoding on its own thread) stored as it is or re-encoded into another
+// type, straight alpha premultiplied, raw data, and no mipmap; TIFF and
+// OpenEXR outputs, 1 and 3 threads.
+TEST(Streaming, EveryLevel0SourceWritesTheSameBytes)
+{
+    const int w = 83, h = 45;
+    std::vector<uint16_t> px16(size_t(w * h * 3));
+    for (size_t i = 0; i < px16.size(); ++i)
+        px16[i] = uint16_t((i * 2654435761u) >> 16);
+    const std::string tif16 = scratch("stream16.tif");
+    write_image(tif16, w, h, 3, px16, OIIO::TypeDesc::UINT16);
+    const std::string png = testutil::data_dir() + "/photo_500.png";
+    const std::string cutout = testutil::data_dir() + "/cutout_301x203.png";
+    struct Case {
+        std::string input;
+        std::optional<PixelType> type;
+        std::string colorspace;
+        bool mipmap;
+    };
+    const std::vector<Case> cases{
+        {tif16, std::nullopt, "", true},          {tif16, PixelType::UInt8, "", true},
+        {tif16, std::nullopt, "raw", true},       {tif16, std::nullopt, "", false},
+        {png, PixelType::UInt16, "", true},       {png, PixelType::Half, "linear", true},
+        {png, std::nullopt, "", false},           {cutout, std::nullopt, "", true},
+        {cutout, PixelType::UInt16, "raw", true},
+    };
+    int compared = 0;
+    for (const Case& c : cases)
+        for (const char* ext : {".tx", ".exr"})
+            for (int threads : {1, 3}) {
+                if (std::string(ext) == ".exr" && c.type && info(*c.type).is_integer)
+                    continue;  // OpenEXR stores no integers
+                MakeTextureOptions job;
+                job.input = c.input;
+                job.data_type = c.type;
+                job.colorspace = c.colorspace;
+                job.mipmap = c.mipmap;
+                job.filter = FilterKind::Lanczos3;
+                job.tile_width = 16;
+                job.tile_height = 32;
+                job.threads = threads;
+                job.output = scratch(std::string("every_mem") + ext);
+                job.stream_above_bytes = -1;
+                const MakeTextureResult mem = make_texture(job);
+                job.output = scratch(std::string("every_str") + ext);
+                job.stream_above_bytes = 0;
+                const MakeTextureResult str = make_texture(job);
+                const std::string what = c.input + " " + c.colorspace + (c.mipmap ? "" : " nomipmap") + ext +
+                                         " t" + std::to_string(threads);
+                ASSERT_EQ(testutil::read_file(scratch(std::string("every_mem") + ext)),
+                          testutil::read_file(job.output))
+                    << what;
+                EXPECT_EQ(mem.level_sizes, str.level_sizes) << what;
+                EXPECT_EQ(mem.clamped, str.clamped) << what;
+                EXPECT_EQ(mem.hash, str.hash) << what;
+                ++compared;
+            }
+    EXPECT_EQ(compared, 30);
 }

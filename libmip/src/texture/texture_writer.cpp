@@ -13,6 +13,7 @@
 #include "io/tiff_reader.h"
 #include "io/tiff_tags.h"
 #include "io/tiff_writer.h"
+#include "mip/core/buffer.h"
 #include "mip/core/error.h"
 #include "mip/core/parallel.h"
 
@@ -297,6 +298,7 @@ struct TextureFile::Impl {
     int level = 0;
     bool finished = false;
     TextureWriteStats stats;
+    ByteBuffer encoded;  // write_band's, reused
 
     Impl(const std::string& p, const ColorConfig& c, const TextureWriteOptions& o) : path(p), colors(c), options(o) {}
 
@@ -434,9 +436,14 @@ void TextureFile::write_level(ConstImageView level)
         write_tiles(level);
         return;
     }
-    write_level(level.width, level.height, [&](int64_t y0, ImageView rows) {
-        for (int64_t y = 0; y < rows.height; ++y)
-            std::copy_n(level.row(y0 + y), size_t(level.width * level.channels), rows.row(y));
+    Image band = Image::uninitialized(level.width, std::min<int64_t>(m->options.tile_height, level.height),
+                                      m->channels);
+    write_bands(level.width, level.height, [&](int64_t y0, int64_t rows) {
+        ImageView view = band.view();
+        view.height = rows;
+        for (int64_t y = 0; y < rows; ++y)
+            std::copy_n(level.row(y0 + y), size_t(level.width * level.channels), view.row(y));
+        return view;
     });
 }
 
@@ -478,17 +485,6 @@ void TextureFile::end_level()
     ++m->level;
 }
 
-void TextureFile::write_level(int64_t width, int64_t height, const RowSource& source)
-{
-    Image band = Image::uninitialized(width, std::min<int64_t>(m->options.tile_height, height), m->channels);
-    write_bands(width, height, [&](int64_t y0, int64_t rows) {
-        ImageView view = band.view();
-        view.height = rows;
-        source(y0, view);
-        return view;
-    });
-}
-
 void TextureFile::write_level_in_place(ImageView level)
 {
     MIP_ASSERT(level.pixel_stride == level.channels && level.row_stride == level.width * level.channels);
@@ -508,16 +504,21 @@ void TextureFile::write_bands(int64_t width, int64_t height, const std::function
 {
     begin_level(width, height);
     // A band of tile rows at a time: clamped (counted), encoded, written.
-    const TextureWriteOptions& o = m->options;
-    const int64_t th = o.tile_height;
-    const size_t pixel_bytes = size_t(m->channels) * info(o.data_type).bytes;
-    std::vector<unsigned char> encoded(size_t(width) * size_t(std::min(th, height)) * pixel_bytes);
-    for (int64_t y0 = 0; y0 < height; y0 += th) {
-        const int64_t rows = std::min(th, height - y0);
-        m->stats.clamped += m->clamp_and_encode(band(y0, rows), encoded.data(), o.threads);
-        write_encoded_band(encoded.data(), y0, rows);
-    }
+    const int64_t th = m->options.tile_height;
+    for (int64_t y0 = 0; y0 < height; y0 += th)
+        write_band(band(y0, std::min(th, height - y0)), y0, m->options.threads);
     end_level();
+}
+
+void TextureFile::write_band(ImageView rows, int64_t y0, int threads)
+{
+    MIP_ASSERT(rows.channels == m->channels);
+    const size_t bytes = size_t(rows.width) * size_t(rows.height) * size_t(m->channels) *
+                         info(m->options.data_type).bytes;
+    if (m->encoded.size() < bytes)
+        m->encoded.resize(bytes);
+    m->stats.clamped += m->clamp_and_encode(rows, m->encoded.data(), threads);
+    write_encoded_band(m->encoded.data(), y0, rows.height);
 }
 
 void TextureFile::write_tiles(ConstImageView level)
@@ -538,16 +539,6 @@ void TextureFile::write_tiles(ConstImageView level)
         return m->clamp_and_encode({part.data(), cols, rows, channels, channels, cols * channels}, out, 1);
     };
     m->stats.clamped += m->tiff->write_tiles(source);
-    end_level();
-}
-
-void TextureFile::write_level_encoded(int64_t width, int64_t height, const unsigned char* values)
-{
-    begin_level(width, height);
-    const TextureWriteOptions& o = m->options;
-    const size_t row_bytes = size_t(width) * size_t(m->channels) * info(o.data_type).bytes;
-    for (int64_t y0 = 0; y0 < height; y0 += o.tile_height)
-        write_encoded_band(values + size_t(y0) * row_bytes, y0, std::min<int64_t>(o.tile_height, height - y0));
     end_level();
 }
 

@@ -134,22 +134,23 @@ public:
     TextureFile(const TextureFile&) = delete;
     TextureFile& operator=(const TextureFile&) = delete;
 
-    // TIFF: each tile's part of the level is copied, clamped, encoded and
-    // compressed by one of the writer's threads; the level is not changed.
+    // A whole level held as float. TIFF: each tile's part of the level is
+    // copied, clamped, encoded and compressed by one of the writer's threads;
+    // the level is not changed.
     void write_level(ConstImageView level);
-    void write_level(int64_t width, int64_t height, const RowSource& rows);
     // The same from a level the caller is done with. OpenEXR: clamped in place
     // as writing clamps it, and encoded straight from its rows (no copy of the
     // level); TIFF: as write_level.
     void write_level_in_place(ImageView level);
-    // A level already encoded as the file stores it: width x height interleaved
-    // values of options.data_type in options.colorspace, written as they are (no
-    // clamping). For level 0 of an 8- or 16-bit input kept in its own encoding.
-    void write_level_encoded(int64_t width, int64_t height, const unsigned char* values);
-    // The same in parts, for a caller that interleaves level 0 with other work
-    // (filtering level 1 while its tiles compress): begin, then the bands of tile
-    // rows in order (rows == tile height except at the bottom), then end.
+    // A level in parts, for a caller that interleaves it with other work
+    // (filtering level 1 while level 0's tiles compress): begin, then its bands
+    // of tile rows in order (rows == tile height except at the bottom), each
+    // either linear values (write_band: clamped in place, counted, and
+    // encoded on `threads` threads) or values already encoded as the file
+    // stores them (write_encoded_band: options.data_type in
+    // options.colorspace, interleaved, written as they are), then end.
     void begin_level(int64_t width, int64_t height);
+    void write_band(ImageView rows, int64_t y0, int threads);
     void write_encoded_band(const unsigned char* encoded, int64_t y0, int64_t rows);
     void end_level();
     // Compresses one TIFF tile of those bands still waiting for a thread, on

@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// A texture job once its input is open (make_texture.cpp): the file and what
+// the options make of it, handed to the way that writes it — streamed
+// (stream_texture.cpp) or, when the whole image is needed as float, in memory
+// (texture_in_memory.cpp).
+
+#include "jobs/job_options.h"
+#include "mip/color/color.h"
+#include "mip/io/image_io.h"
+#include "mip/jobs/make_texture.h"
+#include "mip/texture/texture_writer.h"
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace mip::detail {
+
+using Clock = std::chrono::steady_clock;
+
+inline double seconds_since(Clock::time_point t)
+{
+    return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+struct Job {
+    const MakeTextureOptions& options;
+    ColorConfig colors;
+    Clock::time_point start;
+    FileFormat format;
+    LoadedImage file;
+    ColorSpace space;
+    PixelType type = PixelType::UInt8;
+    bool premultiplied = false;  // colour multiplied by alpha in linear light
+    MakeTextureResult result;
+
+    void set_key() { detail::set_key(result, options, colors, space, type, file.content); }
+    TextureWriteOptions write_options(int alpha, const std::vector<std::string>& names) const
+    {
+        return detail::write_options(options, space, type, file.stored_type, alpha, premultiplied, names, result,
+                                     file.content.hex());
+    }
+};
+
+// Detection, normal maps, alpha coverage and --nan fill need the whole image
+// as float.
+bool needs_whole_image(const MakeTextureOptions& options);
+// Whether a streamed job learns the average colour and the hash on its way,
+// with no scan first.
+bool learns_on_the_way(const Job& job);
+
+MakeTextureResult stream_texture(Job& job);
+MakeTextureResult texture_in_memory(Job& job);
+
+}  // namespace mip::detail

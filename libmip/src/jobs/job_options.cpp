@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "jobs/job_options.h"
+
+#include "mip/version.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace mip::detail {
+
+namespace {
+
+// Every option that changes the output file, in one canonical string (no
+// spaces: TIFF keeps it in the ImageDescription). Threads, verbosity and update
+// mode do not change the file and are left out.
+std::string options_string(const MakeTextureOptions& o, const ColorSpace& space, PixelType type)
+{
+    char coverage[32] = "none";
+    if (o.alpha_coverage)
+        std::snprintf(coverage, sizeof coverage, "%.9g", double(*o.alpha_coverage));
+    std::string s = "filter=" + std::string(to_string(o.filter)) + ",swrap=" + std::string(to_string(o.wrap_s)) +
+                    ",twrap=" + std::string(to_string(o.wrap_t)) + ",tile=" + std::to_string(o.tile_width) + "x" +
+                    std::to_string(o.tile_height) + ",type=" + std::string(to_string(type)) +
+                    ",compression=" + o.compression + ",colorspace=" + space.name + ",mipmap=" + (o.mipmap ? "1" : "0") +
+                    ",nan=" + std::string(nan_policy_table[size_t(o.nan)].name) + ",coverage=" + coverage +
+                    ",normal=" + (o.normal_map ? "1" : "0") + ",detect=" + (o.constant_detect ? "c" : "") +
+                    (o.opaque_detect ? "o" : "") + (o.monochrome_detect ? "m" : "");
+    std::replace(s.begin(), s.end(), ' ', '_');
+    return s;
+}
+
+}  // namespace
+
+std::string values_string(const std::vector<float>& v)
+{
+    std::string out;
+    for (size_t i = 0; i < v.size(); ++i) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%s%.9g", i ? "," : "", double(v[i]));
+        out += buf;
+    }
+    return out;
+}
+
+TextureWriteOptions write_options(const MakeTextureOptions& options, const ColorSpace& space, PixelType type,
+                                  PixelType input_type, int alpha, bool premultiplied,
+                                  const std::vector<std::string>& names, const MakeTextureResult& result,
+                                  const std::string& input_hash)
+{
+    TextureWriteOptions write;
+    write.data_type = type;
+    write.tile_width = options.tile_width;
+    write.tile_height = options.tile_height;
+    write.compression = options.compression;
+    write.wrap_s = options.wrap_s;
+    write.wrap_t = options.wrap_t;
+    write.colorspace = space;
+    write.alpha_channel = alpha;
+    write.alpha_associated = premultiplied;
+    write.channel_names = names;
+    write.threads = options.threads;
+    // Integer inputs filtered without negative lobes stay inside [0, 1] (colour
+    // premultiplied by alpha <= 1): nothing to clamp, and no pass to pay for it.
+    write.clamp_to_range = space.kind != TransferKind::Raw && !options.normal_map &&
+                           (info(options.filter).negative_lobes || !info(input_type).is_integer);
+    write.metadata = {{"mipkit:version", MIP_VERSION_STRING},
+                      {"mipkit:hash", result.hash},
+                      {"mipkit:input", input_hash},
+                      {"mipkit:options", result.options}};
+    return write;
+}
+
+Error nonfinite_error(const std::string& input, const NonFiniteScan& scan)
+{
+    return Error(input + ": " + std::to_string(scan.count) + " non-finite value" + (scan.count == 1 ? "" : "s") +
+                 " (NaN or Inf), the first at x=" + std::to_string(scan.first_x) + " y=" +
+                 std::to_string(scan.first_y) + " channel " + std::to_string(scan.first_channel) +
+                 " (--nan black or --nan fill replaces them)");
+}
+
+void report(const MakeTextureOptions& o, double fraction, std::string_view phase)
+{
+    if (o.progress)
+        o.progress(fraction, phase);
+}
+
+PyramidOptions pyramid_options(const MakeTextureOptions& options)
+{
+    PyramidOptions pyramid;
+    pyramid.filter = options.filter;
+    pyramid.wrap_s = options.wrap_s;
+    pyramid.wrap_t = options.wrap_t;
+    pyramid.threads = options.threads;
+    return pyramid;
+}
+
+// The cache key (input pixels + everything that shapes the file + version)
+// and the options string recorded with it.
+void set_key(MakeTextureResult& result, const MakeTextureOptions& options, const ColorConfig& colors,
+             const ColorSpace& space, PixelType type, const Digest& content)
+{
+    result.options = options_string(options, space, type);
+    std::string key_text = content.hex() + " " + result.options + " mipkit-" MIP_VERSION_STRING;
+    if (space.kind == TransferKind::OCIO)
+        key_text += " ocio=" + colors.cache_id();
+    result.hash = digest(key_text).hex();
+}
+
+}  // namespace mip::detail

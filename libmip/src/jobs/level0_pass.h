@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// The one pass over level 0 of a texture job: level 1 is filtered from the
+// source's rows by resample_concurrent's workers, and level 0's tile bands are
+// handed to the writer as the filter finishes with them (or all at once when
+// there is no level 1), each band from the stored values when they are what
+// the file takes, else decoded and encoded again. The writer compresses tiles
+// on the pool meanwhile, and a filter worker ahead of the writing compresses
+// waiting tiles instead of reading further.
+
+#include "jobs/level0_source.h"
+#include "mip/texture/pyramid.h"
+#include "mip/texture/texture_writer.h"
+
+#include <functional>
+#include <optional>
+
+namespace mip::detail {
+
+class Level0Pass {
+public:
+    // same_codes: bands go to the writer as stored. sum_rows: the filter's rows
+    // are summed for the average colour (RowSums), which needs a level 1.
+    // progress(fraction) hears of the bands written.
+    Level0Pass(Level0Source& source, TextureFile& texture, bool same_codes, bool sum_rows,
+               std::function<void(double)> progress);
+
+    // Level 1 from level 0 (writing level 0's bands on the way), then the rest
+    // of level 0's bands.
+    Image filter(const PyramidOptions& pyramid);
+    // Every band of level 0 now, each decoded and encoded on `threads`
+    // threads: for a texture with no level 1, or before the filter for a
+    // writer that compresses a band while its caller waits (OpenEXR).
+    void write_all(int threads);
+    // The average of level 0 in linear light, when its rows were summed.
+    std::vector<double> mean() const;
+
+private:
+    void write_through(int64_t row, int threads);
+
+    Level0Source& m_source;
+    TextureFile& m_texture;
+    bool m_same_codes;
+    std::optional<RowSums> m_sums;
+    std::function<void(double)> m_progress;
+    Image m_band;            // decoded rows of a band, when not same_codes
+    int64_t m_written = 0;   // level-0 rows handed to the writer
+};
+
+}  // namespace mip::detail

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+//
+// The streamed way through a texture job: level 0 in its stored type, one
+// pass over it, only level 1 and below held as float.
+
+#include "jobs/job.h"
+#include "jobs/level0_pass.h"
+#include "jobs/level0_source.h"
+#include "mip/core/error.h"
+
+#include <algorithm>
+#include <optional>
+
+namespace mip::detail {
+
+// Whether a streamed job learns the average colour and the hash on its way
+// (no scan first): a TIFF (which takes them until level 0's directory is
+// written) with a level 1 (whose filter sums every row) from integer values
+// (which hold no non-finite values).
+bool learns_on_the_way(const Job& job)
+{
+    const LoadedImage& f = job.file;
+    return job.format == FileFormat::Tiff && info(f.stored_type).is_integer && job.options.mipmap &&
+           (f.width > 1 || f.height > 1);
+}
+
+namespace {
+
+// Codes decoded exactly and encoded again give the same codes (sRGB and linear
+// tables round-trip every code, tested) when nothing is premultiplied.
+bool codes_kept(const Job& job)
+{
+    const LoadedImage& f = job.file;
+    const TransferKind k = job.space.kind;
+    const bool exact_space = k == TransferKind::SRGB || k == TransferKind::Linear || k == TransferKind::Raw;
+    return (!f.stored.empty() || f.lazy) && job.type == f.stored_type && exact_space &&
+           !(job.premultiplied && !f.alpha_associated);
+}
+
+// Levels 1 and below, held as float, each given back as soon as it is
+// written (level 1 of a 4096^2 RGB input is 50 MB, whose unmapping at exit
+// would be work for one core after the other has finished).
+void write_levels(TextureFile& texture, std::vector<Image> levels, MakeTextureResult& result)
+{
+    const Clock::time_point start = Clock::now();
+    for (Image& level : levels) {
+        texture.write_level_in_place(level.view());
+        result.level_sizes.emplace_back(level.width(), level.height());
+        level = Image();
+    }
+    result.seconds_write += seconds_since(start);
+}
+
+// What a scan of level 0 before the pass finds: the sums for the average
+// colour, the non-finite values, and whether any value lies outside the
+// colour range (which writing would clamp).
+struct Level0Scan {
+    ChannelSums sums;
+    NonFiniteScan found;
+    bool in_range = true;
+};
+
+Level0Scan scan_level0(const Job& job, const RowDecoder& raw, bool zero)
+{
+    const LoadedImage& file = job.file;
+    const int threads = job.options.threads;
+    const int64_t band_rows = std::max<int64_t>(job.options.tile_height, 64);
+    Level0Scan scan;
+    Image band(file.width, std::min(band_rows, file.height), file.channels);
+    for (int64_t y0 = 0; y0 < file.height; y0 += band_rows) {
+        ImageView view = band.view();
+        view.height = std::min(band_rows, file.height - y0);
+        raw.decode(y0, view, threads);
+        // Integer files cannot hold non-finite values (as in the in-memory path).
+        const NonFiniteScan s = info(file.stored_type).is_integer ? NonFiniteScan{} : scan_nonfinite(view, threads);
+        if (s.count && !scan.found.count) {
+            scan.found.first_x = s.first_x;
+            scan.found.first_y = s.first_y + y0;
+            scan.found.first_channel = s.first_channel;
+        }
+        scan.found.count += s.count;
+        if (zero)
+            replace_nonfinite(view, NanPolicy::Black, threads);
+        if (scan.in_range && file.stored_type == PixelType::Half)
+            scan.in_range = count_outside_color_range(view, file.alpha_channel, threads) == 0;
+        scan.sums.add(view, threads);
+    }
+    return scan;
+}
+
+}  // namespace
+
+// Large inputs: level 0 stays in its stored type and goes through one pass
+// (Level0Pass), its tile bands written as the level-1 filter moves down; only
+// level 1 and below are held as float. A scan first finds the average colour
+// and any non-finite value when the file must say them before its first tile
+// (OpenEXR's header) or level 0 may hold such values (half and float inputs);
+// otherwise the filter's rows give the average and a file read on the way its
+// hash, at the end. Every byte written is the same as texture_in_memory's.
+MakeTextureResult stream_texture(Job& job)
+{
+    const MakeTextureOptions& options = job.options;
+    LoadedImage& file = job.file;
+    MakeTextureResult& result = job.result;
+    const bool zero = options.nan == NanPolicy::Black;
+    const bool premultiply = job.premultiplied && !file.alpha_associated;
+    const RowDecoder decoder(file, job.colors, job.space, premultiply, zero);
+    std::optional<Level0Scan> scan;
+    if (!learns_on_the_way(job)) {
+        scan = scan_level0(job, RowDecoder(file, job.colors, job.space, premultiply, false), zero);
+        result.nonfinite = scan->found.count;
+        if (scan->found.count && options.nan == NanPolicy::Error)
+            throw detail::nonfinite_error(options.input, scan->found);
+        result.replaced = zero ? scan->found.count : 0;
+    }
+    result.seconds_read = seconds_since(job.start);
+    report(options, 0.25, "read");
+    // Level 0 as stored when that is what the file takes: codes, or half
+    // values in linear light (or data), which go through float and back
+    // exactly, when nothing needs clamping or replacing.
+    const bool same_halves = job.type == PixelType::Half && job.space.kind != TransferKind::SRGB &&
+                             job.space.kind != TransferKind::OCIO && scan && scan->found.count == 0 && scan->in_range;
+    const bool same_codes = codes_kept(job) && (job.type == PixelType::UInt8 || job.type == PixelType::UInt16 || same_halves);
+    TextureFile texture(options.output, job.colors, job.write_options(file.alpha_channel, file.channel_names),
+                        file.channels, scan ? scan->sums.mean() : std::vector<double>{}, options.mipmap);
+    const int64_t w = file.width, h = file.height;
+    const bool was_associated = file.alpha_associated;
+    const int channels = file.channels;
+    Image level1;
+    const Clock::time_point start = Clock::now();
+    {
+        detail::Level0Source source(file, decoder, options.tile_height);
+        detail::Level0Pass pass(source, texture, same_codes, !scan,
+                                [&](double f) { report(options, 0.25 + 0.6 * f, "filter"); });
+        texture.begin_level(w, h);
+        // OpenEXR compresses a band on its own threads while the caller
+        // waits: its level 0 goes first, on every core, then the filter
+        // (bench/README.md has both orders' times). mipkit's TIFF writer
+        // compresses on the pool, so its bands go as the filter moves down.
+        const bool filter = options.mipmap && (w > 1 || h > 1);
+        if (!filter || job.format == FileFormat::OpenEXR)
+            pass.write_all(options.threads);
+        if (filter)
+            level1 = pass.filter(detail::pyramid_options(options));
+        if (!scan) {
+            source.content(options.threads);
+            job.set_key();
+            texture.set_level0_metadata(pass.mean(),
+                                        job.write_options(file.alpha_channel, file.channel_names).metadata);
+        }
+        texture.end_level();
+    }
+    result.level_sizes.emplace_back(w, h);
+    file = LoadedImage();  // level 0 is written and filtered: release it
+    std::vector<Image> levels;
+    if (!level1.empty())
+        levels = build_pyramid(std::move(level1), detail::pyramid_options(options));
+    result.seconds_filter = seconds_since(start);
+    write_levels(texture, std::move(levels), result);
+    result.clamped = texture.finish().clamped;
+    result.channels = channels;
+    result.premultiplied = job.premultiplied && !was_associated;
+    report(options, 1.0, "write");
+    return std::move(result);
+}
+
+}  // namespace mip::detail
