@@ -27,7 +27,9 @@ add_library(mip
   src/core/nonfinite.cpp
   src/core/text_file.cpp
   src/resample/axis_weights.cpp
+  src/resample/passes.cpp
   src/resample/resample.cpp
+  src/resample/resample_concurrent.cpp
   src/resample/row_kernels.cpp
   src/color/color.cpp
   src/io/image_io.cpp

@@ -59,13 +59,15 @@ uint64_t resample_linear(ConstImageView linear, ImageView out, int alpha_channel
     return data ? 0 : clamp_to_color_range(out, alpha_channel, options.threads);
 }
 
-ResizeResult resize_file(const ResizeOptions& options)
+namespace {
+
+// Everything that does not need the pixels, before any reading.
+void check_options(const ResizeOptions& options)
 {
     if (options.input.empty())
         throw UsageError("no input file");
     if (options.output.empty())
         throw UsageError("no output file (-o)");
-    // Check everything that does not need the pixels first.
     const PixelType probe = options.data_type.value_or(PixelType::UInt8);
     if (options.output == "-" && options.format.empty())
         throw UsageError("-o -: give the format of standard output with --format (" + output_format_names() + ")");
@@ -81,10 +83,17 @@ ResizeResult resize_file(const ResizeOptions& options)
                              "' is not one of that format's" +
                              (f ? " (" + std::string(info(*f).compressions) + ")" : " (only tif and exr take one)"));
     }
-    const ColorConfig colors = ColorConfig::load(options.colorconfig);
     if (options.size.width == 0 && options.size.height == 0 && options.size.scale_x == 0 &&
         options.size.scale_y == 0)
         throw UsageError("no output size (--size, --scale, --width or --height)");
+}
+
+}  // namespace
+
+ResizeResult resize_file(const ResizeOptions& options)
+{
+    check_options(options);
+    const ColorConfig colors = ColorConfig::load(options.colorconfig);
 
     // The input stays in its stored type (a quarter of float's memory for 8-bit
     // files) and is decoded a band of rows at a time as the resampler needs it.
