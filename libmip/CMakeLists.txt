@@ -45,6 +45,7 @@ add_library(mip
   src/io/exr_writer.cpp
   src/io/exr_reader.cpp
   src/texture/pyramid.cpp
+  src/texture/channel_sums.cpp
   src/texture/texture_writer.cpp
   src/texture/memory.cpp
   src/texture/alpha_coverage.cpp

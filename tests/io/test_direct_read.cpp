@@ -9,6 +9,7 @@
 // also read through the OIIO module.
 
 #include "io/exr_reader.h"
+#include "io/pending_rows.h"
 #include "io/file_magic.h"
 #include "io/oiio_backend.h"
 #include "io/png_reader.h"

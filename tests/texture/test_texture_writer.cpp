@@ -9,6 +9,7 @@
 #include "mip/jobs/make_texture.h"
 #include "mip/texture/pyramid.h"
 #include "mip/texture/texture_writer.h"
+#include "texture/row_sums.h"
 #include "test_util.h"
 
 #include <OpenImageIO/imageio.h>
@@ -302,7 +303,7 @@ TEST(TextureWriter, RowSumsInAnyOrderEqualTheWholeImageSums)
         img.data()[i] = u(rng) * (i % 7 == 0 ? 1e-4f : 1.0f);
     ChannelSums whole;
     whole.add(img.view());
-    RowSums rows(w, h, 3);
+    detail::RowSums rows(w, h, 3);
     const auto add = [&](int64_t y0, int64_t n) {
         ConstImageView v = img.view();
         v.data = img.row(y0);

@@ -2,6 +2,8 @@
 // Copyright the mipkit authors
 #include "mip/io/image_io.h"
 
+#include "io/pending_rows.h"
+
 #include "io/exr_reader.h"
 #include "io/exr_writer.h"
 #include "io/file_magic.h"

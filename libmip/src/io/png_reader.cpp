@@ -2,6 +2,8 @@
 // Copyright the mipkit authors
 #include "io/png_reader.h"
 
+#include "io/pending_rows.h"
+
 #include "io/png_errors.h"
 
 #include <png.h>

@@ -8,6 +8,8 @@
 // then serves a later band, so the pages are not faulted in again.
 
 #include "mip/core/buffer.h"
+
+#include "io/pending_rows.h"
 #include "mip/io/image_io.h"
 
 #include <condition_variable>

@@ -2,6 +2,8 @@
 // Copyright the mipkit authors
 #include "io/tiff_reader.h"
 
+#include "io/pending_rows.h"
+
 #include "mip/core/error.h"
 #include "mip/core/parallel.h"
 

@@ -11,6 +11,7 @@
 // waiting tiles instead of reading further.
 
 #include "jobs/level0_source.h"
+#include "texture/row_sums.h"
 #include "mip/texture/pyramid.h"
 #include "mip/texture/texture_writer.h"
 

@@ -2,6 +2,8 @@
 // Copyright the mipkit authors
 #include "jobs/level0_source.h"
 
+#include "io/pending_rows.h"
+
 #include "core/release_pages.h"
 #include "mip/core/error.h"
 

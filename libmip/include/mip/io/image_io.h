@@ -2,9 +2,10 @@
 // Copyright the mipkit authors
 #pragma once
 
-// Reading images through OpenImageIO, as stored: no colour transform, alpha left
-// as the file has it (readers that would premultiply in encoded values are asked
-// not to), integer codes normalised to [0, 1].
+// Reading images as stored — TIFF, PNG and OpenEXR through their codecs,
+// everything else through the OpenImageIO module: no colour transform, alpha
+// left as the file has it (readers that would premultiply in encoded values
+// are asked not to), integer codes normalised to [0, 1].
 
 #include "mip/core/buffer.h"
 #include "mip/color/color.h"
@@ -20,37 +21,21 @@
 
 namespace mip {
 
-// Rows of a file still being decoded on a thread of their own
-// (ReadOptions::background): the caller starts on the first rows while the
-// rest arrive.
-class RowArrival {
-public:
-    virtual ~RowArrival() = default;  // stops the decoding and waits for it
-    // Blocks until rows [0, rows) are decoded. Throws mip::Error("PATH: ...")
-    // when decoding failed.
-    virtual void wait(int64_t rows) const = 0;
-};
-
-// Stored rows still in the file, read on demand: from any number of threads at
-// once (each has its own handle and its last strip). Throws mip::Error("PATH:
-// ...") when the rows do not decode.
-class StoredRows {
-public:
-    virtual ~StoredRows() = default;
-    // Rows [y0, y0 + rows) as the file stores them, interleaved, into dst.
-    virtual void read(int64_t y0, int64_t rows, unsigned char* dst) const = 0;
-};
+namespace detail {
+class RowArrival;  // rows still being decoded (io/pending_rows.h)
+class StoredRows;  // rows still in the file
+}  // namespace detail
 
 struct LoadedImage {
     // Set while rows are still arriving. First member, and reset first by the
     // destructor: the decoding thread stops before `stored` goes away.
-    std::shared_ptr<const RowArrival> arrival;
+    std::shared_ptr<const detail::RowArrival> arrival;
     Image pixels;  // empty when the stored values are kept instead (ReadOptions)
     // Files read with ReadOptions::keep_stored, except float ones: the values as
     // the file stores them (uint8, uint16 or half, per stored_type), interleaved.
     ByteBuffer stored;
     // ReadOptions::lazy: `stored` stays empty and its rows come from here.
-    std::shared_ptr<const StoredRows> lazy;
+    std::shared_ptr<const detail::StoredRows> lazy;
     PixelType stored_type = PixelType::Float;  // the file's type, mapped to the nearest
     std::string colorspace_tag;                 // the file's oiio:ColorSpace, may be empty
     int alpha_channel = -1;
