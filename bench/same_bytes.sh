@@ -29,6 +29,9 @@ o data/photo_500.png --resize 123x77 -d uint16 -o "$work/in/odd16.tif"
 o data/photo_500.png --resize 97x131 -d half -o "$work/in/odd_half.exr"
 o data/photo_500.png --resize 64x40 --mulc 40 -d float -o "$work/in/hdr.exr"
 cp data/photo_500.png data/cutout_301x203.png "$work/in/"
+o --pattern constant:color=0.2,0.4,0.6 40x24 3 -d uint8 -o "$work/in/flat.png"
+o data/photo_500.png --resize 90x70 --ch R,R,R -d uint8 -o "$work/in/grey.tif"
+o data/photo_500.png --resize 33x65 --ch R,G,B,A=1.0 -d half -o "$work/in/opaque.exr"
 
 n=0; bad=0; failed=0; recompressed=0
 # run NAME ARGS...: the same mkmip or resample command with both builds.
@@ -70,6 +73,12 @@ for input in "$work"/in/*; do
       run "$base.$d.$t.exr" mkmip "$input" -o @OUT@ -d $d --filter lanczos3 --tile 16 64 --threads $t
     done
     run "$base.raw.$t.tx" mkmip "$input" -o @OUT@ --colorspace raw --filter catmull-rom --threads $t
+    # The jobs that need the whole image first.
+    run "$base.normal.$t.tx" mkmip "$input" -o @OUT@ --normal-map --filter lanczos3 --threads $t
+    run "$base.normal.$t.exr" mkmip "$input" -o @OUT@ --normal-map --threads $t
+    run "$base.detect.$t.tx" mkmip "$input" -o @OUT@ --constant-detect --opaque-detect --monochrome-detect --threads $t
+    run "$base.coverage.$t.tx" mkmip "$input" -o @OUT@ --alpha-coverage 0.5 --filter mitchell --threads $t
+    run "$base.fill.$t.exr" mkmip "$input" -o @OUT@ --nan fill -d float --wrap periodic --threads $t
     run "$base.none.$t.tx" mkmip "$input" -o @OUT@ --compression none --nomipmap --threads $t
     run "$base.rs1.$t.tif" resample "$input" -o @OUT@ --scale 0.37 --threads $t
     run "$base.rs2.$t.exr" resample "$input" -o @OUT@ --scale 1.7 --filter mitchell -d half --threads $t

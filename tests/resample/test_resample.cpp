@@ -154,10 +154,10 @@ TEST(Resample, StridedViewsAreHonoured)
 
 namespace {
 
-// The whole result of resample_concurrent (into an image, and rows copied out
-// as the sink sees them, from any worker).
+// The whole result of resample_concurrent (into an image, rows copied out as
+// the sink sees them from any worker, and from the image read in place).
 struct Streamed {
-    Image concurrent, sunk;
+    Image concurrent, sunk, in_place;
 };
 
 Streamed streamed(const Image& in, const AxisWeights& wx, const AxisWeights& wy, int threads)
@@ -167,7 +167,9 @@ Streamed streamed(const Image& in, const AxisWeights& wx, const AxisWeights& wy,
         for (int64_t y = 0; y < out.height; ++y)
             std::memcpy(out.row(y), in.row(y0 + y), size_t(in.width() * c) * sizeof(float));
     };
-    Streamed s{Image(wx.out_size(), wy.out_size(), c), Image(wx.out_size(), wy.out_size(), c)};
+    Streamed s{Image(wx.out_size(), wy.out_size(), c), Image(wx.out_size(), wy.out_size(), c),
+               Image(wx.out_size(), wy.out_size(), c)};
+    resample_concurrent(in.view(), s.in_place.view(), wx, wy, threads);
     const auto copy_to = [&](Image& dst) {
         return [&dst, c](int64_t y0, ImageView band) {
             for (int64_t y = 0; y < band.height; ++y)
@@ -213,6 +215,7 @@ TEST(Resample, StreamedPassesMatchTheInMemoryOneBitForBit)
                                                  std::to_string(channels) + " t" + std::to_string(threads);
                         EXPECT_TRUE(same_bytes(s.concurrent, memory)) << what;
                         EXPECT_TRUE(same_bytes(s.sunk, memory)) << what;
+                        EXPECT_TRUE(same_bytes(s.in_place, memory)) << what;
                     }
                 }
 }

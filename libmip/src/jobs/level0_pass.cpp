@@ -9,8 +9,9 @@
 namespace mip::detail {
 
 Level0Pass::Level0Pass(Level0Source& source, TextureFile& texture, bool same_codes, bool sum_rows,
-                       std::function<void(double)> progress)
-    : m_source(source), m_texture(texture), m_same_codes(same_codes), m_progress(std::move(progress))
+                       std::function<void(double)> progress, std::function<void(ImageView)> before_write)
+    : m_source(source), m_texture(texture), m_same_codes(same_codes), m_progress(std::move(progress)),
+      m_before_write(std::move(before_write))
 {
     if (sum_rows)
         m_sums.emplace(source.width(), source.height(), source.channels());
@@ -30,6 +31,8 @@ void Level0Pass::write_through(int64_t row, int threads)
             ImageView view = m_band.view();
             view.height = n;
             m_source.decode_band(m_written, view, threads);
+            if (m_before_write)
+                m_before_write(view);
             m_texture.write_band(view, m_written, threads);
         }
         m_source.written_to(m_written + n);
@@ -56,8 +59,11 @@ Image Level0Pass::filter(const PyramidOptions& pyramid)
         write_through(end, 1);
         m_source.filtered(begin, end);
     };
-    Image level1 = next_level(m_source.width(), m_source.height(), m_source.channels(), rows, pyramid, done,
-                              [&] { return m_texture.help_compress(); });
+    const HelpWork help = [&] { return m_texture.help_compress(); };
+    // A level 0 in memory is read where it is.
+    Image level1 = m_source.linear().data
+                       ? next_level(m_source.linear(), pyramid, done, help)
+                       : next_level(m_source.width(), m_source.height(), m_source.channels(), rows, pyramid, done, help);
     write_through(m_source.height(), 1);
     return level1;
 }

@@ -24,9 +24,11 @@ class Level0Pass {
 public:
     // same_codes: bands go to the writer as stored. sum_rows: the filter's rows
     // are summed for the average colour (RowSums), which needs a level 1.
-    // progress(fraction) hears of the bands written.
+    // progress(fraction) hears of the bands written; before_write (when set)
+    // changes each decoded band before it is stored (normal maps are stored
+    // encoded, and filtered as vectors).
     Level0Pass(Level0Source& source, TextureFile& texture, bool same_codes, bool sum_rows,
-               std::function<void(double)> progress);
+               std::function<void(double)> progress, std::function<void(ImageView)> before_write = {});
 
     // Level 1 from level 0 (writing level 0's bands on the way), then the rest
     // of level 0's bands.
@@ -46,6 +48,7 @@ private:
     bool m_same_codes;
     std::optional<RowSums> m_sums;
     std::function<void(double)> m_progress;
+    std::function<void(ImageView)> m_before_write;
     Image m_band;            // decoded rows of a band, when not same_codes
     int64_t m_written = 0;   // level-0 rows handed to the writer
 };

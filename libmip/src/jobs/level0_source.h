@@ -3,9 +3,10 @@
 #pragma once
 
 // Level 0 of a texture job, as the pass that writes its tiles and filters
-// level 1 from it sees it: rows on demand, from any thread, wherever the
-// input's stored values are — in memory, still arriving from a PNG decoding on
-// a thread of its own, or still in a strip TIFF, read a tile band at a time as
+// level 1 from it sees it: rows on demand, from any thread, wherever they are
+// — a linear image in memory (a job that needed every texel first), or the
+// input's stored values: in memory, still arriving from a PNG decoding on a
+// thread of its own, or still in a strip TIFF, read a tile band at a time as
 // first asked for (and hashed in order as its bands are written). No consumer
 // asks which.
 
@@ -25,11 +26,15 @@ public:
     // decoder: how rows become linear light (it must decode `file`); band_rows:
     // the writer's band (the tile height).
     Level0Source(LoadedImage& file, const RowDecoder& decoder, int64_t band_rows);
+    // Linear values already in memory (no stored values: band() is not for it).
+    Level0Source(ConstImageView linear, int64_t band_rows);
 
-    int64_t width() const { return m_file.width; }
-    int64_t height() const { return m_file.height; }
-    int channels() const { return m_file.channels; }
+    int64_t width() const { return m_width; }
+    int64_t height() const { return m_height; }
+    int channels() const { return m_channels; }
     int64_t band_rows() const { return m_band_rows; }
+    // Level 0 itself when it is a linear image in memory, else an empty view.
+    ConstImageView linear() const { return m_linear; }
 
     // Linear rows [y0, y0 + out.height) into out; any thread, concurrently.
     void decode(int64_t y0, ImageView out);
@@ -52,8 +57,13 @@ public:
 private:
     void try_release(int64_t band);
 
-    LoadedImage& m_file;
-    const RowDecoder& m_decoder;
+    void copy_linear(int64_t y0, ImageView out) const;
+
+    LoadedImage* m_file = nullptr;          // null: m_linear holds level 0
+    const RowDecoder* m_decoder = nullptr;
+    ConstImageView m_linear{};
+    int64_t m_width, m_height;
+    int m_channels;
     int64_t m_band_rows;
     size_t m_row_bytes;
     std::optional<StoredBands> m_bands;   // a lazily read file's

@@ -7,6 +7,8 @@
 // values, detect, build the pyramid, write.
 
 #include "jobs/job.h"
+#include "jobs/level0_pass.h"
+#include "jobs/level0_source.h"
 #include "mip/core/error.h"
 #include "mip/texture/alpha_coverage.h"
 #include "mip/texture/detect.h"
@@ -14,6 +16,7 @@
 #include "mip/texture/pyramid.h"
 
 #include <algorithm>
+#include <functional>
 
 namespace mip::detail {
 
@@ -73,30 +76,41 @@ void detect(const MakeTextureOptions& options, Decoded& d, MakeTextureResult& re
     }
 }
 
-// Every level, filtered from the one above; normals renormalised as they go
-// and encoded last, alpha coverage kept level by level.
-std::vector<Image> pyramid(const MakeTextureOptions& options, Decoded& d, PixelType type)
+// The mean of level 0 as it is stored: after before_write (normal maps are
+// averaged encoded), band by band, the same totals as mean_linear's.
+std::vector<double> stored_mean(ConstImageView level0, const std::function<void(ImageView)>& before_write,
+                                int64_t band_rows)
 {
-    const bool integer_source = info(d.image.stored_type).is_integer;
-    if (options.normal_map)
-        decode_normals(d.image.pixels.view(), integer_source, options.threads);
-    PyramidOptions pyramid = pyramid_options(options);
-    pyramid.max_levels = !options.mipmap || !d.constant.empty() ? 1 : 0;
-    const size_t level_count = level_sizes(d.image.pixels.width(), d.image.pixels.height()).size();
-    pyramid.after_level = [&](ImageView level, int index) {
-        if (options.normal_map)
-            renormalize(level, options.threads);
-        report(options, 0.25 + 0.35 * double(index + 1) / double(level_count), "filter");
-    };
-    std::vector<Image> levels = build_pyramid(std::move(d.image.pixels), pyramid);
-    if (options.alpha_coverage && d.alpha >= 0) {
-        const double target = alpha_coverage(levels[0].view(), d.alpha, *options.alpha_coverage);
-        for (size_t l = 1; l < levels.size(); ++l)
-            preserve_alpha_coverage(levels[l].view(), d.alpha, *options.alpha_coverage, target);
+    if (!before_write)
+        return mean_linear(level0);
+    ChannelSums sums;
+    Image band = Image::uninitialized(level0.width, std::min(band_rows, level0.height), level0.channels);
+    for (int64_t y0 = 0; y0 < level0.height; y0 += band_rows) {
+        ImageView view = band.view();
+        view.height = std::min(band_rows, level0.height - y0);
+        for (int64_t y = 0; y < view.height; ++y)
+            std::copy_n(level0.row(y0 + y), size_t(level0.width * level0.channels), view.row(y));
+        before_write(view);
+        sums.add(view);
     }
+    return sums.mean();
+}
+
+// Levels 1 and below from level 1: normals renormalised as they go and
+// encoded last, alpha coverage kept level by level.
+std::vector<Image> smaller_levels(const MakeTextureOptions& options, Image level1, int alpha, double coverage,
+                                  PixelType type)
+{
+    PyramidOptions pyramid = pyramid_options(options);
     if (options.normal_map)
-        for (Image& level : levels)
+        pyramid.after_level = [&](ImageView level, int) { renormalize(level, options.threads); };
+    std::vector<Image> levels = build_pyramid(std::move(level1), pyramid);
+    for (Image& level : levels) {
+        if (options.alpha_coverage && alpha >= 0)
+            preserve_alpha_coverage(level.view(), alpha, *options.alpha_coverage, coverage);
+        if (options.normal_map)
             encode_normals(level.view(), info(type).is_integer, options.threads);
+    }
     return levels;
 }
 
@@ -134,22 +148,58 @@ MakeTextureResult texture_in_memory(Job& job)
     report(options, 0.25, "read");
 
     detect(options, d, result);
-    const Clock::time_point filter_start = Clock::now();
-    const int channels = d.image.pixels.channels();
-    std::vector<Image> levels = pyramid(options, d, job.type);
-    result.seconds_filter = seconds_since(filter_start);
-
-    const Clock::time_point write_start = Clock::now();
+    Image& level0 = d.image.pixels;
+    if (options.normal_map) {
+        decode_normals(level0.view(), info(d.image.stored_type).is_integer, options.threads);
+        renormalize(level0.view(), options.threads);
+    }
+    const bool single = !options.mipmap || !d.constant.empty();
+    const size_t level_count = single ? 1 : level_sizes(level0.width(), level0.height()).size();
+    std::function<void(ImageView)> before_write;
+    if (options.normal_map)
+        before_write = [&](ImageView band) { encode_normals(band, info(job.type).is_integer, 1); };
     TextureWriteOptions write = detail::write_options(options, d.image.space, job.type, d.image.stored_type,
                                                       d.alpha, d.image.premultiplied, d.names, result,
                                                       d.image.content.hex());
+    const int channels = level0.channels();
     if (!d.constant.empty())
         write.constant_color = constant_color(job, d, channels, write.clamp_to_range);
-    result.clamped = write_texture(options.output, levels, job.colors, write).clamped;
+    TextureFile texture(options.output, job.colors, write, channels,
+                        stored_mean(level0.view(), before_write, options.tile_height), level_count > 1);
+
+    // The one pass over level 0, as a streamed job's, then the smaller levels.
+    const Clock::time_point start = Clock::now();
+    Image level1;
+    {
+        Level0Source source(level0.view(), options.tile_height);
+        Level0Pass pass(source, texture, false, false, [&](double f) { report(options, 0.25 + 0.6 * f, "filter"); },
+                        before_write);
+        texture.begin_level(level0.width(), level0.height());
+        // OpenEXR's level 0 before the filter, as in stream_texture.
+        if (level_count == 1 || job.format == FileFormat::OpenEXR)
+            pass.write_all(options.threads);
+        if (level_count > 1)
+            level1 = pass.filter(pyramid_options(options));
+        texture.end_level();
+    }
+    result.level_sizes.emplace_back(level0.width(), level0.height());
+    const double coverage = options.alpha_coverage && d.alpha >= 0
+                                ? alpha_coverage(level0.view(), d.alpha, *options.alpha_coverage)
+                                : 0.0;
+    level0 = Image();
+    std::vector<Image> levels;
+    if (!level1.empty())
+        levels = smaller_levels(options, std::move(level1), d.alpha, coverage, job.type);
+    result.seconds_filter = seconds_since(start);
+    const Clock::time_point write_start = Clock::now();
+    for (Image& level : levels) {
+        texture.write_level_in_place(level.view());
+        result.level_sizes.emplace_back(level.width(), level.height());
+        level = Image();
+    }
+    result.clamped = texture.finish().clamped;
     result.seconds_write = seconds_since(write_start);
     report(options, 1.0, "write");
-    for (const Image& level : levels)
-        result.level_sizes.emplace_back(level.width(), level.height());
     result.channels = channels;
     result.premultiplied = d.image.premultiplied && !d.image.was_associated;
     return result;

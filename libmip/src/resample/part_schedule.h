@@ -63,6 +63,8 @@ public:
           m_stamp(size_t(slots), -1), m_slot_of(size_t(src_height), -1)
     {
     }
+    // Rows already in memory: read where they are, nothing cached.
+    explicit RowCache(ConstImageView rows) : m_direct(rows) {}
 
     // Forget every row (a new part of the output starts elsewhere).
     void clear()
@@ -79,6 +81,8 @@ public:
     // of y needs that was used longest ago.
     const float* get(int32_t j, int64_t y, const RowSource& source)
     {
+        if (m_direct.data)
+            return m_direct.row(j);
         int32_t s = m_slot_of[size_t(j)];
         if (s < 0) {
             s = 0;
@@ -100,6 +104,7 @@ public:
     }
 
 private:
+    ConstImageView m_direct{};
     Image m_rows;
     std::vector<int32_t> m_held;   // the source row in each slot, -1: none
     std::vector<int64_t> m_stamp;  // the last output row that read each slot

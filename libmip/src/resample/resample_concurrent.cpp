@@ -40,8 +40,9 @@ int64_t cache_slots(const AxisWeights& wy)
 // when they are there.
 template <class Target, class Finished>
 void concurrent_parts(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
-                      const AxisWeights& wx, const AxisWeights& wy, int threads, const RowsDone& done,
-                      const HelpWork& help, bool own_band, const Target& target, const Finished& finished)
+                      ConstImageView direct, const AxisWeights& wx, const AxisWeights& wy, int threads,
+                      const RowsDone& done, const HelpWork& help, bool own_band, const Target& target,
+                      const Finished& finished)
 {
     MIP_ASSERT(src_width == wx.in_size() && src_height == wy.in_size());
     const int64_t out_w = wx.out_size(), out_h = wy.out_size();
@@ -101,7 +102,7 @@ void concurrent_parts(int64_t src_width, int64_t src_height, int channels, const
         }
     };
     parallel_for(workers, workers, [&](int64_t, int64_t) {
-        RowCache cache(src_width, src_height, channels, slots);
+        RowCache cache = direct.data ? RowCache(direct) : RowCache(src_width, src_height, channels, slots);
         Image vertical = Image::uninitialized(src_width, sink_rows, channels);
         Image band = own_band ? Image::uninitialized(out_w, sink_rows, channels) : Image();
         try {
@@ -120,13 +121,24 @@ void concurrent_parts(int64_t src_width, int64_t src_height, int channels, const
     });
 }
 
+// Output rows [y0, y0 + n) of dst, as concurrent_parts' target.
+auto into(ImageView dst)
+{
+    return [dst](Image&, int64_t y0, int64_t n) {
+        ImageView out = dst;
+        out.data = dst.row(y0);
+        out.height = n;
+        return out;
+    };
+}
+
 }  // namespace
 
 void resample_concurrent(int64_t src_width, int64_t src_height, int channels, const RowSource& source,
                          const RowSink& sink, const AxisWeights& wx, const AxisWeights& wy, int threads)
 {
     concurrent_parts(
-        src_width, src_height, channels, source, wx, wy, threads, {}, {}, true,
+        src_width, src_height, channels, source, {}, wx, wy, threads, {}, {}, true,
         [](Image& band, int64_t, int64_t n) {
             ImageView out = band.view();
             out.height = n;
@@ -140,15 +152,17 @@ void resample_concurrent(int64_t src_width, int64_t src_height, int channels, co
                          const RowsDone& done, const HelpWork& help)
 {
     MIP_ASSERT(dst.width == wx.out_size() && dst.height == wy.out_size() && dst.channels == channels);
-    concurrent_parts(
-        src_width, src_height, channels, source, wx, wy, threads, done, help, false,
-        [&](Image&, int64_t y0, int64_t n) {
-            ImageView out = dst;
-            out.data = dst.row(y0);
-            out.height = n;
-            return out;
-        },
-        [](int64_t, ImageView) {});
+    concurrent_parts(src_width, src_height, channels, source, {}, wx, wy, threads, done, help, false,
+                     into(dst), [](int64_t, ImageView) {});
+}
+
+void resample_concurrent(ConstImageView src, ImageView dst, const AxisWeights& wx, const AxisWeights& wy,
+                         int threads, const RowsDone& done, const HelpWork& help)
+{
+    MIP_ASSERT(src.pixel_stride == src.channels && dst.channels == src.channels);
+    MIP_ASSERT(dst.width == wx.out_size() && dst.height == wy.out_size());
+    concurrent_parts(src.width, src.height, src.channels, {}, src, wx, wy, threads, done, help, false, into(dst),
+                     [](int64_t, ImageView) {});
 }
 
 }  // namespace mip

@@ -53,6 +53,15 @@ Image next_level(int64_t width, int64_t height, int channels, const RowSource& r
     return out;
 }
 
+Image next_level(ConstImageView level, const PyramidOptions& options, const RowsDone& done, const HelpWork& help)
+{
+    const AxisWeights wx = axis_plan(level.width, options.filter, options.wrap_s);
+    const AxisWeights wy = axis_plan(level.height, options.filter, options.wrap_t);
+    Image out = Image::uninitialized(wx.out_size(), wy.out_size(), level.channels);
+    resample_concurrent(level, out.view(), wx, wy, options.threads, done, help);
+    return out;
+}
+
 std::vector<Image> build_pyramid(Image level0, const PyramidOptions& options)
 {
     const size_t count = level_sizes(level0.width(), level0.height()).size();

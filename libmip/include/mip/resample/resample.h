@@ -83,6 +83,11 @@ void resample_concurrent(int64_t src_width, int64_t src_height, int channels, co
                          ImageView dst, const AxisWeights& wx, const AxisWeights& wy, int threads,
                          const RowsDone& done = {}, const HelpWork& help = {});
 
+// The same from rows already in memory (a view, read where they are: no
+// copies), into dst.
+void resample_concurrent(ConstImageView src, ImageView dst, const AxisWeights& wx, const AxisWeights& wy,
+                         int threads, const RowsDone& done = {}, const HelpWork& help = {});
+
 // Convenience: builds the plans and returns a new image.
 Image resample(ConstImageView src, int64_t out_width, int64_t out_height,
                const ResampleOptions& options);

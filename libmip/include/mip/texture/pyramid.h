@@ -44,5 +44,9 @@ Image next_level(ConstImageView level, const PyramidOptions& options);
 // calls them, and HelpWork): bit-identical to next_level on the whole level.
 Image next_level(int64_t width, int64_t height, int channels, const RowSource& rows, const PyramidOptions& options,
                  const RowsDone& done = {}, const HelpWork& help = {});
+// The same from a level in memory, read where it is, telling done and
+// calling help as that one does.
+Image next_level(ConstImageView level, const PyramidOptions& options, const RowsDone& done,
+                 const HelpWork& help = {});
 
 }  // namespace mip
