@@ -155,12 +155,14 @@ struct ImageWriteOptions {
     bool alpha_associated = false;   // how the values handed in relate to alpha
     std::vector<std::string> channel_names;
     std::string format;              // "png", "tif", "exr", "jpg"...; empty: from the path
-    std::string compression;         // passed to OIIO; empty: the format's default
+    std::string compression;         // the format's name for it; empty: the format's default
     int threads = 0;
 };
 
 // Writes a plain (scanline) image: encodes the linear values and writes them
-// through OIIO under a temporary name renamed into place when complete. "-"
+// (TIFF, OpenEXR and sRGB PNG with their codecs, a zip TIFF's strips
+// compressed on the pool; other formats through the OpenImageIO module) under
+// a temporary name renamed into place when complete. "-"
 // writes to standard output (options.format is then required). Throws
 // mip::UsageError for a format or type the file cannot take, mip::Error for I/O.
 void write_image(const std::string& path, ConstImageView linear, const ColorConfig& colors,
@@ -193,7 +195,8 @@ struct TextureHeader {
     uint64_t file_bytes = 0;
 };
 
-// Throws mip::Error("PATH: ...") for a file OIIO cannot read as an image.
+// Through the OpenImageIO module. Throws mip::Error("PATH: ...") for a file it
+// cannot read as an image.
 TextureHeader read_texture_header(const std::string& path);
 
 }  // namespace mip

@@ -2,9 +2,10 @@
 // Copyright the mipkit authors
 #pragma once
 
-// Writing tiled, MIP-mapped textures through OpenImageIO: TIFF (.tx, .tif, .tiff)
-// with one directory per level, or OpenEXR (.exr) with MIPMAP levels rounded
-// down. The metadata is what OIIO's TextureSystem reads: textureformat "Plain
+// Writing tiled, MIP-mapped textures with libtiff and libdeflate (tiles
+// compressed on the pool) or OpenEXR: TIFF (.tx, .tif, .tiff) with one
+// directory per level, or OpenEXR (.exr) with MIPMAP levels rounded down. The
+// metadata is what OpenImageIO's TextureSystem reads: textureformat "Plain
 // Texture", wrapmodes, oiio:ColorSpace, associated alpha, oiio:AverageColor.
 //
 // The file is written under a temporary name in the output's directory and
