@@ -43,6 +43,27 @@ TEST(Streaming, TinyAndSkinnyInputs)
     EXPECT_EQ(sizes.back(), std::make_pair(int64_t(1), int64_t(1)));
 }
 
+namespace {
+
+// The job in memory and streamed from its stored values (stream_above_bytes
+// -1 and 0): the same file, levels, clamp and replacement counts and hash.
+void expect_streamed_same(MakeTextureOptions job, const std::string& ext, const std::string& what)
+{
+    job.output = scratch("mem" + ext);
+    job.stream_above_bytes = -1;
+    const MakeTextureResult mem = make_texture(job);
+    job.output = scratch("str" + ext);
+    job.stream_above_bytes = 0;
+    const MakeTextureResult str = make_texture(job);
+    ASSERT_EQ(testutil::read_file(scratch("mem" + ext)), testutil::read_file(job.output)) << what;
+    EXPECT_EQ(mem.level_sizes, str.level_sizes) << what;
+    EXPECT_EQ(mem.clamped, str.clamped) << what;
+    EXPECT_EQ(mem.replaced, str.replaced) << what;
+    EXPECT_EQ(mem.hash, str.hash) << what;
+}
+
+}  // namespace
+
 TEST(Streaming, StreamingLevelZeroWritesTheSameBytes)
 {
     // A half RGBA EXR with HDR values and straight-alpha PNGs of odd sizes.
@@ -70,17 +91,9 @@ TEST(Streaming, StreamingLevelZeroWritesTheSameBytes)
                     job.nan = NanPolicy::Black;
                     job.tile_width = 32;
                     job.tile_height = 16;
-                    job.output = scratch(std::string("mem") + ext);
-                    job.stream_above_bytes = -1;
-                    const MakeTextureResult mem = make_texture(job);
-                    job.output = scratch(std::string("str") + ext);
-                    job.stream_above_bytes = 0;
-                    const MakeTextureResult str = make_texture(job);
-                    ASSERT_EQ(testutil::read_file(scratch(std::string("mem") + ext)), testutil::read_file(job.output))
-                        << input << " " << to_string(f) << " " << to_string(wrap) << " " << ext;
-                    EXPECT_EQ(mem.level_sizes, str.level_sizes);
-                    EXPECT_EQ(mem.clamped, str.clamped);
-                    EXPECT_EQ(mem.replaced, str.replaced);
+                    expect_streamed_same(job, ext,
+                                         input + " " + std::string(to_string(f)) + " " +
+                                             std::string(to_string(wrap)) + " " + ext);
                     ++compared;
                 }
     EXPECT_EQ(compared, 54);
@@ -199,20 +212,9 @@ TEST(Streaming, EveryLevel0SourceWritesTheSameBytes)
                 job.tile_width = 16;
                 job.tile_height = 32;
                 job.threads = threads;
-                job.output = scratch(std::string("every_mem") + ext);
-                job.stream_above_bytes = -1;
-                const MakeTextureResult mem = make_texture(job);
-                job.output = scratch(std::string("every_str") + ext);
-                job.stream_above_bytes = 0;
-                const MakeTextureResult str = make_texture(job);
-                const std::string what = c.input + " " + c.colorspace + (c.mipmap ? "" : " nomipmap") + ext +
-                                         " t" + std::to_string(threads);
-                ASSERT_EQ(testutil::read_file(scratch(std::string("every_mem") + ext)),
-                          testutil::read_file(job.output))
-                    << what;
-                EXPECT_EQ(mem.level_sizes, str.level_sizes) << what;
-                EXPECT_EQ(mem.clamped, str.clamped) << what;
-                EXPECT_EQ(mem.hash, str.hash) << what;
+                expect_streamed_same(job, ext,
+                                     c.input + " " + c.colorspace + (c.mipmap ? "" : " nomipmap") + ext + " t" +
+                                         std::to_string(threads));
                 ++compared;
             }
     EXPECT_EQ(compared, 30);

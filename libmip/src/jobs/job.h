@@ -52,6 +52,16 @@ bool needs_whole_image(const MakeTextureOptions& options);
 // with no scan first.
 bool learns_on_the_way(const Job& job);
 
+// Whether a texture of level 0 w x h gets a level 1.
+inline bool has_level1(const MakeTextureOptions& options, int64_t w, int64_t h)
+{
+    return options.mipmap && (w > 1 || h > 1);
+}
+// Levels 1 and below, held as float, each given back as soon as it is
+// written (level 1 of a 4096^2 RGB input is 50 MB, whose unmapping at exit
+// would be work for one core after the other has finished).
+void write_levels(TextureFile& texture, std::vector<Image> levels, MakeTextureResult& result);
+
 MakeTextureResult stream_texture(Job& job);
 MakeTextureResult texture_in_memory(Job& job);
 

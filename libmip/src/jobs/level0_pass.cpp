@@ -68,7 +68,13 @@ Image Level0Pass::filter(const PyramidOptions& pyramid)
     return level1;
 }
 
-void Level0Pass::write_all(int threads) { write_through(m_source.height(), threads); }
+Image Level0Pass::run(const std::optional<PyramidOptions>& level1, int threads)
+{
+    m_texture.begin_level(m_source.width(), m_source.height());
+    if (!level1 || m_texture.format() == FileFormat::OpenEXR)
+        write_through(m_source.height(), threads);
+    return level1 ? filter(*level1) : Image();
+}
 
 std::vector<double> Level0Pass::mean() const
 {

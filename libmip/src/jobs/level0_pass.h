@@ -30,17 +30,20 @@ public:
     Level0Pass(Level0Source& source, TextureFile& texture, bool same_codes, bool sum_rows,
                std::function<void(double)> progress, std::function<void(ImageView)> before_write = {});
 
-    // Level 1 from level 0 (writing level 0's bands on the way), then the rest
-    // of level 0's bands.
-    Image filter(const PyramidOptions& pyramid);
-    // Every band of level 0 now, each decoded and encoded on `threads`
-    // threads: for a texture with no level 1, or before the filter for a
-    // writer that compresses a band while its caller waits (OpenEXR).
-    void write_all(int threads);
+    // Begins level 0, writes every band of it and, given a pyramid, filters
+    // level 1 from it (returned; empty without one). The order is the
+    // writer's: OpenEXR compresses a band on its own threads while its caller
+    // waits, so its bands go first, decoded and encoded on `threads` threads,
+    // then the filter (bench/README.md has both orders' times); mipkit's TIFF
+    // writer compresses on the pool, so its bands go as the filter moves down.
+    // Level 0 is left for the caller to end (a TIFF takes its metadata until
+    // then).
+    Image run(const std::optional<PyramidOptions>& level1, int threads);
     // The average of level 0 in linear light, when its rows were summed.
     std::vector<double> mean() const;
 
 private:
+    Image filter(const PyramidOptions& pyramid);
     void write_through(int64_t row, int threads);
 
     Level0Source& m_source;

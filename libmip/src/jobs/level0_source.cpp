@@ -8,7 +8,6 @@
 #include "mip/core/error.h"
 
 #include <algorithm>
-#include <cstring>
 
 namespace mip::detail {
 

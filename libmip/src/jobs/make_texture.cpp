@@ -24,6 +24,17 @@ bool needs_whole_image(const MakeTextureOptions& o)
            o.nan == NanPolicy::Fill;
 }
 
+void write_levels(TextureFile& texture, std::vector<Image> levels, MakeTextureResult& result)
+{
+    const Clock::time_point start = Clock::now();
+    for (Image& level : levels) {
+        texture.write_level_in_place(level.view());
+        result.level_sizes.emplace_back(level.width(), level.height());
+        level = Image();
+    }
+    result.seconds_write += seconds_since(start);
+}
+
 }  // namespace detail
 
 namespace {

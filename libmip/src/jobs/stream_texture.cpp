@@ -21,8 +21,8 @@ namespace mip::detail {
 bool learns_on_the_way(const Job& job)
 {
     const LoadedImage& f = job.file;
-    return job.format == FileFormat::Tiff && info(f.stored_type).is_integer && job.options.mipmap &&
-           (f.width > 1 || f.height > 1);
+    return job.format == FileFormat::Tiff && info(f.stored_type).is_integer &&
+           has_level1(job.options, f.width, f.height);
 }
 
 namespace {
@@ -36,20 +36,6 @@ bool codes_kept(const Job& job)
     const bool exact_space = k == TransferKind::SRGB || k == TransferKind::Linear || k == TransferKind::Raw;
     return (!f.stored.empty() || f.lazy) && job.type == f.stored_type && exact_space &&
            !(job.premultiplied && !f.alpha_associated);
-}
-
-// Levels 1 and below, held as float, each given back as soon as it is
-// written (level 1 of a 4096^2 RGB input is 50 MB, whose unmapping at exit
-// would be work for one core after the other has finished).
-void write_levels(TextureFile& texture, std::vector<Image> levels, MakeTextureResult& result)
-{
-    const Clock::time_point start = Clock::now();
-    for (Image& level : levels) {
-        texture.write_level_in_place(level.view());
-        result.level_sizes.emplace_back(level.width(), level.height());
-        level = Image();
-    }
-    result.seconds_write += seconds_since(start);
 }
 
 // What a scan of level 0 before the pass finds: the sums for the average
@@ -133,16 +119,8 @@ MakeTextureResult stream_texture(Job& job)
         detail::Level0Source source(file, decoder, options.tile_height);
         detail::Level0Pass pass(source, texture, same_codes, !scan,
                                 [&](double f) { report(options, 0.25 + 0.6 * f, "filter"); });
-        texture.begin_level(w, h);
-        // OpenEXR compresses a band on its own threads while the caller
-        // waits: its level 0 goes first, on every core, then the filter
-        // (bench/README.md has both orders' times). mipkit's TIFF writer
-        // compresses on the pool, so its bands go as the filter moves down.
-        const bool filter = options.mipmap && (w > 1 || h > 1);
-        if (!filter || job.format == FileFormat::OpenEXR)
-            pass.write_all(options.threads);
-        if (filter)
-            level1 = pass.filter(detail::pyramid_options(options));
+        level1 = pass.run(has_level1(options, w, h) ? std::optional(pyramid_options(options)) : std::nullopt,
+                          options.threads);
         if (!scan) {
             source.content(options.threads);
             job.set_key();

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <optional>
 
 namespace mip::detail {
 
@@ -153,8 +154,8 @@ MakeTextureResult texture_in_memory(Job& job)
         decode_normals(level0.view(), info(d.image.stored_type).is_integer, options.threads);
         renormalize(level0.view(), options.threads);
     }
-    const bool single = !options.mipmap || !d.constant.empty();
-    const size_t level_count = single ? 1 : level_sizes(level0.width(), level0.height()).size();
+    // A constant image is one small level.
+    const bool mipmapped = has_level1(options, level0.width(), level0.height()) && d.constant.empty();
     std::function<void(ImageView)> before_write;
     if (options.normal_map)
         before_write = [&](ImageView band) { encode_normals(band, info(job.type).is_integer, 1); };
@@ -165,7 +166,7 @@ MakeTextureResult texture_in_memory(Job& job)
     if (!d.constant.empty())
         write.constant_color = constant_color(job, d, channels, write.clamp_to_range);
     TextureFile texture(options.output, job.colors, write, channels,
-                        stored_mean(level0.view(), before_write, options.tile_height), level_count > 1);
+                        stored_mean(level0.view(), before_write, options.tile_height), mipmapped);
 
     // The one pass over level 0, as a streamed job's, then the smaller levels.
     const Clock::time_point start = Clock::now();
@@ -174,12 +175,7 @@ MakeTextureResult texture_in_memory(Job& job)
         Level0Source source(level0.view(), options.tile_height);
         Level0Pass pass(source, texture, false, false, [&](double f) { report(options, 0.25 + 0.6 * f, "filter"); },
                         before_write);
-        texture.begin_level(level0.width(), level0.height());
-        // OpenEXR's level 0 before the filter, as in stream_texture.
-        if (level_count == 1 || job.format == FileFormat::OpenEXR)
-            pass.write_all(options.threads);
-        if (level_count > 1)
-            level1 = pass.filter(pyramid_options(options));
+        level1 = pass.run(mipmapped ? std::optional(pyramid_options(options)) : std::nullopt, options.threads);
         texture.end_level();
     }
     result.level_sizes.emplace_back(level0.width(), level0.height());
@@ -191,14 +187,8 @@ MakeTextureResult texture_in_memory(Job& job)
     if (!level1.empty())
         levels = smaller_levels(options, std::move(level1), d.alpha, coverage, job.type);
     result.seconds_filter = seconds_since(start);
-    const Clock::time_point write_start = Clock::now();
-    for (Image& level : levels) {
-        texture.write_level_in_place(level.view());
-        result.level_sizes.emplace_back(level.width(), level.height());
-        level = Image();
-    }
+    write_levels(texture, std::move(levels), result);
     result.clamped = texture.finish().clamped;
-    result.seconds_write = seconds_since(write_start);
     report(options, 1.0, "write");
     result.channels = channels;
     result.premultiplied = d.image.premultiplied && !d.image.was_associated;

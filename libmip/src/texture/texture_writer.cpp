@@ -419,6 +419,8 @@ void TextureFile::write_tiles(ConstImageView level)
     end_level();
 }
 
+FileFormat TextureFile::format() const { return m->format; }
+
 TextureWriteStats TextureFile::finish()
 {
     MIP_ASSERT(!m->finished);

@@ -143,6 +143,7 @@ public:
     void set_level0_metadata(const std::vector<double>& level0_mean_linear,
                              const std::vector<std::pair<std::string, std::string>>& metadata);
     TextureWriteStats finish();
+    FileFormat format() const;
 
 private:
     // begin_level, each band of tile rows as band(y0, rows) gives it (its
