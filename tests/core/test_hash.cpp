@@ -3,25 +3,16 @@
 //
 // Content digests taken in pieces.
 
-#include "mip/texture/alpha_coverage.h"
 #include "mip/core/error.h"
 #include "mip/core/hash.h"
-#include "mip/jobs/make_texture.h"
-#include "mip/core/nonfinite.h"
 #include "job_util.h"
 #include "test_util.h"
 
-#include <Imath/half.h>
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <limits>
 #include <random>
-#include <sstream>
 
 using namespace mip;
 using namespace jobtest;

@@ -3,9 +3,7 @@
 //
 // Tiny and skinny inputs, and level 0 streamed from its stored values: the same bytes as in memory.
 
-#include "mip/texture/alpha_coverage.h"
 #include "mip/core/error.h"
-#include "mip/core/hash.h"
 #include "mip/jobs/make_texture.h"
 #include "mip/core/nonfinite.h"
 #include "job_util.h"
@@ -16,13 +14,10 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <random>
-#include <sstream>
 
 using namespace mip;
 using namespace jobtest;
