@@ -29,7 +29,6 @@ add_library(mip
   src/resample/axis_weights.cpp
   src/resample/passes.cpp
   src/resample/resample.cpp
-  src/resample/resample_concurrent.cpp
   src/resample/row_kernels.cpp
   src/color/color.cpp
   src/io/image_io.cpp

@@ -101,6 +101,12 @@ cp "$dir/whole.tif" "$dir/trunc.tif"
 head -c 20000 /dev/zero | dd of="$dir/trunc.tif" bs=1 seek=$(( $(stat -c %s "$dir/whole.tif") / 3 )) conv=notrunc status=none
 check truncated-tiff 1 "^resample: $dir/trunc.tif: strip [0-9]+ \(rows [0-9]+-[0-9]+\) does not decode" -- "$dir/trunc.tif" -o "$dir/t.tif" --scale 0.5
 [ -e "$dir/t.tif" ] && bad "t.tif written by a failed job" || ok
+# The output is written while the rows arrive: every writer gives up when the
+# reading fails, the reading's error is the one reported, and nothing is left.
+for ext in png exr; do
+  check truncated-tiff-$ext 1 "^resample: $dir/trunc.tif: strip [0-9]+ \(rows [0-9]+-[0-9]+\) does not decode" -- "$dir/trunc.tif" -o "$dir/t.$ext" --scale 0.5
+  [ -e "$dir/t.$ext" ] && bad "t.$ext written by a failed job" || ok
+done
 echo keep >"$dir/keep.tif"
 check keeps-existing-tiff 1 '' -- "$dir/trunc.tif" -o "$dir/keep.tif" --scale 0.5
 [ "$(cat "$dir/keep.tif")" = keep ] && ok || bad "existing output clobbered (tif)"

@@ -154,31 +154,72 @@ TEST(Resample, StridedViewsAreHonoured)
 
 namespace {
 
-// The whole result of resample_concurrent (into an image, rows copied out as
-// the sink sees them from any worker, and from the image read in place).
-struct Streamed {
-    Image concurrent, sunk, in_place;
-};
-
-Streamed streamed(const Image& in, const AxisWeights& wx, const AxisWeights& wy, int threads)
+// The two passes written out plainly as the resampler documents them:
+// vertical first, its sums starting from the first tap's product, then
+// horizontal, its sums from 0, every product rounded and added in tap order
+// (row_kernels.h).
+Image two_passes(const Image& in, const AxisWeights& wx, const AxisWeights& wy)
 {
     const int c = in.channels();
-    const RowSource source = [&](int64_t y0, ImageView out) {
+    const auto horizontal = [&](const Image& src) {
+        if (wx.is_identity())
+            return src;
+        Image out(wx.out_size(), src.height(), c);
+        for (int64_t y = 0; y < src.height(); ++y)
+            for (int64_t x = 0; x < out.width(); ++x)
+                for (int ch = 0; ch < c; ++ch) {
+                    float sum = 0.0f;
+                    for (int64_t k = wx.begin(x); k < wx.end(x); ++k)
+                        sum += wx.weights()[k] * src.at(wx.indices()[k], y, ch);
+                    out.at(x, y, ch) = sum;
+                }
+        return out;
+    };
+    const auto vertical = [&](const Image& src) {
+        if (wy.is_identity())
+            return src;
+        Image out(src.width(), wy.out_size(), c);
+        for (int64_t y = 0; y < out.height(); ++y)
+            for (int64_t x = 0; x < out.width(); ++x)
+                for (int ch = 0; ch < c; ++ch) {
+                    const int64_t b = wy.begin(y), e = wy.end(y);
+                    float sum = b == e ? 0.0f : wy.weights()[b] * src.at(x, wy.indices()[b], ch);
+                    for (int64_t k = b + 1; k < e; ++k)
+                        sum += wy.weights()[k] * src.at(x, wy.indices()[k], ch);
+                    out.at(x, y, ch) = sum;
+                }
+        return out;
+    };
+    return horizontal(vertical(in));
+}
+
+// The one resampler's result from each kind of source into each kind of sink:
+// the image read in place, rows read through a RowSource, into an image or
+// copied out as a RowSink sees them from any worker.
+struct Results {
+    Image view_to_view, rows_to_view, view_to_sink, rows_to_sink;
+};
+
+Results every_way(const Image& in, const AxisWeights& wx, const AxisWeights& wy, const ResampleRun& run)
+{
+    const int c = in.channels();
+    const ResampleSource rows(in.width(), in.height(), c, [&](int64_t y0, ImageView out) {
         for (int64_t y = 0; y < out.height; ++y)
             std::memcpy(out.row(y), in.row(y0 + y), size_t(in.width() * c) * sizeof(float));
-    };
-    Streamed s{Image(wx.out_size(), wy.out_size(), c), Image(wx.out_size(), wy.out_size(), c),
-               Image(wx.out_size(), wy.out_size(), c)};
-    resample_concurrent(in.view(), s.in_place.view(), wx, wy, threads);
+    });
+    Results r{Image(wx.out_size(), wy.out_size(), c), Image(wx.out_size(), wy.out_size(), c),
+              Image(wx.out_size(), wy.out_size(), c), Image(wx.out_size(), wy.out_size(), c)};
     const auto copy_to = [&](Image& dst) {
-        return [&dst, c](int64_t y0, ImageView band) {
+        return RowSink([&dst, c](int64_t y0, ImageView band) {
             for (int64_t y = 0; y < band.height; ++y)
                 std::memcpy(dst.row(y0 + y), band.row(y), size_t(band.width * c) * sizeof(float));
-        };
+        });
     };
-    resample_concurrent(in.width(), in.height(), c, source, s.concurrent.view(), wx, wy, threads);
-    resample_concurrent(in.width(), in.height(), c, source, RowSink(copy_to(s.sunk)), wx, wy, threads);
-    return s;
+    resample(in.view(), r.view_to_view.view(), wx, wy, run);
+    resample(rows, r.rows_to_view.view(), wx, wy, run);
+    resample(in.view(), copy_to(r.view_to_sink), wx, wy, run);
+    resample(rows, copy_to(r.rows_to_sink), wx, wy, run);
+    return r;
 }
 
 bool same_bytes(const Image& a, const Image& b)
@@ -188,16 +229,15 @@ bool same_bytes(const Image& a, const Image& b)
 
 }  // namespace
 
-// The streamed pass (per worker with its own cache of source rows, into an
-// image or a sink) give the in-memory vertical-first result bit for bit, for every wrap
-// (periodic and mirror rows wrap to the far end), channel count (3 and 4 take
-// the 4-lane horizontal pass), identity axes, magnification, 1xN and thread
-// count.
-TEST(Resample, StreamedPassesMatchTheInMemoryOneBitForBit)
+// Every source and sink and every thread count give the plain two passes'
+// values (vertical first) bit for bit, for every wrap (periodic and mirror
+// rows wrap to the far end), channel count (3 and 4 take the 4-lane
+// horizontal pass), identity axes, magnification and minification, 1xN.
+TEST(Resample, EverySourceAndSinkMatchesThePlainTwoPasses)
 {
     const std::vector<std::array<int64_t, 4>> shapes = {
         {37, 53, 11, 17}, {53, 37, 80, 9}, {1, 40, 1, 7}, {40, 1, 9, 1}, {16, 300, 16, 21},
-        {30, 24, 30, 61}, {29, 31, 7, 31}, {64, 64, 64, 64}, {3, 200, 5, 3},
+        {30, 24, 30, 61}, {29, 31, 7, 31}, {64, 64, 64, 64}, {3, 200, 5, 3}, {12, 9, 50, 40},
     };
     for (int channels : {1, 2, 3, 4, 5})
         for (WrapMode wrap : {WrapMode::Clamp, WrapMode::Periodic, WrapMode::Mirror})
@@ -206,21 +246,21 @@ TEST(Resample, StreamedPassesMatchTheInMemoryOneBitForBit)
                     const Image in = testutil::random_image(w, h, channels, uint32_t(w * 131 + h + channels), -0.5f, 2.0f);
                     const AxisWeights wx(w, ow, f, wrap);
                     const AxisWeights wy(h, oh, f, wrap);
-                    Image memory(ow, oh, channels);
-                    resample(in.view(), memory.view(), wx, wy, 1, PassOrder::VerticalFirst);
+                    const Image plain = two_passes(in, wx, wy);
                     for (int threads : {1, 2, 3}) {
-                        const Streamed s = streamed(in, wx, wy, threads);
+                        const Results r = every_way(in, wx, wy, {.threads = threads});
                         const std::string what = std::to_string(w) + "x" + std::to_string(h) + "->" +
                                                  std::to_string(ow) + "x" + std::to_string(oh) + " c" +
                                                  std::to_string(channels) + " t" + std::to_string(threads);
-                        EXPECT_TRUE(same_bytes(s.concurrent, memory)) << what;
-                        EXPECT_TRUE(same_bytes(s.sunk, memory)) << what;
-                        EXPECT_TRUE(same_bytes(s.in_place, memory)) << what;
+                        EXPECT_TRUE(same_bytes(r.view_to_view, plain)) << what;
+                        EXPECT_TRUE(same_bytes(r.rows_to_view, plain)) << what;
+                        EXPECT_TRUE(same_bytes(r.view_to_sink, plain)) << what;
+                        EXPECT_TRUE(same_bytes(r.rows_to_sink, plain)) << what;
                     }
                 }
 }
 
-// resample_concurrent's RowsDone: told of every source row once, in order, by
+// ResampleRun::done: told of every source row once, in order, by
 // one worker at a time, while a slow done() does not let the workers run far
 // ahead of it: they call help() instead, and the rows read but not yet handed
 // to done() stay a few parts' worth (here at most half the source; without the
@@ -232,8 +272,7 @@ TEST(Resample, ConcurrentDoneHearsEachRowOnceWhileWorkersHelp)
     const Image in = testutil::random_image(w, h, 1, 11, -0.5f, 2.0f);
     const AxisWeights wx(w, w / 2, FilterKind::Lanczos3, WrapMode::Clamp);
     const AxisWeights wy(h, h / 2, FilterKind::Lanczos3, WrapMode::Clamp);
-    Image memory(w / 2, h / 2, 1);
-    resample(in.view(), memory.view(), wx, wy, 1, PassOrder::VerticalFirst);
+    const Image memory = two_passes(in, wx, wy);
     for (int threads : {2, 3}) {
         std::atomic<int64_t> deepest{-1};  // the lowest source row read yet
         const RowSource source = [&](int64_t y0, ImageView out) {
@@ -263,7 +302,7 @@ TEST(Resample, ConcurrentDoneHearsEachRowOnceWhileWorkersHelp)
             return true;
         };
         Image out(w / 2, h / 2, 1);
-        resample_concurrent(w, h, 1, source, out.view(), wx, wy, threads, done, help);
+        resample({w, h, 1, source}, out.view(), wx, wy, {threads, done, help});
         EXPECT_TRUE(same_bytes(out, memory)) << threads << " threads";
         EXPECT_TRUE(in_order) << threads << " threads";
         EXPECT_TRUE(alone) << threads << " threads";
@@ -276,7 +315,7 @@ TEST(Resample, ConcurrentDoneHearsEachRowOnceWhileWorkersHelp)
     }
 }
 
-// A done() or a source that throws ends resample_concurrent with its error,
+// A done() or a source that throws ends the resample with its error,
 // and done() is not called again: the workers waiting for done() to move on
 // are woken and start no more parts.
 TEST(Resample, ConcurrentDoneThatThrowsEndsTheResample)
@@ -297,7 +336,7 @@ TEST(Resample, ConcurrentDoneThatThrowsEndsTheResample)
                 throw Error("done failed");
         };
         Image out(w / 2, h / 2, 1);
-        EXPECT_THROW(resample_concurrent(w, h, 1, source, out.view(), wx, wy, threads, done, [] { return false; }),
+        EXPECT_THROW(resample({w, h, 1, source}, out.view(), wx, wy, {threads, done, [] { return false; }}),
                      Error)
             << threads << " threads";
         EXPECT_EQ(calls, 1) << threads << " threads";
@@ -317,7 +356,7 @@ TEST(Resample, ConcurrentDoneThatThrowsEndsTheResample)
             told = end;
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
         };
-        EXPECT_THROW(resample_concurrent(w, h, 1, failing, out.view(), wx, wy, threads, slow, [] { return false; }),
+        EXPECT_THROW(resample({w, h, 1, failing}, out.view(), wx, wy, {threads, slow, [] { return false; }}),
                      Error)
             << threads << " threads";
         EXPECT_TRUE(in_order) << threads << " threads";

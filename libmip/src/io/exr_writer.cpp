@@ -8,6 +8,8 @@
 #include "mip/core/error.h"
 #include "mip/core/parallel.h"
 
+#include <algorithm>
+
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfCompression.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -75,7 +77,15 @@ std::optional<std::string> write_exr_image(const std::string& path, const PlainI
         use_exr_threads(n);
         Imf::OutputFile file(path.c_str(), header, n > 1 ? n : 0);
         file.setFrameBuffer(frame);
-        file.writePixels(int(spec.height));
+        // A band at a time as the rows arrive, whole line buffers of every
+        // compression (1, 16 or 32 scanlines): the same file as one call.
+        constexpr int64_t band = 64;
+        for (int64_t y = 0; y < spec.height; y += band) {
+            const int64_t rows = std::min(band, spec.height - y);
+            if (!spec.ready(y + rows))
+                return std::string("the rows to write never came");
+            file.writePixels(int(rows));
+        }
     } catch (const std::exception& e) {
         return std::string(e.what());
     }

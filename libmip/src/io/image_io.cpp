@@ -192,14 +192,15 @@ struct OutputFormat {
     bool floats;    // stores half/float
     PixelType fallback;  // written when the wanted type cannot be stored
     bool associated;     // the format's alpha convention: premultiplied or straight
+    bool one_stream;     // compressed as one serial stream as the rows arrive
 };
 
 constexpr std::array<OutputFormat, 5> output_formats{{
-    {"png", ".png", true, false, PixelType::UInt16, false},
-    {"tif", ".tif .tiff .tx", true, true, PixelType::UInt16, true},
-    {"exr", ".exr", false, true, PixelType::Half, true},
-    {"jpg", ".jpg .jpeg", true, false, PixelType::UInt8, false},
-    {"hdr", ".hdr", false, true, PixelType::Float, false},
+    {"png", ".png", true, false, PixelType::UInt16, false, true},
+    {"tif", ".tif .tiff .tx", true, true, PixelType::UInt16, true, false},
+    {"exr", ".exr", false, true, PixelType::Half, true, false},
+    {"jpg", ".jpg .jpeg", true, false, PixelType::UInt8, false, false},
+    {"hdr", ".hdr", false, true, PixelType::Float, false, false},
 }};
 
 const OutputFormat* find_output_format(const std::string& path, const std::string& format)
@@ -247,6 +248,12 @@ bool output_alpha_associated(const std::string& path, const std::string& format)
 {
     const OutputFormat* f = find_output_format(path, format);
     return f && f->associated;
+}
+
+bool output_written_as_one_stream(const std::string& path, const std::string& format)
+{
+    const OutputFormat* f = find_output_format(path, format);
+    return f && f->one_stream;
 }
 
 namespace {
@@ -301,6 +308,7 @@ void write_encoded_image(const std::string& path, int64_t width, int64_t height,
     spec.compression = options.compression;
     spec.extension = ext;
     spec.threads = options.threads;
+    spec.rows_ready = options.rows_ready;
 
     std::optional<std::string> why;
     try {
@@ -311,7 +319,8 @@ void write_encoded_image(const std::string& path, int64_t width, int64_t height,
         else if (f.name == "png" && options.compression.empty())
             why = detail::write_png_image(temp, spec, pixels);
         if (!why)
-            why = detail::oiio_backend().write_image(temp, spec, pixels);
+            why = spec.ready(height) ? detail::oiio_backend().write_image(temp, spec, pixels)
+                                     : std::string("the rows to write never came");
     } catch (const Error&) {
         detail::remove_quietly(temp);
         throw;

@@ -8,6 +8,7 @@
 #include "mip/core/pixel_type.h"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,12 @@ struct PlainImageSpec {
     std::string compression;  // empty: the format's default
     std::string extension;    // ".png", ".tif", ... choosing the writer
     int threads = 0;          // for compressing strips (0: all hardware threads)
+    // Called before rows are read (ImageWriteOptions::rows_ready): true once
+    // rows [0, rows) are in the pixels, false when they never will be. Empty:
+    // all are there.
+    std::function<bool(int64_t rows)> rows_ready;
+
+    bool ready(int64_t rows) const { return !rows_ready || rows_ready(rows); }
 };
 
 }  // namespace mip::detail

@@ -6,6 +6,7 @@
 
 #include <png.h>
 
+#include <algorithm>
 #include <csetjmp>
 #include <cstdio>
 #include <vector>
@@ -26,7 +27,14 @@ bool write_rows(png_structp png, png_infop info, const PlainImageSpec& spec, png
     png_write_info(png, info);
     if (spec.data_type == PixelType::UInt16)
         png_set_swap(png);  // samples are in the machine's order, PNG's are big-endian
-    png_write_image(png, rows);
+    // A band at a time, as the rows arrive (the same stream as png_write_image).
+    constexpr int64_t band = 64;
+    for (int64_t y = 0; y < spec.height; y += band) {
+        const int64_t n = std::min(band, spec.height - y);
+        if (!spec.ready(y + n))
+            return false;
+        png_write_rows(png, rows + y, png_uint_32(n));
+    }
     png_write_end(png, nullptr);
     return true;
 }

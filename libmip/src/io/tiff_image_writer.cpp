@@ -21,6 +21,8 @@ bool write_strips(TIFF* tif, const PlainImageSpec& spec, const unsigned char* pi
 {
     for (int64_t y = 0, strip = 0; y < spec.height; y += rows_per_strip, ++strip) {
         const int64_t rows = std::min(rows_per_strip, spec.height - y);
+        if (!spec.ready(y + rows))
+            return false;
         // libtiff reads the rows (its predictor works on a copy of them).
         if (TIFFWriteEncodedStrip(tif, uint32_t(strip), const_cast<unsigned char*>(pixels) + size_t(y) * row_bytes,
                                   tmsize_t(size_t(rows) * row_bytes)) < 0)
@@ -41,6 +43,8 @@ bool write_deflated_strips(TIFF* tif, const PlainImageSpec& spec, const unsigned
     std::vector<char> made(static_cast<size_t>(batch));
     for (int64_t first = 0; first < strips; first += batch) {
         const int64_t count = std::min(batch, strips - first);
+        if (!spec.ready(std::min(spec.height, (first + count) * rows_per_strip)))
+            return false;
         parallel_for(count, threads, [&](int64_t b, int64_t e) {
             for (int64_t i = b; i < e; ++i) {
                 const int64_t y = (first + i) * rows_per_strip;

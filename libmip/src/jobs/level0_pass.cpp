@@ -61,9 +61,10 @@ Image Level0Pass::filter(const PyramidOptions& pyramid)
     };
     const HelpWork help = [&] { return m_texture.help_compress(); };
     // A level 0 in memory is read where it is.
-    Image level1 = m_source.linear().data
-                       ? next_level(m_source.linear(), pyramid, done, help)
-                       : next_level(m_source.width(), m_source.height(), m_source.channels(), rows, pyramid, done, help);
+    const ResampleSource level0 = m_source.linear().data
+                                      ? ResampleSource(m_source.linear())
+                                      : ResampleSource(m_source.width(), m_source.height(), m_source.channels(), rows);
+    Image level1 = next_level(level0, pyramid, done, help);
     write_through(m_source.height(), 1);
     return level1;
 }

@@ -3,7 +3,7 @@
 #pragma once
 
 // The one pass over level 0 of a texture job: level 1 is filtered from the
-// source's rows by resample_concurrent's workers, and level 0's tile bands are
+// source's rows by the resampler's workers, and level 0's tile bands are
 // handed to the writer as the filter finishes with them (or all at once when
 // there is no level 1), each band from the stored values when they are what
 // the file takes, else decoded and encoded again. The writer compresses tiles

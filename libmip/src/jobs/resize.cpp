@@ -3,8 +3,10 @@
 #include "mip/jobs/resize.h"
 
 #include "mip/core/error.h"
+#include "mip/core/parallel.h"
 #include "mip/io/image_io.h"
 #include "mip/texture/texture_writer.h"
+#include "jobs/finished_rows.h"
 
 #include <atomic>
 #include <cmath>
@@ -55,7 +57,7 @@ uint64_t resample_linear(ConstImageView linear, ImageView out, int alpha_channel
 {
     const AxisWeights wx = axis_plan(linear.width, out.width, options.wrap_x, options);
     const AxisWeights wy = axis_plan(linear.height, out.height, options.wrap_y, options);
-    resample(linear, out, wx, wy, options.threads);
+    resample(linear, out, wx, wy, {.threads = options.threads});
     return data ? 0 : clamp_to_color_range(out, alpha_channel, options.threads);
 }
 
@@ -88,6 +90,20 @@ void check_options(const ResizeOptions& options)
         throw UsageError("no output size (--size, --scale, --width or --height)");
 }
 
+// How the output is written, but for its alpha convention.
+ImageWriteOptions write_options(const ResizeOptions& options, const LoadedImage& file, const ColorSpace& space)
+{
+    ImageWriteOptions write;
+    write.data_type = options.data_type.value_or(storable_image_type(options.output, options.format, file.stored_type));
+    write.colorspace = space;
+    write.alpha_channel = file.alpha_channel;
+    write.channel_names = file.channel_names;
+    write.format = options.format;
+    write.compression = options.compression;
+    write.threads = options.resample.threads;
+    return write;
+}
+
 }  // namespace
 
 ResizeResult resize_file(const ResizeOptions& options)
@@ -118,20 +134,22 @@ ResizeResult resize_file(const ResizeOptions& options)
     // own alpha convention, encoded a band at a time as the resampler finishes
     // them: the output exists only as the values the file takes.
     const bool store_associated = output_alpha_associated(options.output, options.format);
-    ImageWriteOptions write;
-    write.data_type = options.data_type.value_or(storable_image_type(options.output, options.format, file.stored_type));
-    write.colorspace = space;
-    write.alpha_channel = alpha;
+    ImageWriteOptions write = write_options(options, file, space);
     write.alpha_associated = premultiplied ? store_associated : file.alpha_associated;
-    write.channel_names = file.channel_names;
-    write.format = options.format;
-    write.compression = options.compression;
-    write.threads = options.resample.threads;
     const size_t row_bytes = size_t(out_w) * size_t(file.channels) * info(write.data_type).bytes;
     ByteBuffer encoded(row_bytes * size_t(out_h));
     ResizeResult result;
-    {
-        const int threads = options.resample.threads;
+    // The file is written on a thread of its own as the rows arrive (in order:
+    // the same file as one written at the end). With one thread, one thing at
+    // a time: the writer waits for every row. With more, a PNG writer, the
+    // job's slowest part, has a core of its own.
+    const int threads = resolve_threads(options.resample.threads);
+    const int workers = threads > 1 && output_written_as_one_stream(options.output, options.format) ? threads - 1
+                                                                                                     : threads;
+    detail::FinishedRows finished(out_h);
+    write.rows_ready = [&](int64_t rows) { return finished.wait(threads > 1 ? rows : out_h); };
+    Task writer([&] { write_encoded_image(options.output, out_w, out_h, file.channels, encoded.data(), write); });
+    try {
         const AxisWeights wx = axis_plan(file.width, out_w, options.resample.wrap_x, options.resample);
         const AxisWeights wy = axis_plan(file.height, out_h, options.resample.wrap_y, options.resample);
         // Both run on the workers, for a few rows at a time.
@@ -142,12 +160,22 @@ ResizeResult resize_file(const ResizeOptions& options)
             if (premultiplied && !store_associated)
                 unpremultiply(rows, alpha, 1);
             colors.encode(rows, alpha, space, write.data_type, encoded.data() + size_t(y0) * row_bytes, 1);
+            finished.finished(y0, rows.height);
         };
-        resample_concurrent(file.width, file.height, file.channels,
-                            [&](int64_t y0, ImageView rows) { decoder.decode(y0, rows, 1); }, sink, wx, wy, threads);
+        const ResampleSource source(file.width, file.height, file.channels,
+                                    [&](int64_t y0, ImageView rows) { decoder.decode(y0, rows, 1); });
+        resample(source, sink, wx, wy, {.threads = workers});
         result.clamped = clamped;
+    } catch (...) {
+        // The reading's error, not the writer's giving up for want of rows.
+        finished.fail();
+        try {
+            writer.wait();
+        } catch (...) {
+        }
+        throw;
     }
-    write_encoded_image(options.output, out_w, out_h, file.channels, encoded.data(), write);
+    writer.wait();
 
     result.in_width = file.width;
     result.in_height = file.height;

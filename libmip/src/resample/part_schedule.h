@@ -2,7 +2,7 @@
 // Copyright the mipkit authors
 #pragma once
 
-// resample_concurrent's scheduling, apart from its arithmetic: which source
+// The resampler's scheduling, apart from its arithmetic: which source
 // rows each output row finishes with, each worker's cache of decoded source
 // rows, and the order in which finished parts are told to the caller.
 
@@ -18,7 +18,7 @@
 
 namespace mip::detail {
 
-// For RowsDone: the last output row that reads each source row.
+// For ResampleRun::done: the last output row that reads each source row.
 class SourceRelease {
 public:
     // src_height 0: nothing is ever released (no RowsDone).
@@ -54,16 +54,16 @@ private:
 };
 
 
-// One worker's input rows for resample_concurrent: a few decoded source rows,
-// kept while the output rows moving down still read them.
+// One worker's input rows: a few source rows, kept while the output rows
+// moving down still read them.
 class RowCache {
 public:
-    RowCache(int64_t src_width, int64_t src_height, int channels, int64_t slots)
-        : m_rows(Image::uninitialized(src_width, slots, channels)), m_held(size_t(slots), -1),
+    RowCache(int64_t row_width, int64_t src_height, int channels, int64_t slots)
+        : m_rows(Image::uninitialized(row_width, slots, channels)), m_held(size_t(slots), -1),
           m_stamp(size_t(slots), -1), m_slot_of(size_t(src_height), -1)
     {
     }
-    // Rows already in memory: read where they are, nothing cached.
+    // Rows already in memory as they are needed: read where they are, nothing cached.
     explicit RowCache(ConstImageView rows) : m_direct(rows) {}
 
     // Forget every row (a new part of the output starts elsewhere).
@@ -77,9 +77,10 @@ public:
         }
     }
 
-    // Source row j for output row y, decoded on first use into the slot no row
-    // of y needs that was used longest ago.
-    const float* get(int32_t j, int64_t y, const RowSource& source)
+    // Row j for output row y, loaded (load(j, one-row view)) on first use into
+    // the slot no row of y needs that was used longest ago.
+    template <class Load>
+    const float* get(int32_t j, int64_t y, const Load& load)
     {
         if (m_direct.data)
             return m_direct.row(j);
@@ -95,7 +96,7 @@ public:
             ImageView row = m_rows.view();
             row.data = m_rows.row(s);
             row.height = 1;
-            source(j, row);
+            load(j, row);
             m_held[size_t(s)] = j;
             m_slot_of[size_t(j)] = s;
         }
@@ -111,7 +112,7 @@ private:
     std::vector<int32_t> m_slot_of;
 };
 
-// The order resample_concurrent's parts are handed to done() in. Parts
+// The order the resampler's parts are handed to done() in. Parts
 // finish in any order; done() hears of those below the finished prefix, in
 // order, one worker at a time. A worker that finishes a part while another is
 // in done() leaves the new prefix to it and goes on (done() may take a while:

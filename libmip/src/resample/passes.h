@@ -2,9 +2,9 @@
 // Copyright the mipkit authors
 #pragma once
 
-// The two passes of a separable resample, shared by the in-memory pass
-// (resample.cpp) and the concurrent one (resample_concurrent.cpp), so their
-// arithmetic is the same by construction.
+// The arithmetic of a separable resample's two passes, apart from the
+// scheduling that runs them (resample.cpp): the same kernels whichever pass
+// goes first and wherever the rows come from.
 
 #include "mip/core/image.h"
 #include "mip/resample/axis_weights.h"

@@ -34,31 +34,13 @@ std::vector<std::pair<int64_t, int64_t>> level_sizes(int64_t width, int64_t heig
     return sizes;
 }
 
-Image next_level(ConstImageView level, const PyramidOptions& options)
+Image next_level(const ResampleSource& level, const PyramidOptions& options, const RowsDone& done,
+                 const HelpWork& help)
 {
     const AxisWeights wx = axis_plan(level.width, options.filter, options.wrap_s);
     const AxisWeights wy = axis_plan(level.height, options.filter, options.wrap_t);
     Image out = Image::uninitialized(wx.out_size(), wy.out_size(), level.channels);
-    resample(level, out.view(), wx, wy, options.threads, PassOrder::VerticalFirst);
-    return out;
-}
-
-Image next_level(int64_t width, int64_t height, int channels, const RowSource& rows, const PyramidOptions& options,
-                 const RowsDone& done, const HelpWork& help)
-{
-    const AxisWeights wx = axis_plan(width, options.filter, options.wrap_s);
-    const AxisWeights wy = axis_plan(height, options.filter, options.wrap_t);
-    Image out = Image::uninitialized(wx.out_size(), wy.out_size(), channels);
-    resample_concurrent(width, height, channels, rows, out.view(), wx, wy, options.threads, done, help);
-    return out;
-}
-
-Image next_level(ConstImageView level, const PyramidOptions& options, const RowsDone& done, const HelpWork& help)
-{
-    const AxisWeights wx = axis_plan(level.width, options.filter, options.wrap_s);
-    const AxisWeights wy = axis_plan(level.height, options.filter, options.wrap_t);
-    Image out = Image::uninitialized(wx.out_size(), wy.out_size(), level.channels);
-    resample_concurrent(level, out.view(), wx, wy, options.threads, done, help);
+    resample(level, out.view(), wx, wy, {options.threads, done, help});
     return out;
 }
 

@@ -14,6 +14,7 @@
 #include "mip/core/pixel_type.h"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -157,6 +158,12 @@ struct ImageWriteOptions {
     std::string format;              // "png", "tif", "exr", "jpg"...; empty: from the path
     std::string compression;         // the format's name for it; empty: the format's default
     int threads = 0;
+    // write_encoded_image only: when set, the values are still arriving while
+    // the file is written (in order, so the file is the same). The writer
+    // calls it before it reads rows; it returns once rows [0, rows) are in
+    // place, or false when they never will be (the write then fails, leaving
+    // nothing behind).
+    std::function<bool(int64_t rows)> rows_ready;
 };
 
 // Writes a plain (scanline) image: encodes the linear values and writes them
@@ -182,6 +189,11 @@ PixelType storable_image_type(const std::string& path, const std::string& format
 // Whether that format stores premultiplied (associated) alpha: TIFF and OpenEXR
 // do, PNG and JPEG store straight alpha.
 bool output_alpha_associated(const std::string& path, const std::string& format);
+// Whether write_encoded_image compresses that format as one serial stream on
+// its own thread while the rows arrive (PNG's zlib stream), the slowest part
+// of a job producing them: the producer leaves it a core. Other formats are
+// compressed on the pool (TIFF, OpenEXR) or written once every row is there.
+bool output_written_as_one_stream(const std::string& path, const std::string& format);
 
 // What a texture file's header says, without decoding pixels.
 struct TextureHeader {

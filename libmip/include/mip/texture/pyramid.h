@@ -37,16 +37,10 @@ std::vector<std::pair<int64_t, int64_t>> level_sizes(int64_t width, int64_t heig
 // Level 0 is the input itself (moved in); levels 1.. follow.
 std::vector<Image> build_pyramid(Image level0, const PyramidOptions& options);
 
-// One step: the next level of `level`.
-Image next_level(ConstImageView level, const PyramidOptions& options);
-// The same step from a level read a few rows at a time (resample.h RowSource,
-// called from several threads at once, and RowsDone, as resample_concurrent
-// calls them, and HelpWork): bit-identical to next_level on the whole level.
-Image next_level(int64_t width, int64_t height, int channels, const RowSource& rows, const PyramidOptions& options,
-                 const RowsDone& done = {}, const HelpWork& help = {});
-// The same from a level in memory, read where it is, telling done and
-// calling help as that one does.
-Image next_level(ConstImageView level, const PyramidOptions& options, const RowsDone& done,
+// One step: the next level of `level`, an image in memory or rows read a few
+// at a time (resample.h: ResampleSource, with done and help as ResampleRun
+// has them). The same values whichever the source is.
+Image next_level(const ResampleSource& level, const PyramidOptions& options, const RowsDone& done = {},
                  const HelpWork& help = {});
 
 }  // namespace mip

@@ -134,7 +134,7 @@ public:
     void end_level();
     // Compresses one TIFF tile of those bands still waiting for a thread, on
     // the calling one (any thread, while another writes bands): false when
-    // there is none (or the file is OpenEXR). A HelpWork for resample_concurrent.
+    // there is none (or the file is OpenEXR). A HelpWork for resample's workers (ResampleRun).
     bool help_compress();
     // The mean of level 0 when the constructor was given none, and the metadata
     // (replacing options.metadata) when it was not known either: TIFF only (its
