@@ -73,6 +73,11 @@ check ripmap-file 2 '^mipmem: --ripmap goes with --size' -- "$dir/t.tx" --ripmap
 check block-tiles 2 'do not hold whole 4x4 blocks' -- --size 8x8 --block bc1 --tile 6 8
 check missing-file 1 "^mipmem: $dir/nope.tx: no such file" -- "$dir/nope.tx"
 check not-a-texture 1 "^mipmem: $data/README.md: not an image" -- "$data/README.md"
+# A PNG with a chunk type libpng rejects: libpng's own complaint must not come
+# before mipmem's line.
+python3 -c "import sys; d = bytearray(open(sys.argv[1], 'rb').read()); d[37:41] = b'\xff' * 4; open(sys.argv[2], 'wb').write(d)" \
+  "$data/photo_500.png" "$dir/badchunk.png"
+check bad-png-chunk 1 "^mipmem: $dir/badchunk.png: .*invalid chunk type" -- "$dir/badchunk.png"
 echo '{"tile_cache": 3}' >"$dir/bad.json"
 check touched-bad 1 "^mipmem: $dir/bad.json: not a texstrip" -- --touched "$dir/bad.json"
 echo '{"tile_cache": ' >"$dir/broken.json"

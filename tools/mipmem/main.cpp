@@ -148,7 +148,7 @@ int run_files(const Options& o)
 {
     mip::Json all = mip::Json::array();
     for (const std::string& file : o.files) {
-        const mip::TextureHeader h = mip::read_texture_header(file);
+        const mip::TextureHeader h = mip::read_texture_header(file, true);
         std::vector<mip::LevelShape> shapes = shapes_of(h);
         if (o.levels > 0 && shapes.size() > size_t(o.levels))
             shapes.resize(size_t(o.levels));
@@ -191,31 +191,10 @@ int run_files(const Options& o)
 // "bytes_read", "tile_bytes"}}: the working set the render needed resident.
 int run_touched(const Options& o)
 {
-    const mip::Json strip = [&] {
-        try {
-            return mip::parse_json(read_text(o.touched));
-        } catch (const mip::Error& e) {
-            const std::string what = e.what();
-            throw mip::Error(what.rfind(o.touched, 0) == 0 ? what : o.touched + ": " + what);
-        }
-    }();
-    const auto cache = strip.find("tile_cache");
-    if (cache == strip.end() || !cache->is_object())
-        throw mip::Error(o.touched + ": not a texstrip --json report (no \"tile_cache\" object)");
-    // A member of tile_cache, or an error naming it.
-    const auto member = [&](const char* key, bool text) -> const mip::Json& {
-        const auto it = cache->find(key);
-        if (it == cache->end())
-            throw mip::Error(o.touched + ": tile_cache has no \"" + key + "\"");
-        if (text ? !it->is_string() : !it->is_number_unsigned())
-            throw mip::Error(o.touched + ": tile_cache's \"" + key + "\" is not " +
-                             (text ? "a string" : "a count"));
-        return *it;
-    };
-    const std::string file = member("file", true).get<std::string>();
-    const uint64_t tiles_read = member("tiles_read", false).get<uint64_t>();
-    const uint64_t tiles_in_file = member("tiles_in_file", false).get<uint64_t>();
-    const uint64_t bytes_read = member("bytes_read", false).get<uint64_t>();
+    const mip::TouchedTiles touched = mip::parse_touched_report(read_text(o.touched), o.touched);
+    const std::string& file = touched.file;
+    const uint64_t tiles_read = touched.tiles_read, tiles_in_file = touched.tiles_in_file;
+    const uint64_t bytes_read = touched.bytes_read;
     // The full pyramid, from the texture's own header when it is at hand.
     mip::Json out = mip::Json::object();
     out["file"] = file;
@@ -226,7 +205,7 @@ int run_touched(const Options& o)
     uint64_t resident = 0, full = 0, file_bytes = 0;
     bool have_header = false;
     try {
-        const mip::TextureHeader h = mip::read_texture_header(file);
+        const mip::TextureHeader h = mip::read_texture_header(file, true);
         const mip::MemoryReport r = mip::account(shapes_of(h), storage_for(o, h.pixel_bytes, h.tile_width, h.tile_height));
         if (h.tile_width && h.tile_height)
             resident = mip::checked_mul(tiles_read, mip::checked_mul(mip::checked_mul(h.tile_width, h.tile_height), h.pixel_bytes));

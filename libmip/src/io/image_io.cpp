@@ -503,9 +503,10 @@ LinearImage load_linear(const std::string& path, const ColorConfig& colors, cons
     return decode_linear(std::move(file), colors, space, options.threads);
 }
 
-TextureHeader read_texture_header(const std::string& path)
+TextureHeader read_texture_header(const std::string& path, bool silence_codec_messages)
 {
     check_readable(path);
+    const SilencedStderr quiet(silence_codec_messages);
     return detail::oiio_backend().read_texture_header(path);
 }
 

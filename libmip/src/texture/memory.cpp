@@ -183,4 +183,33 @@ std::string format_table(const MemoryReport& report, bool ripmap)
     return out;
 }
 
+TouchedTiles parse_touched_report(std::string_view text, const std::string& name)
+{
+    const Json report = [&] {
+        try {
+            return parse_json(text);
+        } catch (const Error& e) {
+            throw Error(name + ": " + e.what());
+        }
+    }();
+    const auto cache = report.is_object() ? report.find("tile_cache") : report.end();
+    if (cache == report.end() || !cache->is_object())
+        throw Error(name + ": not a texstrip --json report (no \"tile_cache\" object)");
+    // A member of tile_cache, or an error naming it.
+    const auto member = [&](const char* key, bool text_value) -> const Json& {
+        const auto it = cache->find(key);
+        if (it == cache->end())
+            throw Error(name + ": tile_cache has no \"" + key + "\"");
+        if (text_value ? !it->is_string() : !it->is_number_unsigned())
+            throw Error(name + ": tile_cache's \"" + key + "\" is not " + (text_value ? "a string" : "a count"));
+        return *it;
+    };
+    TouchedTiles t;
+    t.file = member("file", true).get<std::string>();
+    t.tiles_read = member("tiles_read", false).get<uint64_t>();
+    t.tiles_in_file = member("tiles_in_file", false).get<uint64_t>();
+    t.bytes_read = member("bytes_read", false).get<uint64_t>();
+    return t;
+}
+
 }  // namespace mip

@@ -209,6 +209,8 @@ struct TextureHeader {
 
 // Through the OpenImageIO module. Throws mip::Error("PATH: ...") for a file it
 // cannot read as an image.
-TextureHeader read_texture_header(const std::string& path);
+// silence_codec_messages as ReadOptions has it: a tool that reports errors in
+// one line sets it, so libpng's own complaint does not come first.
+TextureHeader read_texture_header(const std::string& path, bool silence_codec_messages = false);
 
 }  // namespace mip
