@@ -23,6 +23,19 @@ namespace mip::detail {
 
 namespace {
 
+// The spec's alpha channel, trusted only when it is one of the channels
+// (OpenImageIO 2.4's GIF reader says 4 of 4 channels), else the channel named
+// A, else none.
+int alpha_of(const OIIO::ImageSpec& spec)
+{
+    if (spec.alpha_channel >= 0 && spec.alpha_channel < spec.nchannels)
+        return spec.alpha_channel;
+    for (int c = 0; c < spec.nchannels; ++c)
+        if (spec.channel_name(c) == "A")
+            return c;
+    return -1;
+}
+
 class Backend final : public OiioBackend {
 public:
     LoadedImage read_image(const std::string& path, const ReadOptions& options) const override;
@@ -83,8 +96,8 @@ LoadedImage Backend::read_image(const std::string& path, const ReadOptions& opti
     out.height = spec.height;
     out.channels = spec.nchannels;
     out.colorspace_tag = spec.get_string_attribute("oiio:ColorSpace");
-    out.alpha_channel = spec.alpha_channel;
-    out.alpha_associated = spec.alpha_channel >= 0 && spec.get_int_attribute("oiio:UnassociatedAlpha", 0) == 0;
+    out.alpha_channel = alpha_of(spec);
+    out.alpha_associated = out.alpha_channel >= 0 && spec.get_int_attribute("oiio:UnassociatedAlpha", 0) == 0;
     out.channel_names = spec.channelnames;
     out.format_name = in->format_name();
     return out;
