@@ -124,7 +124,8 @@ ResizeResult resize_file(const ResizeOptions& options)
     read.background = true;
     const LoadedImage file = load_stored(options.input, read, false);
     const ColorSpace space = choose_colorspace(file, colors, options.colorspace);
-    const auto [out_w, out_h] = target_size(file.width, file.height, options.size);
+    const std::pair<int64_t, int64_t> out_size = target_size(file.width, file.height, options.size);
+    const int64_t out_w = out_size.first, out_h = out_size.second;
     const int alpha = file.alpha_channel;
     const bool data = space.kind == TransferKind::Raw;
     const bool premultiplied = alpha >= 0 && !data;
