@@ -368,9 +368,10 @@ TEST(DirectRead, DamagedFilesAreStillErrors)
         ReadOptions o;
         o.keep_stored = true;
         o.threads = 2;
-        // A TIFF's strips are the direct reader's to judge (DamagedStripFailsTheWholeRead);
-        // the others leave the error to OIIO.
-        if (std::string(f.name).find(".tif") != std::string::npos)
+        // A TIFF's strips are the direct reader's to judge (DamagedStripFailsTheWholeRead),
+        // and so is a PNG libpng cannot decode (OIIO, through libpng too, would
+        // fail after printing libpng's complaint); OpenEXR leaves the error to OIIO.
+        if (std::string(f.name).find(".exr") == std::string::npos)
             EXPECT_THROW(detail::read_direct(path, o), Error) << f.name;
         else
             EXPECT_FALSE(detail::read_direct(path, o).has_value()) << f.name;

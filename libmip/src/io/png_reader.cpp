@@ -177,9 +177,20 @@ std::optional<LoadedImage> read_png(const std::string& path, const ReadOptions& 
         return std::nullopt;
     png_init_io(r->png, r->file);
     png_set_sig_bytes(r->png, 8);
+    // Only the chunks the reader needs: libpng reads a text chunk whole into
+    // memory, and a 500-byte file whose tEXt says it is a gigabyte long made it
+    // allocate and fault in a gigabyte (a fuzz finding; Debian's libpng does
+    // not apply png_set_chunk_malloc_max to it). Every other ancillary chunk
+    // is skipped without being read into memory.
+    static const png_byte needed[] = "tRNS\0sRGB\0gAMA\0cHRM\0iCCP";
+    png_set_keep_unknown_chunks(r->png, PNG_HANDLE_CHUNK_NEVER, nullptr, -1);
+    png_set_keep_unknown_chunks(r->png, PNG_HANDLE_CHUNK_AS_DEFAULT, needed, 5);
     PngHeader h;
-    if (!read_header(r->png, r->info, h) || h.width <= 0 || h.height <= 0 || h.channels < 1 || h.channels > 4 ||
-        (h.colour_chunks && !h.srgb))
+    // A file libpng cannot read would fail in OIIO's reader (libpng too) after
+    // libpng printed its complaint: it fails here, in one line.
+    if (!read_header(r->png, r->info, h))
+        throw Error(path + ": not a readable PNG" + (r->error[0] ? ": " + std::string(r->error) : std::string()));
+    if (h.width <= 0 || h.height <= 0 || h.channels < 1 || h.channels > 4 || (h.colour_chunks && !h.srgb))
         return std::nullopt;
 
     LoadedImage out;
@@ -204,7 +215,8 @@ std::optional<LoadedImage> read_png(const std::string& path, const ReadOptions& 
         return out;
     }
     if (!read_rows(r->png, r->info, rows.data(), int64_t(rows.size()), nullptr, nullptr, nullptr))
-        return std::nullopt;
+        throw Error(path + ": cannot read pixels (truncated or corrupt?)" +
+                    (r->error[0] ? ": " + std::string(r->error) : std::string()));
     return out;
 }
 

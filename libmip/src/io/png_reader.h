@@ -8,7 +8,8 @@
 // RGB, tRNS to an alpha channel, 1/2/4-bit grey to 8 bits) and give the same
 // bytes, type, channel names, straight alpha and colour-space tag ("sRGB": an
 // sRGB chunk, or none of gAMA, cHRM and iCCP). Files with those chunks and no
-// sRGB chunk, and files that do not decode, are declined and read through OIIO.
+// sRGB chunk are declined and read through OIIO; files libpng cannot decode
+// throw mip::Error("PATH: ...") (OIIO, through libpng too, would fail as well).
 
 #include "mip/io/image_io.h"
 
