@@ -579,3 +579,32 @@ TEST(DirectRead, DamagedStripFailsTheWholeRead)
         }
     }
 }
+
+// ReadOptions::max_values fails a file with more values than allowed, in one
+// line naming it, whichever reader has it (TIFF, PNG, OpenEXR, and a BMP
+// through the OIIO module), and lets a file at the limit through.
+TEST(DirectRead, MaxValuesFailsLargerFilesBeforeReadingThem)
+{
+    using T = OIIO::TypeDesc;
+    const OiioFile files[] = {
+        {"m.tif", 40, 30, 3, T::UINT8, "zip", -1, false, "", 0, false},
+        {"m.png", 40, 30, 3, T::UINT8, "", -1, false, "", 0, false},
+        {"m.exr", 40, 30, 3, T::HALF, "zip", -1, false, "", 0, false},
+        {"m.bmp", 40, 30, 3, T::UINT8, "", -1, false, "", 0, false},
+    };
+    for (const OiioFile& f : files) {
+        const std::string path = write_with_oiio(f);
+        ReadOptions o;
+        o.keep_stored = true;
+        o.max_values = 40 * 30 * 3;
+        EXPECT_EQ(read_image(path, o).width, 40) << f.name;
+        o.max_values -= 1;
+        try {
+            read_image(path, o);
+            ADD_FAILURE() << f.name << " read beyond the limit";
+        } catch (const Error& e) {
+            const std::string what = e.what();
+            EXPECT_EQ(what, path + ": 40x30 with 3 channels is more than the 3599 values allowed") << f.name;
+        }
+    }
+}

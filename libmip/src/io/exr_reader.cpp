@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
 #include "io/exr_reader.h"
+#include "io/value_limit.h"
 
 #include "io/exr_threads.h"
 
@@ -64,6 +65,7 @@ std::optional<LoadedImage> read_exr(const std::string& path, const ReadOptions& 
         out.height = int64_t(window.max.y) + 1;
         out.channels = int(names->size());
         out.channel_names = *names;
+        check_value_limit(path, out.width, out.height, out.channels, options);
         out.alpha_channel = names->back() == "A" ? out.channels - 1 : -1;
         out.alpha_associated = out.alpha_channel >= 0;
         const auto* tag = header.findTypedAttribute<Imf::StringAttribute>("oiio:ColorSpace");
