@@ -42,6 +42,7 @@ add_library(mip
   src/io/png_reader.cpp
   src/io/png_writer.cpp
   src/io/exr_writer.cpp
+  src/io/exr_header_check.cpp
   src/io/exr_reader.cpp
   src/texture/pyramid.cpp
   src/texture/channel_sums.cpp

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
 #include "io/exr_reader.h"
-#include "io/value_limit.h"
 
+#include "io/exr_header_check.h"
 #include "io/exr_threads.h"
+#include "io/value_limit.h"
 
 #include "mip/core/parallel.h"
 
@@ -30,6 +31,7 @@ const std::vector<std::vector<std::string>> plain_channel_sets{
 
 std::optional<LoadedImage> read_exr(const std::string& path, const ReadOptions& options)
 {
+    check_exr_headers(path);
     try {
         bool tiled = false, deep = false, multipart = false;
         if (!Imf::isOpenExrFile(path.c_str(), tiled, deep, multipart) || deep || multipart)
@@ -95,6 +97,7 @@ std::optional<LoadedImage> read_exr(const std::string& path, const ReadOptions& 
 std::optional<std::string> read_exr_string_attribute(const std::string& path, const std::string& name)
 {
     try {
+        check_exr_headers(path);
         Imf::InputFile in(path.c_str());
         const auto* attribute = in.header().findTypedAttribute<Imf::StringAttribute>(name);
         return attribute ? attribute->value() : std::string();

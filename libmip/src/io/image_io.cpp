@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "mip/io/image_io.h"
 
+#include "io/exr_header_check.h"
 #include "io/pending_rows.h"
 
 #include "io/exr_reader.h"
@@ -506,6 +507,7 @@ LinearImage load_linear(const std::string& path, const ColorConfig& colors, cons
 TextureHeader read_texture_header(const std::string& path, bool silence_codec_messages)
 {
     check_readable(path);
+    detail::check_exr_headers(path);
     const SilencedStderr quiet(silence_codec_messages);
     return detail::oiio_backend().read_texture_header(path);
 }

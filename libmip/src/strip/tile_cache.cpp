@@ -3,6 +3,7 @@
 #include "mip/strip/tile_cache.h"
 
 #include "mip/core/error.h"
+#include "io/exr_header_check.h"
 #include "io/error_text.h"
 #include "io/oiio_type.h"
 #include "mip/core/pixel_type.h"
@@ -57,6 +58,7 @@ TileCache::TileCache(const std::string& path, const ColorConfig& colors, uint64_
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         throw Error(path + ": no such file");
+    detail::check_exr_headers(path);
     m_reader->file = std::make_unique<CountingFile>(path);
     if (!m_reader->file->opened())
         throw Error(path + ": cannot open for reading");
