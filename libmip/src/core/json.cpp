@@ -12,7 +12,9 @@ Json parse_json(std::string_view text)
 {
     try {
         return Json::parse(text);
-    } catch (const Json::parse_error& e) {
+    } catch (const Json::exception& e) {
+        // parse_error, and out_of_range for a number too large for a double
+        // ("number overflow parsing '1e999'").
         // e.what() is "[json.exception.parse_error.101] parse error at line 1,
         // column 15: syntax error while parsing value - unexpected end of
         // input; expected '[', '{', or a literal": the part after the tag.

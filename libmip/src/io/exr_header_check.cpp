@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "io/exr_header_check.h"
 
+#include "io/error_text.h"
 #include "mip/core/error.h"
 
 #include <cstdint>
@@ -42,23 +43,24 @@ void check_exr_headers(const std::string& path)
         return;
     const bool multipart = start[5] & 0x10;
     const auto bad = [&](const std::string& why) { return Error(path + ": corrupt OpenEXR header: " + why); };
-    std::string name, type;
+    std::string name, type, shown;
     for (int header = 0;; ++header) {
         for (int attributes = 0;; ++attributes) {
             if (!read_name(in, name))
                 throw bad("an attribute name runs past the end of the file");
             if (name.empty())
                 break;
+            shown = printable(name);
             if (!read_name(in, type))
-                throw bad("attribute '" + name + "' has no type");
+                throw bad("attribute '" + shown + "' has no type");
             unsigned char b[4];
             if (!in.read(reinterpret_cast<char*>(b), 4))
-                throw bad("attribute '" + name + "' has no size");
+                throw bad("attribute '" + shown + "' has no size");
             const int64_t length = int64_t(int32_t(uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 |
                                                    uint32_t(b[3]) << 24));
             const int64_t at = int64_t(in.tellg());
             if (length < 0 || length > size - at)
-                throw bad("attribute '" + name + "' claims " + std::to_string(length) + " bytes, past the end of the file");
+                throw bad("attribute '" + shown + "' claims " + std::to_string(length) + " bytes, past the end of the file");
             in.seekg(length, std::ios::cur);
         }
         // A multi-part file's headers end with an empty one.

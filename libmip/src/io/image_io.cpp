@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "mip/io/image_io.h"
 
+#include "io/error_text.h"
 #include "io/exr_header_check.h"
 #include "io/pending_rows.h"
 
@@ -133,6 +134,23 @@ private:
 
 LoadedImage read_file(const std::string& path, const ReadOptions& options);
 
+// Runs a read; what a codec or OpenImageIO throws besides mip::Error (OIIO
+// 2.4's GIF reader throws std::length_error for some files) becomes the one
+// line "PATH: ...".
+template <class F>
+auto one_line_errors(const std::string& path, F&& read)
+{
+    try {
+        return read();
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw Error(path + ": out of memory");
+    } catch (const std::exception& e) {
+        throw Error(path + ": cannot read as an image: " + detail::first_line(e.what()));
+    }
+}
+
 }  // namespace
 
 LoadedImage read_image(const std::string& path, const ReadOptions& options)
@@ -160,15 +178,10 @@ LoadedImage read_file(const std::string& path, const ReadOptions& options)
 {
     check_readable(path);
     const SilencedStderr quiet(options.silence_codec_messages);
-    std::optional<LoadedImage> direct;
-    try {
-        direct = detail::read_direct(path, options);
-    } catch (const std::bad_alloc&) {
-        throw Error(path + ": out of memory");
-    }
-    if (direct)
-        return std::move(*direct);
-    return detail::oiio_backend().read_image(path, options);
+    return one_line_errors(path, [&] {
+        std::optional<LoadedImage> direct = detail::read_direct(path, options);
+        return direct ? std::move(*direct) : detail::oiio_backend().read_image(path, options);
+    });
 }
 
 }  // namespace
@@ -507,9 +520,11 @@ LinearImage load_linear(const std::string& path, const ColorConfig& colors, cons
 TextureHeader read_texture_header(const std::string& path, bool silence_codec_messages)
 {
     check_readable(path);
-    detail::check_exr_headers(path);
     const SilencedStderr quiet(silence_codec_messages);
-    return detail::oiio_backend().read_texture_header(path);
+    return one_line_errors(path, [&] {
+        detail::check_exr_headers(path);
+        return detail::oiio_backend().read_texture_header(path);
+    });
 }
 
 }  // namespace mip
