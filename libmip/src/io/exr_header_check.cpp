@@ -28,6 +28,34 @@ bool read_name(std::ifstream& in, std::string& name)
     return false;
 }
 
+uint32_t le32(const std::string& bytes, size_t at)
+{
+    const auto b = [&](size_t i) { return uint32_t(static_cast<unsigned char>(bytes[at + i])); };
+    return b(0) | b(1) << 8 | b(2) << 16 | b(3) << 24;
+}
+
+// The counts inside a value that OpenEXR allocates by: a preview's width x
+// height RGBA pixels, a string vector's string lengths. Both must fit the
+// value's size.
+template <class Bad>
+void check_value(const std::string& value, const std::string& type, const std::string& shown, const Bad& bad)
+{
+    if (type == "preview") {
+        if (value.size() < 8 || double(le32(value, 0)) * double(le32(value, 4)) * 4.0 != double(value.size() - 8))
+            throw bad("preview '" + shown + "' claims other pixels than it holds");
+        return;
+    }
+    for (size_t at = 0; at < value.size();) {
+        if (value.size() - at < 4)
+            throw bad("string vector '" + shown + "' ends inside a length");
+        const int64_t n = int64_t(int32_t(le32(value, at)));
+        at += 4;
+        if (n < 0 || uint64_t(n) > value.size() - at)
+            throw bad("string vector '" + shown + "' claims a string of " + std::to_string(n) + " bytes");
+        at += size_t(n);
+    }
+}
+
 }  // namespace
 
 void check_exr_headers(const std::string& path)
@@ -61,7 +89,14 @@ void check_exr_headers(const std::string& path)
             const int64_t at = int64_t(in.tellg());
             if (length < 0 || length > size - at)
                 throw bad("attribute '" + shown + "' claims " + std::to_string(length) + " bytes, past the end of the file");
-            in.seekg(length, std::ios::cur);
+            if (type == "preview" || type == "stringvector") {
+                std::string value(size_t(length), '\0');
+                if (!in.read(value.data(), length))
+                    throw bad("attribute '" + shown + "' runs past the end of the file");
+                check_value(value, type, shown, bad);
+            } else {
+                in.seekg(length, std::ios::cur);
+            }
         }
         // A multi-part file's headers end with an empty one.
         if (!multipart || in.peek() == 0 || !in)
