@@ -13,6 +13,7 @@ option(MIP_BUILD_TOOLS "Build the mipkit command-line tools" ${MIP_TOP_LEVEL})
 option(MIP_BUILD_TESTS "Build the mipkit tests" ${MIP_TOP_LEVEL})
 option(MIP_BUILD_BENCH "Build bench/limits and, with libbenchmark-dev, the micro-benchmarks" ${MIP_TOP_LEVEL})
 option(MIP_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(MIP_FUZZ "Build the tests/fuzz targets as libFuzzer binaries (clang; ASan and UBSan on everything)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -55,10 +56,19 @@ add_library(mip_warnings INTERFACE)
 target_compile_options(mip_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        -Wconversion -Wno-sign-conversion -Wswitch-enum
                        # GCC 12 reports std::string concatenation falsely (GCC bug 105329).
-                       -Wno-restrict)
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(MIP_SANITIZE)
   target_compile_options(mip_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(mip_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(MIP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MIP_FUZZ needs clang: CXX=clang++-14 (Debian clang-14, libclang-rt-14-dev)")
+  endif()
+  # Coverage for libFuzzer and the sanitizers on every target, libmip first.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 add_subdirectory(libmip)

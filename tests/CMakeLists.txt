@@ -68,3 +68,6 @@ set_tests_properties(consumer PROPERTIES TIMEOUT 300)
 
 # Layers include only themselves and the layers below (libmip/README.md).
 add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers_check.sh ${PROJECT_SOURCE_DIR}/libmip)
+
+# The fuzz targets' corpora and regression inputs, replayed (tests/fuzz/README.md).
+add_subdirectory(fuzz)
