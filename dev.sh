@@ -6,6 +6,8 @@
 #   ./dev.sh demo    install packages, build, run mkmip on a sample in data/
 #   ./dev.sh test    install packages, build, run the whole test suite
 #   ./dev.sh build   install packages and build only
+#   ./dev.sh sanitize  build with ASan + UBSan in ./build-asan and run the unit,
+#                    command-line and fuzz-corpus replay tests there
 # The build goes to ./build (override with BUILD_DIR).
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -48,8 +50,23 @@ case "${1:-}" in
     build
     ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
     ;;
+  sanitize)
+    install_packages
+    build=${BUILD_DIR:-build-asan}
+    cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMIP_SANITIZE=ON \
+          -DMIP_BUILD_TESTS=ON -DMIP_BUILD_TOOLS=ON -DMIP_BUILD_BENCH=OFF >/dev/null
+    cmake --build "$build" -j "$(nproc)"
+    # OpenImageIO 2.4 frees with a mismatched delete (not mipkit's code).
+    export ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1:abort_on_error=1
+    export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0
+    export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+    # Unit, command-line and corpus-replay tests; not the installed-package
+    # build (consumer) or the source checks (layers, man pages), which the
+    # sanitizers add nothing to.
+    ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -E '^(consumer|layers|.*_man)$'
+    ;;
   *)
-    echo "usage: ./dev.sh demo|test|build" >&2
+    echo "usage: ./dev.sh demo|test|build|sanitize" >&2
     exit 2
     ;;
 esac
