@@ -84,7 +84,7 @@ void add_options(CLI::App& app, Options& o)
                    "Output format: " + mip::output_format_names() + " (default: from the output's extension; required for -o -)");
     app.add_option("--compression", o.compression,
                    "TIFF or OpenEXR compression, e.g. none, zip, lzw, piz (default: the format's own, zip)");
-    app.add_option("--threads", o.threads, "Worker threads, 0 = all cores (default 0)")->check(CLI::NonNegativeNumber);
+    app.add_option("--threads", o.threads, "Threads, 0 = all cores (default 0)")->check(CLI::NonNegativeNumber);
     app.add_flag("--compare", o.compare,
                  "Resize with every filter, point sampling and supersampling at N = 1, 2, 4, 8, and print each one's "
                  "time and error against a Kaiser-windowed sinc reference (no -o needed)");
