@@ -369,12 +369,10 @@ TEST(DirectRead, DamagedFilesAreStillErrors)
         o.keep_stored = true;
         o.threads = 2;
         // A TIFF's strips are the direct reader's to judge (DamagedStripFailsTheWholeRead),
-        // and so is a PNG libpng cannot decode (OIIO, through libpng too, would
-        // fail after printing libpng's complaint); OpenEXR leaves the error to OIIO.
-        if (std::string(f.name).find(".exr") == std::string::npos)
-            EXPECT_THROW(detail::read_direct(path, o), Error) << f.name;
-        else
-            EXPECT_FALSE(detail::read_direct(path, o).has_value()) << f.name;
+        // and so is a file libpng or OpenEXR cannot decode: OIIO, through the
+        // same libraries, would only fail again (after printing libpng's
+        // complaint, or repeating a damaged header's allocations).
+        EXPECT_THROW(detail::read_direct(path, o), Error) << f.name;
         try {
             read_image(path, o);
             ADD_FAILURE() << f.name << " read without an error";

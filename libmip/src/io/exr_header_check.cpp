@@ -13,15 +13,17 @@ namespace mip::detail {
 
 namespace {
 
-// A null-terminated name of at most 255 characters; false at the end of the
-// file or when none ends in time.
-bool read_name(std::ifstream& in, std::string& name)
+// A null-terminated name of at most `most` characters (31, or 255 in a file
+// flagged as having long names: OpenEXR reads a longer one as a name and the
+// start of what follows); false at the end of the file or when none ends in
+// time.
+bool read_name(std::ifstream& in, std::string& name, size_t most)
 {
     name.clear();
     for (char c; in.get(c);) {
         if (c == '\0')
             return true;
-        if (name.size() == 255)
+        if (name.size() == most)
             return false;
         name += c;
     }
@@ -70,16 +72,17 @@ void check_exr_headers(const std::string& path)
         start[3] != 0x01)
         return;
     const bool multipart = start[5] & 0x10;
+    const size_t most = start[5] & 0x04 ? 255 : 31;
     const auto bad = [&](const std::string& why) { return Error(path + ": corrupt OpenEXR header: " + why); };
     std::string name, type, shown;
     for (int header = 0;; ++header) {
         for (int attributes = 0;; ++attributes) {
-            if (!read_name(in, name))
-                throw bad("an attribute name runs past the end of the file");
+            if (!read_name(in, name, most))
+                throw bad("an attribute name is not " + std::to_string(most) + " characters or fewer");
             if (name.empty())
                 break;
             shown = printable(name);
-            if (!read_name(in, type))
+            if (!read_name(in, type, most))
                 throw bad("attribute '" + shown + "' has no type");
             unsigned char b[4];
             if (!in.read(reinterpret_cast<char*>(b), 4))

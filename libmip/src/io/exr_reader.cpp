@@ -2,10 +2,12 @@
 // Copyright the mipkit authors
 #include "io/exr_reader.h"
 
+#include "io/error_text.h"
 #include "io/exr_header_check.h"
 #include "io/exr_threads.h"
 #include "io/value_limit.h"
 
+#include "mip/core/error.h"
 #include "mip/core/parallel.h"
 
 #include <OpenEXR/ImfChannelList.h>
@@ -89,8 +91,15 @@ std::optional<LoadedImage> read_exr(const std::string& path, const ReadOptions& 
         in.setFrameBuffer(frame);
         in.readPixels(window.min.y, window.max.y);
         return out;
-    } catch (const std::exception&) {
-        return std::nullopt;
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw;
+    } catch (const std::exception& e) {
+        // OIIO reads OpenEXR through the same library: handing it a file
+        // OpenEXR rejected only repeats the work (and the allocations a
+        // damaged header asks for) before the same failure.
+        throw Error(path + ": cannot read as OpenEXR: " + first_line(e.what()));
     }
 }
 
