@@ -20,7 +20,7 @@ mkdir -p "$work"
 # Huge allocations from hostile headers fail as std::bad_alloc (the tools'
 # "out of memory" error) rather than as a libFuzzer out-of-memory finding; an
 # OpenImageIO 2.4 build mismatches new/delete (known, not mipkit's).
-export ASAN_OPTIONS=${ASAN_OPTIONS:-allocator_may_return_null=1:max_allocation_size_mb=1024:new_delete_type_mismatch=0:detect_leaks=1}
+export ASAN_OPTIONS=${ASAN_OPTIONS:-allocator_may_return_null=1:max_allocation_size_mb=1024:new_delete_type_mismatch=0:detect_leaks=1:fast_unwind_on_malloc=0}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$here/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 for target in "$@"; do
