@@ -5,7 +5,9 @@
 // policy, tiles, output type and format, and the pixel values (NaN, +-Inf,
 // denormals, +-65504, 1e30 among them). For any input the job fails by the
 // error contract or writes a texture for which:
-// - the levels have the documented sizes (max(1, n/2) per axis down to 1x1);
+// - the levels have the documented sizes (max(1, n/2) per axis down to 1x1,
+//   or one level of one tile at most when a constant image is detected), and the
+//   channels are the input's less those an opaque or grey detection drops;
 // - the file is the same bytes at 1 and 3 threads, and streamed or in memory;
 // - a non-finite input value fails the job unless the policy replaces it, and
 //   what is stored is then finite;
@@ -21,6 +23,7 @@
 #include "mip/strip/tile_cache.h"
 #include "mip/texture/pyramid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -104,9 +107,23 @@ void check_output(const mip::MakeTextureOptions& job, const mip::MakeTextureResu
 {
     check(!(nonfinite && job.nan == mip::NanPolicy::Error), "non-finite input accepted under --nan error");
     const mip::TileCache cache(job.output, fuzz::colors(), uint64_t(64) << 20);
-    const auto sizes = mip::level_sizes(in.pixels.width(), in.pixels.height());
-    check(cache.levels() == (job.mipmap ? int(sizes.size()) : 1), "wrong number of levels");
-    check(cache.channels() == in.pixels.channels(), "wrong channel count");
+    // What the detections change: a constant image is one tile at most, an
+    // opaque alpha is dropped, a grey colour is one channel.
+    const auto detected = [&](const char* what) {
+        return std::find(result.detected.begin(), result.detected.end(), what) != result.detected.end();
+    };
+    int64_t width = in.pixels.width(), height = in.pixels.height();
+    if (detected("constant")) {
+        check(job.constant_detect, "constant detected unasked");
+        width = std::min<int64_t>(width, job.tile_width);
+        height = std::min<int64_t>(height, job.tile_height);
+    }
+    const int channels = in.pixels.channels() - (detected("opaque") ? 1 : 0) - (detected("monochrome") ? 2 : 0);
+    check(!detected("opaque") || job.opaque_detect, "opaque detected unasked");
+    check(!detected("monochrome") || job.monochrome_detect, "monochrome detected unasked");
+    const auto sizes = mip::level_sizes(width, height);
+    check(cache.levels() == (job.mipmap && !detected("constant") ? int(sizes.size()) : 1), "wrong number of levels");
+    check(cache.channels() == channels, "wrong channel count");
     const bool floats = !mip::info(result.data_type).is_integer;
     const bool constant = in.constant && !nonfinite && job.wrap_s != mip::WrapMode::Black &&
                           job.wrap_t != mip::WrapMode::Black && !job.normal_map && !job.alpha_coverage;

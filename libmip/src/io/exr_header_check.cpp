@@ -39,9 +39,50 @@ uint32_t le32(const std::string& bytes, size_t at)
 // The counts inside a value that OpenEXR allocates by: a preview's width x
 // height RGBA pixels, a string vector's string lengths. Both must fit the
 // value's size.
+// The sizes of the attribute types OpenEXR reads by their layout rather than
+// by the size the file gives: a size that differs would put OpenEXR's reading
+// somewhere else in the header than this check's.
+int64_t fixed_size(const std::string& type)
+{
+    static const std::pair<const char*, int64_t> sizes[] = {
+        {"box2i", 16},         {"box2f", 16},     {"compression", 1}, {"lineOrder", 1}, {"int", 4},
+        {"float", 4},          {"double", 8},     {"v2i", 8},         {"v2f", 8},       {"v2d", 16},
+        {"v3i", 12},           {"v3f", 12},       {"v3d", 24},        {"m33f", 36},     {"m33d", 72},
+        {"m44f", 64},          {"m44d", 128},     {"chromaticities", 32}, {"keycode", 28}, {"timecode", 8},
+        {"tiledesc", 9},       {"envmap", 1},     {"rational", 8},    {"deepImageState", 1},
+    };
+    for (const auto& [name, bytes] : sizes)
+        if (type == name)
+            return bytes;
+    return -1;
+}
+
+// A channel list is read entry by entry up to an empty name, whatever its
+// size says: each entry must be a name (OpenEXR takes up to 255 characters
+// there, long names flagged or not) and its 16 bytes, and the empty name the
+// value's last byte.
+bool channel_list_fits(const std::string& value)
+{
+    const size_t most = 255;
+    for (size_t at = 0; at < value.size();) {
+        const size_t end = value.find('\0', at);
+        if (end == std::string::npos || end - at > most)
+            return false;
+        if (end == at)
+            return end + 1 == value.size();
+        at = end + 1 + 16;
+    }
+    return false;
+}
+
 template <class Bad>
 void check_value(const std::string& value, const std::string& type, const std::string& shown, const Bad& bad)
 {
+    if (type == "chlist") {
+        if (!channel_list_fits(value))
+            throw bad("channel list '" + shown + "' does not fill its " + std::to_string(value.size()) + " bytes");
+        return;
+    }
     if (type == "preview") {
         if (value.size() < 8 || double(le32(value, 0)) * double(le32(value, 4)) * 4.0 != double(value.size() - 8))
             throw bad("preview '" + shown + "' claims other pixels than it holds");
@@ -92,7 +133,11 @@ void check_exr_headers(const std::string& path)
             const int64_t at = int64_t(in.tellg());
             if (length < 0 || length > size - at)
                 throw bad("attribute '" + shown + "' claims " + std::to_string(length) + " bytes, past the end of the file");
-            if (type == "preview" || type == "stringvector") {
+            const int64_t fixed = fixed_size(type);
+            if (fixed >= 0 && length != fixed)
+                throw bad("attribute '" + shown + "' of type " + printable(type) + " is " + std::to_string(length) +
+                          " bytes, not " + std::to_string(fixed));
+            if (type == "preview" || type == "stringvector" || type == "chlist") {
                 std::string value(size_t(length), '\0');
                 if (!in.read(value.data(), length))
                     throw bad("attribute '" + shown + "' runs past the end of the file");

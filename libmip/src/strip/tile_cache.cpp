@@ -84,7 +84,7 @@ TileCache::TileCache(const std::string& path, const ColorConfig& colors, uint64_
         const auto ws = parse_wrap(wraps.substr(0, comma));
         const auto wt = parse_wrap(comma == std::string::npos ? wraps : wraps.substr(comma + 1));
         if (!ws || !wt)
-            throw Error(path + ": unknown wrapmodes '" + wraps + "'");
+            throw Error(path + ": unknown wrapmodes '" + detail::printable(wraps) + "'");
         m_wrap_s = *ws;
         m_wrap_t = *wt;
     }
@@ -95,7 +95,7 @@ TileCache::TileCache(const std::string& path, const ColorConfig& colors, uint64_
     else if (auto space = colors.from_tag(tag))
         m_space = *space;
     else
-        throw Error(path + ": unknown colour space '" + tag + "'");
+        throw Error(path + ": unknown colour space '" + detail::printable(tag) + "'");
 
     for (int l = 0;; ++l) {
         const OIIO::ImageSpec s = in.spec_dimensions(0, l);
