@@ -32,6 +32,7 @@ add_library(mip
   src/resample/row_kernels.cpp
   src/color/color.cpp
   src/io/image_io.cpp
+  src/io/memory_cap.cpp
   src/io/oiio_backend.cpp
   src/io/stored_bands.cpp
   src/io/tiff_tags.cpp

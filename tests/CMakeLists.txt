@@ -12,6 +12,7 @@ add_executable(mip_tests
   resample/test_resample.cpp
   color/test_color.cpp
   io/test_direct_read.cpp
+  io/test_memory_cap.cpp
   texture/test_alpha.cpp
   texture/test_detect.cpp
   texture/test_memory.cpp

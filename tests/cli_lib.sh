@@ -31,6 +31,21 @@ stdout_has() {  # stdout_has NAME REGEX: the last check's stdout matches
   if grep -Eq -- "$2" "$dir/out.txt"; then ok; else bad "$1: stdout lacks /$2/:"; cat "$dir/out.txt"; fi
 }
 
+make_bomb() {  # make_bomb PATH W H: an all-black RGB PNG, about a thousandth of its pixels' size
+  python3 - "$@" <<'PY'
+import struct, sys, zlib
+path, w, h = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+z = zlib.compressobj(9)
+row = bytes(1 + 3 * w)
+data = b"".join(z.compress(row) for _ in range(h)) + z.flush()
+def chunk(kind, body):
+    return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+with open(path, "wb") as f:
+    f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)) +
+            chunk(b"IDAT", data) + chunk(b"IEND", b""))
+PY
+}
+
 finish() {
   echo "$pass passed, $fail failed"
   [ "$fail" = 0 ]

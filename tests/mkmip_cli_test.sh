@@ -185,4 +185,19 @@ if command -v iinfo >/dev/null; then
   fi
 fi
 
+# The memory cap: a 1.2 MB PNG claiming 20000x20000 RGB (4.5 GiB at float) is
+# refused from its header, naming both sizes and how to raise the cap; a file
+# exactly at the cap (500x500x3x4 bytes) passes and one byte less refuses it.
+make_bomb "$dir/bomb.png" 20000 20000
+raise='\(raise it with --max-memory or MIPKIT_MAX_MEMORY\)$'
+echo keep >"$dir/keep-bomb.tx"
+check bomb-capped 1 "^mkmip: $dir/bomb.png: 20000x20000 with 3 channels is 4\.5 GiB at float, more than the memory cap of 1 GiB $raise" -- "$dir/bomb.png" -o "$dir/keep-bomb.tx" --max-memory 1G
+[ "$(cat "$dir/keep-bomb.tx")" = keep ] && ok || bad "existing output clobbered by a capped input"
+MIPKIT_MAX_MEMORY=2GiB check bomb-capped-env 1 "more than the memory cap of 2 GiB $raise" -- "$dir/bomb.png" -o "$dir/bomb.tx"
+[ -e "$dir/bomb.tx" ] && bad "output written by a capped input" || ok
+MIPKIT_MAX_MEMORY=lots check cap-env-not-a-size 2 "^mkmip: MIPKIT_MAX_MEMORY: not a size: 'lots'" -- "$good" -o "$dir/cap.tx"
+check cap-not-a-size 2 "not a size: '12x'" -- "$good" -o "$dir/cap.tx" --max-memory 12x
+check cap-exact 0 '' -- "$good" -o "$dir/cap.tx" --max-memory 3000000
+check cap-one-less 1 "is 3000000 bytes at float, more than the memory cap of 2999999 bytes $raise" -- "$good" -o "$dir/cap2.tx" --max-memory 2999999
+
 finish

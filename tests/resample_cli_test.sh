@@ -121,4 +121,21 @@ ls -a "$dir" | grep -q '\.mipkit-.*\.tmp$' && bad "temporary left" || ok
 echo keep >"$dir/keep.png"
 check keeps-existing 1 '' -- "$dir/trunc.png" -o "$dir/keep.png" --scale 0.5
 [ "$(cat "$dir/keep.png")" = keep ] && ok || bad "existing output clobbered"
+# The memory cap: a 1.2 MB PNG claiming 20000x20000 RGB (4.5 GiB at float) is
+# refused from its header, naming both sizes and how to raise the cap; a file
+# exactly at the cap (500x500x3x4 bytes) passes and one byte less refuses it.
+make_bomb "$dir/bomb.png" 20000 20000
+raise='\(raise it with --max-memory or MIPKIT_MAX_MEMORY\)$'
+echo keep >"$dir/keep-bomb.png"
+check bomb-capped 1 "^resample: $dir/bomb.png: 20000x20000 with 3 channels is 4\.5 GiB at float, more than the memory cap of 1 GiB $raise" -- "$dir/bomb.png" -o "$dir/keep-bomb.png" --max-memory 1G --scale 0.01
+[ "$(cat "$dir/keep-bomb.png")" = keep ] && ok || bad "existing output clobbered by a capped input"
+MIPKIT_MAX_MEMORY=2GiB check bomb-capped-env 1 "more than the memory cap of 2 GiB $raise" -- "$dir/bomb.png" -o "$dir/bomb-out.png" --scale 0.01
+[ -e "$dir/bomb-out.png" ] && bad "output written by a capped input" || ok
+MIPKIT_MAX_MEMORY=lots check cap-env-not-a-size 2 "^resample: MIPKIT_MAX_MEMORY: not a size: 'lots'" -- "$good" -o "$dir/cap.png" --scale 0.5
+check cap-not-a-size 2 "not a size: '12x'" -- "$good" -o "$dir/cap.png" --max-memory 12x --scale 0.5
+check cap-exact 0 '' -- "$good" -o "$dir/cap.png" --max-memory 3000000 --scale 0.5
+check cap-one-less 1 "is 3000000 bytes at float, more than the memory cap of 2999999 bytes $raise" -- "$good" -o "$dir/cap2.png" --max-memory 2999999 --scale 0.5
+check output-capped 1 "^resample: $dir/huge.png: 100000x100000 with 3 channels is 112 GiB at float, more than the memory cap of 1 GiB $raise" -- "$good" -o "$dir/huge.png" --size 100000x100000 --max-memory 1G
+[ -e "$dir/huge.png" ] && bad "huge.png written" || ok
+
 finish

@@ -15,10 +15,10 @@ namespace fuzz {
 
 namespace {
 
-// 16M values (64 MB as float): hostile headers fail as a tool given
-// ReadOptions::max_values fails them, before the allocation (AddressSanitizer
-// reports an allocation it cannot make rather than throwing std::bad_alloc).
-constexpr int64_t max_values = int64_t(1) << 24;
+// 64 MiB at float: hostile headers fail as a tool's memory cap fails them,
+// before the allocation (AddressSanitizer reports an allocation it cannot
+// make rather than throwing std::bad_alloc).
+constexpr int64_t max_bytes = int64_t(64) << 20;
 
 void check_shape(const mip::LoadedImage& f, const std::string& how)
 {
@@ -58,7 +58,7 @@ void read_every_way(const std::string& name, const uint8_t* data, size_t size, b
         clean(path, [&] {
             mip::ReadOptions o;
             o.threads = 1;
-            o.max_values = max_values;
+            o.max_bytes = max_bytes;
             const mip::LoadedImage f = mip::read_image(path, o);
             check_shape(f, "float read");
         });
@@ -67,7 +67,7 @@ void read_every_way(const std::string& name, const uint8_t* data, size_t size, b
             mip::ReadOptions o;
             o.threads = 1;
             o.keep_stored = true;
-            o.max_values = max_values;
+            o.max_bytes = max_bytes;
             o.lazy = way == 1;
             o.background = way == 2;
             mip::LoadedImage f = mip::load_stored(path, o, way == 0);

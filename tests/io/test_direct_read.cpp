@@ -578,10 +578,11 @@ TEST(DirectRead, DamagedStripFailsTheWholeRead)
     }
 }
 
-// ReadOptions::max_values fails a file with more values than allowed, in one
-// line naming it, whichever reader has it (TIFF, PNG, OpenEXR, and a BMP
-// through the OIIO module), and lets a file at the limit through.
-TEST(DirectRead, MaxValuesFailsLargerFilesBeforeReadingThem)
+// ReadOptions::max_bytes fails a file larger than that at float, in one line
+// naming it, its size and how to raise the cap, whichever reader has it (TIFF,
+// PNG, OpenEXR, and a BMP through the OIIO module), and lets a file at the cap
+// through.
+TEST(DirectRead, MemoryCapFailsLargerFilesBeforeReadingThem)
 {
     using T = OIIO::TypeDesc;
     const OiioFile files[] = {
@@ -594,15 +595,17 @@ TEST(DirectRead, MaxValuesFailsLargerFilesBeforeReadingThem)
         const std::string path = write_with_oiio(f);
         ReadOptions o;
         o.keep_stored = true;
-        o.max_values = 40 * 30 * 3;
+        o.max_bytes = 40 * 30 * 3 * 4;
         EXPECT_EQ(read_image(path, o).width, 40) << f.name;
-        o.max_values -= 1;
+        o.max_bytes -= 1;
         try {
             read_image(path, o);
             ADD_FAILURE() << f.name << " read beyond the limit";
         } catch (const Error& e) {
             const std::string what = e.what();
-            EXPECT_EQ(what, path + ": 40x30 with 3 channels is more than the 3599 values allowed") << f.name;
+            EXPECT_EQ(what, path + ": 40x30 with 3 channels is 14400 bytes at float, more than the memory cap of 14399 bytes "
+                            "(raise it with --max-memory or MIPKIT_MAX_MEMORY)")
+                << f.name;
         }
     }
 }

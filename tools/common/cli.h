@@ -7,6 +7,7 @@
 // failed job, 2 a usage error) with one line "tool: message" on stderr.
 
 #include "mip/core/error.h"
+#include "mip/io/memory_cap.h"
 
 #include <CLI/CLI.hpp>
 
@@ -27,6 +28,22 @@ CLI::Validator table_check(Parse parse, std::string names, std::string what)
             return "unknown " + what + " '" + value + "' (one of: " + names + ")";
         },
         "", what);
+}
+
+// --max-memory SIZE into `bytes` (0 when not given: the library's default cap).
+inline CLI::Option* add_memory_cap_option(CLI::App& app, int64_t& bytes)
+{
+    CLI::Option* option = app.add_option_function<std::string>(
+        "--max-memory", [&bytes](const std::string& value) { bytes = *mip::parse_byte_size(value); },
+        "Refuse an image larger than SIZE at float (width x height x channels x 4 bytes), checked from its "
+        "header, such as 8G or 512M (default: $MIPKIT_MAX_MEMORY, else a quarter of physical memory)");
+    option->type_name("SIZE");
+    option->check(CLI::Validator(
+        [](std::string& value) -> std::string {
+            return mip::parse_byte_size(value) ? std::string() : "not a size: '" + value + "' (such as 8G or 512M)";
+        },
+        "", "size"));
+    return option;
 }
 
 // Parses argv into the options already added to app, then calls run().

@@ -54,6 +54,7 @@ struct Options {
     std::string depfile;
     bool json = false;
     int threads = 0;
+    int64_t max_memory = 0;
     bool verbose = false;
     bool quiet = false;
 };
@@ -123,6 +124,7 @@ void add_options(CLI::App& app, Options& o)
     app.add_flag("--json", o.json, "Describe every file as one JSON document on stdout");
     app.add_option("--threads", o.threads, "Worker threads, 0 = all cores (default 0)")
         ->check(CLI::NonNegativeNumber);
+    mip::cli::add_memory_cap_option(app, o.max_memory);
     app.add_flag("-v,--verbose", o.verbose, "Say what was written or found up to date");
     app.add_flag("-q,--quiet", o.quiet, "No progress line and no messages but errors");
 }
@@ -156,6 +158,7 @@ mip::MakeTextureOptions job_options(const Options& o)
     job.monochrome_detect = o.monochrome_detect;
     job.update = o.update;
     job.threads = o.threads;
+    job.max_memory = o.max_memory;
     job.silence_codec_messages = true;  // errors are ours to report, in one line
     return job;
 }

@@ -42,6 +42,7 @@ struct Options {
     std::string format;
     std::string compression;
     int threads = 0;
+    int64_t max_memory = 0;
     bool compare = false;
     bool json = false;
     bool verbose = false;
@@ -85,6 +86,7 @@ void add_options(CLI::App& app, Options& o)
     app.add_option("--compression", o.compression,
                    "TIFF or OpenEXR compression, e.g. none, zip, lzw, piz (default: the format's own, zip)");
     app.add_option("--threads", o.threads, "Threads, 0 = all cores (default 0)")->check(CLI::NonNegativeNumber);
+    mip::cli::add_memory_cap_option(app, o.max_memory);
     app.add_flag("--compare", o.compare,
                  "Resize with every filter, point sampling and supersampling at N = 1, 2, 4, 8, and print each one's "
                  "time and error against a Kaiser-windowed sinc reference (no -o needed)");
@@ -159,8 +161,11 @@ int run_compare(const Options& o)
 {
     const mip::SizeRequest request = size_request(o);
     const mip::ColorConfig colors = mip::ColorConfig::load(o.colorconfig);
-    mip::LinearImage image = mip::load_linear(o.input, colors, o.colorspace, {o.threads, true});
+    mip::ReadOptions read{o.threads, true};
+    read.max_bytes = mip::memory_cap(o.max_memory);
+    mip::LinearImage image = mip::load_linear(o.input, colors, o.colorspace, read);
     const auto [w, h] = mip::target_size(image.pixels.width(), image.pixels.height(), request);
+    mip::check_memory_cap(o.input, w, h, image.pixels.channels(), read.max_bytes);
     const mip::ColorSpace& space = image.space;
     mip::CompareOptions options;
     options.wrap_x = options.wrap_y = *mip::parse_wrap(o.wrap);
@@ -214,6 +219,7 @@ int run(const Options& o)
         job.data_type = mip::parse_pixel_type(o.data_type);
     job.format = o.format;
     job.compression = o.compression;
+    job.max_memory = o.max_memory;
     job.silence_codec_messages = true;
     const mip::ResizeResult r = mip::resize_file(job);
     if (r.clamped && !o.quiet && o.verbose)

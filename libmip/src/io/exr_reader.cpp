@@ -5,7 +5,7 @@
 #include "io/error_text.h"
 #include "io/exr_header_check.h"
 #include "io/exr_threads.h"
-#include "io/value_limit.h"
+#include "mip/io/memory_cap.h"
 
 #include "mip/core/error.h"
 #include "mip/core/parallel.h"
@@ -69,7 +69,7 @@ std::optional<LoadedImage> read_exr(const std::string& path, const ReadOptions& 
         out.height = int64_t(window.max.y) + 1;
         out.channels = int(names->size());
         out.channel_names = *names;
-        check_value_limit(path, out.width, out.height, out.channels, options);
+        check_memory_cap(path, out.width, out.height, out.channels, options.max_bytes);
         out.alpha_channel = names->back() == "A" ? out.channels - 1 : -1;
         out.alpha_associated = out.alpha_channel >= 0;
         const auto* tag = header.findTypedAttribute<Imf::StringAttribute>("oiio:ColorSpace");

@@ -8,7 +8,7 @@
 #include "io/error_text.h"
 #include "io/oiio_backend.h"
 #include "io/oiio_type.h"
-#include "io/value_limit.h"
+#include "mip/io/memory_cap.h"
 #include "mip/core/error.h"
 #include "mip/core/parallel.h"
 
@@ -68,7 +68,7 @@ LoadedImage Backend::read_image(const std::string& path, const ReadOptions& opti
     const OIIO::ImageSpec spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
         throw Error(path + ": image has no pixels");
-    check_value_limit(path, spec.width, spec.height, spec.nchannels, options);
+    check_memory_cap(path, spec.width, spec.height, spec.nchannels, options.max_bytes);
     if (spec.depth > 1)
         throw Error(path + ": volume images are not supported");
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
 #include "io/png_reader.h"
-#include "io/value_limit.h"
+#include "mip/io/memory_cap.h"
 
 #include "io/pending_rows.h"
 
@@ -193,7 +193,7 @@ std::optional<LoadedImage> read_png(const std::string& path, const ReadOptions& 
         throw Error(path + ": not a readable PNG" + (r->error[0] ? ": " + std::string(r->error) : std::string()));
     if (h.width <= 0 || h.height <= 0 || h.channels < 1 || h.channels > 4 || (h.colour_chunks && !h.srgb))
         return std::nullopt;
-    check_value_limit(path, h.width, h.height, h.channels, options);
+    check_memory_cap(path, h.width, h.height, h.channels, options.max_bytes);
 
     LoadedImage out;
     out.stored_type = h.bytes == 2 ? PixelType::UInt16 : PixelType::UInt8;

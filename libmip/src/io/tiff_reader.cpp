@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
 #include "io/tiff_reader.h"
-#include "io/value_limit.h"
+#include "mip/io/memory_cap.h"
 
 #include "io/pending_rows.h"
 
@@ -274,7 +274,7 @@ std::optional<LoadedImage> read_tiff(const std::string& path, const ReadOptions&
     if (!layout || (layout->type != PixelType::Float && !options.keep_stored))
         return std::nullopt;
     const Layout& l = *layout;
-    check_value_limit(path, l.width, l.height, l.channels, options);
+    check_memory_cap(path, l.width, l.height, l.channels, options.max_bytes);
     LoadedImage out;
     out.stored_type = l.type;
     out.width = l.width;

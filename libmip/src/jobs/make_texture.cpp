@@ -7,6 +7,7 @@
 #include "mip/core/parallel.h"
 #include "mip/core/text_file.h"
 #include "mip/io/image_io.h"
+#include "mip/io/memory_cap.h"
 
 #include <algorithm>
 #include <atomic>
@@ -65,10 +66,14 @@ Job open_job(const MakeTextureOptions& options)
     if (!options.colorspace.empty())
         job.colors.resolve(options.colorspace);  // a usage error before any reading
     ReadOptions read{options.threads, options.silence_codec_messages};
+    read.max_bytes = memory_cap(options.max_memory);
     read.background = !needs_whole_image(options) && !options.update && options.mipmap &&
                       job.format == FileFormat::Tiff && options.stream_above_bytes >= 0;
     read.lazy = read.background;
     job.file = load_stored(options.input, read, false);
+    if (options.normal_map && job.file.channels < 3)
+        throw Error(options.input + ": a normal map needs three channels (x, y, z), this image has " +
+                    std::to_string(job.file.channels));
     job.space = options.normal_map ? job.colors.resolve("raw")
                                    : choose_colorspace(job.file, job.colors, options.colorspace);
     job.type = options.data_type.value_or(storable_type(job.format, job.file.stored_type));

@@ -5,6 +5,7 @@
 #include "mip/core/error.h"
 #include "mip/core/parallel.h"
 #include "mip/io/image_io.h"
+#include "mip/io/memory_cap.h"
 #include "mip/texture/texture_writer.h"
 #include "jobs/finished_rows.h"
 
@@ -122,10 +123,12 @@ ResizeResult resize_file(const ResizeOptions& options)
     read.silence_codec_messages = options.silence_codec_messages;
     read.lazy = true;
     read.background = true;
+    read.max_bytes = memory_cap(options.max_memory);
     const LoadedImage file = load_stored(options.input, read, false);
     const ColorSpace space = choose_colorspace(file, colors, options.colorspace);
     const std::pair<int64_t, int64_t> out_size = target_size(file.width, file.height, options.size);
     const int64_t out_w = out_size.first, out_h = out_size.second;
+    check_memory_cap(options.output, out_w, out_h, file.channels, read.max_bytes);
     const int alpha = file.alpha_channel;
     const bool data = space.kind == TransferKind::Raw;
     const bool premultiplied = alpha >= 0 && !data;

@@ -88,10 +88,10 @@ struct ReadOptions {
     // (resample; mkmip's one-pass path, which hashes them as they come): strip
     // TIFFs in 8-bit, 16-bit or half (other files are read at once). Not for "-".
     bool lazy = false;
-    // More values (width x height x channels) than this fail the read as soon
-    // as the header is read, before any pixel memory is taken: a bound for
-    // files from anywhere (a few hundred bytes can claim 60000x60000). 0: none.
-    int64_t max_values = 0;
+    // An image larger than this many bytes at float (width x height x
+    // channels x 4) fails the read as soon as the header is read, before any
+    // pixel memory is taken (mip/io/memory_cap.h). 0: none.
+    int64_t max_bytes = 0;
 };
 
 // The first subimage, level 0. Throws mip::Error("PATH: what went wrong") for a

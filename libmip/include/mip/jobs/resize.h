@@ -41,6 +41,9 @@ struct ResizeOptions {
     std::optional<PixelType> data_type;  // empty: the input's, if the format stores it
     std::string format;       // output format name; empty: from the output's extension
     std::string compression;  // TIFF or OpenEXR compression; empty: the format's default
+    // The cap on the input's and the output's size at float, in bytes
+    // (mip/io/memory_cap.h); 0: MIPKIT_MAX_MEMORY, else a quarter of physical memory.
+    int64_t max_memory = 0;
     bool silence_codec_messages = false;
 };
 
