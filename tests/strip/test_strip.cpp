@@ -19,6 +19,7 @@
 #include "mip/strip/tile_cache.h"
 #include "test_util.h"
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -276,6 +277,36 @@ TEST(TileCache, TexelsAreTheFilesDecodedTexels)
     // (37 x 25) 2 x 1, then 1 each for 18x12, 9x6, 4x3, 2x1, 1x1.
     EXPECT_EQ(cache.stats().tiles_in_file, 20u + 6 + 2 + 5);
     EXPECT_EQ(cache.stats().tiles_read, 20u + 6 + 2 + 5);
+}
+
+// A tiled file of one level is one level: for a plain tiled TIFF (as
+// oiiotool --tile writes it) OpenImageIO 2.4 reports level 0 again for every
+// level after it, and the cache once took levels until memory ran out.
+TEST(TileCache, OneLevelFileIsOneLevel)
+{
+    const ColorConfig colors;
+    const std::string plain = testutil::scratch("one_level_plain.tif");
+    {
+        OIIO::ImageSpec spec(37, 19, 3, OIIO::TypeDesc::FLOAT);
+        spec.tile_width = spec.tile_height = 16;
+        const std::vector<float> pixels(size_t(37 * 19 * 3), 0.25f);
+        auto out = OIIO::ImageOutput::create(plain);
+        ASSERT_TRUE(out && out->open(plain, spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()));
+        out->close();
+    }
+    const std::string made = testutil::scratch("one_level.tx");
+    TextureWriteOptions w;
+    w.tile_width = w.tile_height = 16;
+    w.colorspace = colors.resolve("linear");
+    w.data_type = PixelType::Half;
+    write_texture(made, {testutil::random_image(37, 19, 3, 5)}, colors, w);
+    for (const std::string& path : {plain, made}) {
+        const TileCache cache(path, colors, uint64_t(1) << 20);
+        EXPECT_EQ(cache.levels(), 1) << path;
+        EXPECT_EQ(cache.width(0), 37);
+        EXPECT_EQ(cache.height(0), 19);
+        EXPECT_FLOAT_EQ(path == plain ? cache.texel(0, 36, 18)[2] : 0.25f, 0.25f);
+    }
 }
 
 TEST(TileCache, ReadsOnlyWhatIsTouchedAndHonoursTheBound)

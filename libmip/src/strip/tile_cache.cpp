@@ -97,10 +97,24 @@ TileCache::TileCache(const std::string& path, const ColorConfig& colors, uint64_
     else
         throw Error(path + ": unknown colour space '" + detail::printable(tag) + "'");
 
+    // Each level halves the one before (rounded down or up) to 1x1. OIIO 2.4
+    // gives a single-level tiled TIFF's level 0 again for every level after
+    // it: a level the size of the one before ends the pyramid.
+    const auto halves = [](int64_t before, int64_t now) { return now == std::max<int64_t>(1, before / 2) ||
+                                                                 now == (before + 1) / 2; };
     for (int l = 0;; ++l) {
         const OIIO::ImageSpec s = in.spec_dimensions(0, l);
         if (s.width <= 0 || s.height <= 0)
             break;
+        if (l > 0) {
+            const Level& before = m_levels.back();
+            if ((s.width == before.width && s.height == before.height) || (before.width == 1 && before.height == 1))
+                break;
+            if (!halves(before.width, s.width) || !halves(before.height, s.height))
+                throw Error(path + ": level " + std::to_string(l) + " is " + std::to_string(s.width) + "x" +
+                            std::to_string(s.height) + ", not half of level " + std::to_string(l - 1) + " (" +
+                            std::to_string(before.width) + "x" + std::to_string(before.height) + ")");
+        }
         if (s.tile_width != m_tile_width || s.tile_height != m_tile_height || s.nchannels != m_channels)
             throw Error(path + ": level " + std::to_string(l) + " has a different tile size or channel count");
         Level lv;
