@@ -60,6 +60,11 @@ if(MIP_BUILD_TOOLS)
            $<TARGET_FILE:mkmip> $<TARGET_FILE:mipmem> ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/texstrip_cli)
   add_test(NAME resample_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resample_cli_test.sh $<TARGET_FILE:resample>
            ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/resample_cli)
+  # Every committed fuzz input through every tool: the error contract on hostile files.
+  add_test(NAME corpus_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_cli_test.sh
+           ${CMAKE_CURRENT_SOURCE_DIR}/fuzz ${CMAKE_CURRENT_BINARY_DIR}/corpus_cli $<TARGET_FILE:mkmip>
+           $<TARGET_FILE:resample> $<TARGET_FILE:mipmem> $<TARGET_FILE:texstrip>)
+  set_tests_properties(corpus_cli PROPERTIES TIMEOUT 1800)
 endif()
 
 # An installed mipkit, used as a user's project uses it.

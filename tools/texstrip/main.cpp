@@ -131,6 +131,10 @@ int run(const Options& o)
     if (!o.output.empty())
         out_type = mip::storable_image_type(o.output, "", mip::PixelType::UInt8);  // bad format: usage error now
 
+    // The texture's header first, with codec messages silenced: a file that is
+    // no image fails in one line (the tile cache opens it through OIIO unsilenced).
+    if (!o.texture.empty())
+        mip::read_texture_header(o.texture, true);
     const mip::ColorConfig colors;
     const mip::StripResult result = mip::render_strip(s, colors);
 
