@@ -80,6 +80,10 @@ std::optional<std::string> write_tiff_image(const std::string& path, const Plain
     TIFFOpenOptionsFree(open);
     if (!tif)
         return error.empty() ? std::string("cannot create the file") : error;
+    if (spec.colorspace_tag == "sRGB" && !write_exif_srgb(tif)) {
+        TIFFClose(tif);
+        return error.empty() ? std::string("cannot write the Exif colour space") : error;
+    }
     set_tiff_layout(tif, spec.width, spec.height, spec.data_type, spec.channels, spec.alpha_channel,
                     spec.alpha_associated, *compression);
     constexpr int64_t rows_per_strip = 64;
@@ -87,9 +91,7 @@ std::optional<std::string> write_tiff_image(const std::string& path, const Plain
     const bool ok = *compression == COMPRESSION_ADOBE_DEFLATE
                         ? write_deflated_strips(tif, spec, pixels, rows_per_strip, row_bytes)
                         : write_strips(tif, spec, pixels, rows_per_strip, row_bytes);
-    bool written = ok && TIFFWriteDirectory(tif);
-    if (written && spec.colorspace_tag == "sRGB")
-        written = link_exif_srgb(tif);
+    const bool written = ok && TIFFWriteDirectory(tif);
     TIFFClose(tif);
     if (!written || !error.empty())
         return error.empty() ? std::string("cannot write") : error;

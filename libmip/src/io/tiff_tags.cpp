@@ -53,21 +53,16 @@ void set_tiff_layout(TIFF* tif, int64_t width, int64_t height, PixelType type, i
     }
 }
 
-bool link_exif_srgb(TIFF* tif)
+bool write_exif_srgb(TIFF* tif)
 {
     uint64_t exif = 0;
     if (TIFFCreateEXIFDirectory(tif) != 0 || !TIFFSetField(tif, EXIFTAG_COLORSPACE, uint16_t(1)) ||
-        !TIFFWriteCustomDirectory(tif, &exif) || !TIFFSetDirectory(tif, 0) || !TIFFSetField(tif, TIFFTAG_EXIFIFD, exif) ||
-        !TIFFRewriteDirectory(tif))
+        !TIFFWriteCustomDirectory(tif, &exif))
         return false;
-    // Continue with a fresh directory after the last one. libtiff 4.5's
-    // TIFFCreateDirectory does not free the directory just read (its strip
-    // offsets: 1.7 kB per file under LeakSanitizer); free it first.
-    if (!TIFFSetDirectory(tif, 0))
-        return false;
+    // Back to the standard tags, for directory 0; the custom one is freed.
     TIFFFreeDirectory(tif);
     TIFFCreateDirectory(tif);
-    return true;
+    return TIFFSetField(tif, TIFFTAG_EXIFIFD, exif) != 0;
 }
 
 int record_tiff_error(TIFF*, void* user, const char* module, const char* fmt, va_list ap)

@@ -28,10 +28,11 @@ std::optional<uint16_t> tiff_compression(std::string_view name);
 void set_tiff_layout(TIFF* tif, int64_t width, int64_t height, PixelType type, int channels, int alpha_channel,
                      bool alpha_associated, uint16_t compression);
 
-// After directory 0 has been written: an Exif directory with ColorSpace 1,
-// linked from a rewritten directory 0 (the Exif IFD must follow the directory
-// that points at it). Leaves the handle at a fresh directory after the last.
-bool link_exif_srgb(TIFF* tif);
+// Before any field of directory 0 is set: an Exif directory with ColorSpace 1
+// (sRGB), written first, and directory 0's Exif IFD tag pointing at it.
+// (Writing it after directory 0 meant re-reading directory 0 to link it, and
+// libtiff 4.5 leaks 288 bytes of every directory re-read that way.)
+bool write_exif_srgb(TIFF* tif);
 
 // libtiff handlers: record the first error in *user (a std::string), ignore warnings.
 int record_tiff_error(TIFF*, void* user, const char* module, const char* fmt, va_list ap);

@@ -292,6 +292,8 @@ void TiffTextureWriter::begin_level(int64_t width, int64_t height)
     m->width = width;
     m->height = height;
     TIFF* tif = m->tif;
+    if (m->level == 0 && o.exif_srgb && !write_exif_srgb(tif))
+        m->fail("cannot write the Exif colour space");
     set_tiff_layout(tif, width, height, o.data_type, o.channels, o.alpha_channel, o.alpha_associated, o.compression);
     TIFFSetField(tif, TIFFTAG_TILEWIDTH, uint32_t(o.tile_width));
     TIFFSetField(tif, TIFFTAG_TILELENGTH, uint32_t(o.tile_height));
@@ -330,8 +332,7 @@ void TiffTextureWriter::end_level()
     m->drain(true);
     if (!TIFFWriteDirectory(m->tif))
         m->fail("cannot finish a MIP level");
-    if (m->level++ == 0 && m->options.exif_srgb && !link_exif_srgb(m->tif))
-        m->fail("cannot write the Exif colour space");
+    ++m->level;
 }
 
 void TiffTextureWriter::set_description(const std::string& text)
