@@ -57,9 +57,11 @@ case "${1:-}" in
           -DMIP_BUILD_TESTS=ON -DMIP_BUILD_TOOLS=ON -DMIP_BUILD_BENCH=OFF >/dev/null
     cmake --build "$build" -j "$(nproc)"
     # OpenImageIO 2.4 frees with a mismatched delete (not mipkit's code). The
-    # slow unwinder records allocation stacks through libtiff and the loader,
-    # which the leak suppressions (tests/fuzz/lsan.supp) name.
-    export ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0
+    # slow unwinder records allocation stacks through the loader, which the
+    # leak suppressions (tests/fuzz/lsan.supp) name. An allocation past 1 GiB
+    # fails the test: no test needs one, and a hostile header that gets one
+    # past mipkit's checks is a finding (malloc returns null, new aborts).
+    export ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0:max_allocation_size_mb=1024:allocator_may_return_null=1
     export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
     # Unit, command-line and corpus-replay tests; not the installed-package

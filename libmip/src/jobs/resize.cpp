@@ -105,6 +105,19 @@ ImageWriteOptions write_options(const ResizeOptions& options, const LoadedImage&
     return write;
 }
 
+// A strip TIFF's rows are read by the workers as they need them; a PNG's are
+// decoded on a thread of their own while the workers start on the first.
+ReadOptions read_options(const ResizeOptions& options)
+{
+    ReadOptions read;
+    read.threads = options.resample.threads;
+    read.silence_codec_messages = options.silence_codec_messages;
+    read.lazy = true;
+    read.background = true;
+    read.max_bytes = memory_cap(options.max_memory);
+    return read;
+}
+
 }  // namespace
 
 ResizeResult resize_file(const ResizeOptions& options)
@@ -116,14 +129,7 @@ ResizeResult resize_file(const ResizeOptions& options)
     // files) and is decoded a band of rows at a time as the resampler needs it.
     if (!options.colorspace.empty())
         colors.resolve(options.colorspace);  // a usage error before any reading
-    // A strip TIFF's rows are read by the workers as they need them; a PNG's
-    // are decoded on a thread of their own while the workers start on the first.
-    ReadOptions read;
-    read.threads = options.resample.threads;
-    read.silence_codec_messages = options.silence_codec_messages;
-    read.lazy = true;
-    read.background = true;
-    read.max_bytes = memory_cap(options.max_memory);
+    const ReadOptions read = read_options(options);
     const LoadedImage file = load_stored(options.input, read, false);
     const ColorSpace space = choose_colorspace(file, colors, options.colorspace);
     const std::pair<int64_t, int64_t> out_size = target_size(file.width, file.height, options.size);
