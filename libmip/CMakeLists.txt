@@ -26,6 +26,8 @@ add_library(mip
   src/core/hash.cpp
   src/core/nonfinite.cpp
   src/core/text_file.cpp
+  src/core/timing.cpp
+  src/core/choice.cpp
   src/resample/axis_weights.cpp
   src/resample/passes.cpp
   src/resample/resample.cpp

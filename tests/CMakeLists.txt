@@ -8,6 +8,8 @@ add_executable(mip_tests
   core/test_json.cpp
   core/test_nonfinite.cpp
   core/test_parallel.cpp
+  core/test_timing.cpp
+  core/test_choice.cpp
   resample/test_axis_weights.cpp
   resample/test_resample.cpp
   color/test_color.cpp

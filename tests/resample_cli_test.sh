@@ -55,10 +55,10 @@ unset MIPKIT_OIIO_MODULE
 cmp -s "$dir/t1.exr" "$dir/t2.exr" && ok || bad "thread counts differ"
 
 # Compare mode.
-check compare 0 '' -- "$good" --compare --scale 0.25
-stdout_has compare-table '^lanczos3 +[0-9.]+ +[0-9.e+-]+ +[0-9.]+$'
+check compare 0 '' -- "$good" --compare --scale 0.25 --time-budget 0
+stdout_has compare-table '^lanczos3 +[0-9.]+ +[0-9.]+ +[0-9.]+ +5 +[0-9.e+-]+ +[0-9.]+$'
 stdout_has compare-supersample '^supersample 8 '
-check compare-json 0 '' -- "$good" --compare --size 64x64 --json
+check compare-json 0 '' -- "$good" --compare --size 64x64 --json --time-budget 0.2
 if python3 - "$dir/out.txt" <<'PY'
 import json, math, sys
 j = json.load(open(sys.argv[1]))
@@ -67,9 +67,10 @@ want = ["box", "triangle", "gaussian", "bspline", "mitchell", "catmull-rom", "la
         "point", "supersample 1", "supersample 2", "supersample 4", "supersample 8"]
 assert names == want, names
 for f in j["filters"]:
-    assert set(f) == {"filter", "ms", "rmse", "psnr"}, f
-    assert f["ms"] >= 0 and f["rmse"] >= 0
+    assert set(f) == {"filter", "ms", "ms_min", "ms_max", "runs", "rmse", "psnr"}, f
+    assert 0 < f["ms_min"] <= f["ms"] <= f["ms_max"] and f["runs"] >= 5 and f["rmse"] >= 0
     assert abs(f["psnr"] + 20 * math.log10(f["rmse"])) < 1e-6
+assert len({f["runs"] for f in j["filters"]}) == 1  # whole rounds
 PY
 then ok; else bad "compare json"; cat "$dir/out.txt"; fi
 
@@ -89,6 +90,27 @@ check png-compression 2 "only tif and exr" -- "$good" -o "$dir/x.png" --scale 0.
 check compression-none 0 '' -- "$good" -o "$dir/n.tif" --scale 0.5 --compression none
 command -v iinfo >/dev/null && { iinfo -v "$dir/n.tif" | grep -q 'compression: "none"' && ok || bad "compression none not written"; }
 check bad-colorspace 2 "unknown colour space 'zz'" -- "$good" -o "$dir/x.png" --scale 0.5 --colorspace zz
+# The cheapest method that meets the target, and no method with a lower median does.
+check compare-target 0 '' -- "$good" --compare --size 64x64 --json --time-budget 0.2 --target-psnr 45
+if python3 - "$dir/out.txt" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+c, limit = j["choice"], 10 ** (-45 / 20)
+assert c["target"] == "psnr >= 45 dB" and c["rmse"] <= limit, c
+assert not any(f["rmse"] <= limit and f["ms"] < c["ms"] for f in j["filters"]), c
+PY
+then ok; else bad "compare choice"; cat "$dir/out.txt"; fi
+# Unmet: the report still on stdout, one line on stderr, exit 1.
+"$tool" "$good" --compare --size 64x64 --time-budget 0 --target-rmse 1e-12 --json >"$dir/out.txt" 2>"$dir/err.txt"
+status=$?
+if [ $status = 1 ] && [ "$(wc -l <"$dir/err.txt")" = 1 ] &&
+   grep -q '^resample: no method meets rmse <= 1e-12 (the most accurate, ' "$dir/err.txt" &&
+   python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['choice']['name'] is None" "$dir/out.txt"; then
+  ok
+else
+  bad "compare-target-none: exit $status"; cat "$dir/err.txt"
+fi
+check target-alone 2 'go with --compare' -- "$good" -o "$dir/x.png" --scale 0.5 --target-rmse 0.1
 check json-alone 2 '^resample: --json goes with --compare' -- "$good" -o "$dir/x.png" --scale 0.5 --json
 check missing 1 "^resample: $dir/nope.png: no such file" -- "$dir/nope.png" -o "$dir/x.png" --scale 0.5
 head -c 2000 "$good" >"$dir/trunc.png"

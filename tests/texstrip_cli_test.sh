@@ -21,7 +21,7 @@ json_get() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(
 
 # The checkerboard: bands stacked with labels, the table, JSON and plot.
 check checker 0 '' -- -o "$dir/c.png" --size 256x48 --methods point,trilinear,aniso2,aniso16 \
-  --json "$dir/c.json" --plot "$dir/c.svg" --threads 1
+  --json "$dir/c.json" --plot "$dir/c.svg" --threads 1 --time-budget 0
 [ "$(size_of "$dir/c.png")" = "$((176+256))x$((5*48))" ] && ok || bad "strip size $(size_of "$dir/c.png")"
 stdout_has table '^aniso16 +[0-9.e+-]+ '
 stdout_has table-reference 'reference exact'
@@ -47,11 +47,42 @@ check tiny 0 '' -- --size 1x1 --pitch 0 -o "$dir/tiny.png" --methods point,ewa -
 check lines-small 2 'too small for the lines scene \(at least 80x30\)' -- --scene lines --size 79x30
 
 # Lines: supersampling error falls with N, Gupta-Sproull is placed.
-check lines 0 '' -- --scene lines -o "$dir/l.png" --json "$dir/l.json"
+check lines 0 '' -- --scene lines -o "$dir/l.png" --json "$dir/l.json" --time-budget 0
 stdout_has lines-gs '^gupta-sproull '
 [ "$(json_get "$dir/l.json" "(lambda e: e['point'] > e['ss4'] > e['ss16'] > e['ss64'])({m['name']: m['rmse'] for m in d['methods']})")" = True ] \
   && ok || bad "lines error ordering"
 [ "$(json_get "$dir/l.json" "sorted(d['methods'][0]['rmse_thirds'])")" = "['0.5px', '1px', '2px']" ] && ok || bad "lines parts"
+
+# Timings: each method once untimed, then in turn; --time-budget 0 is 5 timed
+# runs each, and the median lies between the fastest and the slowest.
+check timing 0 '' -- --scene lines --size 256x64 --time-budget 0 --json "$dir/tm.json" -q
+[ "$(json_get "$dir/tm.json" "all(m['runs'] == 5 and 0 < m['ms_min'] <= m['ms'] <= m['ms_max'] for m in d['methods'])")" = True ] \
+  && ok || bad "timing runs and spread"
+# The cheapest method that is good enough: it meets the target, and no method
+# with a lower median time does; per third, by that third's error.
+for target in "--target-rmse 0.01" "--target-psnr 30"; do
+  check "target $target" 0 '' -- --scene lines --size 256x64 --time-budget 0.2 $target --json "$dir/tg.json" -q
+  if python3 - "$dir/tg.json" "$target" <<'PY'
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+kind, value = sys.argv[2].split()
+limit = float(value) if kind == "--target-rmse" else 10 ** (-float(value) / 20)
+ms = {m["name"]: m for m in d["methods"]}
+c = d["choice"]
+assert c["rmse"] <= limit and ms[c["name"]]["rmse"] == c["rmse"] and ms[c["name"]]["ms"] == c["ms"], c
+assert not any(m["rmse"] <= limit and m["ms"] < c["ms"] for m in d["methods"]), c
+for part, pc in c["regions"].items():
+    fits = [m for m in d["methods"] if m["rmse_thirds"][part] <= limit]
+    if not fits:
+        assert pc is None, (part, pc)
+        continue
+    assert pc["rmse"] <= limit and not any(m["ms"] < pc["ms"] for m in fits), (part, pc)
+PY
+  then ok; else bad "choice for $target"; cat "$dir/tg.json"; fi
+done
+check target-none 1 '^texstrip: no method meets rmse <= 1e-09 \(the most accurate, ss64, has rmse' -- \
+  --scene lines --size 256x64 --time-budget 0 --target-rmse 1e-9 -q
+check target-bad 2 'target-rmse' -- --scene lines --target-rmse -1
 
 # A texture file: fewer tiles than the file holds for trilinear; mipmem reads the report.
 "$mkmip" "$data/photo_512.png" --wrap periodic -o "$dir/photo.tx" -q && ok || bad "mkmip"

@@ -298,7 +298,7 @@ TEST(Compare, ReferenceKernelAndRows)
     for (size_t i = 0; i < flat.size(); ++i)
         flat.data()[i] = 0.25f;
     CompareOptions o;
-    o.repeats = 1;
+    o.timing = {0.0, 1, 1};
     const auto rows = compare_methods(flat.view(), 13, 11, -1, colors.resolve("srgb"), colors, o);
     ASSERT_EQ(rows.size(), filter_table.size() + 1 + 4);
     for (const CompareRow& r : rows) {

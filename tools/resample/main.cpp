@@ -6,6 +6,7 @@
 // (mip/resize.h, mip/compare.h); this file is the command line.
 
 #include "mip/color/color.h"
+#include "mip/core/choice.h"
 #include "mip/jobs/compare.h"
 #include "mip/core/error.h"
 #include "mip/core/filter.h"
@@ -22,6 +23,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 namespace {
@@ -44,6 +46,8 @@ struct Options {
     int threads = 0;
     int64_t max_memory = 0;
     bool compare = false;
+    std::optional<double> time_budget;  // --compare only; default 2 s
+    mip::ErrorTarget target;            // --compare only
     bool json = false;
     bool verbose = false;
     bool quiet = false;
@@ -90,6 +94,17 @@ void add_options(CLI::App& app, Options& o)
     app.add_flag("--compare", o.compare,
                  "Resize with every filter, point sampling and supersampling at N = 1, 2, 4, 8, and print each one's "
                  "time and error against a Kaiser-windowed sinc reference (no -o needed)");
+    app.add_option("--time-budget", o.time_budget,
+                   "With --compare: seconds of timed runs in all, the methods in turn after one untimed run "
+                   "each, at least 5 runs each (default 2)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--target-rmse", o.target.rmse,
+                   "With --compare: print the method with the lowest median time whose rmse is at most E; "
+                   "exit 1 when none meets it")
+        ->type_name("E")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--target-psnr", o.target.psnr, "With --compare: as --target-rmse, for a PSNR of at least DB")
+        ->type_name("DB");
     app.add_flag("--json", o.json, "With --compare: print JSON on stdout");
     app.add_flag("-v,--verbose", o.verbose, "Say what was written");
     app.add_flag("-q,--quiet", o.quiet, "Print nothing but errors");
@@ -157,6 +172,20 @@ mip::ResampleOptions resample_options(const Options& o)
     return r;
 }
 
+// With a target: 0 when some method meets it, else 1 with one line saying so.
+int chosen(const std::vector<mip::CompareRow>& rows, const std::optional<size_t>& choice, const mip::ErrorTarget& target)
+{
+    if (!target.active() || choice)
+        return 0;
+    const mip::CompareRow* best = nullptr;
+    for (const mip::CompareRow& r : rows)
+        if (!best || r.rmse < best->rmse)
+            best = &r;
+    std::fprintf(stderr, "resample: no method meets %s (the most accurate, %s, has rmse %.3e)\n",
+                 target.text().c_str(), best ? best->method.c_str() : "none", best ? best->rmse : 0.0);
+    return 1;
+}
+
 int run_compare(const Options& o)
 {
     const mip::SizeRequest request = size_request(o);
@@ -170,7 +199,12 @@ int run_compare(const Options& o)
     mip::CompareOptions options;
     options.wrap_x = options.wrap_y = *mip::parse_wrap(o.wrap);
     options.threads = o.threads;
+    options.timing.budget_seconds = o.time_budget.value_or(2.0);
     const auto rows = mip::compare_methods(image.pixels.view(), w, h, image.alpha_channel, space, colors, options);
+    std::vector<mip::Candidate> candidates;
+    for (const mip::CompareRow& r : rows)
+        candidates.push_back({r.ms, r.rmse, 0.0});
+    const std::optional<size_t> choice = mip::cheapest_meeting(candidates, o.target);
     if (o.json) {
         mip::Json out = mip::Json::object();
         out["input"] = o.input;
@@ -185,27 +219,47 @@ int run_compare(const Options& o)
             mip::Json row = mip::Json::object();
             row["filter"] = r.method;
             row["ms"] = r.ms;
+            row["ms_min"] = r.ms_min;
+            row["ms_max"] = r.ms_max;
+            row["runs"] = r.runs;
             row["rmse"] = r.rmse;
             row["psnr"] = std::isfinite(r.psnr) ? mip::Json(r.psnr) : mip::Json();
             list.push_back(std::move(row));
         }
         out["filters"] = std::move(list);
+        if (o.target.active()) {
+            mip::Json c = mip::Json::object();
+            c["name"] = choice ? mip::Json(rows[*choice].method) : mip::Json();
+            if (choice) {
+                c["rmse"] = rows[*choice].rmse;
+                c["psnr"] = std::isfinite(rows[*choice].psnr) ? mip::Json(rows[*choice].psnr) : mip::Json();
+                c["ms"] = rows[*choice].ms;
+            }
+            c["target"] = o.target.text();
+            out["choice"] = std::move(c);
+        }
         std::printf("%s\n", out.dump(2).c_str());
-        return 0;
+        return chosen(rows, choice, o.target);
     }
     std::printf("%s %lldx%lld -> %lldx%lld (%s), against a Kaiser-windowed sinc (radius 8, beta 8) in double\n",
                 o.input.c_str(), (long long)image.pixels.width(), (long long)image.pixels.height(), (long long)w,
                 (long long)h, space.name.c_str());
-    std::printf("%-16s %10s %12s %10s\n", "method", "ms", "rmse", "psnr_db");
+    std::printf("%-16s %10s %10s %10s %5s %12s %10s\n", "method", "ms", "ms_min", "ms_max", "runs", "rmse",
+                "psnr_db");
     for (const mip::CompareRow& r : rows)
-        std::printf("%-16s %10.2f %12.3e %10.2f\n", r.method.c_str(), r.ms, r.rmse, r.psnr);
-    return 0;
+        std::printf("%-16s %10.2f %10.2f %10.2f %5d %12.3e %10.2f\n", r.method.c_str(), r.ms, r.ms_min, r.ms_max,
+                    r.runs, r.rmse, r.psnr);
+    if (o.target.active())
+        std::printf("choice (%s): %s\n", o.target.text().c_str(), choice ? rows[*choice].method.c_str() : "none");
+    return chosen(rows, choice, o.target);
 }
 
 int run(const Options& o)
 {
     if (o.json && !o.compare)
         throw mip::UsageError("--json goes with --compare");
+    if ((o.time_budget || o.target.active()) && !o.compare)
+        throw mip::UsageError("--time-budget, --target-rmse and --target-psnr go with --compare");
     if (o.compare)
         return run_compare(o);
     mip::ResizeOptions job;

@@ -44,6 +44,8 @@ struct Options {
     std::string plot;
     int threads = 0;
     int64_t cache_mb = 256;
+    double time_budget = 2.0;
+    mip::ErrorTarget target;
     bool quiet = false;
 };
 
@@ -77,6 +79,17 @@ void add_options(CLI::App& app, Options& o)
     app.add_option("--json", o.json, "Write the measures as JSON to FILE (- for standard output)");
     app.add_option("--plot", o.plot, "Write the error-versus-time chart to FILE.svg");
     app.add_option("--threads", o.threads, "Worker threads, 0 = all cores (default 0)")->check(CLI::NonNegativeNumber);
+    app.add_option("--time-budget", o.time_budget,
+                   "Seconds of timed runs in all: each method's band once untimed, then all in turn until the "
+                   "budget is spent, at least 5 runs each; the median is reported (default 2)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--target-rmse", o.target.rmse,
+                   "Print the method with the lowest median time whose rmse is at most E, for the whole band and "
+                   "each third; exit 1 when no method meets it")
+        ->type_name("E")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--target-psnr", o.target.psnr, "As --target-rmse, for a PSNR of at least DB (peak 1)")
+        ->type_name("DB");
     app.add_option("--cache-mb", o.cache_mb, "Tile cache bound, MB of decoded tiles (default 256)")
         ->check(CLI::PositiveNumber);
     app.add_flag("-q,--quiet", o.quiet, "Do not print the table");
@@ -110,6 +123,20 @@ std::vector<std::string> split_methods(const std::string& text)
     return out;
 }
 
+// With a target: 0 when some method meets it, else 1 with one line saying so.
+int chosen(const mip::StripResult& result, const mip::ErrorTarget& target)
+{
+    if (!target.active() || mip::strip_choice(result, target).whole)
+        return 0;
+    const mip::StripBand* best = nullptr;
+    for (const mip::StripBand& b : result.bands)
+        if (!best || b.rmse < best->rmse)
+            best = &b;
+    std::fprintf(stderr, "texstrip: no method meets %s (the most accurate, %s, has rmse %.3e)\n",
+                 target.text().c_str(), best ? best->name.c_str() : "none", best ? best->rmse : 0.0);
+    return 1;
+}
+
 int run(const Options& o)
 {
     mip::StripOptions s;
@@ -125,6 +152,7 @@ int run(const Options& o)
     s.methods = split_methods(o.methods);
     s.threads = o.threads;
     s.cache_bytes = uint64_t(o.cache_mb) << 20;
+    s.timing.budget_seconds = o.time_budget;
     if (s.scene == mip::StripScene::Lines && !o.texture.empty())
         throw mip::UsageError("the lines scene takes no texture");
     mip::PixelType out_type = mip::PixelType::UInt8;
@@ -146,7 +174,7 @@ int run(const Options& o)
         w.threads = o.threads;
         mip::write_image(o.output, image.view(), colors, w);
     }
-    const std::string json = mip::strip_json(result, s).dump(2) + "\n";
+    const std::string json = mip::strip_json(result, s, o.target).dump(2) + "\n";
     if (!o.json.empty() && o.json != "-")
         mip::write_text_file(o.json, json, "JSON report");
     if (!o.plot.empty())
@@ -154,8 +182,8 @@ int run(const Options& o)
     if (o.json == "-")
         std::fputs(json.c_str(), stdout);
     else if (!o.quiet)
-        std::fputs(mip::strip_table(result).c_str(), stdout);
-    return 0;
+        std::fputs(mip::strip_table(result, o.target).c_str(), stdout);
+    return chosen(result, o.target);
 }
 
 }  // namespace

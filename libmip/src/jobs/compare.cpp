@@ -5,11 +5,12 @@
 #include "mip/core/error.h"
 #include "mip/core/filter.h"
 #include "mip/core/parallel.h"
+#include "mip/core/timing.h"
 #include "mip/jobs/resize.h"
 #include "mip/core/wrap.h"
 
 #include <algorithm>
-#include <chrono>
+#include <functional>
 #include <cmath>
 #include <limits>
 
@@ -56,12 +57,6 @@ DoubleTaps reference_taps(int64_t n, int64_t m, WrapMode wrap)
     return out;
 }
 
-double median(std::vector<double> v)
-{
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 }  // namespace
 
@@ -134,24 +129,30 @@ std::vector<CompareRow> compare_methods(ConstImageView linear, int64_t out_width
         methods.push_back(m);
     }
 
+    // Every method once untimed, then round-robin until the budget is spent:
+    // the outputs are the same on every run.
+    std::vector<Image> outputs;
+    std::vector<std::function<void()>> jobs;
+    for (const Method& m : methods)
+        outputs.emplace_back(out_width, out_height, linear.channels);
+    for (size_t i = 0; i < methods.size(); ++i)
+        jobs.push_back([&, i] { resample_linear(linear, outputs[i].view(), alpha_channel, data, methods[i].resample); });
+    const std::vector<RunTimes> times = time_round_robin(jobs, options.timing);
+
     std::vector<CompareRow> rows;
-    for (const Method& m : methods) {
-        Image out(out_width, out_height, linear.channels);
-        std::vector<double> times;
-        for (int run = 0; run < std::max(1, options.repeats); ++run) {
-            const auto t0 = std::chrono::steady_clock::now();
-            resample_linear(linear, out.view(), alpha_channel, data, m.resample);
-            times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-        }
-        const Image result = encoded(std::move(out));
+    for (size_t i = 0; i < methods.size(); ++i) {
+        const Image result = encoded(std::move(outputs[i]));
         double sum = 0;
-        for (size_t i = 0; i < result.size(); ++i) {
-            const double d = double(result.data()[i]) - double(reference.data()[i]);
+        for (size_t k = 0; k < result.size(); ++k) {
+            const double d = double(result.data()[k]) - double(reference.data()[k]);
             sum += d * d;
         }
         CompareRow row;
-        row.method = m.name;
-        row.ms = median(times);
+        row.method = methods[i].name;
+        row.ms = times[i].median_ms;
+        row.ms_min = times[i].min_ms;
+        row.ms_max = times[i].max_ms;
+        row.runs = times[i].runs;
         row.rmse = std::sqrt(sum / double(result.size()));
         row.psnr = row.rmse > 0 ? 20.0 * std::log10(1.0 / row.rmse) : std::numeric_limits<double>::infinity();
         rows.push_back(row);

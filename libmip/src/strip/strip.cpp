@@ -2,6 +2,8 @@
 // Copyright the mipkit authors
 #include "mip/strip/strip.h"
 
+#include "mip/core/timing.h"
+
 #include "core/enum_table.h"
 #include "mip/core/error.h"
 #include "mip/strip/line_coverage.h"
@@ -11,6 +13,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <functional>
 
@@ -91,6 +94,25 @@ StripBand render_band(std::string name, int64_t width, int64_t rows, int threads
     return band;
 }
 
+// Each maker renders its band; all of them are timed round-robin
+// (mip/core/timing.h), and each band keeps its last rendering, which every run
+// gives alike, with the median, fastest and slowest time of its runs.
+std::vector<StripBand> timed_bands(const std::vector<std::function<StripBand()>>& makers, const TimingOptions& timing)
+{
+    std::vector<StripBand> bands(makers.size());
+    std::vector<std::function<void()>> jobs;
+    for (size_t i = 0; i < makers.size(); ++i)
+        jobs.push_back([&, i] { bands[i] = makers[i](); });
+    const std::vector<RunTimes> times = time_round_robin(jobs, timing);
+    for (size_t i = 0; i < bands.size(); ++i) {
+        bands[i].ms = times[i].median_ms;
+        bands[i].ms_min = times[i].min_ms;
+        bands[i].ms_max = times[i].max_ms;
+        bands[i].runs = times[i].runs;
+    }
+    return bands;
+}
+
 // Errors of `band` against `ref` over rows [first, rows), split by part_of(row).
 void measure(StripBand& band, const StripBand& ref, int64_t first, const std::function<int(int64_t)>& part_of)
 {
@@ -134,6 +156,15 @@ void set_sky(float* out)
     out[0] = strip_sky[0];
     out[1] = strip_sky[1];
     out[2] = strip_sky[2];
+}
+
+std::vector<const StripBand*> all_bands(const StripResult& r)
+{
+    std::vector<const StripBand*> out;
+    for (const StripBand& b : r.bands)
+        out.push_back(&b);
+    out.push_back(&r.reference_band);
+    return out;
 }
 
 // The plane over a texture source (MipLevels or TileCache).
@@ -271,9 +302,13 @@ StripResult render_plane(const StripOptions& o, const ColorConfig& colors)
         const std::vector<Image> levels = build_pyramid(checkerboard_level0(), pyramid);
         const MipLevels source(levels);
         const PlaneRender<MipLevels> render{view, source, {WrapMode::Periodic, WrapMode::Periodic, o.lod}};
+        std::vector<std::function<StripBand()>> makers;
         for (SampleMethod m : plane_methods(o.methods))
-            result.bands.push_back(render_band(std::string(info(m).name), cam.width, cam.rows, o.threads,
-                                               [&](int64_t py, float* out) { return render.row(m, py, out); }, {}));
+            makers.push_back([&, m] {
+                return render_band(std::string(info(m).name), cam.width, cam.rows, o.threads,
+                                   [&](int64_t py, float* out) { return render.row(m, py, out); }, {});
+            });
+        result.bands = timed_bands(makers, o.timing);
         std::atomic<uint64_t> capped{0};
         result.reference_band = render_band("exact", cam.width, cam.rows, o.threads,
                                             [&](int64_t py, float* out) { return checker_row(view, py, out, capped); },
@@ -282,10 +317,11 @@ StripResult render_plane(const StripOptions& o, const ColorConfig& colors)
     } else {
         result.texture = o.texture;
         result.reference = "ss" + std::to_string(o.reference_spp);
-        TileCacheStats total;
-        std::vector<bool> seen;
-        // Each band reads through its own cold cache.
-        const auto cached_band = [&](const std::string& name, auto&& row_of) {
+        // Each band reads through its own cold cache, every run; seen[i] is the
+        // tiles band i read (the reference's last).
+        const std::vector<SampleMethod> methods = plane_methods(o.methods);
+        std::vector<std::vector<bool>> seen(methods.size() + 1);
+        const auto cached_band = [&](const std::string& name, std::vector<bool>& read, auto&& row_of) {
             TileCache cache(o.texture, colors, o.cache_bytes);
             const SamplerOptions sampler{cache.wrap_s(), cache.wrap_t(), o.lod};
             const PlaneRender<TileCache> render{view, cache, sampler};
@@ -293,21 +329,35 @@ StripResult render_plane(const StripOptions& o, const ColorConfig& colors)
                                          [&](int64_t py, float* out) { return row_of(render, py, out); },
                                          [&] { cache.collect(); });
             band.tiles = cache.stats();
-            cache.mark_read(seen);
-            total.tiles_in_file = band.tiles->tiles_in_file;
-            total.bytes_read += band.tiles->bytes_read;
-            total.peak_resident_bytes = std::max(total.peak_resident_bytes, band.tiles->peak_resident_bytes);
-            total.evictions += band.tiles->evictions;
+            read.clear();
+            cache.mark_read(read);
             return band;
         };
-        for (SampleMethod m : plane_methods(o.methods))
-            result.bands.push_back(cached_band(std::string(info(m).name), [m](const auto& render, int64_t py, float* out) {
-                return render.row(m, py, out);
-            }));
-        result.reference_band = cached_band(result.reference, [side](const auto& render, int64_t py, float* out) {
-            return render.supersample_row(side, py, out);
-        });
-        total.tiles_read = uint64_t(std::count(seen.begin(), seen.end(), true));
+        std::vector<std::function<StripBand()>> makers;
+        for (size_t i = 0; i < methods.size(); ++i)
+            makers.push_back([&, i, m = methods[i]] {
+                return cached_band(std::string(info(m).name), seen[i],
+                                   [m](const auto& render, int64_t py, float* out) { return render.row(m, py, out); });
+            });
+        result.bands = timed_bands(makers, o.timing);
+        result.reference_band = cached_band(result.reference, seen.back(),
+                                            [side](const auto& render, int64_t py, float* out) {
+                                                return render.supersample_row(side, py, out);
+                                            });
+        TileCacheStats total;
+        std::vector<bool> any;
+        for (const StripBand* band : all_bands(result)) {
+            total.tiles_in_file = band->tiles->tiles_in_file;
+            total.bytes_read += band->tiles->bytes_read;
+            total.peak_resident_bytes = std::max(total.peak_resident_bytes, band->tiles->peak_resident_bytes);
+            total.evictions += band->tiles->evictions;
+        }
+        for (const std::vector<bool>& read : seen) {
+            any.resize(std::max(any.size(), read.size()));
+            for (size_t k = 0; k < read.size(); ++k)
+                any[k] = any[k] || read[k];
+        }
+        total.tiles_read = uint64_t(std::count(any.begin(), any.end(), true));
         result.tiles = total;
     }
     // Rows that see the plane: from the one the horizon cuts (or the first below
@@ -401,8 +451,10 @@ StripResult render_lines(const StripOptions& o)
     result.reference = "area";
     result.cost_unit = "samples";
     result.part_names = {"0.5px", "1px", "2px"};
+    std::vector<std::function<StripBand()>> makers;
     for (LineMethod m : methods)
-        result.bands.push_back(band(m));
+        makers.push_back([&band, m] { return band(m); });
+    result.bands = timed_bands(makers, o.timing);
     result.reference_band = band(LineMethod::Area);
     result.measured_rows = rows;
     const auto part_of = [&](int64_t y) { return std::min(2, int(y * 3 / rows)); };

@@ -127,7 +127,51 @@ Image compose_strip(const StripResult& r, const StripImageOptions& o)
     return out;
 }
 
-std::string strip_table(const StripResult& r)
+StripChoice strip_choice(const StripResult& r, const ErrorTarget& target)
+{
+    StripChoice out;
+    const auto choose = [&](const auto& error_of) {
+        std::vector<Candidate> c;
+        for (const StripBand& b : r.bands)
+            c.push_back({b.ms, error_of(b), b.cost_per_pixel});
+        return cheapest_meeting(c, target);
+    };
+    out.whole = choose([](const StripBand& b) { return b.rmse; });
+    for (size_t i = 0; i < 3; ++i)
+        out.parts[i] = choose([i](const StripBand& b) { return b.part_rmse[i]; });
+    return out;
+}
+
+namespace {
+
+std::string choice_line(const StripResult& r, const ErrorTarget& target)
+{
+    const StripChoice c = strip_choice(r, target);
+    const auto name = [&](const std::optional<size_t>& i) { return i ? r.bands[*i].name : std::string("none"); };
+    std::string t = "choice (" + target.text() + "): " + name(c.whole);
+    if (c.whole) {
+        const StripBand& b = r.bands[*c.whole];
+        t += format(", rmse %.3e", b.rmse) + format(", psnr %.2f dB", b.psnr) + format(", %.2f ms", b.ms);
+    }
+    t += ";";
+    for (size_t i = 0; i < 3; ++i)
+        t += " " + r.part_names[i] + ": " + name(c.parts[i]) + (i < 2 ? "," : "");
+    return t + "\n";
+}
+
+Json choice_json(const StripBand& b, double rmse)
+{
+    Json c = Json::object();
+    c["name"] = b.name;
+    c["rmse"] = rmse;
+    c["psnr"] = rmse > 0 ? Json(-20 * std::log10(rmse)) : Json();
+    c["ms"] = b.ms;
+    return c;
+}
+
+}  // namespace
+
+std::string strip_table(const StripResult& r, const ErrorTarget& target)
 {
     std::string t;
     const int64_t w = r.reference_band.pixels.width(), h = r.reference_band.pixels.height();
@@ -146,18 +190,19 @@ std::string strip_table(const StripResult& r)
     char line[256];
     const std::string cost = r.cost_unit + "/px";
     const auto tiles = [](const StripBand& b) { return b.tiles ? std::to_string(b.tiles->tiles_read) : std::string(); };
-    std::snprintf(line, sizeof line, "%-14s %10s %8s %10s %10s %10s %10s %11s %s\n", "method", "rmse", "psnr_db",
-                  r.part_names[0].c_str(), r.part_names[1].c_str(), r.part_names[2].c_str(), "ms", cost.c_str(),
-                  r.tiles ? "tiles" : "");
+    std::snprintf(line, sizeof line, "%-14s %10s %8s %10s %10s %10s %10s %17s %5s %11s %s\n", "method", "rmse",
+                  "psnr_db", r.part_names[0].c_str(), r.part_names[1].c_str(), r.part_names[2].c_str(), "ms",
+                  "ms_min-ms_max", "runs", cost.c_str(), r.tiles ? "tiles" : "");
     t += line;
     for (const StripBand& b : r.bands) {
-        std::snprintf(line, sizeof line, "%-14s %10.3e %8.2f %10.3e %10.3e %10.3e %10.1f %11.2f %s\n", b.name.c_str(),
-                      b.rmse, b.psnr, b.part_rmse[0], b.part_rmse[1], b.part_rmse[2], b.ms, b.cost_per_pixel,
-                      tiles(b).c_str());
+        const std::string spread = format("%.2f", b.ms_min) + "-" + format("%.2f", b.ms_max);
+        std::snprintf(line, sizeof line, "%-14s %10.3e %8.2f %10.3e %10.3e %10.3e %10.2f %17s %5d %11.2f %s\n",
+                      b.name.c_str(), b.rmse, b.psnr, b.part_rmse[0], b.part_rmse[1], b.part_rmse[2], b.ms,
+                      spread.c_str(), b.runs, b.cost_per_pixel, tiles(b).c_str());
         t += line;
     }
-    std::snprintf(line, sizeof line, "%-14s %10s %8s %10s %10s %10s %10.1f %11.2f %s\n",
-                  ("(" + r.reference + ")").c_str(), "-", "-", "-", "-", "-", r.reference_band.ms,
+    std::snprintf(line, sizeof line, "%-14s %10s %8s %10s %10s %10s %10.2f %17s %5d %11.2f %s\n",
+                  ("(" + r.reference + ")").c_str(), "-", "-", "-", "-", "-", r.reference_band.ms, "-", 1,
                   r.reference_band.cost_per_pixel, tiles(r.reference_band).c_str());
     t += line;
     if (r.tiles) {
@@ -173,10 +218,12 @@ std::string strip_table(const StripResult& r)
     if (r.capped_pixels)
         t += "note: " + std::to_string(r.capped_pixels) +
              " pixel footprints were deeper than 2^22 checks; their far part was taken at the checkerboard's mean\n";
+    if (target.active())
+        t += choice_line(r, target);
     return t;
 }
 
-Json strip_json(const StripResult& r, const StripOptions& o)
+Json strip_json(const StripResult& r, const StripOptions& o, const ErrorTarget& target)
 {
     Json out = Json::object();
     out["scene"] = r.scene;
@@ -209,6 +256,9 @@ Json strip_json(const StripResult& r, const StripOptions& o)
             parts[r.part_names[i]] = b.part_rmse[i];
         m["rmse_thirds"] = std::move(parts);
         m["ms"] = b.ms;
+        m["ms_min"] = b.ms_min;
+        m["ms_max"] = b.ms_max;
+        m["runs"] = b.runs;
         m[cost_key] = b.cost_per_pixel;
         if (b.tiles) {
             m["tiles_read"] = b.tiles->tiles_read;
@@ -245,6 +295,19 @@ Json strip_json(const StripResult& r, const StripOptions& o)
     }
     if (r.reference == "exact")
         out["reference_capped_pixels"] = r.capped_pixels;
+    if (target.active()) {
+        const StripChoice c = strip_choice(r, target);
+        Json choice = c.whole ? choice_json(r.bands[*c.whole], r.bands[*c.whole].rmse) : Json::object();
+        if (!c.whole)
+            choice["name"] = Json();
+        choice["target"] = target.text();
+        Json regions = Json::object();
+        for (size_t i = 0; i < 3; ++i)
+            regions[r.part_names[i]] =
+                c.parts[i] ? choice_json(r.bands[*c.parts[i]], r.bands[*c.parts[i]].part_rmse[i]) : Json();
+        choice["regions"] = std::move(regions);
+        out["choice"] = std::move(choice);
+    }
     return out;
 }
 
@@ -272,8 +335,8 @@ std::string strip_plot_svg(const StripResult& r)
     const auto lx = [](double ms) { return std::log10(std::max(ms, 1e-3)); };
     const auto ly = [](double e) { return std::log10(std::max(e, 1e-9)); };
     for (const StripBand& b : r.bands) {
-        xmin = std::min(xmin, lx(b.ms));
-        xmax = std::max(xmax, lx(b.ms));
+        xmin = std::min(xmin, lx(b.runs ? b.ms_min : b.ms));
+        xmax = std::max(xmax, lx(b.runs ? b.ms_max : b.ms));
         ymin = std::min(ymin, ly(b.rmse));
         ymax = std::max(ymax, ly(b.rmse));
     }
@@ -310,7 +373,7 @@ std::string strip_plot_svg(const StripResult& r)
     }
     std::snprintf(buf, sizeof buf,
                   "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"none\" stroke=\"black\"/>\n"
-                  "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">render time of the band (ms, log)</text>\n"
+                  "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">median render time of the band (ms, log)</text>\n"
                   "<text x=\"18\" y=\"%g\" text-anchor=\"middle\" transform=\"rotate(-90 18 %g)\">rmse, linear light "
                   "(log)</text>\n",
                   left, top, W - left - right, H - top - bottom, (left + W - right) / 2, H - 18, (top + H - bottom) / 2,
@@ -322,6 +385,15 @@ std::string strip_plot_svg(const StripResult& r)
         points += buf;
     }
     s += "<polyline fill=\"none\" stroke=\"#c33\" stroke-width=\"2\" points=\"" + points + "\"/>\n";
+    // Each method's spread: a bar from its fastest to its slowest run.
+    for (const StripBand& b : r.bands) {
+        if (b.runs < 2)
+            continue;
+        std::snprintf(buf, sizeof buf,
+                      "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#89a\" stroke-width=\"3\"/>\n",
+                      px(lx(b.ms_min)), py(ly(b.rmse)), px(lx(b.ms_max)), py(ly(b.rmse)));
+        s += buf;
+    }
     for (const StripBand& b : r.bands) {
         std::snprintf(buf, sizeof buf,
                       "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"#236\"/>"
@@ -330,7 +402,8 @@ std::string strip_plot_svg(const StripResult& r)
         s += buf;
     }
     s += "<text x=\"" + format("%g", W - right) + "\" y=\"" + format("%g", H - 4) +
-         "\" text-anchor=\"end\" fill=\"#c33\">red: Pareto front (nothing else is both faster and more accurate)</text>\n";
+         "\" text-anchor=\"end\" fill=\"#c33\">red: Pareto front of the median times (nothing else is both faster and "
+         "more accurate); grey bars: fastest to slowest run</text>\n";
     s += "</svg>\n";
     return s;
 }

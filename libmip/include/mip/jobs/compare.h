@@ -14,6 +14,7 @@
 
 #include "mip/color/color.h"
 #include "mip/core/image.h"
+#include "mip/core/timing.h"
 #include "mip/resample/resample.h"
 
 #include <string>
@@ -33,6 +34,9 @@ Image reference_resample(ConstImageView linear, int64_t out_width, int64_t out_h
 struct CompareRow {
     std::string method;  // a filter name, "point", or "supersample N"
     double ms = 0;       // median wall time of the resampling step (plans included)
+    double ms_min = 0;
+    double ms_max = 0;
+    int runs = 0;        // timed runs (mip/core/timing.h)
     double rmse = 0;
     double psnr = 0;     // +inf when rmse == 0
 };
@@ -41,7 +45,7 @@ struct CompareOptions {
     WrapMode wrap_x = WrapMode::Clamp;
     WrapMode wrap_y = WrapMode::Clamp;
     int threads = 0;
-    int repeats = 3;  // timing runs per method; the median is kept
+    TimingOptions timing;  // round-robin over the methods, after one untimed run each
     std::vector<int> supersamples{1, 2, 4, 8};
 };
 

@@ -31,6 +31,7 @@
 
 #include "mip/color/color.h"
 #include "mip/core/image.h"
+#include "mip/core/timing.h"
 #include "mip/strip/plane_view.h"
 #include "mip/strip/sampler.h"
 #include "mip/strip/tile_cache.h"
@@ -100,12 +101,16 @@ struct StripOptions {
     std::vector<std::string> methods;  // empty: default_strip_methods
     int threads = 0;
     uint64_t cache_bytes = uint64_t(256) << 20;
+    TimingOptions timing;  // the methods' bands, round-robin (the reference: one run)
 };
 
 struct StripBand {
     std::string name;
     Image pixels;  // width x rows, RGB, linear
-    double ms = 0;
+    double ms = 0;  // median of the timed runs (the reference: its one run)
+    double ms_min = 0;
+    double ms_max = 0;
+    int runs = 0;   // timed runs, after one untimed run
     double rmse = 0;
     double psnr = 0;  // dB against a peak of 1; infinite when rmse is 0
     std::array<double, 3> part_rmse{};

@@ -5,10 +5,13 @@
 // What texstrip makes of a StripResult: the stacked image, the table, the JSON
 // report and the error-versus-time chart.
 
+#include "mip/core/choice.h"
 #include "mip/core/image.h"
 #include "mip/core/json.h"
 #include "mip/strip/strip.h"
 
+#include <array>
+#include <optional>
 #include <string>
 
 namespace mip {
@@ -27,11 +30,20 @@ inline constexpr double strip_error_scale = 0.5;
 // mip::Error when no font can be found.
 Image compose_strip(const StripResult& result, const StripImageOptions& options);
 
-// The table texstrip prints.
-std::string strip_table(const StripResult& result);
+// The cheapest band meeting the target (mip/core/choice.h) over every measured
+// row, and over each third (StripResult::part_names) by that third's error.
+struct StripChoice {
+    std::optional<size_t> whole;
+    std::array<std::optional<size_t>, 3> parts;
+};
+StripChoice strip_choice(const StripResult& result, const ErrorTarget& target);
 
-// The --json report (documented in man/texstrip.1).
-Json strip_json(const StripResult& result, const StripOptions& options);
+// The table texstrip prints, with the choice when the target is active.
+std::string strip_table(const StripResult& result, const ErrorTarget& target = {});
+
+// The --json report (documented in man/texstrip.1), with "choice" when the
+// target is active.
+Json strip_json(const StripResult& result, const StripOptions& options, const ErrorTarget& target = {});
 
 // RMSE against render time, log-log, one labelled point per method, the Pareto
 // front (no other method is both faster and more accurate) joined.

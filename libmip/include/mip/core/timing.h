@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// Timings that hold still on a shared machine: every job runs once untimed
+// (the warm-up: thread pool, page faults, caches), then all of them in turn,
+// round-robin, so that a slow spell hits every job alike, until the time
+// budget is spent and each has its minimum number of timed runs. What a job
+// computes must not depend on which run it is.
+
+#include <functional>
+#include <vector>
+
+namespace mip {
+
+struct RunTimes {
+    double median_ms = 0;
+    double min_ms = 0;
+    double max_ms = 0;
+    int runs = 0;  // timed runs, after the warm-up
+};
+
+struct TimingOptions {
+    double budget_seconds = 2.0;  // timed runs of all jobs together, at least
+    int min_runs = 5;             // timed runs per job, at least
+    int max_runs = 1000;          // per job, at most (a job of microseconds)
+};
+
+std::vector<RunTimes> time_round_robin(const std::vector<std::function<void()>>& jobs,
+                                       const TimingOptions& options = {});
+
+// The median of a non-empty set (the mean of the middle two for an even count).
+double median_of(std::vector<double> values);
+
+}  // namespace mip
