@@ -67,7 +67,10 @@ case "${1:-}" in
     # Unit, command-line and corpus-replay tests; not the installed-package
     # build (consumer) or the source checks (layers, man pages), which the
     # sanitizers add nothing to.
-    ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -E '^(consumer|layers|.*_man)$'
+    # The tools under the sanitizers take about 3 s a run: corpus_cli takes
+    # every 16th corpus file (and every regression file) here, all of them in
+    # ./dev.sh test.
+    CORPUS_CLI_STRIDE=16 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -E '^(consumer|layers|.*_man)$'
     ;;
   *)
     echo "usage: ./dev.sh demo|test|build|sanitize" >&2

@@ -10,7 +10,15 @@
 # stdout, leaves an existing output as it was and no temporary file behind;
 # no run exits 2 (a file is never a usage error), crashes or is killed.
 # Usage: corpus_cli_test.sh FUZZ_DIR SCRATCH_DIR MKMIP RESAMPLE MIPMEM TEXSTRIP
+# CORPUS_CLI_STRIDE=N takes every Nth corpus file only (every regression file
+# still): the sanitizer build's tools take about 3 s a run.
+# The memory cap is 512 MiB: a header claiming more fails there, in one line,
+# as it must under the sanitizers' 1 GiB allocation limit (the default cap,
+# a quarter of the machine, lets a 17 KB TIFF claiming 6 GB take its 1.5 GB
+# of stored values before the read finds the file short).
 set -u
+stride=${CORPUS_CLI_STRIDE:-1}
+export MIPKIT_MAX_MEMORY=512M
 fuzz=$1 dir=$2
 export MKMIP=$3 RESAMPLE=$4 MIPMEM=$5 TEXSTRIP=$6
 rm -rf "$dir" && mkdir -p "$dir"
@@ -54,8 +62,11 @@ list=$dir/runs.txt
 : >"$list"
 n=0
 for target in png tiff exr oiio texture json; do
+  i=0
   for f in "$fuzz"/corpus/$target/* "$fuzz"/regressions/$target/*; do
     [ -f "$f" ] || continue
+    i=$((i+1))
+    case $f in "$fuzz"/corpus/*) [ $((i % stride)) = 0 ] || continue ;; esac
     if [ $target = json ]; then tools_for=touched; else tools_for="mkmip resample mipmem texstrip"; fi
     for t in $tools_for; do n=$((n+1)); printf '%s\t%s\t%s\n' "$t" "$f" "$n" >>"$list"; done
   done
