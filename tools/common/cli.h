@@ -6,6 +6,7 @@
 // enum tables, and one main loop that maps errors to exit statuses (0 ok, 1 a
 // failed job, 2 a usage error) with one line "tool: message" on stderr.
 
+#include "mip/core/choice.h"
 #include "mip/core/error.h"
 #include "mip/io/memory_cap.h"
 
@@ -44,6 +45,30 @@ inline CLI::Option* add_memory_cap_option(CLI::App& app, int64_t& bytes)
         },
         "", "size"));
     return option;
+}
+
+// --target-rmse E and --target-psnr DB into `target` (mip/core/choice.h);
+// `scope` opens each help text ("With --compare: "), `over` says what the
+// choice is made over.
+inline void add_target_options(CLI::App& app, mip::ErrorTarget& target, const std::string& scope,
+                               const std::string& over)
+{
+    app.add_option("--target-rmse", target.rmse,
+                   scope + "print the method with the lowest median time whose rmse is at most E" + over +
+                       "; exit 1 when no method meets it")
+        ->type_name("E")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--target-psnr", target.psnr, scope + "as --target-rmse, for a PSNR of at least DB (peak 1)")
+        ->type_name("DB");
+}
+
+// No method met the target: one line naming the most accurate, exit status 1.
+inline int unmet_target(const std::string& tool, const mip::ErrorTarget& target, const std::string& best,
+                        double best_rmse)
+{
+    std::fprintf(stderr, "%s: no method meets %s (the most accurate, %s, has rmse %.3e)\n", tool.c_str(),
+                 target.text().c_str(), best.c_str(), best_rmse);
+    return 1;
 }
 
 // Parses argv into the options already added to app, then calls run().

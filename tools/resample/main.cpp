@@ -98,13 +98,7 @@ void add_options(CLI::App& app, Options& o)
                    "With --compare: seconds of timed runs in all, the methods in turn after one untimed run "
                    "each, at least 5 runs each (default 2)")
         ->check(CLI::NonNegativeNumber);
-    app.add_option("--target-rmse", o.target.rmse,
-                   "With --compare: print the method with the lowest median time whose rmse is at most E; "
-                   "exit 1 when none meets it")
-        ->type_name("E")
-        ->check(CLI::PositiveNumber);
-    app.add_option("--target-psnr", o.target.psnr, "With --compare: as --target-rmse, for a PSNR of at least DB")
-        ->type_name("DB");
+    mip::cli::add_target_options(app, o.target, "With --compare: ", "");
     app.add_flag("--json", o.json, "With --compare: print JSON on stdout");
     app.add_flag("-v,--verbose", o.verbose, "Say what was written");
     app.add_flag("-q,--quiet", o.quiet, "Print nothing but errors");
@@ -177,13 +171,11 @@ int chosen(const std::vector<mip::CompareRow>& rows, const std::optional<size_t>
 {
     if (!target.active() || choice)
         return 0;
-    const mip::CompareRow* best = nullptr;
+    const mip::CompareRow* best = &rows.front();
     for (const mip::CompareRow& r : rows)
-        if (!best || r.rmse < best->rmse)
+        if (r.rmse < best->rmse)
             best = &r;
-    std::fprintf(stderr, "resample: no method meets %s (the most accurate, %s, has rmse %.3e)\n",
-                 target.text().c_str(), best ? best->method.c_str() : "none", best ? best->rmse : 0.0);
-    return 1;
+    return mip::cli::unmet_target("resample", target, best->method, best->rmse);
 }
 
 int run_compare(const Options& o)

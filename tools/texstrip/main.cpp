@@ -83,13 +83,7 @@ void add_options(CLI::App& app, Options& o)
                    "Seconds of timed runs in all: each method's band once untimed, then all in turn until the "
                    "budget is spent, at least 5 runs each; the median is reported (default 2)")
         ->check(CLI::NonNegativeNumber);
-    app.add_option("--target-rmse", o.target.rmse,
-                   "Print the method with the lowest median time whose rmse is at most E, for the whole band and "
-                   "each third; exit 1 when no method meets it")
-        ->type_name("E")
-        ->check(CLI::PositiveNumber);
-    app.add_option("--target-psnr", o.target.psnr, "As --target-rmse, for a PSNR of at least DB (peak 1)")
-        ->type_name("DB");
+    mip::cli::add_target_options(app, o.target, "", ", for the whole band and each third");
     app.add_option("--cache-mb", o.cache_mb, "Tile cache bound, MB of decoded tiles (default 256)")
         ->check(CLI::PositiveNumber);
     app.add_flag("-q,--quiet", o.quiet, "Do not print the table");
@@ -128,13 +122,11 @@ int chosen(const mip::StripResult& result, const mip::ErrorTarget& target)
 {
     if (!target.active() || mip::strip_choice(result, target).whole)
         return 0;
-    const mip::StripBand* best = nullptr;
+    const mip::StripBand* best = &result.bands.front();
     for (const mip::StripBand& b : result.bands)
-        if (!best || b.rmse < best->rmse)
+        if (b.rmse < best->rmse)
             best = &b;
-    std::fprintf(stderr, "texstrip: no method meets %s (the most accurate, %s, has rmse %.3e)\n",
-                 target.text().c_str(), best ? best->name.c_str() : "none", best ? best->rmse : 0.0);
-    return 1;
+    return mip::cli::unmet_target("texstrip", target, best->name, best->rmse);
 }
 
 int run(const Options& o)

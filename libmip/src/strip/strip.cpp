@@ -282,6 +282,83 @@ int reference_side(int spp)
     return side;
 }
 
+// The procedural checkerboard, against its exact box-filtered reference.
+void plane_over_checkerboard(const StripOptions& o, const PlaneView& view, StripResult& result)
+{
+    const PlaneCamera& cam = view.camera();
+    result.texture = "checkerboard";
+    result.reference = "exact";
+    PyramidOptions pyramid;
+    pyramid.filter = FilterKind::Box;
+    pyramid.wrap_s = pyramid.wrap_t = WrapMode::Periodic;
+    const std::vector<Image> levels = build_pyramid(checkerboard_level0(), pyramid);
+    const MipLevels source(levels);
+    const PlaneRender<MipLevels> render{view, source, {WrapMode::Periodic, WrapMode::Periodic, o.lod}};
+    std::vector<std::function<StripBand()>> makers;
+    for (SampleMethod m : plane_methods(o.methods))
+        makers.push_back([&, m] {
+            return render_band(std::string(info(m).name), cam.width, cam.rows, o.threads,
+                               [&](int64_t py, float* out) { return render.row(m, py, out); }, {});
+        });
+    result.bands = timed_bands(makers, o.timing);
+    std::atomic<uint64_t> capped{0};
+    result.reference_band = render_band("exact", cam.width, cam.rows, o.threads,
+                                        [&](int64_t py, float* out) { return checker_row(view, py, out, capped); },
+                                        {});
+    result.capped_pixels = capped.load();
+}
+
+// A texture file, against level 0 supersampled; each band's tiles counted.
+void plane_over_texture(const StripOptions& o, const ColorConfig& colors, const PlaneView& view, int side,
+                        StripResult& result)
+{
+    const PlaneCamera& cam = view.camera();
+    result.texture = o.texture;
+    result.reference = "ss" + std::to_string(o.reference_spp);
+    // Each band reads through its own cold cache, every run; seen[i] is the
+    // tiles band i read (the reference's last).
+    const std::vector<SampleMethod> methods = plane_methods(o.methods);
+    std::vector<std::vector<bool>> seen(methods.size() + 1);
+    const auto cached_band = [&](const std::string& name, std::vector<bool>& read, auto&& row_of) {
+        TileCache cache(o.texture, colors, o.cache_bytes);
+        const SamplerOptions sampler{cache.wrap_s(), cache.wrap_t(), o.lod};
+        const PlaneRender<TileCache> render{view, cache, sampler};
+        StripBand band = render_band(name, cam.width, cam.rows, o.threads,
+                                     [&](int64_t py, float* out) { return row_of(render, py, out); },
+                                     [&] { cache.collect(); });
+        band.tiles = cache.stats();
+        read.clear();
+        cache.mark_read(read);
+        return band;
+    };
+    std::vector<std::function<StripBand()>> makers;
+    for (size_t i = 0; i < methods.size(); ++i)
+        makers.push_back([&, i, m = methods[i]] {
+            return cached_band(std::string(info(m).name), seen[i],
+                               [m](const auto& render, int64_t py, float* out) { return render.row(m, py, out); });
+        });
+    result.bands = timed_bands(makers, o.timing);
+    result.reference_band = cached_band(result.reference, seen.back(),
+                                        [side](const auto& render, int64_t py, float* out) {
+                                            return render.supersample_row(side, py, out);
+                                        });
+    TileCacheStats total;
+    std::vector<bool> any;
+    for (const StripBand* band : all_bands(result)) {
+        total.tiles_in_file = band->tiles->tiles_in_file;
+        total.bytes_read += band->tiles->bytes_read;
+        total.peak_resident_bytes = std::max(total.peak_resident_bytes, band->tiles->peak_resident_bytes);
+        total.evictions += band->tiles->evictions;
+    }
+    for (const std::vector<bool>& read : seen) {
+        any.resize(std::max(any.size(), read.size()));
+        for (size_t k = 0; k < read.size(); ++k)
+            any[k] = any[k] || read[k];
+    }
+    total.tiles_read = uint64_t(std::count(any.begin(), any.end(), true));
+    result.tiles = total;
+}
+
 StripResult render_plane(const StripOptions& o, const ColorConfig& colors)
 {
     const PlaneView view(o.camera);
@@ -293,73 +370,10 @@ StripResult render_plane(const StripOptions& o, const ColorConfig& colors)
     result.horizon = view.horizon();
     const int side = reference_side(o.reference_spp);
     plane_methods(o.methods);  // unknown names fail before any work
-    if (o.texture.empty()) {
-        result.texture = "checkerboard";
-        result.reference = "exact";
-        PyramidOptions pyramid;
-        pyramid.filter = FilterKind::Box;
-        pyramid.wrap_s = pyramid.wrap_t = WrapMode::Periodic;
-        const std::vector<Image> levels = build_pyramid(checkerboard_level0(), pyramid);
-        const MipLevels source(levels);
-        const PlaneRender<MipLevels> render{view, source, {WrapMode::Periodic, WrapMode::Periodic, o.lod}};
-        std::vector<std::function<StripBand()>> makers;
-        for (SampleMethod m : plane_methods(o.methods))
-            makers.push_back([&, m] {
-                return render_band(std::string(info(m).name), cam.width, cam.rows, o.threads,
-                                   [&](int64_t py, float* out) { return render.row(m, py, out); }, {});
-            });
-        result.bands = timed_bands(makers, o.timing);
-        std::atomic<uint64_t> capped{0};
-        result.reference_band = render_band("exact", cam.width, cam.rows, o.threads,
-                                            [&](int64_t py, float* out) { return checker_row(view, py, out, capped); },
-                                            {});
-        result.capped_pixels = capped.load();
-    } else {
-        result.texture = o.texture;
-        result.reference = "ss" + std::to_string(o.reference_spp);
-        // Each band reads through its own cold cache, every run; seen[i] is the
-        // tiles band i read (the reference's last).
-        const std::vector<SampleMethod> methods = plane_methods(o.methods);
-        std::vector<std::vector<bool>> seen(methods.size() + 1);
-        const auto cached_band = [&](const std::string& name, std::vector<bool>& read, auto&& row_of) {
-            TileCache cache(o.texture, colors, o.cache_bytes);
-            const SamplerOptions sampler{cache.wrap_s(), cache.wrap_t(), o.lod};
-            const PlaneRender<TileCache> render{view, cache, sampler};
-            StripBand band = render_band(name, cam.width, cam.rows, o.threads,
-                                         [&](int64_t py, float* out) { return row_of(render, py, out); },
-                                         [&] { cache.collect(); });
-            band.tiles = cache.stats();
-            read.clear();
-            cache.mark_read(read);
-            return band;
-        };
-        std::vector<std::function<StripBand()>> makers;
-        for (size_t i = 0; i < methods.size(); ++i)
-            makers.push_back([&, i, m = methods[i]] {
-                return cached_band(std::string(info(m).name), seen[i],
-                                   [m](const auto& render, int64_t py, float* out) { return render.row(m, py, out); });
-            });
-        result.bands = timed_bands(makers, o.timing);
-        result.reference_band = cached_band(result.reference, seen.back(),
-                                            [side](const auto& render, int64_t py, float* out) {
-                                                return render.supersample_row(side, py, out);
-                                            });
-        TileCacheStats total;
-        std::vector<bool> any;
-        for (const StripBand* band : all_bands(result)) {
-            total.tiles_in_file = band->tiles->tiles_in_file;
-            total.bytes_read += band->tiles->bytes_read;
-            total.peak_resident_bytes = std::max(total.peak_resident_bytes, band->tiles->peak_resident_bytes);
-            total.evictions += band->tiles->evictions;
-        }
-        for (const std::vector<bool>& read : seen) {
-            any.resize(std::max(any.size(), read.size()));
-            for (size_t k = 0; k < read.size(); ++k)
-                any[k] = any[k] || read[k];
-        }
-        total.tiles_read = uint64_t(std::count(any.begin(), any.end(), true));
-        result.tiles = total;
-    }
+    if (o.texture.empty())
+        plane_over_checkerboard(o, view, result);
+    else
+        plane_over_texture(o, colors, view, side, result);
     // Rows that see the plane: from the one the horizon cuts (or the first below
     // it) down; thirds by row, the first third nearest the horizon.
     const int64_t first = std::clamp<int64_t>(int64_t(std::floor(view.horizon())), 0, cam.rows - 1);

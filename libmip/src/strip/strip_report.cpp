@@ -169,6 +169,22 @@ Json choice_json(const StripBand& b, double rmse)
     return c;
 }
 
+// {name (null when none meets the target), rmse, psnr, ms, target, regions}.
+Json choice_report(const StripResult& r, const ErrorTarget& target)
+{
+    const StripChoice c = strip_choice(r, target);
+    Json choice = c.whole ? choice_json(r.bands[*c.whole], r.bands[*c.whole].rmse) : Json::object();
+    if (!c.whole)
+        choice["name"] = Json();
+    choice["target"] = target.text();
+    Json regions = Json::object();
+    for (size_t i = 0; i < 3; ++i)
+        regions[r.part_names[i]] =
+            c.parts[i] ? choice_json(r.bands[*c.parts[i]], r.bands[*c.parts[i]].part_rmse[i]) : Json();
+    choice["regions"] = std::move(regions);
+    return choice;
+}
+
 }  // namespace
 
 std::string strip_table(const StripResult& r, const ErrorTarget& target)
@@ -295,19 +311,8 @@ Json strip_json(const StripResult& r, const StripOptions& o, const ErrorTarget& 
     }
     if (r.reference == "exact")
         out["reference_capped_pixels"] = r.capped_pixels;
-    if (target.active()) {
-        const StripChoice c = strip_choice(r, target);
-        Json choice = c.whole ? choice_json(r.bands[*c.whole], r.bands[*c.whole].rmse) : Json::object();
-        if (!c.whole)
-            choice["name"] = Json();
-        choice["target"] = target.text();
-        Json regions = Json::object();
-        for (size_t i = 0; i < 3; ++i)
-            regions[r.part_names[i]] =
-                c.parts[i] ? choice_json(r.bands[*c.parts[i]], r.bands[*c.parts[i]].part_rmse[i]) : Json();
-        choice["regions"] = std::move(regions);
-        out["choice"] = std::move(choice);
-    }
+    if (target.active())
+        out["choice"] = choice_report(r, target);
     return out;
 }
 
