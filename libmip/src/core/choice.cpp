@@ -7,6 +7,11 @@
 
 namespace mip {
 
+double psnr_of(double rmse)
+{
+    return rmse > 0 ? -20.0 * std::log10(rmse) : INFINITY;
+}
+
 bool ErrorTarget::met_by(double error) const
 {
     if (!std::isfinite(error) || error < 0)
@@ -14,7 +19,7 @@ bool ErrorTarget::met_by(double error) const
     if (rmse && !(error <= *rmse))
         return false;
     // PSNR >= D exactly when RMSE <= 10^(-D/20); an RMSE of 0 meets any.
-    if (psnr && !(error == 0 || -20.0 * std::log10(error) >= *psnr))
+    if (psnr && !(psnr_of(error) >= *psnr))
         return false;
     return true;
 }

@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "mip/jobs/compare.h"
 
+#include "mip/core/choice.h"
 #include "mip/core/error.h"
 #include "mip/core/filter.h"
 #include "mip/core/parallel.h"
@@ -133,10 +134,10 @@ std::vector<CompareRow> compare_methods(ConstImageView linear, int64_t out_width
     // the outputs are the same on every run.
     std::vector<Image> outputs;
     std::vector<std::function<void()>> jobs;
-    for (const Method& m : methods)
+    for (size_t i = 0; i < methods.size(); ++i) {
         outputs.emplace_back(out_width, out_height, linear.channels);
-    for (size_t i = 0; i < methods.size(); ++i)
         jobs.push_back([&, i] { resample_linear(linear, outputs[i].view(), alpha_channel, data, methods[i].resample); });
+    }
     const std::vector<RunTimes> times = time_round_robin(jobs, options.timing);
 
     std::vector<CompareRow> rows;
@@ -154,7 +155,7 @@ std::vector<CompareRow> compare_methods(ConstImageView linear, int64_t out_width
         row.ms_max = times[i].max_ms;
         row.runs = times[i].runs;
         row.rmse = std::sqrt(sum / double(result.size()));
-        row.psnr = row.rmse > 0 ? 20.0 * std::log10(1.0 / row.rmse) : std::numeric_limits<double>::infinity();
+        row.psnr = psnr_of(row.rmse);
         rows.push_back(row);
     }
     return rows;

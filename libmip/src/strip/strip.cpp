@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "mip/strip/strip.h"
 
+#include "mip/core/choice.h"
 #include "mip/core/timing.h"
 
 #include "core/enum_table.h"
@@ -135,7 +136,7 @@ void measure(StripBand& band, const StripBand& ref, int64_t first, const std::fu
         part_count[part] += a.width() * 3;
     }
     band.rmse = count ? std::sqrt(sum / double(count)) : 0.0;
-    band.psnr = band.rmse > 0 ? -20 * std::log10(band.rmse) : INFINITY;
+    band.psnr = psnr_of(band.rmse);
     for (int i = 0; i < 3; ++i)
         band.part_rmse[size_t(i)] = part_count[i] ? std::sqrt(part_sum[i] / double(part_count[i])) : 0.0;
 }

@@ -164,7 +164,7 @@ Json choice_json(const StripBand& b, double rmse)
     Json c = Json::object();
     c["name"] = b.name;
     c["rmse"] = rmse;
-    c["psnr"] = rmse > 0 ? Json(-20 * std::log10(rmse)) : Json();
+    c["psnr"] = rmse > 0 ? Json(psnr_of(rmse)) : Json();
     c["ms"] = b.ms;
     return c;
 }

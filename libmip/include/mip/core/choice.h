@@ -14,6 +14,9 @@
 
 namespace mip {
 
+// PSNR against a peak of 1: -20 log10(rmse), +inf for an rmse of 0.
+double psnr_of(double rmse);
+
 struct ErrorTarget {
     std::optional<double> rmse;  // at most
     std::optional<double> psnr;  // at least, dB
