@@ -65,6 +65,7 @@ add_library(mip
   src/strip/sampler.cpp
   src/strip/checker.cpp
   src/strip/plane_view.cpp
+  src/strip/footprints.cpp
   src/strip/line_coverage.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp)
 add_library(mip::mip ALIAS mip)
@@ -102,6 +103,8 @@ add_library(mip_strip
   src/strip/tile_cache.cpp
   src/strip/sampler_tiles.cpp
   src/strip/strip.cpp
+  src/strip/strip_bands.cpp
+  src/strip/footprint_scene.cpp
   src/strip/strip_report.cpp)
 add_library(mip::mip_strip ALIAS mip_strip)
 target_include_directories(mip_strip PRIVATE src)

@@ -202,6 +202,13 @@ int run_touched(const Options& o)
     out["tiles_in_file"] = tiles_in_file;
     out["bytes_read"] = bytes_read;
     out["tile_fraction"] = tiles_in_file ? double(tiles_read) / double(tiles_in_file) : 0.0;
+    if (!touched.levels.empty()) {
+        mip::Json levels = mip::Json::array();
+        for (const mip::TouchedLevel& l : touched.levels)
+            levels.push_back({{"level", l.level}, {"tiles", l.tiles}, {"tiles_touched", l.touched},
+                              {"share", l.tiles ? double(l.touched) / double(l.tiles) : 0.0}});
+        out["levels"] = std::move(levels);
+    }
     uint64_t resident = 0, full = 0, file_bytes = 0;
     bool have_header = false;
     try {
@@ -226,6 +233,9 @@ int run_touched(const Options& o)
     std::printf("  tiles touched   %llu of %llu (%.2f%%)\n", (unsigned long long)tiles_read,
                 (unsigned long long)tiles_in_file, tiles_in_file ? 100.0 * double(tiles_read) / double(tiles_in_file) : 0.0);
     std::printf("  bytes read      %llu (from disk, as stored)\n", (unsigned long long)bytes_read);
+    for (const mip::TouchedLevel& l : touched.levels)
+        std::printf("  level %-2d        %llu of %llu tiles (%.1f%%)\n", l.level, (unsigned long long)l.touched,
+                    (unsigned long long)l.tiles, l.tiles ? 100.0 * double(l.touched) / double(l.tiles) : 0.0);
     if (have_header) {
         std::printf("  working set     %llu bytes decoded (touched tiles)\n", (unsigned long long)resident);
         std::printf("  full pyramid    %llu bytes decoded (every tile of every level); %llu on disk\n",

@@ -10,6 +10,8 @@
 #include "mip/core/error.h"
 #include "mip/io/image_io.h"
 #include "mip/core/pixel_type.h"
+#include "mip/io/memory_cap.h"
+#include "mip/strip/footprints.h"
 #include "mip/strip/sampler.h"
 #include "mip/strip/strip.h"
 #include "mip/strip/strip_report.h"
@@ -46,6 +48,9 @@ struct Options {
     int64_t cache_mb = 256;
     double time_budget = 2.0;
     mip::ErrorTarget target;
+    std::string footprints;
+    std::string write_footprints;
+    int64_t max_memory = 0;
     bool quiet = false;
 };
 
@@ -84,6 +89,15 @@ void add_options(CLI::App& app, Options& o)
                    "budget is spent, at least 5 runs each; the median is reported (default 2)")
         ->check(CLI::NonNegativeNumber);
     mip::cli::add_target_options(app, o.target, "", ", for the whole band and each third");
+    app.add_option("--footprints", o.footprints,
+                   "Plane: the scene from FILE.exr instead of the camera: per pixel the texture coordinates and "
+                   "their derivatives, channels s, t, dsdx, dtdx, dsdy, dtdy (NaN s: background); the reference is "
+                   "the texture's mean over each footprint's parallelogram")
+        ->type_name("FILE");
+    app.add_option("--write-footprints", o.write_footprints,
+                   "Plane: also write the camera's footprints to FILE.exr, in the --footprints format")
+        ->type_name("FILE");
+    mip::cli::add_memory_cap_option(app, o.max_memory);
     app.add_option("--cache-mb", o.cache_mb, "Tile cache bound, MB of decoded tiles (default 256)")
         ->check(CLI::PositiveNumber);
     app.add_flag("-q,--quiet", o.quiet, "Do not print the table");
@@ -129,6 +143,24 @@ int chosen(const mip::StripResult& result, const mip::ErrorTarget& target)
     return mip::cli::unmet_target("texstrip", target, best->name, best->rmse);
 }
 
+// The footprints file sets the view: the camera's options and the other
+// scenes do not go with it.
+void check_footprint_options(const CLI::App& app, const Options& o)
+{
+    if (o.footprints.empty() && o.write_footprints.empty())
+        return;
+    const char* flag = o.footprints.empty() ? "--write-footprints" : "--footprints";
+    if (o.scene != "plane")
+        throw mip::UsageError(std::string(flag) + " goes with the plane scene only");
+    if (o.footprints.empty())
+        return;
+    if (!o.write_footprints.empty())
+        throw mip::UsageError("--write-footprints writes the camera's footprints: not with --footprints");
+    for (const char* camera : {"--size", "--camera-height", "--pitch", "--fov", "--repeat"})
+        if (app.count(camera))
+            throw mip::UsageError(std::string(camera) + ": the --footprints file sets the view");
+}
+
 int run(const Options& o)
 {
     mip::StripOptions s;
@@ -147,6 +179,8 @@ int run(const Options& o)
     s.timing.budget_seconds = o.time_budget;
     if (s.scene == mip::StripScene::Lines && !o.texture.empty())
         throw mip::UsageError("the lines scene takes no texture");
+    s.footprints = o.footprints;
+    s.max_memory = mip::memory_cap(o.max_memory);
     mip::PixelType out_type = mip::PixelType::UInt8;
     if (!o.output.empty())
         out_type = mip::storable_image_type(o.output, "", mip::PixelType::UInt8);  // bad format: usage error now
@@ -155,6 +189,8 @@ int run(const Options& o)
     // no image fails in one line (the tile cache opens it through OIIO unsilenced).
     if (!o.texture.empty())
         mip::read_texture_header(o.texture, true);
+    if (!o.write_footprints.empty())
+        mip::write_footprints(o.write_footprints, mip::FootprintMap::of_plane(mip::PlaneView(s.camera)));
     const mip::ColorConfig colors;
     const mip::StripResult result = mip::render_strip(s, colors);
 
@@ -188,5 +224,8 @@ int main(int argc, char** argv)
     app.set_version_flag("--version", "texstrip (mipkit) " MIP_VERSION_STRING);
     Options options;
     add_options(app, options);
-    return mip::cli::main(app, argc, argv, [&] { return run(options); });
+    return mip::cli::main(app, argc, argv, [&] {
+        check_footprint_options(app, options);
+        return run(options);
+    });
 }

@@ -2,19 +2,15 @@
 // Copyright the mipkit authors
 #include "mip/strip/strip.h"
 
-#include "mip/core/choice.h"
-#include "mip/core/timing.h"
-
 #include "core/enum_table.h"
 #include "mip/core/error.h"
 #include "mip/strip/line_coverage.h"
 #include "mip/core/parallel.h"
-#include "mip/texture/pyramid.h"
+#include "strip/footprint_scene.h"
+#include "strip/strip_bands.h"
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
-#include <functional>
 #include <cmath>
 #include <functional>
 
@@ -66,108 +62,6 @@ std::string strip_method_names(StripScene scene, std::string_view separator)
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-// Renders one band row by row: row(py, out_row) returns the row's cost. Rows run
-// in passes of strip_pass_rows; between passes `between` runs on one thread.
-StripBand render_band(std::string name, int64_t width, int64_t rows, int threads,
-                      const std::function<uint64_t(int64_t, float*)>& row, const std::function<void()>& between)
-{
-    StripBand band;
-    band.name = std::move(name);
-    band.pixels = Image(width, rows, 3);
-    std::vector<uint64_t> cost(size_t(rows), 0);
-    const auto start = Clock::now();
-    for (int64_t first = 0; first < rows; first += strip_pass_rows) {
-        const int64_t n = std::min<int64_t>(strip_pass_rows, rows - first);
-        parallel_for(n, threads, [&](int64_t b, int64_t e) {
-            for (int64_t i = b; i < e; ++i)
-                cost[size_t(first + i)] = row(first + i, band.pixels.row(first + i));
-        });
-        if (between)
-            between();
-    }
-    band.ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-    uint64_t total = 0;
-    for (uint64_t c : cost)
-        total += c;
-    band.cost_per_pixel = double(total) / double(width * rows);
-    return band;
-}
-
-// Each maker renders its band; all of them are timed round-robin
-// (mip/core/timing.h), and each band keeps its last rendering, which every run
-// gives alike, with the median, fastest and slowest time of its runs.
-std::vector<StripBand> timed_bands(const std::vector<std::function<StripBand()>>& makers, const TimingOptions& timing)
-{
-    std::vector<StripBand> bands(makers.size());
-    std::vector<std::function<void()>> jobs;
-    for (size_t i = 0; i < makers.size(); ++i)
-        jobs.push_back([&, i] { bands[i] = makers[i](); });
-    const std::vector<RunTimes> times = time_round_robin(jobs, timing);
-    for (size_t i = 0; i < bands.size(); ++i) {
-        bands[i].ms = times[i].median_ms;
-        bands[i].ms_min = times[i].min_ms;
-        bands[i].ms_max = times[i].max_ms;
-        bands[i].runs = times[i].runs;
-    }
-    return bands;
-}
-
-// Errors of `band` against `ref` over rows [first, rows), split by part_of(row).
-void measure(StripBand& band, const StripBand& ref, int64_t first, const std::function<int(int64_t)>& part_of)
-{
-    const Image& a = band.pixels;
-    const Image& b = ref.pixels;
-    double sum = 0, part_sum[3] = {};
-    int64_t count = 0, part_count[3] = {};
-    for (int64_t y = first; y < a.height(); ++y) {
-        const float* p = a.row(y);
-        const float* q = b.row(y);
-        double row_sum = 0;
-        for (int64_t i = 0; i < a.width() * 3; ++i) {
-            const double d = double(p[i]) - double(q[i]);
-            row_sum += d * d;
-        }
-        sum += row_sum;
-        count += a.width() * 3;
-        const int part = part_of(y);
-        part_sum[part] += row_sum;
-        part_count[part] += a.width() * 3;
-    }
-    band.rmse = count ? std::sqrt(sum / double(count)) : 0.0;
-    band.psnr = psnr_of(band.rmse);
-    for (int i = 0; i < 3; ++i)
-        band.part_rmse[size_t(i)] = part_count[i] ? std::sqrt(part_sum[i] / double(part_count[i])) : 0.0;
-}
-
-void set_rgb(float* out, const float* v, int channels)
-{
-    if (channels >= 3) {
-        out[0] = v[0];
-        out[1] = v[1];
-        out[2] = v[2];
-    } else {
-        out[0] = out[1] = out[2] = v[0];
-    }
-}
-
-void set_sky(float* out)
-{
-    out[0] = strip_sky[0];
-    out[1] = strip_sky[1];
-    out[2] = strip_sky[2];
-}
-
-std::vector<const StripBand*> all_bands(const StripResult& r)
-{
-    std::vector<const StripBand*> out;
-    for (const StripBand& b : r.bands)
-        out.push_back(&b);
-    out.push_back(&r.reference_band);
-    return out;
-}
-
 // The plane over a texture source (MipLevels or TileCache).
 template <class Source>
 struct PlaneRender {
@@ -175,29 +69,13 @@ struct PlaneRender {
     const Source& source;
     SamplerOptions sampler;
 
-    uint64_t footprint_row(SampleMethod method, int64_t py, float* out) const
-    {
-        uint64_t fetches = 0;
-        float v[16];
-        for (int64_t px = 0; px < view.camera().width; ++px, out += 3) {
-            Footprint fp;
-            if (view.footprint(px, py, fp)) {
-                sample(source, method, sampler, fp, v, &fetches);
-                set_rgb(out, v, source.channels());
-            } else {
-                set_sky(out);
-            }
-        }
-        return fetches;
-    }
-
     // side x side samples per pixel, each projected exactly, bilinear in level 0.
     uint64_t supersample_row(int side, int64_t py, float* out) const
     {
         uint64_t fetches = 0;
         float v[16];
         const double w = 1.0 / (double(side) * side);
-        for (int64_t px = 0; px < view.camera().width; ++px, out += 3) {
+        for (int64_t px = 0; px < view.width(); ++px, out += 3) {
             double acc[3] = {};
             for (int b = 0; b < side; ++b)
                 for (int a = 0; a < side; ++a) {
@@ -206,9 +84,9 @@ struct PlaneRender {
                     float rgb[3];
                     if (view.texture_at(x, y, fp.s, fp.t)) {
                         sample(source, SampleMethod::Bilinear, sampler, fp, v, &fetches);
-                        set_rgb(rgb, v, source.channels());
+                        detail::set_rgb(rgb, v, source.channels());
                     } else {
-                        set_sky(rgb);
+                        detail::set_sky(rgb);
                     }
                     for (int c = 0; c < 3; ++c)
                         acc[c] += w * rgb[c];
@@ -224,7 +102,7 @@ struct PlaneRender {
         const int n = info(method).supersamples;
         if (n > 0)
             return supersample_row(int(std::lround(std::sqrt(double(n)))), py, out);
-        return footprint_row(method, py, out);
+        return detail::footprint_row(view, source, sampler, method, py, out);
     }
 };
 
@@ -252,29 +130,6 @@ uint64_t checker_row(const PlaneView& view, int64_t py, float* out, std::atomic<
     return 0;
 }
 
-Image checkerboard_level0()
-{
-    Image img(checkerboard_size, checkerboard_size, 1);
-    const int64_t check = checkerboard_size / checkerboard_checks;
-    for (int64_t y = 0; y < img.height(); ++y)
-        for (int64_t x = 0; x < img.width(); ++x)
-            img.at(x, y, 0) = ((x / check + y / check) % 2 == 0) ? 1.0f : 0.0f;
-    return img;
-}
-
-std::vector<SampleMethod> plane_methods(const std::vector<std::string>& names)
-{
-    std::vector<SampleMethod> out;
-    for (const std::string& n : names) {
-        const auto m = parse_sample_method(n);
-        if (!m)
-            throw UsageError("--methods: unknown method '" + n + "' for the plane scene (one of: " +
-                             sample_method_names() + ")");
-        out.push_back(*m);
-    }
-    return out;
-}
-
 int reference_side(int spp)
 {
     const int side = int(std::lround(std::sqrt(double(spp))));
@@ -289,23 +144,20 @@ void plane_over_checkerboard(const StripOptions& o, const PlaneView& view, Strip
     const PlaneCamera& cam = view.camera();
     result.texture = "checkerboard";
     result.reference = "exact";
-    PyramidOptions pyramid;
-    pyramid.filter = FilterKind::Box;
-    pyramid.wrap_s = pyramid.wrap_t = WrapMode::Periodic;
-    const std::vector<Image> levels = build_pyramid(checkerboard_level0(), pyramid);
+    const std::vector<Image> levels = detail::checkerboard_pyramid();
     const MipLevels source(levels);
     const PlaneRender<MipLevels> render{view, source, {WrapMode::Periodic, WrapMode::Periodic, o.lod}};
     std::vector<std::function<StripBand()>> makers;
-    for (SampleMethod m : plane_methods(o.methods))
+    for (SampleMethod m : detail::plane_methods(o.methods))
         makers.push_back([&, m] {
-            return render_band(std::string(info(m).name), cam.width, cam.rows, o.threads,
-                               [&](int64_t py, float* out) { return render.row(m, py, out); }, {});
+            return detail::render_band(std::string(info(m).name), cam.width, cam.rows, o.threads,
+                                       [&](int64_t py, float* out) { return render.row(m, py, out); }, {});
         });
-    result.bands = timed_bands(makers, o.timing);
+    result.bands = detail::timed_bands(makers, o.timing);
     std::atomic<uint64_t> capped{0};
-    result.reference_band = render_band("exact", cam.width, cam.rows, o.threads,
-                                        [&](int64_t py, float* out) { return checker_row(view, py, out, capped); },
-                                        {});
+    result.reference_band = detail::render_band(
+        "exact", cam.width, cam.rows, o.threads,
+        [&](int64_t py, float* out) { return checker_row(view, py, out, capped); }, {});
     result.capped_pixels = capped.load();
 }
 
@@ -313,64 +165,35 @@ void plane_over_checkerboard(const StripOptions& o, const PlaneView& view, Strip
 void plane_over_texture(const StripOptions& o, const ColorConfig& colors, const PlaneView& view, int side,
                         StripResult& result)
 {
-    const PlaneCamera& cam = view.camera();
-    result.texture = o.texture;
     result.reference = "ss" + std::to_string(o.reference_spp);
-    // Each band reads through its own cold cache, every run; seen[i] is the
-    // tiles band i read (the reference's last).
-    const std::vector<SampleMethod> methods = plane_methods(o.methods);
-    std::vector<std::vector<bool>> seen(methods.size() + 1);
-    const auto cached_band = [&](const std::string& name, std::vector<bool>& read, auto&& row_of) {
-        TileCache cache(o.texture, colors, o.cache_bytes);
-        const SamplerOptions sampler{cache.wrap_s(), cache.wrap_t(), o.lod};
-        const PlaneRender<TileCache> render{view, cache, sampler};
-        StripBand band = render_band(name, cam.width, cam.rows, o.threads,
-                                     [&](int64_t py, float* out) { return row_of(render, py, out); },
-                                     [&] { cache.collect(); });
-        band.tiles = cache.stats();
-        read.clear();
-        cache.mark_read(read);
-        return band;
-    };
-    std::vector<std::function<StripBand()>> makers;
-    for (size_t i = 0; i < methods.size(); ++i)
-        makers.push_back([&, i, m = methods[i]] {
-            return cached_band(std::string(info(m).name), seen[i],
-                               [m](const auto& render, int64_t py, float* out) { return render.row(m, py, out); });
-        });
-    result.bands = timed_bands(makers, o.timing);
-    result.reference_band = cached_band(result.reference, seen.back(),
-                                        [side](const auto& render, int64_t py, float* out) {
-                                            return render.supersample_row(side, py, out);
-                                        });
-    TileCacheStats total;
-    std::vector<bool> any;
-    for (const StripBand* band : all_bands(result)) {
-        total.tiles_in_file = band->tiles->tiles_in_file;
-        total.bytes_read += band->tiles->bytes_read;
-        total.peak_resident_bytes = std::max(total.peak_resident_bytes, band->tiles->peak_resident_bytes);
-        total.evictions += band->tiles->evictions;
-    }
-    for (const std::vector<bool>& read : seen) {
-        any.resize(std::max(any.size(), read.size()));
-        for (size_t k = 0; k < read.size(); ++k)
-            any[k] = any[k] || read[k];
-    }
-    total.tiles_read = uint64_t(std::count(any.begin(), any.end(), true));
-    result.tiles = total;
+    std::vector<detail::CachedBand> methods;
+    for (SampleMethod m : detail::plane_methods(o.methods))
+        methods.push_back({std::string(info(m).name),
+                           [&view, m](const TileCache& cache, const SamplerOptions& sampler, int64_t py, float* out) {
+                               return PlaneRender<TileCache>{view, cache, sampler}.row(m, py, out);
+                           }});
+    const detail::CachedBand reference{
+        result.reference, [&view, side](const TileCache& cache, const SamplerOptions& sampler, int64_t py, float* out) {
+            return PlaneRender<TileCache>{view, cache, sampler}.supersample_row(side, py, out);
+        }};
+    detail::texture_bands(o, colors, view.width(), view.rows(), methods, reference, result);
 }
 
 StripResult render_plane(const StripOptions& o, const ColorConfig& colors)
 {
-    const PlaneView view(o.camera);
-    const PlaneCamera& cam = view.camera();
     StripResult result;
-    result.scene = "plane";
     result.part_names = {"near", "middle", "far"};
     result.cost_unit = "texels";
-    result.horizon = view.horizon();
     const int side = reference_side(o.reference_spp);
-    plane_methods(o.methods);  // unknown names fail before any work
+    detail::plane_methods(o.methods);  // unknown names fail before any work
+    if (!o.footprints.empty()) {
+        detail::footprint_scene(o, colors, result);
+        return result;
+    }
+    const PlaneView view(o.camera);
+    const PlaneCamera& cam = view.camera();
+    result.scene = "plane";
+    result.horizon = view.horizon();
     if (o.texture.empty())
         plane_over_checkerboard(o, view, result);
     else
@@ -380,9 +203,10 @@ StripResult render_plane(const StripOptions& o, const ColorConfig& colors)
     const int64_t first = std::clamp<int64_t>(int64_t(std::floor(view.horizon())), 0, cam.rows - 1);
     const int64_t count = cam.rows - first;
     result.measured_rows = count;
-    const auto part_of = [&](int64_t y) { return 2 - int((y - first) * 3 / count); };
-    for (StripBand& band : result.bands)
-        measure(band, result.reference_band, first, part_of);
+    detail::PixelParts parts(size_t(cam.width * cam.rows), -1);
+    for (int64_t y = first; y < cam.rows; ++y)
+        std::fill_n(parts.begin() + y * cam.width, cam.width, static_cast<signed char>(2 - (y - first) * 3 / count));
+    detail::measure_bands(result, parts);
     return result;
 }
 
@@ -441,7 +265,7 @@ StripResult render_lines(const StripOptions& o)
         boxes.push_back(rect_bounds(rects.back(), 1.0));
     }
     const auto band = [&](LineMethod method) {
-        return render_band(std::string(info(method).name), width, rows, o.threads,
+        return detail::render_band(std::string(info(method).name), width, rows, o.threads,
                            [&](int64_t py, float* out) {
                                uint64_t evaluations = 0;
                                std::vector<double> covered(size_t(width), 0.0);
@@ -469,12 +293,13 @@ StripResult render_lines(const StripOptions& o)
     std::vector<std::function<StripBand()>> makers;
     for (LineMethod m : methods)
         makers.push_back([&band, m] { return band(m); });
-    result.bands = timed_bands(makers, o.timing);
+    result.bands = detail::timed_bands(makers, o.timing);
     result.reference_band = band(LineMethod::Area);
     result.measured_rows = rows;
-    const auto part_of = [&](int64_t y) { return std::min(2, int(y * 3 / rows)); };
-    for (StripBand& b : result.bands)
-        measure(b, result.reference_band, 0, part_of);
+    detail::PixelParts parts(size_t(width * rows));
+    for (int64_t y = 0; y < rows; ++y)
+        std::fill_n(parts.begin() + y * width, width, static_cast<signed char>(std::min<int64_t>(2, y * 3 / rows)));
+    detail::measure_bands(result, parts);
     return result;
 }
 

@@ -4,6 +4,7 @@
 
 #include "io/error_text.h"
 #include "mip/core/error.h"
+#include "mip/strip/footprints.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -144,6 +145,54 @@ StripChoice strip_choice(const StripResult& r, const ErrorTarget& target)
 
 namespace {
 
+// "0-3", "0, 2-4": the levels with a touched tile; "-" for none.
+std::string levels_text(const std::vector<LevelTiles>& levels)
+{
+    std::string t;
+    for (size_t i = 0; i < levels.size(); ++i) {
+        if (!levels[i].touched)
+            continue;
+        size_t j = i;
+        while (j + 1 < levels.size() && levels[j + 1].touched)
+            ++j;
+        t += (t.empty() ? "" : ",") + std::to_string(i) + (j > i ? "-" + std::to_string(j) : "");
+        i = j;
+    }
+    return t.empty() ? "-" : t;
+}
+
+// What the view needs of the file: each level's share of tiles touched by some
+// band, and the bytes those tiles take as stored against the whole file's.
+std::string needs_line(const StripResult& r)
+{
+    std::string t = "needs:";
+    for (const LevelTiles& l : r.level_tiles)
+        if (l.touched)
+            t += " level " + std::to_string(l.level) + " " + std::to_string(l.touched) + "/" +
+                 std::to_string(l.tiles) + " tiles (" +
+                 format("%.1f%%", 100.0 * double(l.touched) / double(std::max<uint64_t>(1, l.tiles))) + "),";
+    t += " " + format("%.2f MB", double(r.resident_bytes) / 1e6) + " of the file's " +
+         format("%.2f MB", double(r.file_tile_bytes) / 1e6) + " of tiles as stored (" +
+         format("%.1f%%", 100.0 * double(r.resident_bytes) / double(std::max<uint64_t>(1, r.file_tile_bytes))) + ")";
+    return t + "\n";
+}
+
+Json level_tiles_json(const std::vector<LevelTiles>& levels)
+{
+    Json out = Json::array();
+    for (const LevelTiles& l : levels) {
+        Json j = Json::object();
+        j["level"] = l.level;
+        j["width"] = l.width;
+        j["height"] = l.height;
+        j["tiles"] = l.tiles;
+        j["tiles_touched"] = l.touched;
+        j["share"] = l.tiles ? double(l.touched) / double(l.tiles) : 0.0;
+        out.push_back(std::move(j));
+    }
+    return out;
+}
+
 std::string choice_line(const StripResult& r, const ErrorTarget& target)
 {
     const StripChoice c = strip_choice(r, target);
@@ -191,24 +240,31 @@ std::string strip_table(const StripResult& r, const ErrorTarget& target)
 {
     std::string t;
     const int64_t w = r.reference_band.pixels.width(), h = r.reference_band.pixels.height();
-    if (r.scene == "plane") {
-        t += "texstrip: plane, " + (r.texture == "checkerboard"
-                                        ? "procedural checkerboard (" + std::to_string(checkerboard_size) + "x" +
-                                              std::to_string(checkerboard_size) + " texels, " +
-                                              std::to_string(checkerboard_checks) + "x" +
-                                              std::to_string(checkerboard_checks) + " checks)"
-                                        : r.texture);
-        t += ", " + std::to_string(w) + "x" + std::to_string(h) + ", horizon at y = " + format("%.2f", r.horizon);
-    } else {
-        t += "texstrip: lines, " + std::to_string(w) + "x" + std::to_string(h);
-    }
-    t += ", reference " + r.reference + "; rmse in linear light over " + std::to_string(r.measured_rows) + " rows\n";
+    const std::string texture = r.texture == "checkerboard"
+                                    ? "procedural checkerboard (" + std::to_string(checkerboard_size) + "x" +
+                                          std::to_string(checkerboard_size) + " texels, " +
+                                          std::to_string(checkerboard_checks) + "x" +
+                                          std::to_string(checkerboard_checks) + " checks)"
+                                    : r.texture;
+    const std::string size = std::to_string(w) + "x" + std::to_string(h);
+    if (r.scene == "plane")
+        t += "texstrip: plane, " + texture + ", " + size + ", horizon at y = " + format("%.2f", r.horizon);
+    else if (r.scene == "footprints")
+        t += "texstrip: footprints " + r.footprints + ", " + texture + ", " + size;
+    else
+        t += "texstrip: lines, " + size;
+    t += ", reference " + r.reference + "; rmse in linear light over " +
+         (r.scene == "footprints" ? std::to_string(r.measured_pixels) + " pixels"
+                                  : std::to_string(r.measured_rows) + " rows") +
+         "\n";
     char line[256];
     const std::string cost = r.cost_unit + "/px";
-    const auto tiles = [](const StripBand& b) { return b.tiles ? std::to_string(b.tiles->tiles_read) : std::string(); };
+    const auto tiles = [](const StripBand& b) {
+        return b.tiles ? std::to_string(b.tiles->tiles_read) + " " + levels_text(b.level_tiles) : std::string();
+    };
     std::snprintf(line, sizeof line, "%-14s %10s %8s %10s %10s %10s %10s %17s %5s %11s %s\n", "method", "rmse",
                   "psnr_db", r.part_names[0].c_str(), r.part_names[1].c_str(), r.part_names[2].c_str(), "ms",
-                  "ms_min-ms_max", "runs", cost.c_str(), r.tiles ? "tiles" : "");
+                  "ms_min-ms_max", "runs", cost.c_str(), r.tiles ? "tiles levels" : "");
     t += line;
     for (const StripBand& b : r.bands) {
         const std::string spread = format("%.2f", b.ms_min) + "-" + format("%.2f", b.ms_max);
@@ -230,10 +286,15 @@ std::string strip_table(const StripResult& r, const ErrorTarget& target)
                       s.tiles_in_file ? 100.0 * double(s.tiles_read) / double(s.tiles_in_file) : 0.0,
                       (unsigned long long)s.bytes_read, double(s.peak_resident_bytes) / 1e6);
         t += line;
+        t += needs_line(r);
     }
-    if (r.capped_pixels)
+    if (r.capped_pixels && r.reference == "exact")
         t += "note: " + std::to_string(r.capped_pixels) +
              " pixel footprints were deeper than 2^22 checks; their far part was taken at the checkerboard's mean\n";
+    else if (r.capped_pixels)
+        t += "note: " + std::to_string(r.capped_pixels) +
+             " footprints needed more than --reference-spp samples at " +
+             format("%g", footprint_reference_density) + " per texel; their reference was sampled more sparsely\n";
     if (target.active())
         t += choice_line(r, target);
     return t;
@@ -259,7 +320,12 @@ Json strip_json(const StripResult& r, const StripOptions& o, const ErrorTarget& 
         out["horizon"] = r.horizon;
         out["lod"] = o.lod == LodFormula::Max ? "max" : "length";
     }
+    if (r.scene == "footprints") {
+        out["footprints"] = r.footprints;
+        out["lod"] = o.lod == LodFormula::Max ? "max" : "length";
+    }
     out["measured_rows"] = r.measured_rows;
+    out["measured_pixels"] = r.measured_pixels;
     const std::string cost_key = r.cost_unit + "_per_pixel";
     Json methods = Json::array();
     for (const StripBand& b : r.bands) {
@@ -279,6 +345,15 @@ Json strip_json(const StripResult& r, const StripOptions& o, const ErrorTarget& 
         if (b.tiles) {
             m["tiles_read"] = b.tiles->tiles_read;
             m["bytes_read"] = b.tiles->bytes_read;
+            Json levels = Json::array(), touched = Json::array();
+            for (const LevelTiles& l : b.level_tiles) {
+                if (l.touched)
+                    levels.push_back(l.level);
+                touched.push_back(l.touched);
+            }
+            m["levels_read"] = std::move(levels);
+            m["tiles_by_level"] = std::move(touched);
+            m["resident_bytes"] = b.resident_bytes;
         }
         methods.push_back(std::move(m));
     }
@@ -303,13 +378,16 @@ Json strip_json(const StripResult& r, const StripOptions& o, const ErrorTarget& 
         cache["peak_resident_bytes"] = s.peak_resident_bytes;
         cache["evictions"] = s.evictions;
         cache["max_bytes"] = o.cache_bytes;
+        cache["levels"] = level_tiles_json(r.level_tiles);
+        cache["resident_bytes"] = r.resident_bytes;
+        cache["file_tile_bytes"] = r.file_tile_bytes;
         out["tile_cache"] = std::move(cache);
     } else {
         out["tiles_read"] = Json();
         out["tiles_total"] = Json();
         out["bytes_read"] = Json();
     }
-    if (r.reference == "exact")
+    if (r.reference == "exact" || r.reference == "footprint")
         out["reference_capped_pixels"] = r.capped_pixels;
     if (target.active())
         out["choice"] = choice_report(r, target);

@@ -234,4 +234,27 @@ void TileCache::mark_read(std::vector<bool>& seen) const
         }
 }
 
+uint64_t TileCache::stored_tile_bytes() const
+{
+    return uint64_t(m_tile_width * m_tile_height * m_channels) * uint64_t(m_reader->stored.size());
+}
+
+std::vector<LevelTiles> TileCache::tiles_by_level(const std::vector<bool>& seen) const
+{
+    std::vector<LevelTiles> out;
+    size_t i = 0;
+    for (size_t l = 0; l < m_levels.size(); ++l) {
+        const Level& lv = m_levels[l];
+        LevelTiles t;
+        t.level = int(l);
+        t.width = lv.width;
+        t.height = lv.height;
+        t.tiles = uint64_t(lv.tiles_x * lv.tiles_y);
+        for (uint64_t k = 0; k < t.tiles; ++k, ++i)
+            t.touched += i < seen.size() && seen[i];
+        out.push_back(t);
+    }
+    return out;
+}
+
 }  // namespace mip

@@ -48,6 +48,8 @@ public:
     explicit PlaneView(const PlaneCamera& camera);
 
     const PlaneCamera& camera() const { return m_camera; }
+    int64_t width() const { return m_camera.width; }
+    int64_t rows() const { return m_camera.rows; }
     // Screen y of the horizon, strictly between 0 and rows.
     double horizon() const { return m_horizon; }
     // The largest |pitch| (degrees) that keeps the horizon inside the band.

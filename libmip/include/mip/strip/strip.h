@@ -95,6 +95,8 @@ inline constexpr float strip_sky[3] = {0.35f, 0.55f, 0.85f};
 struct StripOptions {
     StripScene scene = StripScene::Plane;
     std::string texture;   // plane: a texture file; empty for the checkerboard
+    std::string footprints;  // plane: a footprints file (mip/strip/footprints.h) instead of the camera
+    int64_t max_memory = 0;  // the footprints file's cap at float, bytes (0: none)
     PlaneCamera camera;    // camera.width x camera.rows is the band size (both scenes)
     LodFormula lod = LodFormula::Max;
     int reference_spp = 1024;        // a square number
@@ -116,6 +118,8 @@ struct StripBand {
     std::array<double, 3> part_rmse{};
     double cost_per_pixel = 0;  // texel fetches (plane) or coverage evaluations (lines) per pixel
     std::optional<TileCacheStats> tiles;  // a texture file: this band's own cache, started cold
+    std::vector<LevelTiles> level_tiles;  // a texture file: the tiles it touched, level by level
+    uint64_t resident_bytes = 0;          // those tiles as the file stores them: what a renderer holds
 };
 
 struct StripResult {
@@ -130,9 +134,16 @@ struct StripResult {
     // bytes_read all bytes read over the run, peak_resident_bytes the largest
     // band's, tiles_in_file the file's.
     std::optional<TileCacheStats> tiles;
+    std::vector<LevelTiles> level_tiles;  // a texture file: tiles any band touched, level by level
+    uint64_t resident_bytes = 0;          // those tiles as stored
+    uint64_t file_tile_bytes = 0;         // every tile of the file as stored
+    std::string footprints;               // the footprints file, for that scene
     double horizon = -1;                  // plane: screen y of the horizon
     int64_t measured_rows = 0;
-    uint64_t capped_pixels = 0;           // exact reference: footprints cut at the depth cap
+    int64_t measured_pixels = 0;
+    // Pixels whose reference was cut short: the exact reference's footprints
+    // deeper than the depth cap, or footprints needing more than reference_spp.
+    uint64_t capped_pixels = 0;
 };
 
 // Throws mip::UsageError for unknown methods or a bad camera, mip::Error for an

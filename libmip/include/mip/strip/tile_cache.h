@@ -39,6 +39,14 @@ struct TileCacheStats {
     uint64_t evictions = 0;
 };
 
+// One level's share of the tiles some render touched.
+struct LevelTiles {
+    int level = 0;
+    int64_t width = 0, height = 0;
+    uint64_t tiles = 0;    // in the file
+    uint64_t touched = 0;  // read at least once
+};
+
 class TileCache {
 public:
     // Opens `path` (headers only). Throws mip::Error("PATH: ...") for a file that
@@ -60,6 +68,9 @@ public:
     WrapMode wrap_s() const { return m_wrap_s; }
     WrapMode wrap_t() const { return m_wrap_t; }
     const ColorSpace& colorspace() const { return m_space; }
+    // Bytes of one tile as the file stores its texels (all channels): what a
+    // renderer's cache holds per tile in the file's own type.
+    uint64_t stored_tile_bytes() const;
 
     // Texel (x, y) of level l, linear float, channels() values. x, y in range.
     const float* texel(int l, int64_t x, int64_t y) const
@@ -84,6 +95,9 @@ public:
     // Marks, in `seen` (one flag per tile of the file, level by level, rows of
     // tiles top to bottom), every tile this cache has read.
     void mark_read(std::vector<bool>& seen) const;
+    // `seen` (as mark_read leaves it, possibly for several caches of this file)
+    // counted level by level.
+    std::vector<LevelTiles> tiles_by_level(const std::vector<bool>& seen) const;
 
 private:
     struct Slot {

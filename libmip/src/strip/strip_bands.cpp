@@ -1,0 +1,213 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "strip/strip_bands.h"
+
+#include "mip/core/choice.h"
+#include "mip/core/error.h"
+#include "mip/core/parallel.h"
+#include "mip/core/timing.h"
+#include "mip/texture/pyramid.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace mip::detail {
+
+StripBand render_band(std::string name, int64_t width, int64_t rows, int threads,
+                      const std::function<uint64_t(int64_t, float*)>& row, const std::function<void()>& between)
+{
+    using Clock = std::chrono::steady_clock;
+    StripBand band;
+    band.name = std::move(name);
+    band.pixels = Image(width, rows, 3);
+    std::vector<uint64_t> cost(size_t(rows), 0);
+    const auto start = Clock::now();
+    for (int64_t first = 0; first < rows; first += strip_pass_rows) {
+        const int64_t n = std::min<int64_t>(strip_pass_rows, rows - first);
+        parallel_for(n, threads, [&](int64_t b, int64_t e) {
+            for (int64_t i = b; i < e; ++i)
+                cost[size_t(first + i)] = row(first + i, band.pixels.row(first + i));
+        });
+        if (between)
+            between();
+    }
+    band.ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    uint64_t total = 0;
+    for (uint64_t c : cost)
+        total += c;
+    band.cost_per_pixel = double(total) / double(width * rows);
+    return band;
+}
+
+std::vector<StripBand> timed_bands(const std::vector<std::function<StripBand()>>& makers, const TimingOptions& timing)
+{
+    std::vector<StripBand> bands(makers.size());
+    std::vector<std::function<void()>> jobs;
+    for (size_t i = 0; i < makers.size(); ++i)
+        jobs.push_back([&, i] { bands[i] = makers[i](); });
+    const std::vector<RunTimes> times = time_round_robin(jobs, timing);
+    for (size_t i = 0; i < bands.size(); ++i) {
+        bands[i].ms = times[i].median_ms;
+        bands[i].ms_min = times[i].min_ms;
+        bands[i].ms_max = times[i].max_ms;
+        bands[i].runs = times[i].runs;
+    }
+    return bands;
+}
+
+namespace {
+
+void measure(StripBand& band, const Image& ref, const PixelParts& parts)
+{
+    const Image& a = band.pixels;
+    double sum = 0, part_sum[3] = {};
+    int64_t count = 0, part_count[3] = {};
+    for (int64_t y = 0; y < a.height(); ++y) {
+        const float* p = a.row(y);
+        const float* q = ref.row(y);
+        for (int64_t x = 0; x < a.width(); ++x, p += 3, q += 3) {
+            const int part = parts[size_t(y * a.width() + x)];
+            if (part < 0)
+                continue;
+            double d2 = 0;
+            for (int c = 0; c < 3; ++c) {
+                const double d = double(p[c]) - double(q[c]);
+                d2 += d * d;
+            }
+            sum += d2;
+            count += 3;
+            part_sum[part] += d2;
+            part_count[part] += 3;
+        }
+    }
+    band.rmse = count ? std::sqrt(sum / double(count)) : 0.0;
+    band.psnr = psnr_of(band.rmse);
+    for (int i = 0; i < 3; ++i)
+        band.part_rmse[size_t(i)] = part_count[i] ? std::sqrt(part_sum[i] / double(part_count[i])) : 0.0;
+}
+
+}  // namespace
+
+void measure_bands(StripResult& result, const PixelParts& parts)
+{
+    result.measured_pixels = int64_t(std::count_if(parts.begin(), parts.end(), [](signed char p) { return p >= 0; }));
+    for (StripBand& band : result.bands)
+        measure(band, result.reference_band.pixels, parts);
+}
+
+void set_rgb(float* out, const float* v, int channels)
+{
+    if (channels >= 3) {
+        out[0] = v[0];
+        out[1] = v[1];
+        out[2] = v[2];
+    } else {
+        out[0] = out[1] = out[2] = v[0];
+    }
+}
+
+void set_sky(float* out)
+{
+    out[0] = strip_sky[0];
+    out[1] = strip_sky[1];
+    out[2] = strip_sky[2];
+}
+
+std::vector<SampleMethod> plane_methods(const std::vector<std::string>& names)
+{
+    std::vector<SampleMethod> out;
+    for (const std::string& n : names) {
+        const auto m = parse_sample_method(n);
+        if (!m)
+            throw UsageError("--methods: unknown method '" + n + "' for the plane scene (one of: " +
+                             sample_method_names() + ")");
+        out.push_back(*m);
+    }
+    return out;
+}
+
+std::vector<Image> checkerboard_pyramid()
+{
+    Image img(checkerboard_size, checkerboard_size, 1);
+    const int64_t check = checkerboard_size / checkerboard_checks;
+    for (int64_t y = 0; y < img.height(); ++y)
+        for (int64_t x = 0; x < img.width(); ++x)
+            img.at(x, y, 0) = ((x / check + y / check) % 2 == 0) ? 1.0f : 0.0f;
+    PyramidOptions pyramid;
+    pyramid.filter = FilterKind::Box;
+    pyramid.wrap_s = pyramid.wrap_t = WrapMode::Periodic;
+    return build_pyramid(img, pyramid);
+}
+
+namespace {
+
+// Flags of every tile any of `seen` marked.
+std::vector<bool> any_of(const std::vector<std::vector<bool>>& seen)
+{
+    std::vector<bool> any;
+    for (const std::vector<bool>& read : seen) {
+        any.resize(std::max(any.size(), read.size()));
+        for (size_t k = 0; k < read.size(); ++k)
+            any[k] = any[k] || read[k];
+    }
+    return any;
+}
+
+uint64_t touched_bytes(const std::vector<LevelTiles>& levels, uint64_t tile_bytes)
+{
+    uint64_t tiles = 0;
+    for (const LevelTiles& l : levels)
+        tiles += l.touched;
+    return tiles * tile_bytes;
+}
+
+}  // namespace
+
+void texture_bands(const StripOptions& o, const ColorConfig& colors, int64_t width, int64_t rows,
+                   const std::vector<CachedBand>& methods, const CachedBand& reference, StripResult& result)
+{
+    result.texture = o.texture;
+    // seen[i]: the tiles band i read (the reference's last).
+    std::vector<std::vector<bool>> seen(methods.size() + 1);
+    uint64_t tile_bytes = 0, file_tile_bytes = 0;
+    const auto cached_band = [&](const CachedBand& b, std::vector<bool>& read) {
+        TileCache cache(o.texture, colors, o.cache_bytes);
+        const SamplerOptions sampler{cache.wrap_s(), cache.wrap_t(), o.lod};
+        StripBand band = render_band(b.name, width, rows, o.threads,
+                                     [&](int64_t py, float* out) { return b.row(cache, sampler, py, out); },
+                                     [&] { cache.collect(); });
+        band.tiles = cache.stats();
+        read.clear();
+        cache.mark_read(read);
+        band.level_tiles = cache.tiles_by_level(read);
+        tile_bytes = cache.stored_tile_bytes();
+        file_tile_bytes = band.tiles->tiles_in_file * tile_bytes;
+        band.resident_bytes = touched_bytes(band.level_tiles, tile_bytes);
+        if (&b == &reference)
+            result.level_tiles = cache.tiles_by_level(any_of(seen));
+        return band;
+    };
+    std::vector<std::function<StripBand()>> makers;
+    for (size_t i = 0; i < methods.size(); ++i)
+        makers.push_back([&, i] { return cached_band(methods[i], seen[i]); });
+    result.bands = timed_bands(makers, o.timing);
+    result.reference_band = cached_band(reference, seen.back());
+    TileCacheStats total;
+    const auto add = [&](const StripBand& band) {
+        total.tiles_in_file = band.tiles->tiles_in_file;
+        total.bytes_read += band.tiles->bytes_read;
+        total.peak_resident_bytes = std::max(total.peak_resident_bytes, band.tiles->peak_resident_bytes);
+        total.evictions += band.tiles->evictions;
+    };
+    for (const StripBand& band : result.bands)
+        add(band);
+    add(result.reference_band);
+    const std::vector<bool> any = any_of(seen);
+    total.tiles_read = uint64_t(std::count(any.begin(), any.end(), true));
+    result.tiles = total;
+    result.resident_bytes = touched_bytes(result.level_tiles, tile_bytes);
+    result.file_tile_bytes = file_tile_bytes;
+}
+
+}  // namespace mip::detail
