@@ -28,6 +28,7 @@ add_executable(mip_tests
   jobs/test_streaming.cpp
   jobs/test_update.cpp
   strip/test_sampler.cpp
+  strip/test_footprints.cpp
   strip/test_strip.cpp)
 target_compile_definitions(mip_tests PRIVATE
   MIP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

@@ -38,6 +38,7 @@ struct Options {
     double pitch = 3.0;
     double fov = 60.0;
     double repeat = 1.0;
+    std::vector<double> origin{0.0, 0.0};
     std::string lod = "max";
     int reference_spp = 1024;
     bool error_bands = false;
@@ -75,6 +76,12 @@ void add_options(CLI::App& app, Options& o)
     app.add_option("--pitch", o.pitch, "Plane: camera pitch below the horizontal, degrees (default 3)");
     app.add_option("--fov", o.fov, "Plane: horizontal field of view, degrees (default 60)");
     app.add_option("--repeat", o.repeat, "Plane: texture repeats per unit of the plane (default 1)");
+    app.add_option("--origin", o.origin,
+                   "Plane: S,T added to every texture coordinate, moving the texture (default 0,0); whole numbers "
+                   "move a periodic texture by whole periods and leave the table as it is")
+        ->expected(2)
+        ->delimiter(',')
+        ->type_name("S,T");
     app.add_option("--lod", o.lod, "Level of detail from the derivatives: max or length (default max)")
         ->check(mip::cli::table_check(mip::parse_lod_formula, "max, length", "lod formula"));
     app.add_option("--reference-spp", o.reference_spp,
@@ -156,7 +163,7 @@ void check_footprint_options(const CLI::App& app, const Options& o)
         return;
     if (!o.write_footprints.empty())
         throw mip::UsageError("--write-footprints writes the camera's footprints: not with --footprints");
-    for (const char* camera : {"--size", "--camera-height", "--pitch", "--fov", "--repeat"})
+    for (const char* camera : {"--size", "--camera-height", "--pitch", "--fov", "--repeat", "--origin"})
         if (app.count(camera))
             throw mip::UsageError(std::string(camera) + ": the --footprints file sets the view");
 }
@@ -171,6 +178,8 @@ int run(const Options& o)
     s.camera.pitch_deg = o.pitch;
     s.camera.fov_deg = o.fov;
     s.camera.repeat = o.repeat;
+    s.camera.origin_s = o.origin[0];
+    s.camera.origin_t = o.origin[1];
     s.lod = *mip::parse_lod_formula(o.lod);
     s.reference_spp = o.reference_spp;
     s.methods = split_methods(o.methods);

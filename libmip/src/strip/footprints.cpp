@@ -100,9 +100,13 @@ FootprintGrid footprint_grid(const Footprint& fp, int64_t width0, int64_t height
         const double scale = std::sqrt(double(max_samples) / (nx * ny));
         nx = std::isfinite(scale) ? std::max(1.0, std::floor(nx * scale)) : 1.0;
         ny = std::isfinite(scale) ? std::max(1.0, std::floor(ny * scale)) : 1.0;
-        // One side may hold the other's share: still within max_samples.
-        while (nx * ny > double(max_samples))
-            (nx >= ny ? nx : ny) -= 1;
+        // Only raising a side to 1 can overshoot: the other side then takes the rest.
+        if (nx * ny > double(max_samples)) {
+            if (nx >= ny)
+                nx = std::max(1.0, std::floor(double(max_samples) / ny));
+            else
+                ny = std::max(1.0, std::floor(double(max_samples) / nx));
+        }
     }
     g.along_x = int(nx);
     g.along_y = int(ny);

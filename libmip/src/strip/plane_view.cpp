@@ -39,6 +39,8 @@ PlaneView::PlaneView(const PlaneCamera& c) : m_camera(c)
         throw UsageError("--repeat " + text(c.repeat) + ": must be a positive number");
     if (c.width < 1 || c.rows < 1)
         throw UsageError("--size: the band needs at least one pixel");
+    if (!std::isfinite(c.origin_s) || !std::isfinite(c.origin_t))
+        throw UsageError("--origin: must be finite numbers");
     const double limit = max_pitch_deg(c);
     if (!(std::abs(c.pitch_deg) < limit))
         throw UsageError("--pitch " + text(c.pitch_deg) + ": puts the horizon outside the band (with --fov " +
@@ -50,6 +52,7 @@ PlaneView::PlaneView(const PlaneCamera& c) : m_camera(c)
     // t = 0 at the bottom edge of the band: the texture starts where the view does.
     double s;
     texture_at(0.0, double(c.rows), s, m_t0);
+    m_t0 -= c.origin_t;
 }
 
 bool PlaneView::texture_at(double x, double y, double& s, double& t) const
@@ -60,8 +63,8 @@ bool PlaneView::texture_at(double x, double y, double& s, double& t) const
     if (!(D > 0))
         return false;
     const double h = m_camera.height, r = m_camera.repeat;
-    s = r * h * a / D + 0.5;
-    t = r * h * (m_cos + b * m_sin) / D - m_t0;
+    s = r * h * a / D + 0.5 + m_camera.origin_s;
+    t = r * h * (m_cos + b * m_sin) / D - m_t0 + m_camera.origin_t;
     return true;
 }
 
@@ -98,16 +101,18 @@ PixelRegion PlaneView::region(int64_t px, int64_t py) const
     texture_at(double(px), y1, s, t_near);
     texture_at(double(px), y0, s, t_far);
     // On a column, u = a cos(pitch) (v + height tan(pitch)), so with
-    // t = repeat v - t0: s = a cos(pitch) (t + t0) + repeat height a sin(pitch) + 1/2.
+    // t = repeat v - t0 + origin_t:
+    // s = a cos(pitch) (t + t0 - origin_t) + repeat height a sin(pitch) + 1/2 + origin_s.
     const double rh = m_camera.repeat * m_camera.height;
     const double a0 = (double(px) - double(m_camera.width) / 2) * m_k;
     const double a1 = a0 + m_k;
     out.st.v0 = t_near;
     out.st.v1 = t_far;
     out.st.left_b = a0 * m_cos;
-    out.st.left_a = rh * a0 * m_sin + 0.5 + a0 * m_cos * m_t0;
+    const double shift = m_t0 - m_camera.origin_t;
+    out.st.left_a = rh * a0 * m_sin + 0.5 + m_camera.origin_s + a0 * m_cos * shift;
     out.st.right_b = a1 * m_cos;
-    out.st.right_a = rh * a1 * m_sin + 0.5 + a1 * m_cos * m_t0;
+    out.st.right_a = rh * a1 * m_sin + 0.5 + m_camera.origin_s + a1 * m_cos * shift;
     return out;
 }
 

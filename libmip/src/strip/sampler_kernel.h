@@ -47,26 +47,37 @@ struct Sampler {
             acc[c] += weight * double(p[c]);
     }
 
-    // Non-finite coordinates read (0, 0); far-off ones fold into a nearby period,
-    // keeping the integer conversions below in range.
-    static double safe(double v)
+    // A coordinate in double, before anything else touches it: non-finite
+    // reads 0; periodic and mirror axes drop whole periods (exactly: v -
+    // floor(v) is exact), so a footprint moved by whole periods samples alike
+    // wherever it is; on the others, far-off values stop at +-1e6 (outside
+    // either way), keeping the integer conversions below in range.
+    static double reduce(double v, WrapMode wrap)
     {
         if (!std::isfinite(v))
             return 0.0;
-        return std::abs(v) > 1e6 ? std::fmod(v, 1.0) : v;
+        if (wrap == WrapMode::Periodic)
+            return v - std::floor(v);
+        if (wrap == WrapMode::Mirror)
+            return v - 2.0 * std::floor(v / 2.0);
+        return std::clamp(v, -1e6, 1e6);
     }
+    double reduce_s(double s) const { return reduce(s, opt.wrap_s); }
+    double reduce_t(double t) const { return reduce(t, opt.wrap_t); }
+    // A derivative: non-finite reads 0 (callers test for those first).
+    static double finite(double v) { return std::isfinite(v) ? v : 0.0; }
 
     void nearest(int l, double s, double t, double* acc)
     {
-        const double x = std::floor(safe(s) * double(src.width(l)));
-        const double y = std::floor(safe(t) * double(src.height(l)));
+        const double x = std::floor(reduce_s(s) * double(src.width(l)));
+        const double y = std::floor(reduce_t(t) * double(src.height(l)));
         add_texel(l, int64_t(x), int64_t(y), 1.0, acc);
     }
 
     void bilinear(int l, double s, double t, double weight, double* acc)
     {
-        const double x = safe(s) * double(src.width(l)) - 0.5;
-        const double y = safe(t) * double(src.height(l)) - 0.5;
+        const double x = reduce_s(s) * double(src.width(l)) - 0.5;
+        const double y = reduce_t(t) * double(src.height(l)) - 0.5;
         const double x0 = std::floor(x), y0 = std::floor(y);
         const double fx = x - x0, fy = y - y0;
         const auto ix = int64_t(x0), iy = int64_t(y0);
@@ -188,7 +199,7 @@ struct Sampler {
             a1u /= minor;
             a1v /= minor;
         }
-        const double cs = safe(fp.s) * double(src.width(l)) - 0.5, ct = safe(fp.t) * double(src.height(l)) - 0.5;
+        const double cs = reduce_s(fp.s) * double(src.width(l)) - 0.5, ct = reduce_t(fp.t) * double(src.height(l)) - 0.5;
         // Implicit ellipse A u^2 + B u v + C v^2 = F (Heckbert), normalised to F = 1.
         double A = a0v * a0v + a1v * a1v + 1;
         double B = -2 * (a0u * a0v + a1u * a1v);
@@ -228,7 +239,7 @@ struct Sampler {
     {
         const int side = int(std::lround(std::sqrt(double(n))));
         const double w = 1.0 / (side * side);
-        const double dsdx = safe(fp.dsdx), dtdx = safe(fp.dtdx), dsdy = safe(fp.dsdy), dtdy = safe(fp.dtdy);
+        const double dsdx = finite(fp.dsdx), dtdx = finite(fp.dtdx), dsdy = finite(fp.dsdy), dtdy = finite(fp.dtdy);
         for (int b = 0; b < side; ++b)
             for (int a = 0; a < side; ++a) {
                 const double ox = (a + 0.5) / side - 0.5, oy = (b + 0.5) / side - 0.5;
@@ -238,10 +249,14 @@ struct Sampler {
 };
 
 template <class Source>
-void sample_any(const Source& source, SampleMethod method, const SamplerOptions& options, const Footprint& fp,
+void sample_any(const Source& source, SampleMethod method, const SamplerOptions& options, const Footprint& given,
                 float* out, uint64_t* fetches)
 {
     Sampler<Source> s{source, options, std::min(source.channels(), max_channels)};
+    // The centre reduced first: every probe is placed from the reduced one.
+    Footprint fp = given;
+    fp.s = s.reduce_s(fp.s);
+    fp.t = s.reduce_t(fp.t);
     double acc[max_channels] = {};
     switch (method) {
     case SampleMethod::Point: s.nearest(0, fp.s, fp.t, acc); break;

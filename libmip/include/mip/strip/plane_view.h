@@ -11,9 +11,9 @@
 // D = sin(pitch) - b cos(pitch), the ray through (x, y) meets the ground where
 // D > 0, at u = height a / D across and v = height (cos(pitch) + b sin(pitch)) / D
 // ahead. The texture is repeated `repeat` times per unit of the plane:
-// s = repeat u + 1/2, t = repeat (v - v_bottom), v_bottom the distance seen at
-// the bottom edge of the band (so the texture starts at the bottom of the view,
-// centred). The horizon is the row where D = 0.
+// s = repeat u + 1/2 + origin_s, t = repeat (v - v_bottom) + origin_t, v_bottom
+// the distance seen at the bottom edge of the band (so, at the origin 0, 0, the
+// texture starts at the bottom of the view, centred). The horizon is the row where D = 0.
 // Along a screen row v is constant, and along a screen column u is linear in v,
 // so a pixel below the horizon sees a trapezoid of texture space with two sides
 // of constant t.
@@ -32,6 +32,9 @@ struct PlaneCamera {
     double repeat = 1.0;
     int64_t width = 1024;
     int64_t rows = 192;
+    // Added to every texture coordinate: the plane's texture moved by this
+    // much (whole numbers move a periodic texture by whole periods).
+    double origin_s = 0, origin_t = 0;
 };
 
 // What a pixel sees of the plane.

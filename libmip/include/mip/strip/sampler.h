@@ -13,7 +13,11 @@
 // and clamped to [0, levels - 1]. Every method returns finite values for any
 // footprint: zero derivatives give level 0, huge or non-finite ones the last
 // level, non-finite coordinates the texel at (0, 0). Indices outside a level
-// follow the texture's wrap modes (black reads zero).
+// follow the texture's wrap modes (black reads zero). Coordinates are reduced
+// in double before anything else: a periodic axis drops whole periods (a
+// mirrored one, pairs of them) from the centre, exactly, and probes are placed
+// from the reduced centre, so a footprint moved by whole periods gives the
+// same value.
 //
 // Texels come from MipLevels (levels in memory) or a TileCache (a file's tiles),
 // whose shared interface (levels(), width(l), height(l), channels(),
