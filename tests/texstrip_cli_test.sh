@@ -96,6 +96,52 @@ check texture-2 0 '' -- "$dir/photo.tx" --size 256x48 --methods trilinear,aniso4
   -o "$dir/t2.png" --threads 1 --cache-mb 1 -q
 cmp -s "$dir/t.png" "$dir/t2.png" && ok || bad "texture: threads or cache bound changed pixels"
 
+# Footprints: the plane's written and fed back cost the same and read the same
+# levels (errors: tests/strip/test_footprints.cpp, against the exact
+# reference); the texture file's tiles per level, read back by mipmem --touched.
+check write-footprints 0 '' -- "$dir/photo.tx" --size 256x48 --methods point,trilinear,aniso8 --reference-spp 256 \
+  --write-footprints "$dir/fp.exr" --json "$dir/plane.json" --time-budget 0 -q
+check footprints 0 '' -- "$dir/photo.tx" --footprints "$dir/fp.exr" --methods point,trilinear,aniso8 \
+  --reference-spp 256 --json "$dir/fp.json" --time-budget 0
+stdout_has footprints-table 'footprints .*fp.exr'
+stdout_has footprints-needs '^needs: level 0 '
+[ "$(python3 - "$dir/plane.json" "$dir/fp.json" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+ma = {m['name']: m for m in a['methods']}
+ok = b['scene'] == 'footprints' and b['reference'] == 'footprint'
+for m in b['methods']:
+    p = ma[m['name']]
+    ok &= abs(m['texels_per_pixel'] - p['texels_per_pixel']) <= 0.002 * p['texels_per_pixel']
+    ok &= m['rmse'] > 0
+    ok &= m['levels_read'] == p['levels_read']
+t = {m['name']: m for m in b['methods']}
+ok &= t['point']['levels_read'] == [0] and len(t['trilinear']['levels_read']) >= 2
+levels = b['tile_cache']['levels']
+ok &= sum(l['tiles_touched'] for l in levels) == b['tile_cache']['tiles_read']
+ok &= [l['level'] for l in levels] == list(range(len(levels)))
+print(ok)
+PY
+)" = True ] && ok || bad "footprints round trip"
+"$mipmem" --touched "$dir/fp.json" >"$dir/touched.txt" 2>&1 && grep -qE '^  level 0 +[0-9]+ of [0-9]+ tiles' "$dir/touched.txt" \
+  && ok || bad "mipmem --touched levels: $(cat "$dir/touched.txt")"
+check footprints-with-size 2 'size: the --footprints file sets the view' -- --footprints "$dir/fp.exr" --size 64x64
+check footprints-lines 2 'footprints goes with the plane scene only' -- --scene lines --footprints "$dir/fp.exr"
+echo text >"$dir/text.exr"
+check footprints-not-image 1 'texstrip: .*text.exr: ' -- --footprints "$dir/text.exr"
+check footprints-no-channel 1 "texstrip: .*photo.tx: no channel 's'" -- --footprints "$dir/photo.tx"
+
+# Whole periods of the origin leave the table as it is.
+for o in 0,0 1000,-7 1000000,3; do
+  check "origin-$o" 0 '' -- --size 256x48 --methods point,trilinear,aniso8,ss4 --origin "$o" --time-budget 0 \
+    --json "$dir/origin-$o.json"
+done
+for o in 1000,-7 1000000,3; do
+  [ "$(json_get "$dir/origin-0,0.json" "[('%.4g' % m['rmse'], ['%.4g' % v for v in m['rmse_thirds'].values()]) for m in d['methods']]")" = \
+    "$(json_get "$dir/origin-$o.json" "[('%.4g' % m['rmse'], ['%.4g' % v for v in m['rmse_thirds'].values()]) for m in d['methods']]")" ] \
+    && ok || bad "origin $o changed the table"
+done
+
 # Errors: one line, the right status, no output left behind, nothing clobbered.
 echo keep >"$dir/keep.png"
 check missing-texture 1 'texstrip: .*nope.tx: no such file' -- "$dir/nope.tx" -o "$dir/keep.png"
