@@ -300,6 +300,60 @@ std::string strip_table(const StripResult& r, const ErrorTarget& target)
     return t;
 }
 
+namespace {
+
+// One entry of the report's "methods".
+Json method_json(const StripResult& r, const StripBand& b)
+{
+    Json m = Json::object();
+    m["name"] = b.name;
+    m["rmse"] = b.rmse;
+    m["psnr"] = std::isfinite(b.psnr) ? Json(b.psnr) : Json();
+    Json parts = Json::object();
+    for (size_t i = 0; i < 3; ++i)
+        parts[r.part_names[i]] = b.part_rmse[i];
+    m["rmse_thirds"] = std::move(parts);
+    m["ms"] = b.ms;
+    m["ms_min"] = b.ms_min;
+    m["ms_max"] = b.ms_max;
+    m["runs"] = b.runs;
+    m[r.cost_unit + "_per_pixel"] = b.cost_per_pixel;
+    if (b.tiles) {
+        m["tiles_read"] = b.tiles->tiles_read;
+        m["bytes_read"] = b.tiles->bytes_read;
+        Json levels = Json::array(), touched = Json::array();
+        for (const LevelTiles& l : b.level_tiles) {
+            if (l.touched)
+                levels.push_back(l.level);
+            touched.push_back(l.touched);
+        }
+        m["levels_read"] = std::move(levels);
+        m["tiles_by_level"] = std::move(touched);
+        m["resident_bytes"] = b.resident_bytes;
+    }
+    return m;
+}
+
+// The report's "tile_cache", which mipmem --touched reads.
+Json tile_cache_json(const StripResult& r, const StripOptions& o)
+{
+    const TileCacheStats& s = *r.tiles;
+    Json cache = Json::object();
+    cache["file"] = r.texture;
+    cache["tiles_read"] = s.tiles_read;
+    cache["tiles_in_file"] = s.tiles_in_file;
+    cache["bytes_read"] = s.bytes_read;
+    cache["peak_resident_bytes"] = s.peak_resident_bytes;
+    cache["evictions"] = s.evictions;
+    cache["max_bytes"] = o.cache_bytes;
+    cache["levels"] = level_tiles_json(r.level_tiles);
+    cache["resident_bytes"] = r.resident_bytes;
+    cache["file_tile_bytes"] = r.file_tile_bytes;
+    return cache;
+}
+
+}  // namespace
+
 Json strip_json(const StripResult& r, const StripOptions& o, const ErrorTarget& target)
 {
     Json out = Json::object();
@@ -326,37 +380,9 @@ Json strip_json(const StripResult& r, const StripOptions& o, const ErrorTarget& 
     }
     out["measured_rows"] = r.measured_rows;
     out["measured_pixels"] = r.measured_pixels;
-    const std::string cost_key = r.cost_unit + "_per_pixel";
     Json methods = Json::array();
-    for (const StripBand& b : r.bands) {
-        Json m = Json::object();
-        m["name"] = b.name;
-        m["rmse"] = b.rmse;
-        m["psnr"] = std::isfinite(b.psnr) ? Json(b.psnr) : Json();
-        Json parts = Json::object();
-        for (size_t i = 0; i < 3; ++i)
-            parts[r.part_names[i]] = b.part_rmse[i];
-        m["rmse_thirds"] = std::move(parts);
-        m["ms"] = b.ms;
-        m["ms_min"] = b.ms_min;
-        m["ms_max"] = b.ms_max;
-        m["runs"] = b.runs;
-        m[cost_key] = b.cost_per_pixel;
-        if (b.tiles) {
-            m["tiles_read"] = b.tiles->tiles_read;
-            m["bytes_read"] = b.tiles->bytes_read;
-            Json levels = Json::array(), touched = Json::array();
-            for (const LevelTiles& l : b.level_tiles) {
-                if (l.touched)
-                    levels.push_back(l.level);
-                touched.push_back(l.touched);
-            }
-            m["levels_read"] = std::move(levels);
-            m["tiles_by_level"] = std::move(touched);
-            m["resident_bytes"] = b.resident_bytes;
-        }
-        methods.push_back(std::move(m));
-    }
+    for (const StripBand& b : r.bands)
+        methods.push_back(method_json(r, b));
     out["methods"] = std::move(methods);
     Json pareto = Json::array();
     for (size_t i : pareto_front(r))
@@ -370,18 +396,7 @@ Json strip_json(const StripResult& r, const StripOptions& o, const ErrorTarget& 
         out["tiles_read"] = s.tiles_read;
         out["tiles_total"] = s.tiles_in_file;
         out["bytes_read"] = s.bytes_read;
-        Json cache = Json::object();
-        cache["file"] = r.texture;
-        cache["tiles_read"] = s.tiles_read;
-        cache["tiles_in_file"] = s.tiles_in_file;
-        cache["bytes_read"] = s.bytes_read;
-        cache["peak_resident_bytes"] = s.peak_resident_bytes;
-        cache["evictions"] = s.evictions;
-        cache["max_bytes"] = o.cache_bytes;
-        cache["levels"] = level_tiles_json(r.level_tiles);
-        cache["resident_bytes"] = r.resident_bytes;
-        cache["file_tile_bytes"] = r.file_tile_bytes;
-        out["tile_cache"] = std::move(cache);
+        out["tile_cache"] = tile_cache_json(r, o);
     } else {
         out["tiles_read"] = Json();
         out["tiles_total"] = Json();
