@@ -86,6 +86,34 @@ TEST(Checker, SlantedTrapezoidsMatchBruteForce)
     }
 }
 
+TEST(Checker, ParallelogramsMatchBruteForce)
+{
+    const CheckerParallelogram cases[] = {
+        {0.3, 0.7, 2.5, 0, 0, 1.5},        // an axis-aligned rectangle
+        {5.2, -3.1, 3.0, 1.0, -0.5, 2.0},  // rotated and sheared
+        {-10.4, 7.7, 0.2, 9.0, 4.0, 0.1},  // long and thin, tilted
+        {1e5 + 0.25, -2e5, 1.0, 1.0, -1.0, 1.0},  // a diamond far out
+    };
+    for (const CheckerParallelogram& p : cases) {
+        double sum = 0;
+        const int n = 2000;
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const double a = (i + 0.5) / n - 0.5, b = (j + 0.5) / n - 0.5;
+                sum += checker_at(p.cu + a * p.e1u + b * p.e2u, p.cv + a * p.e1v + b * p.e2v);
+            }
+        EXPECT_NEAR(checker_parallelogram_mean(p, 1, 0).mean, sum / (double(n) * n), 2e-3) << p.cu;
+    }
+    // The rectangle by hand: U in [-0.95, 1.55], V in [-0.05, 1.45]; its even
+    // checks are [0, 1] x [0, 1], [-0.95, 0] x [-0.05, 0], [1, 1.55] x [-0.05, 0]
+    // and [-0.95, 0] x [1, 1.45], [1, 1.55] x [1, 1.45]: 1 + 0.0475 + 0.0275 +
+    // 0.4275 + 0.2475 = 1.75 of 3.75.
+    EXPECT_NEAR(checker_parallelogram_mean(cases[0], 1, 0).mean, 1.75 / 3.75, 1e-14);
+    // No area: the check at the centre.
+    EXPECT_EQ(checker_parallelogram_mean({0.5, 1.5, 1, 1, 2, 2}, 1, 0).mean, 0.0);
+    EXPECT_EQ(checker_parallelogram_mean({0.5, 0.5, 0, 0, 0, 0}, 1, 0).mean, 1.0);
+}
+
 TEST(Checker, DepthCapIsReported)
 {
     const CheckerTrapezoid r{0, 100, 0, -0.5, 1, 0.5};

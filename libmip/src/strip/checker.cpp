@@ -62,4 +62,50 @@ CheckerMean checker_mean(const CheckerTrapezoid& r, double even, double odd, dou
     return out;
 }
 
+CheckerMean checker_parallelogram_mean(const CheckerParallelogram& p, double even, double odd, double max_depth)
+{
+    const double area = std::abs(p.e1u * p.e2v - p.e1v * p.e2u);
+    CheckerMean out;
+    if (!(area > 0) || !std::isfinite(area)) {
+        const bool is_even = std::fmod(std::abs(std::floor(p.cu) + std::floor(p.cv)), 2.0) == 0;
+        out.mean = is_even ? even : odd;
+        return out;
+    }
+    // Corners in order around the parallelogram.
+    const double cu[4] = {p.cu - 0.5 * p.e1u - 0.5 * p.e2u, p.cu + 0.5 * p.e1u - 0.5 * p.e2u,
+                          p.cu + 0.5 * p.e1u + 0.5 * p.e2u, p.cu - 0.5 * p.e1u + 0.5 * p.e2u};
+    const double cv[4] = {p.cv - 0.5 * p.e1v - 0.5 * p.e2v, p.cv + 0.5 * p.e1v - 0.5 * p.e2v,
+                          p.cv + 0.5 * p.e1v + 0.5 * p.e2v, p.cv - 0.5 * p.e1v + 0.5 * p.e2v};
+    double levels[4] = {cv[0], cv[1], cv[2], cv[3]};
+    std::sort(levels, levels + 4);
+    double sum = 0;
+    for (int k = 0; k < 3; ++k) {
+        const double va = levels[k], vb = levels[k + 1];
+        if (!(vb > va))
+            continue;
+        // The two edges crossing the slab, as lines U = a + b V, left one first.
+        const double mid = 0.5 * (va + vb);
+        double line_a[2], line_b[2], at_mid[2];
+        int found = 0;
+        for (int e = 0; e < 4 && found < 2; ++e) {
+            const int f = (e + 1) % 4;
+            const double lo = std::min(cv[e], cv[f]), hi = std::max(cv[e], cv[f]);
+            if (!(lo <= mid && mid <= hi) || hi == lo)
+                continue;
+            line_b[found] = (cu[f] - cu[e]) / (cv[f] - cv[e]);
+            line_a[found] = cu[e] - line_b[found] * cv[e];
+            at_mid[found] = line_a[found] + line_b[found] * mid;
+            ++found;
+        }
+        if (found < 2)
+            continue;
+        const int left = at_mid[0] <= at_mid[1] ? 0 : 1;
+        const CheckerTrapezoid slab{va, vb, line_a[left], line_b[left], line_a[1 - left], line_b[1 - left]};
+        sum += checker_sq_integral(slab, max_depth);
+        out.capped = out.capped || vb - va > max_depth;
+    }
+    out.mean = 0.5 * (even + odd) + 0.5 * (even - odd) * sum / area;
+    return out;
+}
+
 }  // namespace mip

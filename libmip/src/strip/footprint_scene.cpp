@@ -4,6 +4,7 @@
 
 #include "mip/core/error.h"
 #include "mip/io/image_io.h"
+#include "mip/strip/checker.h"
 #include "mip/strip/footprints.h"
 #include "strip/strip_bands.h"
 
@@ -65,6 +66,32 @@ uint64_t reference_row(const FootprintMap& map, const Source& source, const Samp
     return fetches;
 }
 
+// The checkerboard's exact mean over each footprint's parallelogram
+// (mip/strip/checker.h), in checks.
+uint64_t checker_reference_row(const FootprintMap& map, int64_t py, float* out, std::atomic<uint64_t>& capped)
+{
+    const double checks = checkerboard_checks;
+    for (int64_t px = 0; px < map.width(); ++px, out += 3) {
+        Footprint fp;
+        if (!map.footprint(px, py, fp)) {
+            set_sky(out);
+            continue;
+        }
+        if (!finite_derivatives(fp)) {
+            out[0] = out[1] = out[2] = 0.5f;  // an infinite footprint: the checkerboard's mean
+            continue;
+        }
+        const auto finite = [](double v) { return std::isfinite(v) ? v : 0.0; };  // as the sampler reads them
+        const CheckerParallelogram p{finite(fp.s) * checks, finite(fp.t) * checks, fp.dsdx * checks,
+                                     fp.dtdx * checks,      fp.dsdy * checks,      fp.dtdy * checks};
+        const CheckerMean m = checker_parallelogram_mean(p, 1.0, 0.0);
+        if (m.capped)
+            ++capped;
+        out[0] = out[1] = out[2] = float(m.mean);
+    }
+    return 0;
+}
+
 // Thirds by footprint size; background pixels are not measured.
 PixelParts size_thirds(const FootprintMap& map, LodFormula formula, int64_t width0, int64_t height0)
 {
@@ -100,6 +127,7 @@ int64_t rows_measured(const PixelParts& parts, int64_t width)
 void over_checkerboard(const StripOptions& o, const FootprintMap& map, StripResult& result)
 {
     result.texture = "checkerboard";
+    result.reference = "exact";
     const std::vector<Image> levels = checkerboard_pyramid();
     const MipLevels source(levels);
     const SamplerOptions sampler{WrapMode::Periodic, WrapMode::Periodic, o.lod};
@@ -114,8 +142,7 @@ void over_checkerboard(const StripOptions& o, const FootprintMap& map, StripResu
     std::atomic<uint64_t> capped{0};
     result.reference_band = render_band(
         result.reference, map.width(), map.rows(), o.threads,
-        [&](int64_t py, float* out) { return reference_row(map, source, sampler, o.reference_spp, py, out, capped); },
-        {});
+        [&](int64_t py, float* out) { return checker_reference_row(map, py, out, capped); }, {});
     result.capped_pixels = capped.load();
 }
 

@@ -4,7 +4,8 @@
 
 // texstrip's scene from a footprints file (mip/strip/footprints.h): every
 // method sampled at the file's footprints, against the texture's mean over
-// each footprint's parallelogram. The thirds are by footprint size: the
+// each footprint's parallelogram (sampled for a file; exact for the
+// procedural checkerboard, mip/strip/checker.h). The thirds are by footprint size: the
 // measured pixels ranked by level of detail (the file's derivatives in texels
 // of level 0, by the run's lod formula; ties by position), "near" the
 // smallest third, "far" the largest.

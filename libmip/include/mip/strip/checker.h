@@ -41,6 +41,16 @@ double checker_sq_integral(const CheckerTrapezoid& region, double max_depth = 1 
 // The mean of the checkerboard over the trapezoid, which must have positive area.
 CheckerMean checker_mean(const CheckerTrapezoid& region, double even, double odd, double max_depth = 1 << 22);
 
+// The mean of the checkerboard over the parallelogram (cu, cv) + a e1 + b e2,
+// a and b in [-1/2, 1/2]: cut by the lines of constant V through its corners
+// into trapezoids. A parallelogram of no area gives the check at its centre.
+struct CheckerParallelogram {
+    double cu = 0, cv = 0;
+    double e1u = 0, e1v = 0;
+    double e2u = 0, e2v = 0;
+};
+CheckerMean checker_parallelogram_mean(const CheckerParallelogram& region, double even, double odd, double max_depth = 1 << 22);
+
 // The triangle wave T(x) = integral of sq from 0 to x: 0 at even integers, 1 at odd.
 double checker_triangle(double x);
 
