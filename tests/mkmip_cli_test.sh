@@ -116,7 +116,17 @@ check batch 1 "^mkmip: $dir/nope.png: no such file" -- "$dir/b1.png" "$dir/nope.
 cmp -s "$dir/solo.tx" "$dir/out/b1.tx" && ok || bad "batch output differs from a single job's"
 check batch-exr 0 '' -- "$dir/b1.png" "$dir/b2.png" -o "$dir/out" --format exr
 [ -f "$dir/out/b1.exr" ] && [ -f "$dir/out/b2.exr" ] && ok || bad "batch --format exr"
-check batch-not-dir 2 'not a directory' -- "$dir/b1.png" "$dir/b2.png" -o "$dir/nodir"
+# A batch's directory is made when it is missing, parents too, once every job
+# is valid; a file in its place is a usage error.
+check batch-new-dir 0 '' -- "$dir/b1.png" "$dir/b2.png" -o "$dir/made/sub/"
+cmp -s "$dir/out/b1.tx" "$dir/made/sub/b1.tx" && [ -f "$dir/made/sub/b2.tx" ] && ok || bad "batch into a new directory"
+check batch-new-dir-no-slash 0 '' -- "$dir/b1.png" "$dir/b2.png" -o "$dir/made2"
+[ -f "$dir/made2/b1.tx" ] && ok || bad "several inputs into a new directory without a slash"
+check batch-clash-no-dir 2 'two inputs would write the same output' -- "$dir/b1.png" "$dir/b1.png" -o "$dir/never/"
+[ -e "$dir/never" ] && bad "a usage error made the directory" || ok
+echo file >"$dir/afile"
+check batch-not-dir 2 'afile: not a directory' -- "$dir/b1.png" "$dir/b2.png" -o "$dir/afile"
+check batch-cannot-create 1 'afile/sub/: cannot create the directory' -- "$dir/b1.png" "$dir/b2.png" -o "$dir/afile/sub/"
 check batch-clash 2 'two inputs would write the same output' -- "$dir/b1.png" "$dir/b1.png" -o "$dir/out/"
 check format-single 2 '^mkmip: --format names batch outputs' -- "$good" -o "$dir/x.tx" --format exr
 

@@ -163,12 +163,20 @@ mip::MakeTextureOptions job_options(const Options& o)
     return job;
 }
 
-// One job per input; with several inputs (or -o DIR/) the outputs are DIR/NAME.tx.
+// With several inputs, or -o DIR/ or an existing directory, the outputs are
+// DIR/NAME.tx.
+bool is_batch(const Options& o)
+{
+    return o.inputs.size() > 1 || (!o.output.empty() && o.output.back() == '/') ||
+           std::filesystem::is_directory(o.output);
+}
+
+// One job per input. A batch's directory need not exist yet (run() makes it
+// once every job is valid), but must not be something else.
 std::vector<mip::MakeTextureOptions> plan_jobs(const Options& o)
 {
     namespace fs = std::filesystem;
-    const bool batch = o.inputs.size() > 1 || (!o.output.empty() && o.output.back() == '/') ||
-                       fs::is_directory(o.output);
+    const bool batch = is_batch(o);
     if (!batch && !o.format.empty())
         throw mip::UsageError("--format names batch outputs; a single output's extension gives its format");
     std::vector<mip::MakeTextureOptions> jobs;
@@ -177,7 +185,8 @@ std::vector<mip::MakeTextureOptions> plan_jobs(const Options& o)
         mip::MakeTextureOptions job = job_options(o);
         job.input = input;
         if (batch) {
-            if (!fs::is_directory(o.output))
+            std::error_code ec;
+            if (fs::exists(o.output, ec) && !fs::is_directory(o.output, ec))
                 throw mip::UsageError(o.output + ": not a directory (several inputs need -o DIR/)");
             const std::string stem = fs::path(input).stem().string();
             job.output = (fs::path(o.output) / (stem + (o.format == "exr" ? ".exr" : ".tx"))).string();
@@ -285,6 +294,13 @@ std::string summary(const mip::MakeTextureResult& r)
 int run(const Options& o)
 {
     std::vector<mip::MakeTextureOptions> jobs = plan_jobs(o);
+    if (is_batch(o)) {
+        // As build systems expect: the output directory appears, parents too.
+        std::error_code ec;
+        std::filesystem::create_directories(o.output, ec);
+        if (ec)
+            throw mip::Error(o.output + ": cannot create the directory: " + ec.message());
+    }
     Progress progress(!o.quiet);
     std::vector<double> done(jobs.size(), 0.0);
     std::mutex done_mutex;
