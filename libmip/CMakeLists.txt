@@ -64,6 +64,7 @@ add_library(mip
   src/jobs/compare.cpp
   src/strip/sampler.cpp
   src/strip/checker.cpp
+  src/strip/checker_cells.cpp
   src/strip/plane_view.cpp
   src/strip/footprints.cpp
   src/strip/line_coverage.cpp

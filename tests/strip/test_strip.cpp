@@ -7,6 +7,7 @@
 // share no code with what they check.
 
 #include "mip/strip/checker.h"
+#include "strip/checker_cells.h"
 #include "mip/core/error.h"
 #include "mip/color/color.h"
 #include "mip/strip/line_coverage.h"
@@ -112,6 +113,110 @@ TEST(Checker, ParallelogramsMatchBruteForce)
     // No area: the check at the centre.
     EXPECT_EQ(checker_parallelogram_mean({0.5, 1.5, 1, 1, 2, 2}, 1, 0).mean, 0.0);
     EXPECT_EQ(checker_parallelogram_mean({0.5, 0.5, 0, 0, 0, 0}, 1, 0).mean, 1.0);
+}
+
+namespace {
+
+// The integral of sq(V) T(a + b V) over [v0, v1], cell by cell and kink by
+// kink: T is linear between the V where a + b V is a whole number.
+double brute_side(double a, double b, double v0, double v1)
+{
+    std::vector<double> cuts{v0, v1};
+    for (double n = std::ceil(v0); n < v1; ++n)
+        cuts.push_back(n);
+    if (b != 0) {
+        const double x0 = a + b * v0, x1 = a + b * v1;
+        for (double k = std::ceil(std::min(x0, x1)); k < std::max(x0, x1); ++k)
+            cuts.push_back((k - a) / b);
+    }
+    std::sort(cuts.begin(), cuts.end());
+    double sum = 0;
+    for (size_t i = 0; i + 1 < cuts.size(); ++i) {
+        const double va = std::max(v0, cuts[i]), vb = std::min(v1, cuts[i + 1]);
+        if (!(vb > va))
+            continue;
+        const double mid = 0.5 * (va + vb);
+        const double sign = (int64_t(std::floor(mid)) % 2 == 0) ? 1.0 : -1.0;
+        sum += sign * 0.5 * (checker_triangle(a + b * va) + checker_triangle(a + b * vb)) * (vb - va);
+    }
+    return sum;
+}
+
+}  // namespace
+
+// Deep trapezoids go by the series: the mean stays within checker_tolerance of
+// the cell-by-cell integral, for slopes of either sign, tiny and steep.
+TEST(Checker, DeepTrapezoidsAgreeWithCellByCell)
+{
+    uint64_t seed = 12345;
+    const auto uniform = [&](double lo, double hi) {
+        seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+        return lo + (hi - lo) * double(seed >> 11) * 0x1.0p-53;
+    };
+    int cases = 0, series = 0;
+    for (double depth : {400.0, 5000.0, 60000.0})
+        for (double slope : {1e-4, 0.013, 0.3, -0.57, 2.7, -9.1})
+            for (int k = 0; k < 3; ++k) {
+                CheckerTrapezoid r;
+                r.v0 = uniform(-2e4, 2e4);
+                r.v1 = r.v0 + depth * uniform(0.9, 1.1);
+                r.left_a = uniform(-500, 500);
+                r.left_b = slope;
+                r.right_a = r.left_a + uniform(0.3, 40);
+                r.right_b = slope * uniform(1.0, 1.02) + uniform(0, 1e-3);
+                const double w0 = (r.right_a + r.right_b * r.v0) - (r.left_a + r.left_b * r.v0);
+                const double w1 = (r.right_a + r.right_b * r.v1) - (r.left_a + r.left_b * r.v1);
+                if (!(w0 > 0 && w1 > 0))
+                    continue;
+                const double area = 0.5 * (w0 + w1) * (r.v1 - r.v0);
+                const double brute = 0.5 + 0.5 *
+                    (brute_side(r.right_a, r.right_b, r.v0, r.v1) - brute_side(r.left_a, r.left_b, r.v0, r.v1)) / area;
+                const CheckerMean m = checker_mean(r, 1, 0);
+                EXPECT_FALSE(m.capped);
+                EXPECT_NEAR(m.mean, brute, checker_tolerance + 1e-12) << depth << " " << slope << " " << k;
+                ++cases;
+                // Whether the series took the left side's whole cells (as checker.cpp decides).
+                const double cells = std::floor(r.v1) - std::ceil(r.v0);
+                series += detail::alternating_cells_terms(r.left_b, cells, checker_tolerance * area) * 4 <
+                          cells * (1 + std::abs(r.left_b));
+            }
+    EXPECT_GE(cases, 30);
+    EXPECT_GE(series, 10);
+}
+
+// The cost does not grow with the depth: a trapezoid 2^40 cells deep (beyond
+// the old cut at 2^22) is not capped, and its mean is the checkerboard's
+// mean to within what its cut ends allow.
+// One side's whole cells by the series against cell by cell.
+TEST(Checker, SeriesMatchesCellByCell)
+{
+    int compared = 0;
+    for (double b : {0.37, -1.3, 0.002, 5.5})
+        for (double n0 : {0.0, 7.0, -12345.0, 1e7 + 1})
+            for (double N : {1.0, 2.0, 37.0, 20000.0}) {
+                const double a = 0.123 + 0.01 * N;
+                double series = 0;
+                if (!detail::alternating_cells(a, b, n0, N, 1e-9, 1 << 22, series)) {
+                    // Only when the bound asks for more terms than allowed.
+                    EXPECT_GT(detail::alternating_cells_terms(b, N, 1e-9), double(1 << 22));
+                    continue;
+                }
+                // The brute force's own rounding: a + b V to an ulp at each cut.
+                const double ulp = std::ldexp(1.0, std::ilogb(std::abs(a) + std::abs(b) * (std::abs(n0) + N)) - 52);
+                EXPECT_NEAR(series, brute_side(a, b, n0, n0 + N), 1e-9 + 4 * N * (1 + std::abs(b)) * ulp)
+                    << b << " " << n0 << " " << N;
+                ++compared;
+            }
+    EXPECT_GE(compared, 56);
+}
+
+TEST(Checker, DepthBeyondTheCapGoesByTheSeries)
+{
+    const CheckerTrapezoid r{-3.25, std::ldexp(1.0, 40), 0.4, 0.31, 7.9, 0.33};
+    const CheckerMean m = checker_mean(r, 1, 0);
+    EXPECT_FALSE(m.capped);
+    EXPECT_NEAR(m.mean, 0.5, 1e-6);
+    EXPECT_TRUE(std::isfinite(m.mean));
 }
 
 TEST(Checker, DepthCapIsReported)

@@ -2,6 +2,8 @@
 // Copyright the mipkit authors
 #include "mip/strip/checker.h"
 
+#include "strip/checker_cells.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -36,29 +38,68 @@ double triangle_integral(double a, double b, double va, double vb)
 
 }  // namespace
 
-double checker_sq_integral(const CheckerTrapezoid& r, double max_depth)
+namespace {
+
+double cell_sign(double n) { return std::fmod(std::abs(n), 2.0) == 0 ? 1.0 : -1.0; }
+
+// sq(V) T(a + b V) integrated over [v0, v1]: the cut cells at the ends
+// directly, the whole cells between by detail::alternating_cells when that
+// takes fewer steps than cell by cell (about N (1 + |b|)), else cell by cell up
+// to max_depth of them (the rest dropped: taken at the mean).
+double side_integral(double a, double b, double v0, double v1, double tolerance, double max_depth, bool& capped)
 {
-    const double v1 = std::min(r.v1, r.v0 + max_depth);
+    const double first = std::ceil(v0), last = std::floor(v1);
+    if (last < first)
+        return cell_sign(std::floor(v0)) * triangle_integral(a, b, v0, v1);
     double sum = 0;
-    for (double n = std::floor(r.v0); n < v1; n += 1) {
-        const double va = std::max(r.v0, n), vb = std::min(v1, n + 1);
-        if (!(vb > va))
-            continue;
-        const double sign = std::fmod(std::abs(n), 2.0) == 0 ? 1.0 : -1.0;
-        sum += sign * (triangle_integral(r.right_a, r.right_b, va, vb) - triangle_integral(r.left_a, r.left_b, va, vb));
-    }
+    if (first > v0)
+        sum += cell_sign(std::floor(v0)) * triangle_integral(a, b, v0, first);
+    if (v1 > last)
+        sum += cell_sign(last) * triangle_integral(a, b, last, v1);
+    const double n = last - first;
+    if (!(n > 0))
+        return sum;
+    if (b == 0)  // T(a) in every cell, their signs alternating
+        return sum + (std::fmod(n, 2.0) != 0 ? cell_sign(first) * checker_triangle(a) : 0.0);
+    double whole;
+    const double terms = detail::alternating_cells_terms(b, n, tolerance);
+    if (terms * 4 < n * (1 + std::abs(b)) &&
+        detail::alternating_cells(a, b, first, n, tolerance, checker_max_terms, whole))
+        return sum + whole;
+    const double cells = std::min(n, std::floor(max_depth));
+    capped = capped || n > cells;
+    for (double j = 0; j < cells; ++j)
+        sum += cell_sign(first + j) * triangle_integral(a, b, first + j, first + j + 1);
+    return sum;
+}
+
+double trapezoid_area(const CheckerTrapezoid& r)
+{
+    // The width is linear in V, so the trapezoid rule is exact.
+    const double w0 = (r.right_a + r.right_b * r.v0) - (r.left_a + r.left_b * r.v0);
+    const double w1 = (r.right_a + r.right_b * r.v1) - (r.left_a + r.left_b * r.v1);
+    return 0.5 * (w0 + w1) * (r.v1 - r.v0);
+}
+
+}  // namespace
+
+double checker_sq_integral(const CheckerTrapezoid& r, double max_depth, bool* capped)
+{
+    // Each side within checker_tolerance x area: the mean within checker_tolerance.
+    const double tolerance = checker_tolerance * std::abs(trapezoid_area(r));
+    bool cut = false;
+    const double sum = side_integral(r.right_a, r.right_b, r.v0, r.v1, tolerance, max_depth, cut) -
+                       side_integral(r.left_a, r.left_b, r.v0, r.v1, tolerance, max_depth, cut);
+    if (capped)
+        *capped = *capped || cut;
     return sum;
 }
 
 CheckerMean checker_mean(const CheckerTrapezoid& r, double even, double odd, double max_depth)
 {
-    // Area: the width is linear in V, so the trapezoid rule is exact.
-    const double w0 = (r.right_a + r.right_b * r.v0) - (r.left_a + r.left_b * r.v0);
-    const double w1 = (r.right_a + r.right_b * r.v1) - (r.left_a + r.left_b * r.v1);
-    const double area = 0.5 * (w0 + w1) * (r.v1 - r.v0);
     CheckerMean out;
-    out.capped = r.v1 - r.v0 > max_depth;
-    out.mean = 0.5 * (even + odd) + 0.5 * (even - odd) * checker_sq_integral(r, max_depth) / area;
+    const double sum = checker_sq_integral(r, max_depth, &out.capped);
+    out.mean = 0.5 * (even + odd) + 0.5 * (even - odd) * sum / trapezoid_area(r);
     return out;
 }
 
@@ -101,8 +142,7 @@ CheckerMean checker_parallelogram_mean(const CheckerParallelogram& p, double eve
             continue;
         const int left = at_mid[0] <= at_mid[1] ? 0 : 1;
         const CheckerTrapezoid slab{va, vb, line_a[left], line_b[left], line_a[1 - left], line_b[1 - left]};
-        sum += checker_sq_integral(slab, max_depth);
-        out.capped = out.capped || vb - va > max_depth;
+        sum += checker_sq_integral(slab, max_depth, &out.capped);
     }
     out.mean = 0.5 * (even + odd) + 0.5 * (even - odd) * sum / area;
     return out;

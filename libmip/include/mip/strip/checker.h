@@ -14,8 +14,13 @@
 // U = a + b V, the double integral becomes a single integral over V of
 // sq(V) (T(U_right(V)) - T(U_left(V))). On each unit interval of V, sq(V) is
 // constant and T(a + b V) is piecewise linear with kinks where a + b V is an
-// integer; splitting there, the trapezoid rule is exact. So the result is exact
-// up to rounding, at a cost of a few steps per unit of V the trapezoid spans.
+// integer; splitting there, the trapezoid rule is exact. That costs a few steps
+// per unit of V the trapezoid spans, so the whole unit cells of V between its
+// ends go instead, when it is cheaper, by a Fourier series of the side's sum
+// over them (src/strip/checker_cells.h) cut where a proven bound puts the mean
+// within checker_tolerance of the exact one; its length depends on the side's
+// slope and the trapezoid's width, not on how many cells it spans. So the
+// mean is exact up to rounding, or within checker_tolerance, in bounded time.
 
 #include <cstdint>
 
@@ -30,13 +35,19 @@ struct CheckerTrapezoid {
 
 struct CheckerMean {
     double mean = 0;
-    // The trapezoid spanned more than max_depth checks in V: the part beyond was
-    // taken at the checkerboard's mean, (even + odd) / 2.
+    // A side needed more than max_depth cells of V one by one and more than
+    // checker_max_terms terms of the series: the part beyond was taken at the
+    // checkerboard's mean, (even + odd) / 2.
     bool capped = false;
 };
 
-// The integral of sq(U) sq(V) over the trapezoid (exact up to rounding).
-double checker_sq_integral(const CheckerTrapezoid& region, double max_depth = 1 << 22);
+// The bound on |mean - exact mean| where the series is used.
+inline constexpr double checker_tolerance = 1e-9;
+inline constexpr int checker_max_terms = 1 << 16;
+
+// The integral of sq(U) sq(V) over the trapezoid (as above); sets *capped
+// when max_depth cut it.
+double checker_sq_integral(const CheckerTrapezoid& region, double max_depth = 1 << 22, bool* capped = nullptr);
 
 // The mean of the checkerboard over the trapezoid, which must have positive area.
 CheckerMean checker_mean(const CheckerTrapezoid& region, double even, double odd, double max_depth = 1 << 22);
