@@ -17,60 +17,63 @@ double checker_triangle(double x)
 
 namespace {
 
-// The integral of T(a + b V) over [va, vb], split where a + b V is an integer.
-double triangle_integral(double a, double b, double va, double vb)
+// w (T(w) - 1/2) - R(w): an antiderivative of w sq(w) less w/2 terms that
+// cancel (w T(w) - S(w), S = w/2 + R).
+double w_sq_antiderivative(double w) { return w * (checker_triangle(w) - 0.5) - detail::checker_r(w); }
+
+// sq(V) T(a + b V) over [v0, v1], in runs between the V where a + b V is a
+// whole number: on each run T(a + b V) is linear, and the integral of sq(V)
+// times a linear function is T and w_sq_antiderivative at the run's ends,
+// taken about an even whole number near the run (so the products stay small).
+// Runs past max_runs are dropped (taken at the mean) and capped is set.
+double run_integral(double a, double b, double v0, double v1, double max_runs, bool& capped)
 {
-    const double xa = a + b * va, xb = a + b * vb;
-    double sum = 0, v = va, x = xa;
-    if (b != 0 && std::floor(xa) != std::floor(xb)) {
-        // Integers strictly between xa and xb, in the direction of travel.
-        const double step = b > 0 ? 1.0 : -1.0;
-        double k = b > 0 ? std::floor(xa) + 1 : std::ceil(xa) - 1;
-        for (; b > 0 ? k < xb : k > xb; k += step) {
-            const double vk = (k - a) / b;
-            sum += 0.5 * (checker_triangle(x) + checker_triangle(k)) * (vk - v);
-            v = vk;
-            x = k;
+    double sum = 0, v = v0;
+    const double x_end = a + b * v1;
+    double runs = 0;
+    while (v < v1) {
+        if (runs++ >= max_runs) {
+            capped = true;
+            break;
         }
+        const double x = a + b * v;
+        // The next whole number of a + b V in the direction of travel, or the end.
+        double next = v1;
+        if (b != 0) {
+            const double k = b > 0 ? std::floor(x) + 1 : std::ceil(x) - 1;
+            if (b > 0 ? k < x_end : k > x_end)
+                next = std::min(v1, std::max(v, (k - a) / b));
+        }
+        if (!(next > v))
+            next = std::nextafter(v, v1);
+        // T(a + b V) = t0 + slope (V - v) on the run; the rising half of T has slope +b.
+        const double mid = a + b * (0.5 * (v + next));
+        const double rising = (mid - 2.0 * std::floor(mid / 2.0)) < 1.0 ? b : -b;
+        const double t0 = checker_triangle(x);
+        const double origin = 2.0 * std::floor(v / 2.0);
+        const double w0 = v - origin, w1 = next - origin;
+        // integral of sq(w) (t0 + rising (w - w0)) dw over [w0, w1].
+        sum += (t0 - rising * w0) * (checker_triangle(w1) - checker_triangle(w0)) +
+               rising * (w_sq_antiderivative(w1) - w_sq_antiderivative(w0));
+        v = next;
     }
-    return sum + 0.5 * (checker_triangle(x) + checker_triangle(xb)) * (vb - v);
+    return sum;
 }
 
-}  // namespace
-
-namespace {
-
-double cell_sign(double n) { return std::fmod(std::abs(n), 2.0) == 0 ? 1.0 : -1.0; }
-
-// sq(V) T(a + b V) integrated over [v0, v1]: the cut cells at the ends
-// directly, the whole cells between by detail::alternating_cells when that
-// takes fewer steps than cell by cell (about N (1 + |b|)), else cell by cell up
-// to max_depth of them (the rest dropped: taken at the mean).
+// sq(V) T(a + b V) integrated over [v0, v1]: by runs (about 1 + |b| (v1 - v0)
+// of them), or, when the series is cheaper, the whole cells of V between the
+// ends by detail::alternating_cells and the cut cells at the ends by runs.
 double side_integral(double a, double b, double v0, double v1, double tolerance, double max_depth, bool& capped)
 {
     const double first = std::ceil(v0), last = std::floor(v1);
-    if (last < first)
-        return cell_sign(std::floor(v0)) * triangle_integral(a, b, v0, v1);
-    double sum = 0;
-    if (first > v0)
-        sum += cell_sign(std::floor(v0)) * triangle_integral(a, b, v0, first);
-    if (v1 > last)
-        sum += cell_sign(last) * triangle_integral(a, b, last, v1);
     const double n = last - first;
-    if (!(n > 0))
-        return sum;
-    if (b == 0)  // T(a) in every cell, their signs alternating
-        return sum + (std::fmod(n, 2.0) != 0 ? cell_sign(first) * checker_triangle(a) : 0.0);
+    const double runs = 1 + std::abs(b) * (v1 - v0);
     double whole;
-    const double terms = detail::alternating_cells_terms(b, n, tolerance);
-    if (terms * 4 < n * (1 + std::abs(b)) &&
+    if (n > 0 && b != 0 && detail::alternating_cells_terms(b, n, tolerance) * 4 < runs &&
         detail::alternating_cells(a, b, first, n, tolerance, checker_max_terms, whole))
-        return sum + whole;
-    const double cells = std::min(n, std::floor(max_depth));
-    capped = capped || n > cells;
-    for (double j = 0; j < cells; ++j)
-        sum += cell_sign(first + j) * triangle_integral(a, b, first + j, first + j + 1);
-    return sum;
+        return whole + run_integral(a, b, v0, first, max_depth, capped) +
+               run_integral(a, b, last, v1, max_depth, capped);
+    return run_integral(a, b, v0, v1, max_depth, capped);
 }
 
 double trapezoid_area(const CheckerTrapezoid& r)

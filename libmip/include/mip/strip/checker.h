@@ -12,11 +12,11 @@
 // sq(U) from U0 to U1 is T(U1) - T(U0), T the triangle wave of period 2 (the
 // integral of sq from 0), so over a trapezoid whose sides are lines
 // U = a + b V, the double integral becomes a single integral over V of
-// sq(V) (T(U_right(V)) - T(U_left(V))). On each unit interval of V, sq(V) is
-// constant and T(a + b V) is piecewise linear with kinks where a + b V is an
-// integer; splitting there, the trapezoid rule is exact. That costs a few steps
-// per unit of V the trapezoid spans, so the whole unit cells of V between its
-// ends go instead, when it is cheaper, by a Fourier series of the side's sum
+// sq(V) (T(U_right(V)) - T(U_left(V))). Between the V where a + b V is a whole
+// number T(a + b V) is linear, and sq(V) times a linear function has a closed
+// antiderivative, so each side goes in runs between those V: about
+// 1 + |b| (v1 - v0) of them. When that is more than it takes, the whole unit
+// cells of V between the ends go instead by a Fourier series of the side's sum
 // over them (src/strip/checker_cells.h) cut where a proven bound puts the mean
 // within checker_tolerance of the exact one; its length depends on the side's
 // slope and the trapezoid's width, not on how many cells it spans. So the
@@ -35,8 +35,8 @@ struct CheckerTrapezoid {
 
 struct CheckerMean {
     double mean = 0;
-    // A side needed more than max_depth cells of V one by one and more than
-    // checker_max_terms terms of the series: the part beyond was taken at the
+    // A side needed more than max_depth runs, and the series more than
+    // checker_max_terms terms: the part beyond was taken at the
     // checkerboard's mean, (even + odd) / 2.
     bool capped = false;
 };
