@@ -131,6 +131,18 @@ echo text >"$dir/text.exr"
 check footprints-not-image 1 'texstrip: .*text.exr: ' -- --footprints "$dir/text.exr"
 check footprints-no-channel 1 "texstrip: .*photo.tx: no channel 's'" -- --footprints "$dir/photo.tx"
 
+# Far off: a million repeats (about 2^17 checks under a far pixel, past the
+# old cut at 2^22 near the horizon) give finite errors, no pixel cut, and the
+# same table with the origin moved by whole periods.
+for o in 0,0 1000000,5; do
+  check "repeat-1e6-$o" 0 '' -- --size 512x96 --repeat 1e6 --methods point,trilinear,aniso8 --origin "$o" \
+    --time-budget 0 --json "$dir/far-$o.json"
+done
+[ "$(json_get "$dir/far-0,0.json" "d['reference_capped_pixels'], all(0 <= m['rmse'] < 1 for m in d['methods'])")" = "0 True" ] \
+  && ok || bad "repeat 1e6: capped or non-finite"
+[ "$(json_get "$dir/far-0,0.json" "['%.4g' % m['rmse'] for m in d['methods']]")" = \
+  "$(json_get "$dir/far-1000000,5.json" "['%.4g' % m['rmse'] for m in d['methods']]")" ] && ok || bad "repeat 1e6: origin moved the table"
+
 # Whole periods of the origin leave the table as it is.
 for o in 0,0 1000,-7 1000000,3; do
   check "origin-$o" 0 '' -- --size 256x48 --methods point,trilinear,aniso8,ss4 --origin "$o" --time-budget 0 \

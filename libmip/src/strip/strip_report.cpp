@@ -290,7 +290,7 @@ std::string strip_table(const StripResult& r, const ErrorTarget& target)
     }
     if (r.capped_pixels && r.reference == "exact")
         t += "note: " + std::to_string(r.capped_pixels) +
-             " pixel footprints were deeper than 2^22 checks; their far part was taken at the checkerboard's mean\n";
+             " pixel footprints needed more than 2^22 runs and 65536 series terms; their far part was taken at the checkerboard's mean\n";
     else if (r.capped_pixels)
         t += "note: " + std::to_string(r.capped_pixels) +
              " footprints needed more than --reference-spp samples at " +
