@@ -219,6 +219,26 @@ TEST(Checker, DepthBeyondTheCapGoesByTheSeries)
     EXPECT_TRUE(std::isfinite(m.mean));
 }
 
+// Far from the origin with gentle slopes, where a + b V keeps few digits below
+// the point: a handful of crossings, so a handful of runs (a cap of 64 is not
+// reached), and the mean as cell by cell.
+TEST(Checker, FarGentleSidesMatchCellByCell)
+{
+    for (double b : {1e-3, -7e-4, 2.5e-5})
+        for (double v0 : {5e6, -3.3e7, 1e9 + 0.5}) {
+            const CheckerTrapezoid r{v0, v0 + 3000, 8e6 + 0.3, b, 8e6 + 50.7, b * 1.1};
+            const CheckerMean m = checker_mean(r, 1, 0, 64);
+            EXPECT_FALSE(m.capped) << b << " " << v0;
+            const double w0 = (r.right_a + r.right_b * r.v0) - (r.left_a + r.left_b * r.v0);
+            const double w1 = (r.right_a + r.right_b * r.v1) - (r.left_a + r.left_b * r.v1);
+            const double area = 0.5 * (w0 + w1) * (r.v1 - r.v0);
+            const double brute =
+                0.5 + 0.5 * (brute_side(r.right_a, r.right_b, r.v0, r.v1) - brute_side(r.left_a, r.left_b, r.v0, r.v1)) /
+                          area;
+            EXPECT_NEAR(m.mean, brute, 1e-6) << b << " " << v0;
+        }
+}
+
 TEST(Checker, DepthCapIsReported)
 {
     const CheckerTrapezoid r{0, 100, 0, -0.5, 1, 0.5};

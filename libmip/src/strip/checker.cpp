@@ -25,34 +25,36 @@ double w_sq_antiderivative(double w) { return w * (checker_triangle(w) - 0.5) - 
 // whole number: on each run T(a + b V) is linear, and the integral of sq(V)
 // times a linear function is T and w_sq_antiderivative at the run's ends,
 // taken about an even whole number near the run (so the products stay small).
-// Runs past max_runs are dropped (taken at the mean) and capped is set.
+// Runs past max_runs (counting those rounding leaves empty) are dropped (taken
+// at the mean) and capped is set.
 double run_integral(double a, double b, double v0, double v1, double max_runs, bool& capped)
 {
-    double sum = 0, v = v0;
+    // The whole numbers a + b V crosses, k, in the direction of travel; each
+    // run ends at the next one's V (never before the run's start, whatever the
+    // rounding), so the runs are as many as the crossings.
     const double x_end = a + b * v1;
-    double runs = 0;
+    const double step = b > 0 ? 1.0 : -1.0;
+    double k = b > 0 ? std::floor(a + b * v0) + 1 : std::ceil(a + b * v0) - 1;
+    double sum = 0, v = v0, runs = 0;
     while (v < v1) {
         if (runs++ >= max_runs) {
             capped = true;
             break;
         }
-        const double x = a + b * v;
-        // The next whole number of a + b V in the direction of travel, or the end.
         double next = v1;
-        if (b != 0) {
-            const double k = b > 0 ? std::floor(x) + 1 : std::ceil(x) - 1;
-            if (b > 0 ? k < x_end : k > x_end)
-                next = std::min(v1, std::max(v, (k - a) / b));
-        }
+        if (b != 0 && (b > 0 ? k < x_end : k > x_end))
+            next = std::clamp((k - a) / b, v, v1);
+        k += step;
         if (!(next > v))
-            next = std::nextafter(v, v1);
-        // T(a + b V) = t0 + slope (V - v) on the run; the rising half of T has slope +b.
+            continue;
+        // T(a + b V) = T at v + rising (V - v) on the run; T rises where
+        // x mod 2 is below 1.
         const double mid = a + b * (0.5 * (v + next));
         const double rising = (mid - 2.0 * std::floor(mid / 2.0)) < 1.0 ? b : -b;
-        const double t0 = checker_triangle(x);
+        const double t0 = checker_triangle(a + b * v);
         const double origin = 2.0 * std::floor(v / 2.0);
         const double w0 = v - origin, w1 = next - origin;
-        // integral of sq(w) (t0 + rising (w - w0)) dw over [w0, w1].
+        // The integral of sq(w) (t0 + rising (w - w0)) over [w0, w1].
         sum += (t0 - rising * w0) * (checker_triangle(w1) - checker_triangle(w0)) +
                rising * (w_sq_antiderivative(w1) - w_sq_antiderivative(w0));
         v = next;
