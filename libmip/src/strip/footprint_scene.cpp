@@ -28,18 +28,13 @@ uint64_t reference_row(const FootprintMap& map, const Source& source, const Samp
                        int64_t py, float* out, std::atomic<uint64_t>& capped)
 {
     uint64_t fetches = 0;
-    float v[16];
-    for (int64_t px = 0; px < map.width(); ++px, out += 3) {
-        Footprint fp;
-        if (!map.footprint(px, py, fp)) {
-            set_sky(out);
-            continue;
-        }
+    shade_row(map, py, out, [&](const Footprint& fp, float* pixel) {
+        float v[16];
         if (!finite_derivatives(fp)) {
             // Infinite: the sampler's top level, the texture's mean.
             sample(source, SampleMethod::Trilinear, sampler, fp, v, &fetches);
-            set_rgb(out, v, source.channels());
-            continue;
+            set_rgb(pixel, v, source.channels());
+            return;
         }
         const FootprintGrid g = footprint_grid(fp, source.width(0), source.height(0), max_samples);
         if (g.capped)
@@ -61,8 +56,8 @@ uint64_t reference_row(const FootprintMap& map, const Source& source, const Samp
             }
         }
         for (int c = 0; c < 3; ++c)
-            out[c] = float(acc[c]);
-    }
+            pixel[c] = float(acc[c]);
+    });
     return fetches;
 }
 
@@ -71,15 +66,10 @@ uint64_t reference_row(const FootprintMap& map, const Source& source, const Samp
 uint64_t checker_reference_row(const FootprintMap& map, int64_t py, float* out, std::atomic<uint64_t>& capped)
 {
     const double checks = checkerboard_checks;
-    for (int64_t px = 0; px < map.width(); ++px, out += 3) {
-        Footprint fp;
-        if (!map.footprint(px, py, fp)) {
-            set_sky(out);
-            continue;
-        }
+    shade_row(map, py, out, [&](const Footprint& fp, float* pixel) {
         if (!finite_derivatives(fp)) {
-            out[0] = out[1] = out[2] = 0.5f;  // an infinite footprint: the checkerboard's mean
-            continue;
+            pixel[0] = pixel[1] = pixel[2] = 0.5f;  // an infinite footprint: the checkerboard's mean
+            return;
         }
         const auto finite = [](double v) { return std::isfinite(v) ? v : 0.0; };  // as the sampler reads them
         const CheckerParallelogram p{finite(fp.s) * checks, finite(fp.t) * checks, fp.dsdx * checks,
@@ -87,8 +77,8 @@ uint64_t checker_reference_row(const FootprintMap& map, int64_t py, float* out, 
         const CheckerMean m = checker_parallelogram_mean(p, 1.0, 0.0);
         if (m.capped)
             ++capped;
-        out[0] = out[1] = out[2] = float(m.mean);
-    }
+        pixel[0] = pixel[1] = pixel[2] = float(m.mean);
+    });
     return 0;
 }
 

@@ -41,23 +41,31 @@ std::vector<SampleMethod> plane_methods(const std::vector<std::string>& names);
 // The procedural checkerboard's levels (checkerboard_size, box-filtered).
 std::vector<Image> checkerboard_pyramid();
 
-// A row of `view`'s pixels (anything with width(), footprint(px, py, fp)),
-// each sampled at its footprint; sky where it has none.
+// Row py of `view` (anything with width() and footprint(px, py, fp)): shade(fp,
+// out_pixel) for each pixel with a footprint, the sky for the others.
+template <class View, class Shade>
+void shade_row(const View& view, int64_t py, float* out, Shade&& shade)
+{
+    for (int64_t px = 0; px < view.width(); ++px, out += 3) {
+        Footprint fp;
+        if (view.footprint(px, py, fp))
+            shade(fp, out);
+        else
+            set_sky(out);
+    }
+}
+
+// A row of `view`'s pixels, each sampled at its footprint.
 template <class View, class Source>
 uint64_t footprint_row(const View& view, const Source& source, const SamplerOptions& sampler, SampleMethod method,
                        int64_t py, float* out)
 {
     uint64_t fetches = 0;
-    float v[16];
-    for (int64_t px = 0; px < view.width(); ++px, out += 3) {
-        Footprint fp;
-        if (view.footprint(px, py, fp)) {
-            sample(source, method, sampler, fp, v, &fetches);
-            set_rgb(out, v, source.channels());
-        } else {
-            set_sky(out);
-        }
-    }
+    shade_row(view, py, out, [&](const Footprint& fp, float* pixel) {
+        float v[16];
+        sample(source, method, sampler, fp, v, &fetches);
+        set_rgb(pixel, v, source.channels());
+    });
     return fetches;
 }
 
