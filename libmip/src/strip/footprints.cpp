@@ -54,9 +54,7 @@ FootprintMap read_footprints(const std::string& path, int64_t max_bytes)
     options.silence_codec_messages = true;
     options.max_bytes = max_bytes;
     LoadedImage file = read_image(path, options);
-    finish_loading(file);
-    if (file.pixels.empty())
-        throw Error(path + ": footprints must be read as float");
+    finish_loading(file);  // without keep_stored, pixels are float
     int index[6];
     for (size_t k = 0; k < footprint_channel_names.size(); ++k) {
         const auto it = std::find(file.channel_names.begin(), file.channel_names.end(), footprint_channel_names[k]);
