@@ -60,6 +60,7 @@ add_library(mip
   src/jobs/stream_texture.cpp
   src/jobs/texture_in_memory.cpp
   src/jobs/make_texture.cpp
+  src/jobs/batch.cpp
   src/jobs/resize.cpp
   src/jobs/compare.cpp
   src/strip/sampler.cpp

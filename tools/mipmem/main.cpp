@@ -127,16 +127,8 @@ int run_size(const Options& o)
     const auto type = mip::parse_pixel_type(o.data_type);
     if (!type)
         throw mip::UsageError("unknown data type '" + o.data_type + "' (" + mip::pixel_type_names() + ")");
-    const uint64_t pixel_bytes = mip::checked_mul(uint64_t(o.channels), mip::info(*type).bytes);
-    mip::MemoryReport r;
-    try {
-        r = mip::account(mip::pyramid_shapes(size.width, size.height, o.ripmap, o.levels),
-                         storage_for(o, pixel_bytes, 0, 0));
-    } catch (const mip::UsageError&) {
-        throw;
-    } catch (const mip::Error& e) {
-        throw mip::Error(o.size + ": " + e.what());
-    }
+    const mip::TextureShape shape{size.width, size.height, o.channels, *type, o.ripmap, o.levels};
+    const mip::MemoryReport r = mip::account(shape, storage_for(o, 0, 0, 0));
     if (o.json)
         std::printf("%s\n", mip::to_json(r, o.ripmap).dump(2).c_str());
     else

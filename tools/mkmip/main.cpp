@@ -6,6 +6,7 @@
 
 #include "mip/core/error.h"
 #include "mip/core/filter.h"
+#include "mip/jobs/batch.h"
 #include "mip/jobs/make_texture.h"
 #include "mip/core/pixel_type.h"
 #include "mip/texture/texture_writer.h"
@@ -22,8 +23,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
-#include <set>
-#include <sys/resource.h>
 #include <unistd.h>
 #include <string>
 #include <vector>
@@ -171,34 +170,19 @@ bool is_batch(const Options& o)
            std::filesystem::is_directory(o.output);
 }
 
-// One job per input. A batch's directory need not exist yet (run() makes it
-// once every job is valid), but must not be something else.
+// One job per input (a batch: DIR/NAME.tx, mip/jobs/batch.h). A batch's
+// directory need not exist yet: run() makes it once every job is valid.
 std::vector<mip::MakeTextureOptions> plan_jobs(const Options& o)
 {
-    namespace fs = std::filesystem;
-    const bool batch = is_batch(o);
-    if (!batch && !o.format.empty())
+    if (is_batch(o))
+        return mip::batch_jobs(o.inputs, o.output, o.format, job_options(o));
+    if (!o.format.empty())
         throw mip::UsageError("--format names batch outputs; a single output's extension gives its format");
-    std::vector<mip::MakeTextureOptions> jobs;
-    std::set<std::string> outputs;
-    for (const std::string& input : o.inputs) {
-        mip::MakeTextureOptions job = job_options(o);
-        job.input = input;
-        if (batch) {
-            std::error_code ec;
-            if (fs::exists(o.output, ec) && !fs::is_directory(o.output, ec))
-                throw mip::UsageError(o.output + ": not a directory (several inputs need -o DIR/)");
-            const std::string stem = fs::path(input).stem().string();
-            job.output = (fs::path(o.output) / (stem + (o.format == "exr" ? ".exr" : ".tx"))).string();
-        } else {
-            job.output = o.output;
-        }
-        if (!outputs.insert(job.output).second)
-            throw mip::UsageError(job.output + ": two inputs would write the same output");
-        mip::validate(job);
-        jobs.push_back(job);
-    }
-    return jobs;
+    mip::MakeTextureOptions job = job_options(o);
+    job.input = o.inputs.front();
+    job.output = o.output;
+    mip::validate(job);
+    return {job};
 }
 
 // A progress line on a terminal, for work that takes more than about a second.
@@ -235,44 +219,6 @@ private:
     std::mutex m_mutex;
 };
 
-uint64_t peak_memory_bytes()
-{
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return uint64_t(usage.ru_maxrss) * 1024;  // Linux reports KiB
-}
-
-mip::Json describe(const mip::MakeTextureResult& r)
-{
-    mip::Json j = mip::Json::object();
-    j["input"] = r.input;
-    j["output"] = r.output;
-    mip::Json levels = mip::Json::array();
-    for (auto [w, h] : r.level_sizes)
-        levels.push_back(mip::Json::array({w, h}));
-    j["levels"] = std::move(levels);
-    j["channels"] = r.channels;
-    j["data_type"] = std::string(mip::to_string(r.data_type));
-    j["colorspace"] = r.colorspace;
-    j["filter"] = r.filter;
-    j["hash"] = r.hash;
-    j["options"] = r.options;
-    j["skipped"] = r.skipped;
-    mip::Json seconds = mip::Json::object();
-    seconds["read"] = r.seconds_read;
-    seconds["filter"] = r.seconds_filter;
-    seconds["write"] = r.seconds_write;
-    j["seconds"] = std::move(seconds);
-    j["clamped"] = r.clamped;
-    j["nonfinite"] = r.nonfinite;
-    j["replaced"] = r.replaced;
-    mip::Json detected = mip::Json::array();
-    for (const std::string& d : r.detected)
-        detected.push_back(d);
-    j["detected"] = std::move(detected);
-    return j;
-}
-
 std::string summary(const mip::MakeTextureResult& r)
 {
     const auto& [w, h] = r.level_sizes.front();
@@ -294,13 +240,8 @@ std::string summary(const mip::MakeTextureResult& r)
 int run(const Options& o)
 {
     std::vector<mip::MakeTextureOptions> jobs = plan_jobs(o);
-    if (is_batch(o)) {
-        // As build systems expect: the output directory appears, parents too.
-        std::error_code ec;
-        std::filesystem::create_directories(o.output, ec);
-        if (ec)
-            throw mip::Error(o.output + ": cannot create the directory: " + ec.message());
-    }
+    if (is_batch(o))
+        mip::make_output_directory(o.output);
     Progress progress(!o.quiet);
     std::vector<double> done(jobs.size(), 0.0);
     std::mutex done_mutex;
@@ -338,11 +279,7 @@ int run(const Options& o)
         if (!batch.errors[i].empty()) {
             ++failed;
             std::fprintf(stderr, "mkmip: %s\n", batch.errors[i].c_str());
-            mip::Json j = mip::Json::object();
-            j["input"] = jobs[i].input;
-            j["output"] = jobs[i].output;
-            j["error"] = batch.errors[i];
-            files.push_back(std::move(j));
+            files.push_back(mip::describe_failure(jobs[i], batch.errors[i]));
             continue;
         }
         const mip::MakeTextureResult& r = batch.results[i];
@@ -353,9 +290,7 @@ int run(const Options& o)
                 std::fprintf(stderr, "mkmip: wrote %s: %s\n", r.output.c_str(), summary(r).c_str());
         }
         rules.emplace_back(r.output, r.dependencies);
-        mip::Json j = describe(r);
-        j["peak_memory_bytes"] = peak_memory_bytes();
-        files.push_back(std::move(j));
+        files.push_back(mip::describe(r));
     }
     if (!o.depfile.empty() && !rules.empty())
         mip::write_depfile(o.depfile, rules);
@@ -363,7 +298,7 @@ int run(const Options& o)
         mip::Json doc = mip::Json::object();
         doc["files"] = std::move(files);
         doc["failed"] = failed;
-        doc["peak_memory_bytes"] = peak_memory_bytes();
+        doc["peak_memory_bytes"] = mip::peak_memory_bytes();
         std::printf("%s\n", doc.dump(2).c_str());
     }
     return failed ? 1 : 0;

@@ -24,6 +24,14 @@ std::string sibling_temp_path(const std::string& path)
     return (p.parent_path() / name).string();
 }
 
+bool is_sibling_temp_of(const std::string& name, const std::string& path)
+{
+    const std::string prefix = "." + std::filesystem::path(path).filename().string() + ".mipkit-";
+    const std::string suffix = ".tmp";
+    return name.size() > prefix.size() + suffix.size() && name.compare(0, prefix.size(), prefix) == 0 &&
+           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 std::string private_temp_file(const std::string& suffix)
 {
     const char* dir = std::getenv("TMPDIR");

@@ -12,6 +12,9 @@ namespace mip::detail {
 // ".NAME.mipkit-PID-N.tmp" beside path.
 std::string sibling_temp_path(const std::string& path);
 
+// Whether a file name is one sibling_temp_path gives for path (by any process).
+bool is_sibling_temp_of(const std::string& name, const std::string& path);
+
 // A new empty file in $TMPDIR (or /tmp) ending in suffix; throws mip::Error.
 std::string private_temp_file(const std::string& suffix);
 

@@ -506,6 +506,46 @@ LinearImage decode_linear(LoadedImage&& file, const ColorConfig& colors, const C
     return out;
 }
 
+LinearImage decode_linear(const PixelsInMemory& pixels, const ColorConfig& colors, const std::string& colorspace,
+                          int threads)
+{
+    if (pixels.width <= 0 || pixels.height <= 0 || pixels.channels <= 0 || !pixels.values)
+        throw UsageError("an image needs a width, a height and channels");
+    if (pixels.alpha_channel >= pixels.channels)
+        throw UsageError("alpha channel " + std::to_string(pixels.alpha_channel) + " of an image of " +
+                         std::to_string(pixels.channels) + " channels");
+    if (!colorspace.empty())
+        colors.resolve(colorspace);
+    // A file's description without its values: they stay where the caller has them.
+    LoadedImage file;
+    file.stored_type = pixels.type;
+    file.alpha_channel = pixels.alpha_channel;
+    file.alpha_associated = pixels.alpha_associated;
+    file.width = pixels.width;
+    file.height = pixels.height;
+    file.channels = pixels.channels;
+    const ColorSpace space = choose_colorspace(file, colors, colorspace);
+    LinearImage out;
+    out.space = space;
+    out.stored_type = pixels.type;
+    out.alpha_channel = pixels.alpha_channel;
+    out.was_associated = pixels.alpha_associated;
+    out.premultiplied = out.alpha_channel >= 0 && space.kind != TransferKind::Raw;
+    const bool premultiply_now = out.premultiplied && !pixels.alpha_associated;
+    out.pixels = Image::uninitialized(pixels.width, pixels.height, pixels.channels);
+    if (pixels.type == PixelType::Float) {
+        const float* values = static_cast<const float*>(pixels.values);
+        std::copy_n(values, out.pixels.size(), out.pixels.data());
+        colors.to_linear(out.pixels.view(), out.alpha_channel, space, PixelType::Float, threads);
+        if (premultiply_now)
+            premultiply(out.pixels.view(), out.alpha_channel, threads);
+    } else {
+        const RowDecoder decoder(file, colors, space, premultiply_now, false);
+        decoder.decode_stored(static_cast<const unsigned char*>(pixels.values), out.pixels.view(), threads);
+    }
+    return out;
+}
+
 LinearImage load_linear(const std::string& path, const ColorConfig& colors, const std::string& colorspace,
                         const ReadOptions& options)
 {

@@ -16,9 +16,11 @@ namespace mip::detail {
 namespace {
 
 // Where the module may be: $MIPKIT_OIIO_MODULE alone when set; else, in
-// order, beside an installed program (its lib directory, found from the
-// executable's own path, so an installed tree can move), the build tree this
-// library was built in, the install prefix it was configured with.
+// order, beside the shared object this library is linked into when that is
+// not the program (the Python package's extension, which has the module in
+// its own directory), beside an installed program (its lib directory, found
+// from the executable's own path, so an installed tree can move), the build
+// tree this library was built in, the install prefix it was configured with.
 std::vector<std::string> module_candidates()
 {
     if (const char* env = std::getenv("MIPKIT_OIIO_MODULE"); env && *env)
@@ -26,6 +28,13 @@ std::vector<std::string> module_candidates()
     std::vector<std::string> paths;
     std::error_code ec;
     const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    Dl_info self{};
+    if (dladdr(reinterpret_cast<void*>(&module_candidates), &self) && self.dli_fname && *self.dli_fname) {
+        std::error_code object_ec;
+        const std::filesystem::path object = std::filesystem::absolute(self.dli_fname, object_ec);
+        if (!object_ec && object != exe)
+            paths.push_back((object.parent_path() / "mip_oiio.so").string());
+    }
     if (!ec)
         paths.push_back((exe.parent_path() / MIP_OIIO_MODULE_FROM_BINDIR).lexically_normal().string());
     paths.emplace_back(MIP_OIIO_MODULE_BUILD_PATH);

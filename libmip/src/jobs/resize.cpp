@@ -62,6 +62,17 @@ uint64_t resample_linear(ConstImageView linear, ImageView out, int alpha_channel
     return data ? 0 : clamp_to_color_range(out, alpha_channel, options.threads);
 }
 
+Image resample_image(const LinearImage& image, const SizeRequest& size, const ResampleOptions& options,
+                     int64_t max_memory)
+{
+    const auto [w, h] = target_size(image.pixels.width(), image.pixels.height(), size);
+    check_memory_cap("output", w, h, image.pixels.channels(), memory_cap(max_memory));
+    Image out = Image::uninitialized(w, h, image.pixels.channels());
+    resample_linear(image.pixels.view(), out.view(), image.alpha_channel, image.space.kind == TransferKind::Raw,
+                    options);
+    return out;
+}
+
 namespace {
 
 // Everything that does not need the pixels, before any reading.

@@ -120,6 +120,20 @@ MemoryReport account(const std::vector<LevelShape>& levels, const StorageOptions
     return r;
 }
 
+MemoryReport account(const TextureShape& t, StorageOptions storage)
+{
+    if (t.channels <= 0)
+        throw UsageError("channels must be positive");
+    try {
+        storage.pixel_bytes = checked_mul(uint64_t(t.channels), info(t.data_type).bytes);
+        return account(pyramid_shapes(t.width, t.height, t.ripmap, t.max_levels), storage);
+    } catch (const UsageError&) {
+        throw;
+    } catch (const Error& e) {
+        throw Error(std::to_string(t.width) + "x" + std::to_string(t.height) + ": " + e.what());
+    }
+}
+
 Json to_json(const MemoryReport& report, bool ripmap)
 {
     Json levels = Json::array();

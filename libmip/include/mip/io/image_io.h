@@ -153,6 +153,23 @@ LinearImage load_linear(const std::string& path, const ColorConfig& colors, cons
 // is released).
 LinearImage decode_linear(LoadedImage&& file, const ColorConfig& colors, const ColorSpace& space, int threads);
 
+// Values a caller holds in memory (the Python package's arrays), as a file
+// would store them: interleaved rows without padding, uint8 or uint16 codes
+// (full range), half or float values.
+struct PixelsInMemory {
+    const void* values = nullptr;
+    PixelType type = PixelType::UInt8;
+    int64_t width = 0, height = 0;
+    int channels = 0;
+    int alpha_channel = -1;         // -1: none
+    bool alpha_associated = false;  // colour already multiplied by alpha
+};
+// load_linear for values in memory, read where they are: colorspace if not
+// empty, else srgb for integers and linear for half and float. Throws
+// mip::UsageError for an unknown colour space or a shape that holds nothing.
+LinearImage decode_linear(const PixelsInMemory& pixels, const ColorConfig& colors, const std::string& colorspace,
+                          int threads);
+
 struct ImageWriteOptions {
     PixelType data_type = PixelType::UInt8;
     ColorSpace colorspace;           // the encoding of the stored values

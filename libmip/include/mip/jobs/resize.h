@@ -11,6 +11,7 @@
 #include "mip/color/color.h"
 #include "mip/core/image.h"
 #include "mip/core/pixel_type.h"
+#include "mip/io/image_io.h"
 #include "mip/resample/resample.h"
 
 #include <cstdint>
@@ -59,6 +60,13 @@ struct ResizeResult {
 // `data`) clamp colour to >= 0 and alpha to [0, 1]. Returns the clamped count.
 uint64_t resample_linear(ConstImageView linear, ImageView out, int alpha_channel, bool data,
                          const ResampleOptions& options);
+
+// The resampling job on an image already decoded (load_linear, or values in
+// memory): the output size from `size`, checked against the memory cap
+// (max_memory as ResizeOptions has it), resampled and clamped as resize_file
+// does, left linear and premultiplied (resize_file's values before encoding).
+Image resample_image(const LinearImage& image, const SizeRequest& size, const ResampleOptions& options,
+                     int64_t max_memory = 0);
 
 ResizeResult resize_file(const ResizeOptions& options);
 

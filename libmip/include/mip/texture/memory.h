@@ -12,6 +12,7 @@
 
 #include "mip/core/error.h"
 #include "mip/core/json.h"
+#include "mip/core/pixel_type.h"
 
 #include <array>
 #include <cstdint>
@@ -87,6 +88,19 @@ std::vector<LevelShape> pyramid_shapes(uint64_t width, uint64_t height, bool rip
 // The cost of storing the given levels. Throws mip::UsageError for tiles that do
 // not hold whole blocks, mip::Error on overflow.
 MemoryReport account(const std::vector<LevelShape>& levels, const StorageOptions& storage);
+
+// A texture of a size (mipmem --size): its pyramid (or ripmap) of `channels`
+// channels of `data_type` per texel, stored as `storage` says (its pixel_bytes
+// is replaced by channels x the type's size).
+struct TextureShape {
+    uint64_t width = 0, height = 0;
+    int channels = 4;
+    PixelType data_type = PixelType::UInt8;
+    bool ripmap = false;
+    int max_levels = 0;  // per axis; 0: down to 1
+};
+// Throws mip::UsageError for empty sizes or channels, mip::Error("WxH: ...") on overflow.
+MemoryReport account(const TextureShape& texture, StorageOptions storage);
 
 // {"levels": [{"level", "width", "height", "texels", "bytes", "tiles",
 // "padded_bytes"} ...], "level0_bytes", "total_bytes", "total_padded_bytes",

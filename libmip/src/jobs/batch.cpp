@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#include "mip/jobs/batch.h"
+
+#include "core/temp_file.h"
+#include "mip/core/error.h"
+#include "mip/core/pixel_type.h"
+
+#include <filesystem>
+#include <set>
+#include <sys/resource.h>
+#include <system_error>
+#include <utility>
+
+namespace mip {
+
+std::vector<MakeTextureOptions> batch_jobs(const std::vector<std::string>& inputs, const std::string& dir,
+                                           const std::string& format, const MakeTextureOptions& base)
+{
+    namespace fs = std::filesystem;
+    if (!format.empty() && format != "tx" && format != "exr")
+        throw UsageError("unknown batch format '" + format + "' (one of: tx, exr)");
+    if (dir.empty())
+        throw UsageError("no output directory");
+    std::error_code ec;
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+        throw UsageError(dir + ": not a directory (several inputs need -o DIR/)");
+    std::vector<MakeTextureOptions> jobs;
+    std::set<std::string> outputs;
+    for (const std::string& input : inputs) {
+        MakeTextureOptions job = base;
+        job.input = input;
+        const std::string stem = fs::path(input).stem().string();
+        job.output = (fs::path(dir) / (stem + (format == "exr" ? ".exr" : ".tx"))).string();
+        if (!outputs.insert(job.output).second)
+            throw UsageError(job.output + ": two inputs would write the same output");
+        validate(job);
+        jobs.push_back(std::move(job));
+    }
+    return jobs;
+}
+
+void make_output_directory(const std::string& dir)
+{
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec)
+        throw Error(dir + ": cannot create the directory: " + ec.message());
+}
+
+Json describe(const MakeTextureResult& r)
+{
+    Json j = Json::object();
+    j["input"] = r.input;
+    j["output"] = r.output;
+    Json levels = Json::array();
+    for (auto [w, h] : r.level_sizes)
+        levels.push_back(Json::array({w, h}));
+    j["levels"] = std::move(levels);
+    j["channels"] = r.channels;
+    j["data_type"] = std::string(to_string(r.data_type));
+    j["colorspace"] = r.colorspace;
+    j["filter"] = r.filter;
+    j["hash"] = r.hash;
+    j["options"] = r.options;
+    j["skipped"] = r.skipped;
+    Json seconds = Json::object();
+    seconds["read"] = r.seconds_read;
+    seconds["filter"] = r.seconds_filter;
+    seconds["write"] = r.seconds_write;
+    j["seconds"] = std::move(seconds);
+    j["clamped"] = r.clamped;
+    j["nonfinite"] = r.nonfinite;
+    j["replaced"] = r.replaced;
+    Json detected = Json::array();
+    for (const std::string& d : r.detected)
+        detected.push_back(d);
+    j["detected"] = std::move(detected);
+    j["peak_memory_bytes"] = peak_memory_bytes();
+    return j;
+}
+
+Json describe_failure(const MakeTextureOptions& job, const std::string& error)
+{
+    Json j = Json::object();
+    j["input"] = job.input;
+    j["output"] = job.output;
+    j["error"] = error;
+    return j;
+}
+
+uint64_t peak_memory_bytes()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return uint64_t(usage.ru_maxrss) * 1024;  // Linux reports KiB
+}
+
+void remove_abandoned_temporaries(const std::string& output)
+{
+    namespace fs = std::filesystem;
+    const fs::path out(output);
+    const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        if (detail::is_sibling_temp_of(it->path().filename().string(), output))
+            detail::remove_quietly(it->path().string());
+    }
+}
+
+}  // namespace mip
