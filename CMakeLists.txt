@@ -13,6 +13,7 @@ option(MIP_BUILD_TOOLS "Build the mipkit command-line tools" ${MIP_TOP_LEVEL})
 option(MIP_BUILD_TESTS "Build the mipkit tests" ${MIP_TOP_LEVEL})
 option(MIP_BUILD_BENCH "Build bench/limits and, with libbenchmark-dev, the micro-benchmarks" ${MIP_TOP_LEVEL})
 option(MIP_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(MIP_BUILD_PYTHON "Build the Python module mipkit._core (nanobind; pip install . turns it on)" OFF)
 option(MIP_FUZZ "Build the tests/fuzz targets as libFuzzer binaries (clang; ASan and UBSan on everything)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -77,6 +78,10 @@ if(MIP_BUILD_TOOLS)
   find_package(CLI11 CONFIG REQUIRED)
   add_subdirectory(tools)
   install(DIRECTORY man/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 FILES_MATCHING PATTERN "*.1")
+endif()
+
+if(MIP_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(MIP_BUILD_BENCH)
