@@ -4,7 +4,9 @@
 #
 # One entry point that does its own set-up on a fresh Debian 12 machine:
 #   ./dev.sh demo    install packages, build, run mkmip on a sample in data/
-#   ./dev.sh test    install packages, build, run the whole test suite
+#   ./dev.sh test    install packages, build, run the whole test suite, then
+#                    pip install . into a virtual environment (BUILD_DIR/venv)
+#                    and run the Python package's tests against the tools
 #   ./dev.sh build   install packages and build only
 #   ./dev.sh sanitize  build with ASan + UBSan in ./build-asan and run the unit,
 #                    command-line and fuzz-corpus replay tests there
@@ -16,7 +18,7 @@ build=${BUILD_DIR:-build}
 packages=(cmake ninja-build g++ pkg-config
           libopenimageio-dev libopencolorio-dev libopenexr-dev libimath-dev
           libcli11-dev nlohmann-json3-dev libgtest-dev libtiff-dev libdeflate-dev libxxhash-dev openimageio-tools groff-base python3
-          fonts-dejavu-core)
+          python3-dev python3-venv fonts-dejavu-core)
 
 install_packages() {
   local missing=()
@@ -37,6 +39,18 @@ build() {
   cmake --build "$build" -j "$(nproc)"
 }
 
+# The Python package (python/README.md) as a user gets it: pip install . into
+# a fresh virtual environment (nanobind and scikit-build-core come from PyPI;
+# the CMake build is kept in BUILD_DIR/pip for the next run), then its
+# pytest suite, which checks it against the tools just built.
+python_test() {
+  local python=${PYTHON:-/usr/bin/python3} venv=$build/venv
+  [ -x "$venv/bin/python" ] || "$python" -m venv "$venv"
+  "$venv/bin/python" -m pip install -q --upgrade pip
+  "$venv/bin/python" -m pip install -q -C build-dir="$PWD/$build/pip" ".[test]"
+  MIPKIT_TOOLS=$PWD/$build/tools "$venv/bin/python" -m pytest -q -p no:cacheprovider python/tests
+}
+
 case "${1:-}" in
   build) build ;;
   demo)
@@ -49,6 +63,7 @@ case "${1:-}" in
   test)
     build
     ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+    python_test
     ;;
   sanitize)
     install_packages

@@ -107,6 +107,24 @@ std::string make_textures(const std::vector<std::string>& inputs, const std::str
     return files.dump();
 }
 
+// One job of a batch, run where a scheduler put it: its entry, the error in it
+// when the job failed (never raised). What an earlier attempt at the same
+// output left when its process was killed is removed first.
+std::string batch_entry(const std::string& input, const std::string& output, const nb::dict& options)
+{
+    mip::MakeTextureOptions job = mipkit::texture_options(options);
+    job.input = input;
+    job.output = output;
+    nb::gil_scoped_release release;
+    try {
+        mip::validate(job);
+        mip::remove_abandoned_temporaries(output);
+        return mip::describe(mip::make_texture(job)).dump();
+    } catch (const std::exception& e) {
+        return mip::describe_failure(job, e.what()).dump();
+    }
+}
+
 // The outputs a batch would write, validated, without writing anything.
 std::vector<std::string> batch_outputs(const std::vector<std::string>& inputs, const std::string& dir,
                                        const std::string& format, const nb::dict& options)
@@ -116,12 +134,6 @@ std::vector<std::string> batch_outputs(const std::vector<std::string>& inputs, c
          mip::batch_jobs(inputs, dir, format, mipkit::texture_options(options)))
         outputs.push_back(job.output);
     return outputs;
-}
-
-void remove_abandoned_temporaries(const std::string& output)
-{
-    nb::gil_scoped_release release;
-    mip::remove_abandoned_temporaries(output);
 }
 
 void make_output_directory(const std::string& dir)
@@ -181,7 +193,7 @@ NB_MODULE(_core, m)
     m.def("make_texture", &make_texture);
     m.def("make_textures", &make_textures);
     m.def("batch_outputs", &batch_outputs);
-    m.def("remove_abandoned_temporaries", &remove_abandoned_temporaries);
+    m.def("batch_entry", &batch_entry);
     m.def("make_output_directory", &make_output_directory);
     m.def("memory", &memory);
     m.def("tables", &tables);

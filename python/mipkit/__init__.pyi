@@ -1,0 +1,52 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright the mipkit authors
+import os
+from typing import Any, Literal, Optional, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+PathLike = Union[str, os.PathLike[str]]
+Filter = Literal["box", "triangle", "gaussian", "bspline", "mitchell", "catmull-rom", "lanczos2", "lanczos3",
+                 "kaiser"]
+Wrap = Literal["black", "clamp", "periodic", "mirror"]
+DataType = Literal["uint8", "uint16", "half", "float"]
+NanPolicy = Literal["error", "black", "fill"]
+Size = Union[str, int]
+ImageIn = Union[PathLike, npt.NDArray[np.uint8], npt.NDArray[np.uint16], npt.NDArray[np.float16],
+                npt.NDArray[np.float32]]
+
+class Error(Exception): ...
+class UsageError(Error, ValueError): ...
+
+def make_texture(input: PathLike, output: PathLike, *, filter: Filter = "box", wrap: Wrap = "clamp",
+                 swrap: Optional[Wrap] = None, twrap: Optional[Wrap] = None, tile: Tuple[int, int] = (64, 64),
+                 data_type: Optional[DataType] = None, compression: str = "zip", colorspace: Optional[str] = None,
+                 colorconfig: Optional[PathLike] = None, mipmap: bool = True, nan: NanPolicy = "error",
+                 alpha_coverage: Optional[float] = None, normal_map: bool = False, constant_detect: bool = False,
+                 opaque_detect: bool = False, monochrome_detect: bool = False, update: bool = False,
+                 depfile: Optional[PathLike] = None, threads: int = 0,
+                 max_memory: Optional[Size] = None) -> dict[str, Any]: ...
+def make_textures(inputs: Sequence[PathLike], output_dir: PathLike, *, format: Literal["tx", "exr"] = "tx",
+                  filter: Filter = "box", wrap: Wrap = "clamp", swrap: Optional[Wrap] = None,
+                  twrap: Optional[Wrap] = None, tile: Tuple[int, int] = (64, 64),
+                  data_type: Optional[DataType] = None, compression: str = "zip",
+                  colorspace: Optional[str] = None, colorconfig: Optional[PathLike] = None, mipmap: bool = True,
+                  nan: NanPolicy = "error", alpha_coverage: Optional[float] = None, normal_map: bool = False,
+                  constant_detect: bool = False, opaque_detect: bool = False, monochrome_detect: bool = False,
+                  update: bool = False, depfile: Optional[PathLike] = None, threads: int = 0,
+                  max_memory: Optional[Size] = None) -> list[dict[str, Any]]: ...
+def resample(image: ImageIn, *, size: Optional[Tuple[Optional[int], Optional[int]]] = None,
+             scale: Union[None, float, Tuple[float, float]] = None,
+             filter: Union[Filter, Literal["point"]] = "lanczos3", wrap: Wrap = "clamp",
+             supersample: Optional[int] = None, colorspace: Optional[str] = None,
+             colorconfig: Optional[PathLike] = None, threads: int = 0,
+             max_memory: Optional[Size] = None) -> npt.NDArray[np.float32]: ...
+def pyramid(image: ImageIn, *, filter: Filter = "box", wrap: Wrap = "clamp", swrap: Optional[Wrap] = None,
+            twrap: Optional[Wrap] = None, colorspace: Optional[str] = None, colorconfig: Optional[PathLike] = None,
+            threads: int = 0, max_memory: Optional[Size] = None) -> list[npt.NDArray[np.float32]]: ...
+def memory(width: int, height: int, *, channels: int = 4, data_type: DataType = "uint8",
+           tile: Optional[Tuple[int, int]] = None, block: Optional[str] = None, ripmap: bool = False,
+           levels: Optional[int] = None) -> dict[str, Any]: ...

@@ -1,0 +1,92 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright the mipkit authors
+"""make_texture and make_textures write mkmip's bytes and report mkmip's JSON."""
+
+import filecmp
+import os
+
+import pytest
+
+import mipkit
+from conftest import run_tool, tool_json, without_timing
+
+# (input, keywords, the same as mkmip options, output extension)
+CASES = [
+    ("photo", {}, [], ".tx"),
+    ("photo", {"filter": "lanczos3", "wrap": "periodic"}, ["--filter", "lanczos3", "--wrap", "periodic"], ".tx"),
+    ("rgba8", {"filter": "mitchell", "swrap": "mirror", "twrap": "black", "tile": (16, 32)},
+     ["--filter", "mitchell", "--swrap", "mirror", "--twrap", "black", "--tile", "16", "32"], ".tx"),
+    ("rgb16", {"filter": "kaiser", "data_type": "half", "compression": "piz"},
+     ["--filter", "kaiser", "-d", "half", "--compression", "piz"], ".exr"),
+    ("float", {"filter": "catmull-rom", "data_type": "float", "compression": "none"},
+     ["--filter", "catmull-rom", "-d", "float", "--compression", "none"], ".tx"),
+    ("gray", {"filter": "gaussian", "mipmap": False, "data_type": "uint16"},
+     ["--filter", "gaussian", "--nomipmap", "-d", "uint16"], ".tx"),
+    ("rgba8", {"alpha_coverage": 0.5, "opaque_detect": True, "colorspace": "linear"},
+     ["--alpha-coverage", "0.5", "--opaque-detect", "--colorspace", "linear"], ".exr"),
+    ("rgb8", {"normal_map": True, "colorspace": "raw", "filter": "triangle", "threads": 1},
+     ["--normal-map", "--colorspace", "raw", "--filter", "triangle", "--threads", "1"], ".tx"),
+]
+
+
+@pytest.mark.parametrize("name,keywords,args,ext", CASES)
+def test_same_bytes_and_report_as_mkmip(tmp_path, images, name, keywords, args, ext):
+    ours, theirs = tmp_path / ("ours" + ext), tmp_path / ("theirs" + ext)
+    entry = mipkit.make_texture(images[name], ours, **keywords)
+    doc = tool_json("mkmip", images[name], "-o", theirs, "--json", *args)
+    assert filecmp.cmp(ours, theirs, shallow=False)
+    expected = without_timing(doc["files"][0])
+    expected["output"] = str(ours)
+    assert without_timing(entry) == expected
+    assert entry["peak_memory_bytes"] > 0 and set(entry["seconds"]) == {"read", "filter", "write"}
+
+
+def test_update_skips_an_up_to_date_output(tmp_path, images):
+    out = tmp_path / "t.tx"
+    assert not mipkit.make_texture(images["photo"], out, filter="lanczos3")["skipped"]
+    before = os.stat(out).st_mtime_ns
+    assert mipkit.make_texture(images["photo"], out, filter="lanczos3", update=True)["skipped"]
+    assert os.stat(out).st_mtime_ns == before
+    # Other options: another hash, so written again.
+    assert not mipkit.make_texture(images["photo"], out, filter="box", update=True)["skipped"]
+
+
+def test_depfile_as_mkmip_writes_it(tmp_path, images):
+    mipkit.make_texture(images["photo"], tmp_path / "a.tx", depfile=tmp_path / "a.d")
+    run_tool("mkmip", images["photo"], "-o", tmp_path / "b.tx", "--depfile", tmp_path / "b.d")
+    ours = (tmp_path / "a.d").read_text().replace("a.tx", "X")
+    theirs = (tmp_path / "b.d").read_text().replace("b.tx", "X")
+    assert ours == theirs and images["photo"] in ours
+
+
+def test_batch_is_mkmip_batch(tmp_path, images):
+    bad = tmp_path / "bad.png"
+    bad.write_bytes(b"\x89PNG\r\n\x1a\n not really")
+    inputs = [images["photo"], images["rgb8"], str(bad), images["rgb16"], images["gray"]]
+    entries = mipkit.make_textures(inputs, tmp_path / "ours" / "deeper", filter="lanczos3", format="exr")
+    status, out, err = run_tool("mkmip", *inputs, "-o", tmp_path / "theirs/", "--filter", "lanczos3",
+                                "--format", "exr", "--json", check=False)
+    assert status == 1
+    import json
+    files = json.loads(out)["files"]
+    assert [e["input"] for e in entries] == inputs
+    for ours, theirs in zip(entries, files):
+        if "error" in theirs:
+            assert ours["error"] == theirs["error"]
+            assert f"mkmip: {ours['error']}" in err
+            assert not os.path.exists(ours["output"])
+            continue
+        assert filecmp.cmp(ours["output"], theirs["output"], shallow=False)
+        expected = without_timing(theirs)
+        expected["output"] = ours["output"]
+        assert without_timing(ours) == expected
+    assert sum("error" in e for e in entries) == 1 and "error" in entries[2]
+
+
+def test_formats_through_openimageio(tmp_path, images):
+    # JPEG is read through mipkit's OpenImageIO module, found beside the extension.
+    jpg = tmp_path / "photo.jpg"
+    run_tool("resample", images["photo"], "-o", jpg, "--scale", "0.5")
+    mipkit.make_texture(jpg, tmp_path / "ours.tx", filter="lanczos3")
+    run_tool("mkmip", jpg, "-o", tmp_path / "theirs.tx", "--filter", "lanczos3")
+    assert filecmp.cmp(tmp_path / "ours.tx", tmp_path / "theirs.tx", shallow=False)
