@@ -22,6 +22,7 @@ add_executable(mip_tests
   texture/test_pyramid.cpp
   texture/test_texture_writer.cpp
   jobs/test_clamping.cpp
+  jobs/test_batch.cpp
   jobs/test_make_texture.cpp
   jobs/test_nan_policy.cpp
   jobs/test_resize.cpp

@@ -42,12 +42,14 @@ def test_linear_input_equals_the_tool_exactly(tmp_path, images, method, method_a
     assert np.array_equal(mipkit.resample(array, **method, **size), ours)
 
 
-@pytest.mark.parametrize("name", ["rgb8", "rgb16", "photo", "gray"])
+@pytest.mark.parametrize("name", ["rgb8", "rgba8", "rgb16", "photo", "gray"])
 def test_srgb_input_is_the_tools_values_decoded(tmp_path, images, name):
     ours = mipkit.resample(images[name], size=(23, 19), filter="catmull-rom")
     encoded = tool_float(tmp_path, images[name], "--size", "23x19", "--filter", "catmull-rom").astype(np.float64)
-    # IEC 61966-2-1, in double: the tool wrote sRGB-encoded floats.
+    # IEC 61966-2-1, in double: the tool wrote sRGB-encoded floats (alpha is never encoded).
     decoded = np.where(encoded <= 0.04045, encoded / 12.92, ((encoded + 0.055) / 1.055) ** 2.4)
+    if encoded.shape[2] == 4:
+        decoded[..., 3] = encoded[..., 3]
     assert ours.shape == encoded.shape
     np.testing.assert_allclose(ours, decoded, rtol=1e-6, atol=1e-7)
     assert ours.min() >= 0  # colour is clamped after negative lobes, as the tool does

@@ -489,7 +489,10 @@ ColorSpace choose_colorspace(const LoadedImage& file, const ColorConfig& colors,
     return colors.resolve(info(file.stored_type).is_integer ? "srgb" : "linear");
 }
 
-LinearImage decode_linear(LoadedImage&& file, const ColorConfig& colors, const ColorSpace& space, int threads)
+namespace {
+
+// What a LinearImage says of the values decoded from `file`, but the pixels.
+LinearImage linear_description(const LoadedImage& file, const ColorSpace& space)
 {
     LinearImage out;
     out.space = space;
@@ -499,6 +502,14 @@ LinearImage decode_linear(LoadedImage&& file, const ColorConfig& colors, const C
     out.channel_names = file.channel_names;
     out.content = file.content;
     out.premultiplied = out.alpha_channel >= 0 && space.kind != TransferKind::Raw;
+    return out;
+}
+
+}  // namespace
+
+LinearImage decode_linear(LoadedImage&& file, const ColorConfig& colors, const ColorSpace& space, int threads)
+{
+    LinearImage out = linear_description(file, space);
     const RowDecoder decoder(file, colors, space, out.premultiplied && !file.alpha_associated, false);
     out.pixels = Image::uninitialized(file.width, file.height, file.channels);
     decoder.decode(0, out.pixels.view(), threads);
@@ -525,12 +536,7 @@ LinearImage decode_linear(const PixelsInMemory& pixels, const ColorConfig& color
     file.height = pixels.height;
     file.channels = pixels.channels;
     const ColorSpace space = choose_colorspace(file, colors, colorspace);
-    LinearImage out;
-    out.space = space;
-    out.stored_type = pixels.type;
-    out.alpha_channel = pixels.alpha_channel;
-    out.was_associated = pixels.alpha_associated;
-    out.premultiplied = out.alpha_channel >= 0 && space.kind != TransferKind::Raw;
+    LinearImage out = linear_description(file, space);
     const bool premultiply_now = out.premultiplied && !pixels.alpha_associated;
     out.pixels = Image::uninitialized(pixels.width, pixels.height, pixels.channels);
     if (pixels.type == PixelType::Float) {
