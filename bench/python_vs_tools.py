@@ -6,12 +6,14 @@
     build/venv/bin/python bench/python_vs_tools.py [BUILD] [RUNS]
 
 Inputs are made in $MIPKIT_BENCH_DIR (default /tmp/mipkit-bench/python) from
-data/photo_500.png with the build's resample: a 4000x4000 photo, and 200 small
-textures (64 to 512 a side). Each row is the median of RUNS (default 5), the
+data/photo_500.png with the build's resample: a 4000x4000 photo, eight of
+about 2048x2048 and 200 small textures (64 to 512 a side). Each row is the median of RUNS (default 5), the
 two sides in turn:
 
 - one 4000^2 texture (lanczos3): mkmip as a process, mipkit.make_texture in
   this process;
+- eight of about 2048^2 (lanczos3): mkmip -o DIR/ against
+  mipkit.distributed.make_textures;
 - the 200 small ones: mkmip -o DIR/, mipkit.make_textures, and
   mipkit.distributed.make_textures on a LocalCluster of two 1-thread worker
   processes (started once, outside the timing; its start-up is printed).
@@ -51,7 +53,13 @@ def prepare():
             w, h = 64 + (i * 37) % 449, 64 + (i * 53) % 449
             subprocess.run([RESAMPLE, PHOTO, "-o", path, "--size", f"{w}x{h}"], check=True)
         small.append(path)
-    return big, small
+    medium = []
+    for i in range(8):
+        path = os.path.join(DIR, f"m{i}.tif")
+        if not os.path.exists(path):
+            subprocess.run([RESAMPLE, PHOTO, "-o", path, "--size", f"{2048 - 64 * i}x2048"], check=True)
+        medium.append(path)
+    return big, small, medium
 
 
 def timed(fn):
@@ -79,7 +87,7 @@ def row(name, sides):
 
 
 def main():
-    big, small = prepare()
+    big, small, medium = prepare()
     out = os.path.join(DIR, "out")
     os.makedirs(out, exist_ok=True)
     tool_tx, py_tx = os.path.join(out, "tool.tx"), os.path.join(out, "py.tx")
@@ -91,21 +99,26 @@ def main():
 
     from dask.distributed import Client, LocalCluster
     t = time.perf_counter()
-    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
-    client = Client(cluster)
-    client.run(lambda: __import__("mipkit"))
-    print(f"{'LocalCluster start-up':<26} {time.perf_counter() - t:.3f} s (2 workers, mipkit imported)")
-    dirs = {k: os.path.join(out, k) for k in ("tool", "batch", "dask")}
-    row("200 small, box", [
-        ("mkmip -o DIR/", lambda: subprocess.run([MKMIP, *small, "-o", dirs["tool"] + "/"], check=True)),
-        ("make_textures", lambda: mipkit.make_textures(small, dirs["batch"])),
-        ("distributed", lambda: mipkit.distributed.make_textures(client, small, dirs["dask"], threads=1,
-                                                                 progress=False)),
-    ])
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        client.run(lambda: __import__("mipkit"))
+        print(f"{'LocalCluster start-up':<26} {time.perf_counter() - t:.3f} s (2 workers, mipkit imported)")
+        dirs = {k: os.path.join(out, k) for k in ("tool", "batch", "dask", "mtool", "mdask")}
+        row("8 of 2048^2, lanczos3", [
+            ("mkmip -o DIR/", lambda: subprocess.run([MKMIP, *medium, "-o", dirs["mtool"] + "/", "--filter",
+                                                       "lanczos3"], check=True)),
+            ("distributed", lambda: mipkit.distributed.make_textures(client, medium, dirs["mdask"], threads=1,
+                                                                     filter="lanczos3", progress=False)),
+        ])
+        row("200 small, box", [
+            ("mkmip -o DIR/", lambda: subprocess.run([MKMIP, *small, "-o", dirs["tool"] + "/"], check=True)),
+            ("make_textures", lambda: mipkit.make_textures(small, dirs["batch"])),
+            ("distributed", lambda: mipkit.distributed.make_textures(client, small, dirs["dask"], threads=1,
+                                                                     progress=False)),
+        ])
     same_dirs(dirs["tool"], dirs["batch"])
     same_dirs(dirs["tool"], dirs["dask"])
-    client.close()
-    cluster.close()
+    same_dirs(dirs["mtool"], dirs["mdask"])
     print("every output the same bytes as mkmip's")
 
 
