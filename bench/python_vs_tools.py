@@ -99,7 +99,7 @@ def main():
 
     from dask.distributed import Client, LocalCluster
     t = time.perf_counter()
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster, \
             Client(cluster) as client:
         client.run(lambda: __import__("mipkit"))
         print(f"{'LocalCluster start-up':<26} {time.perf_counter() - t:.3f} s (2 workers, mipkit imported)")

@@ -38,10 +38,11 @@ def make_textures(client, inputs, output_dir, *, format="tx", progress=True, fil
     missing. Every option is checked here first (mipkit.UsageError, nothing
     submitted). Returns one dict per input, in input order: make_texture's
     dict, or {"input", "output", "error"} for an input that failed, which fails
-    only its own entry. A worker lost mid-task has its task run again by Dask
-    elsewhere; the output appears only once complete (written under a temporary
+    only its own entry, as does a task Dask gives up on (a worker lost mid-task
+    has its task run again elsewhere, up to distributed.scheduler.allowed-failures
+    times); the output appears only once complete (written under a temporary
     name, renamed into place), and the new attempt removes the old one's
-    temporary. progress=True shows dask.distributed.progress while it runs.
+    temporary (or, when Dask gives up, this call does). progress=True shows dask.distributed.progress while it runs.
     threads is per task (0: all the worker machine's cores); the bytes do not
     depend on it. The other keywords are mipkit.make_texture's.
     """
@@ -58,10 +59,15 @@ def make_textures(client, inputs, output_dir, *, format="tx", progress=True, fil
     keys = [f"mipkit-{_os.path.basename(o)}-{run}-{i}" for i, o in enumerate(outputs)]
     futures = client.map(_convert, inputs, outputs, options=options, key=keys, pure=False)
     try:
+        from dask.distributed import progress as _progress, wait as _wait
         if progress:
-            from dask.distributed import progress as _progress
             _progress(futures)
-        return client.gather(futures)
+        _wait(futures)
+        # A task Dask gave up on (its workers died more often than
+        # distributed.scheduler.allowed-failures allows) fails its own entry.
+        return [f.result() if f.status == "finished" else
+                _json.loads(_core.lost_task_entry(i, o, f"the cluster lost the task: {f.exception()!r}"))
+                for f, i, o in zip(futures, inputs, outputs)]
     finally:
         for f in futures:
             f.release()

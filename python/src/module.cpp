@@ -125,6 +125,18 @@ std::string batch_entry(const std::string& input, const std::string& output, con
     }
 }
 
+// The entry of a job whose task the scheduler gave up on (its workers died):
+// nobody writes its output now, so what the killed attempts left goes.
+std::string lost_task_entry(const std::string& input, const std::string& output, const std::string& error)
+{
+    mip::MakeTextureOptions job;
+    job.input = input;
+    job.output = output;
+    nb::gil_scoped_release release;
+    mip::remove_abandoned_temporaries(output);
+    return mip::describe_failure(job, error).dump();
+}
+
 // The outputs a batch would write, validated, without writing anything.
 std::vector<std::string> batch_outputs(const std::vector<std::string>& inputs, const std::string& dir,
                                        const std::string& format, const nb::dict& options)
@@ -194,6 +206,7 @@ NB_MODULE(_core, m)
     m.def("make_textures", &make_textures);
     m.def("batch_outputs", &batch_outputs);
     m.def("batch_entry", &batch_entry);
+    m.def("lost_task_entry", &lost_task_entry);
     m.def("make_output_directory", &make_output_directory);
     m.def("memory", &memory);
     m.def("tables", &tables);

@@ -25,7 +25,7 @@ from conftest import run_tool, without_timing  # noqa: E402
 @pytest.fixture(scope="module")
 def client():
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None) as cluster, distributed.Client(cluster) as c:
+                                  dashboard_address=":0") as cluster, distributed.Client(cluster) as c:
         yield c
 
 
@@ -139,3 +139,34 @@ def test_stale_temporaries_are_taken_over(tmp_path, client, batch):
     [entry] = mipkit.distributed.make_textures(client, batch[:1], out_dir, progress=False)
     assert "error" not in entry
     assert sorted(os.listdir(out_dir)) == [other.name, "tex00.tx"]
+
+
+def test_a_task_dask_gives_up_on_fails_only_its_entry(tmp_path, batch):
+    src = tmp_path / "big.tif"
+    rng = np.random.default_rng(10)
+    tifffile.imwrite(src, rng.integers(0, 256, (4096, 4096, 3), dtype=np.uint8), photometric="rgb")
+    out_dir = tmp_path / "out"
+    inputs = [str(src), batch[0]]
+    result = {}
+    import dask
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}), \
+            distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                     dashboard_address=":0") as cluster, distributed.Client(cluster) as c:
+        runner = threading.Thread(target=lambda: result.update(r=mipkit.distributed.make_textures(
+            c, inputs, out_dir, filter="lanczos3", threads=1, progress=False)))
+        runner.start()
+        killed = None
+        deadline = time.monotonic() + 120
+        while killed is None and runner.is_alive() and time.monotonic() < deadline:
+            for name in os.listdir(out_dir) if out_dir.exists() else []:
+                if name.startswith(".big.tx.mipkit-"):
+                    killed = int(name.split("-")[1])
+                    os.kill(killed, signal.SIGKILL)
+                    break
+            time.sleep(0.001)
+        runner.join()
+    assert killed is not None, "the task finished before its temporary was seen"
+    lost, fine = result["r"]
+    assert lost["input"] == str(src) and "the cluster lost the task" in lost["error"], lost
+    assert "error" not in fine and fine["output"] == str(out_dir / "tex00.tx")
+    assert os.listdir(out_dir) == ["tex00.tx"]  # nothing of the lost one, not even its temporary
