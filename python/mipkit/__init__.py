@@ -154,7 +154,9 @@ wraps: {_TABLES["wraps"]}
 resample.__doc__ = f"""Resize an image with an exact filter in linear light: ``resample``.
 
 image: a path, or a NumPy array (height, width) or (height, width, channels) of
-    uint8, uint16, float16 or float32, read in place. Integers are sRGB and
+    uint8, uint16, float16 or float32, read in place: float32 values in linear
+    light are resampled where they are, others decoded once to float (a strided
+    array is first made contiguous). Integers are sRGB and
     float values linear unless colorspace says otherwise; the 4th of 4 channels
     (2nd of 2) is alpha, straight in integer arrays and premultiplied in float
     ones, as PNG and OpenEXR store them.

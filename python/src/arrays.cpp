@@ -75,27 +75,44 @@ mip::PixelsInMemory pixels_of(const InArray& a)
     return p;
 }
 
-// A path (read as the tools read it) or an array, decoded to linear light.
-mip::LinearImage load(const nb::handle& image, const std::string& colorspace, const std::string& colorconfig,
-                      int threads, int64_t max_memory)
+// A path, read as the tools read it.
+bool is_path(const nb::handle& image) { return nb::isinstance<nb::str>(image); }
+
+mip::LinearImage load_file(const nb::handle& image, const mip::ColorConfig& colors, const std::string& colorspace,
+                           int threads, int64_t max_memory)
 {
-    const mip::ColorConfig colors = mip::ColorConfig::load(colorconfig);
-    if (nb::isinstance<nb::str>(image)) {
-        const std::string path = nb::cast<std::string>(image);
-        mip::ReadOptions read{threads, true};
-        read.max_bytes = mip::memory_cap(max_memory);
-        nb::gil_scoped_release release;
-        return mip::load_linear(path, colors, colorspace, read);
-    }
+    const std::string path = nb::cast<std::string>(image);
+    mip::ReadOptions read{threads, true};
+    read.max_bytes = mip::memory_cap(max_memory);
+    nb::gil_scoped_release release;
+    return mip::load_linear(path, colors, colorspace, read);
+}
+
+// An array's values, checked against the memory cap as a file's would be.
+InArray as_array(const nb::handle& image, int64_t max_memory)
+{
     InArray array;
     if (!nb::try_cast(image, array))
         throw mip::UsageError("an image is a path or a NumPy array of uint8, uint16, float16 or float32");
     const mip::PixelsInMemory pixels = pixels_of(array);
     mip::check_memory_cap("the image", pixels.width, pixels.height, pixels.channels, mip::memory_cap(max_memory));
+    return array;
+}
+
+// A path or an array, decoded to linear light.
+mip::LinearImage load(const nb::handle& image, const mip::ColorConfig& colors, const std::string& colorspace,
+                      int threads, int64_t max_memory)
+{
+    if (is_path(image))
+        return load_file(image, colors, colorspace, threads, max_memory);
+    const InArray array = as_array(image, max_memory);
+    const mip::PixelsInMemory pixels = pixels_of(array);
     nb::gil_scoped_release release;
     return mip::decode_linear(pixels, colors, colorspace, threads);
 }
 
+// An array is read in place where its values need no decoding (float32 in
+// linear light, alpha premultiplied or none).
 OutArray resample(const nb::handle& image, int64_t width, int64_t height, double scale_x, double scale_y,
                   const std::string& filter, const std::string& wrap, int supersample, const std::string& colorspace,
                   const std::string& colorconfig, int threads, const nb::handle& max_memory)
@@ -103,11 +120,17 @@ OutArray resample(const nb::handle& image, int64_t width, int64_t height, double
     const mip::ResampleOptions options = resample_options(filter, wrap, supersample, threads);
     const mip::SizeRequest size{width, height, scale_x, scale_y};
     const int64_t cap = memory_cap_option(max_memory);
-    const mip::LinearImage linear = load(image, colorspace, colorconfig, threads, cap);
+    const mip::ColorConfig colors = mip::ColorConfig::load(colorconfig);
     mip::Image out;
-    {
+    if (is_path(image)) {
+        const mip::LinearImage linear = load_file(image, colors, colorspace, threads, cap);
         nb::gil_scoped_release release;
         out = mip::resample_image(linear, size, options, cap);
+    } else {
+        const InArray array = as_array(image, cap);
+        const mip::PixelsInMemory pixels = pixels_of(array);
+        nb::gil_scoped_release release;
+        out = mip::resample_image(pixels, colors, colorspace, size, options, cap);
     }
     return to_array(std::move(out));
 }
@@ -123,7 +146,8 @@ std::vector<OutArray> pyramid(const nb::handle& image, const std::string& filter
     if (threads < 0)
         throw mip::UsageError("threads: 0 (all cores) or more");
     options.threads = threads;
-    mip::LinearImage linear = load(image, colorspace, colorconfig, threads, memory_cap_option(max_memory));
+    const mip::ColorConfig colors = mip::ColorConfig::load(colorconfig);
+    mip::LinearImage linear = load(image, colors, colorspace, threads, memory_cap_option(max_memory));
     std::vector<mip::Image> levels;
     {
         nb::gil_scoped_release release;

@@ -144,3 +144,29 @@ def test_memory_of_a_square_pyramid_is_a_third_more():
     assert r["level0_bytes"] == 8192 * 8192
     assert r["total_bytes"] == sum(4 ** k for k in range(14))  # 8192^2 + 4096^2 + ... + 1
     assert abs(r["overhead"] - 1 / 3) < 1e-7
+
+
+def peak_growth(setup, call):
+    """How much a fresh process's peak resident memory grows during `call`, in MiB."""
+    import subprocess
+    import sys
+    code = f"""
+import resource, numpy as np, mipkit
+{setup}
+mipkit.resample(np.ones((8, 8, 4), np.float32), scale=0.5)  # libraries loaded, pools started
+before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+{call}
+print((resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before) / 1024)
+"""
+    return float(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                                check=True).stdout)
+
+
+def test_linear_float_arrays_are_read_in_place():
+    # 256 MiB of float32 RGBA (premultiplied, as float arrays are read).
+    setup = "a = np.full((4096, 4096, 4), 0.5, np.float32)"
+    in_place = peak_growth(setup, "mipkit.resample(a, size=(16, 16), filter='box', threads=1)")
+    assert in_place < 48, in_place
+    # Values that need decoding are copied once, to float: the same image as sRGB codes.
+    decoded = peak_growth(setup, "mipkit.resample(a, size=(16, 16), filter='box', threads=1, colorspace='srgb')")
+    assert decoded > 200, decoded

@@ -517,17 +517,17 @@ LinearImage decode_linear(LoadedImage&& file, const ColorConfig& colors, const C
     return out;
 }
 
-LinearImage decode_linear(const PixelsInMemory& pixels, const ColorConfig& colors, const std::string& colorspace,
-                          int threads)
+namespace {
+
+// A file's description of values in memory, without the values: they stay
+// where the caller has them.
+LoadedImage described(const PixelsInMemory& pixels)
 {
     if (pixels.width <= 0 || pixels.height <= 0 || pixels.channels <= 0 || !pixels.values)
         throw UsageError("an image needs a width, a height and channels");
     if (pixels.alpha_channel >= pixels.channels)
         throw UsageError("alpha channel " + std::to_string(pixels.alpha_channel) + " of an image of " +
                          std::to_string(pixels.channels) + " channels");
-    if (!colorspace.empty())
-        colors.resolve(colorspace);
-    // A file's description without its values: they stay where the caller has them.
     LoadedImage file;
     file.stored_type = pixels.type;
     file.alpha_channel = pixels.alpha_channel;
@@ -535,7 +535,30 @@ LinearImage decode_linear(const PixelsInMemory& pixels, const ColorConfig& color
     file.width = pixels.width;
     file.height = pixels.height;
     file.channels = pixels.channels;
-    const ColorSpace space = choose_colorspace(file, colors, colorspace);
+    return file;
+}
+
+}  // namespace
+
+ColorSpace choose_colorspace(const PixelsInMemory& pixels, const ColorConfig& colors, const std::string& colorspace)
+{
+    if (!colorspace.empty())
+        colors.resolve(colorspace);
+    return choose_colorspace(described(pixels), colors, colorspace);
+}
+
+bool decodes_to_itself(const PixelsInMemory& pixels, const ColorSpace& space)
+{
+    return pixels.type == PixelType::Float &&
+           (space.kind == TransferKind::Raw ||
+            (space.kind == TransferKind::Linear && (pixels.alpha_channel < 0 || pixels.alpha_associated)));
+}
+
+LinearImage decode_linear(const PixelsInMemory& pixels, const ColorConfig& colors, const std::string& colorspace,
+                          int threads)
+{
+    const ColorSpace space = choose_colorspace(pixels, colors, colorspace);
+    const LoadedImage file = described(pixels);
     LinearImage out = linear_description(file, space);
     const bool premultiply_now = out.premultiplied && !pixels.alpha_associated;
     out.pixels = Image::uninitialized(pixels.width, pixels.height, pixels.channels);

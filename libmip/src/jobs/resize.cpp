@@ -62,15 +62,37 @@ uint64_t resample_linear(ConstImageView linear, ImageView out, int alpha_channel
     return data ? 0 : clamp_to_color_range(out, alpha_channel, options.threads);
 }
 
+namespace {
+
+Image resample_view(ConstImageView linear, int alpha_channel, bool data, const SizeRequest& size,
+                    const ResampleOptions& options, int64_t max_memory)
+{
+    const auto [w, h] = target_size(linear.width, linear.height, size);
+    check_memory_cap("output", w, h, linear.channels, memory_cap(max_memory));
+    Image out = Image::uninitialized(w, h, linear.channels);
+    resample_linear(linear, out.view(), alpha_channel, data, options);
+    return out;
+}
+
+}  // namespace
+
 Image resample_image(const LinearImage& image, const SizeRequest& size, const ResampleOptions& options,
                      int64_t max_memory)
 {
-    const auto [w, h] = target_size(image.pixels.width(), image.pixels.height(), size);
-    check_memory_cap("output", w, h, image.pixels.channels(), memory_cap(max_memory));
-    Image out = Image::uninitialized(w, h, image.pixels.channels());
-    resample_linear(image.pixels.view(), out.view(), image.alpha_channel, image.space.kind == TransferKind::Raw,
-                    options);
-    return out;
+    return resample_view(image.pixels.view(), image.alpha_channel, image.space.kind == TransferKind::Raw, size,
+                         options, max_memory);
+}
+
+Image resample_image(const PixelsInMemory& pixels, const ColorConfig& colors, const std::string& colorspace,
+                     const SizeRequest& size, const ResampleOptions& options, int64_t max_memory)
+{
+    const ColorSpace space = choose_colorspace(pixels, colors, colorspace);
+    if (!decodes_to_itself(pixels, space))
+        return resample_image(decode_linear(pixels, colors, colorspace, options.threads), size, options, max_memory);
+    const int64_t row = pixels.width * pixels.channels;
+    const ConstImageView values{static_cast<const float*>(pixels.values), pixels.width, pixels.height,
+                                pixels.channels, pixels.channels, row};
+    return resample_view(values, pixels.alpha_channel, space.kind == TransferKind::Raw, size, options, max_memory);
 }
 
 namespace {

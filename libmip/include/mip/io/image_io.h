@@ -169,6 +169,13 @@ struct PixelsInMemory {
 // mip::UsageError for an unknown colour space or a shape that holds nothing.
 LinearImage decode_linear(const PixelsInMemory& pixels, const ColorConfig& colors, const std::string& colorspace,
                           int threads);
+// The colour space decode_linear takes them to be in (a usage error for an
+// unknown name).
+ColorSpace choose_colorspace(const PixelsInMemory& pixels, const ColorConfig& colors, const std::string& colorspace);
+// Whether decode_linear would leave every value as it is (float values in a
+// linear or raw space, with no alpha or alpha already multiplied in): then a
+// caller may read them in place instead of decoding a copy.
+bool decodes_to_itself(const PixelsInMemory& pixels, const ColorSpace& space);
 
 struct ImageWriteOptions {
     PixelType data_type = PixelType::UInt8;

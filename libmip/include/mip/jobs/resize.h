@@ -67,6 +67,10 @@ uint64_t resample_linear(ConstImageView linear, ImageView out, int alpha_channel
 // does, left linear and premultiplied (resize_file's values before encoding).
 Image resample_image(const LinearImage& image, const SizeRequest& size, const ResampleOptions& options,
                      int64_t max_memory = 0);
+// The same for values in memory (decode_linear's), read in place when
+// decoding would leave them as they are (decodes_to_itself): nothing copied.
+Image resample_image(const PixelsInMemory& pixels, const ColorConfig& colors, const std::string& colorspace,
+                     const SizeRequest& size, const ResampleOptions& options, int64_t max_memory = 0);
 
 ResizeResult resize_file(const ResizeOptions& options);
 
