@@ -15,7 +15,8 @@ import numpy as np
 import pytest
 import tifffile
 
-distributed = pytest.importorskip("dask.distributed")
+import dask  # the package's "test" extra installs dask[distributed]
+import dask.distributed as distributed
 
 import mipkit  # noqa: E402
 import mipkit.distributed  # noqa: E402
@@ -101,25 +102,36 @@ def test_exr_batch(tmp_path, client, batch):
         assert filecmp.cmp(r["output"], tmp_path / "b" / os.path.basename(r["output"]), shallow=False)
 
 
-def test_a_killed_worker_leaves_no_partial_file(tmp_path, client):
+def big_input(tmp_path, seed):
+    """An input that takes a worker a second or more with one thread."""
     src = tmp_path / "big.tif"
-    rng = np.random.default_rng(9)
+    rng = np.random.default_rng(seed)
     tifffile.imwrite(src, rng.integers(0, 256, (4096, 4096, 3), dtype=np.uint8), photometric="rgb")
+    return src
+
+
+def kill_the_writer(out_dir, runner):
+    """SIGKILLs the worker process writing big.tx while `runner` waits for the
+    batch: the writer's temporary, .big.tx.mipkit-PID-N.tmp, names it."""
+    deadline = time.monotonic() + 120
+    while runner.is_alive() and time.monotonic() < deadline:
+        for name in os.listdir(out_dir) if out_dir.exists() else []:
+            if name.startswith(".big.tx.mipkit-"):
+                pid = int(name.split("-")[1])
+                os.kill(pid, signal.SIGKILL)
+                return pid
+        time.sleep(0.001)
+    return None
+
+
+def test_a_killed_worker_leaves_no_partial_file(tmp_path, client):
+    src = big_input(tmp_path, 9)
     out_dir = tmp_path / "out"
     result = {}
     runner = threading.Thread(target=lambda: result.update(r=mipkit.distributed.make_textures(
         client, [str(src)], out_dir, filter="lanczos3", threads=1, progress=False)))
     runner.start()
-    # The writer's temporary, .big.tx.mipkit-PID-N.tmp, names the worker process writing it.
-    killed = None
-    deadline = time.monotonic() + 120
-    while killed is None and runner.is_alive() and time.monotonic() < deadline:
-        for name in os.listdir(out_dir) if out_dir.exists() else []:
-            if name.startswith(".big.tx.mipkit-"):
-                killed = int(name.split("-")[1])
-                os.kill(killed, signal.SIGKILL)
-                break
-        time.sleep(0.001)
+    killed = kill_the_writer(out_dir, runner)
     runner.join()
     assert killed is not None, "the task finished before its temporary was seen"
     [entry] = result["r"]
@@ -142,28 +154,17 @@ def test_stale_temporaries_are_taken_over(tmp_path, client, batch):
 
 
 def test_a_task_dask_gives_up_on_fails_only_its_entry(tmp_path, batch):
-    src = tmp_path / "big.tif"
-    rng = np.random.default_rng(10)
-    tifffile.imwrite(src, rng.integers(0, 256, (4096, 4096, 3), dtype=np.uint8), photometric="rgb")
+    src = big_input(tmp_path, 10)
     out_dir = tmp_path / "out"
     inputs = [str(src), batch[0]]
     result = {}
-    import dask
     with dask.config.set({"distributed.scheduler.allowed-failures": 0}), \
             distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                      dashboard_address=":0") as cluster, distributed.Client(cluster) as c:
         runner = threading.Thread(target=lambda: result.update(r=mipkit.distributed.make_textures(
             c, inputs, out_dir, filter="lanczos3", threads=1, progress=False)))
         runner.start()
-        killed = None
-        deadline = time.monotonic() + 120
-        while killed is None and runner.is_alive() and time.monotonic() < deadline:
-            for name in os.listdir(out_dir) if out_dir.exists() else []:
-                if name.startswith(".big.tx.mipkit-"):
-                    killed = int(name.split("-")[1])
-                    os.kill(killed, signal.SIGKILL)
-                    break
-            time.sleep(0.001)
+        killed = kill_the_writer(out_dir, runner)
         runner.join()
     assert killed is not None, "the task finished before its temporary was seen"
     lost, fine = result["r"]
