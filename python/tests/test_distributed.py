@@ -18,9 +18,9 @@ import tifffile
 import dask  # the package's "test" extra installs dask[distributed]
 import dask.distributed as distributed
 
-import mipkit  # noqa: E402
-import mipkit.distributed  # noqa: E402
-from conftest import run_tool, without_timing  # noqa: E402
+import mipkit
+import mipkit.distributed
+from conftest import run_tool, without_timing
 
 
 @pytest.fixture(scope="module")
