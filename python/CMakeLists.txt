@@ -15,7 +15,7 @@ if(NOT nanobind_DIR)
 endif()
 find_package(nanobind CONFIG REQUIRED)
 
-nanobind_add_module(_core NB_STATIC src/module.cpp src/options.cpp src/arrays.cpp)
+nanobind_add_module(_core NB_STATIC src/module.cpp src/options.cpp src/arrays.cpp src/progress.cpp)
 target_link_libraries(_core PRIVATE mip mip_warnings)
 # nanobind's own headers do not pass every warning libmip is held to.
 target_compile_options(_core PRIVATE -Wno-shadow -Wno-conversion -Wno-pedantic)

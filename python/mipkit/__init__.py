@@ -46,12 +46,12 @@ def make_texture(input, output, *, filter="box", wrap="clamp", swrap=None, twrap
                  data_type=None, compression="zip", colorspace=None, colorconfig=None, mipmap=True,
                  nan="error", alpha_coverage=None, normal_map=False, constant_detect=False,
                  opaque_detect=False, monochrome_detect=False, update=False, depfile=None, threads=0,
-                 max_memory=None):
+                 max_memory=None, progress=None):
     options = _texture_options(filter, wrap, swrap, twrap, tile, data_type, compression, colorspace,
                                colorconfig, mipmap, nan, alpha_coverage, normal_map, constant_detect,
                                opaque_detect, monochrome_detect, update, threads, max_memory)
     text = _core.make_texture(_path(input, "input"), _path(output, "output"),
-                              "" if depfile is None else _path(depfile, "depfile"), options)
+                              "" if depfile is None else _path(depfile, "depfile"), options, progress)
     return _json.loads(text)
 
 
@@ -59,13 +59,13 @@ def make_textures(inputs, output_dir, *, format="tx", filter="box", wrap="clamp"
                   tile=(64, 64), data_type=None, compression="zip", colorspace=None, colorconfig=None,
                   mipmap=True, nan="error", alpha_coverage=None, normal_map=False, constant_detect=False,
                   opaque_detect=False, monochrome_detect=False, update=False, depfile=None, threads=0,
-                  max_memory=None):
+                  max_memory=None, progress=None):
     options = _texture_options(filter, wrap, swrap, twrap, tile, data_type, compression, colorspace,
                                colorconfig, mipmap, nan, alpha_coverage, normal_map, constant_detect,
                                opaque_detect, monochrome_detect, update, threads, max_memory)
     inputs = [_path(p, "input") for p in inputs]
     text = _core.make_textures(inputs, _path(output_dir, "output_dir"), format or "",
-                               "" if depfile is None else _path(depfile, "depfile"), options)
+                               "" if depfile is None else _path(depfile, "depfile"), options, progress)
     return _json.loads(text)
 
 
@@ -138,6 +138,10 @@ depfile: write a make-syntax dependency file for the output.
 threads: worker threads, 0 for all cores. The bytes do not depend on it.
 max_memory: refuse an input larger than this at float: "8G", "512M" or bytes
     (default: $MIPKIT_MAX_MEMORY, else a quarter of physical memory).
+progress: called as progress(fraction, phase) while the job runs (phase "read",
+    "filter" or "write"; 1.0 last), from libmip's threads with the GIL taken,
+    one call at a time. An exception it raises stops its calls and is raised
+    when the job ends (the output is written).
 """
 
 make_textures.__doc__ = f"""Make one texture per input in output_dir: ``mkmip A B C -o DIR/``.
@@ -146,7 +150,9 @@ The outputs are DIR/NAME.tx (format="exr": DIR/NAME.exr); DIR is created if it
 is missing. Every option is checked before any work (mipkit.UsageError); then up
 to ``threads`` jobs run at once (0: all cores). Returns one dict per input, in
 order: make_texture's dict, or {{"input", "output", "error"}} for an input that
-failed, which fails only its own entry. The keywords are make_texture's:
+failed, which fails only its own entry. progress, if given, is called as
+progress(index, fraction, phase) for input `index`. The other keywords are
+make_texture's:
 filters:{_TABLES["filters"]}
 wraps: {_TABLES["wraps"]}
 """

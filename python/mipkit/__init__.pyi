@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # Copyright the mipkit authors
 import os
-from typing import Any, Literal, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Literal, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -27,8 +27,8 @@ def make_texture(input: PathLike, output: PathLike, *, filter: Filter = "box", w
                  colorconfig: Optional[PathLike] = None, mipmap: bool = True, nan: NanPolicy = "error",
                  alpha_coverage: Optional[float] = None, normal_map: bool = False, constant_detect: bool = False,
                  opaque_detect: bool = False, monochrome_detect: bool = False, update: bool = False,
-                 depfile: Optional[PathLike] = None, threads: int = 0,
-                 max_memory: Optional[Size] = None) -> dict[str, Any]: ...
+                 depfile: Optional[PathLike] = None, threads: int = 0, max_memory: Optional[Size] = None,
+                 progress: Optional[Callable[[float, str], object]] = None) -> dict[str, Any]: ...
 def make_textures(inputs: Sequence[PathLike], output_dir: PathLike, *, format: Literal["tx", "exr"] = "tx",
                   filter: Filter = "box", wrap: Wrap = "clamp", swrap: Optional[Wrap] = None,
                   twrap: Optional[Wrap] = None, tile: Tuple[int, int] = (64, 64),
@@ -37,7 +37,8 @@ def make_textures(inputs: Sequence[PathLike], output_dir: PathLike, *, format: L
                   nan: NanPolicy = "error", alpha_coverage: Optional[float] = None, normal_map: bool = False,
                   constant_detect: bool = False, opaque_detect: bool = False, monochrome_detect: bool = False,
                   update: bool = False, depfile: Optional[PathLike] = None, threads: int = 0,
-                  max_memory: Optional[Size] = None) -> list[dict[str, Any]]: ...
+                  max_memory: Optional[Size] = None,
+                  progress: Optional[Callable[[int, float, str], object]] = None) -> list[dict[str, Any]]: ...
 def resample(image: ImageIn, *, size: Optional[Tuple[Optional[int], Optional[int]]] = None,
              scale: Union[None, float, Tuple[float, float]] = None,
              filter: Union[Filter, Literal["point"]] = "lanczos3", wrap: Wrap = "clamp",

@@ -9,6 +9,7 @@
 
 #include "arrays.h"
 #include "options.h"
+#include "progress.h"
 
 #include "mip/color/color.h"
 #include "mip/core/error.h"
@@ -70,40 +71,53 @@ void register_errors(nb::module_& m)
 // One job; the dict of mkmip --json's "files" entry, as JSON text.
 // With a depfile, writes it as mkmip --depfile does.
 std::string make_texture(const std::string& input, const std::string& output, const std::string& depfile,
-                         const nb::dict& options)
+                         const nb::dict& options, nb::handle progress)
 {
     mip::MakeTextureOptions job = mipkit::texture_options(options);
     job.input = input;
     job.output = output;
     mip::validate(job);
-    nb::gil_scoped_release release;
-    const mip::MakeTextureResult result = mip::make_texture(job);
-    if (!depfile.empty())
-        mip::write_depfile(depfile, {{result.output, result.dependencies}});
-    return mip::describe(result).dump();
+    mipkit::PythonProgress calls(progress);
+    job.progress = calls.for_job();
+    std::string entry;
+    {
+        nb::gil_scoped_release release;
+        const mip::MakeTextureResult result = mip::make_texture(job);
+        if (!depfile.empty())
+            mip::write_depfile(depfile, {{result.output, result.dependencies}});
+        entry = mip::describe(result).dump();
+    }
+    calls.raise_if_failed();
+    return entry;
 }
 
 // The batch: DIR/NAME.tx per input; failed jobs as {"input", "output", "error"}.
 std::string make_textures(const std::vector<std::string>& inputs, const std::string& dir, const std::string& format,
-                          const std::string& depfile, const nb::dict& options)
+                          const std::string& depfile, const nb::dict& options, nb::handle progress)
 {
     const mip::MakeTextureOptions base = mipkit::texture_options(options);
-    const std::vector<mip::MakeTextureOptions> jobs = mip::batch_jobs(inputs, dir, format, base);
-    nb::gil_scoped_release release;
-    mip::make_output_directory(dir);
-    const mip::BatchResult batch = mip::make_textures(jobs, base.threads);
+    std::vector<mip::MakeTextureOptions> jobs = mip::batch_jobs(inputs, dir, format, base);
+    mipkit::PythonProgress calls(progress);
+    for (size_t i = 0; i < jobs.size(); ++i)
+        jobs[i].progress = calls.for_job(i);
     mip::Json files = mip::Json::array();
-    std::vector<std::pair<std::string, std::vector<std::string>>> rules;
-    for (size_t i = 0; i < jobs.size(); ++i) {
-        if (!batch.errors[i].empty()) {
-            files.push_back(mip::describe_failure(jobs[i], batch.errors[i]));
-            continue;
+    {
+        nb::gil_scoped_release release;
+        mip::make_output_directory(dir);
+        const mip::BatchResult batch = mip::make_textures(jobs, base.threads);
+        std::vector<std::pair<std::string, std::vector<std::string>>> rules;
+        for (size_t i = 0; i < jobs.size(); ++i) {
+            if (!batch.errors[i].empty()) {
+                files.push_back(mip::describe_failure(jobs[i], batch.errors[i]));
+                continue;
+            }
+            files.push_back(mip::describe(batch.results[i]));
+            rules.emplace_back(batch.results[i].output, batch.results[i].dependencies);
         }
-        files.push_back(mip::describe(batch.results[i]));
-        rules.emplace_back(batch.results[i].output, batch.results[i].dependencies);
+        if (!depfile.empty() && !rules.empty())
+            mip::write_depfile(depfile, rules);
     }
-    if (!depfile.empty() && !rules.empty())
-        mip::write_depfile(depfile, rules);
+    calls.raise_if_failed();
     return files.dump();
 }
 
@@ -202,8 +216,10 @@ NB_MODULE(_core, m)
     m.doc() = "libmip's jobs (the mipkit package's native part; use the functions of mipkit itself)";
     m.attr("__version__") = MIP_VERSION_STRING;
     register_errors(m);
-    m.def("make_texture", &make_texture);
-    m.def("make_textures", &make_textures);
+    m.def("make_texture", &make_texture, nb::arg("input"), nb::arg("output"), nb::arg("depfile"),
+          nb::arg("options"), nb::arg("progress").none());
+    m.def("make_textures", &make_textures, nb::arg("inputs"), nb::arg("output_dir"), nb::arg("format"),
+          nb::arg("depfile"), nb::arg("options"), nb::arg("progress").none());
     m.def("batch_outputs", &batch_outputs);
     m.def("batch_entry", &batch_entry);
     m.def("lost_task_entry", &lost_task_entry);

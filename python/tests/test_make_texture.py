@@ -90,3 +90,39 @@ def test_formats_through_openimageio(tmp_path, images):
     mipkit.make_texture(jpg, tmp_path / "ours.tx", filter="lanczos3")
     run_tool("mkmip", jpg, "-o", tmp_path / "theirs.tx", "--filter", "lanczos3")
     assert filecmp.cmp(tmp_path / "ours.tx", tmp_path / "theirs.tx", shallow=False)
+
+
+@pytest.mark.parametrize("threads", [1, 0])
+def test_progress_is_reported_and_changes_nothing(tmp_path, images, threads):
+    calls = []
+    mipkit.make_texture(images["photo"], tmp_path / "ours.tx", filter="lanczos3", threads=threads,
+                        progress=lambda fraction, phase: calls.append((fraction, phase)))
+    run_tool("mkmip", images["photo"], "-o", tmp_path / "theirs.tx", "--filter", "lanczos3")
+    assert filecmp.cmp(tmp_path / "ours.tx", tmp_path / "theirs.tx", shallow=False)
+    assert len(calls) >= 3 and calls[-1] == (1.0, "write")
+    assert {p for _, p in calls} <= {"read", "filter", "write"} and "filter" in {p for _, p in calls}
+    assert all(0 <= f <= 1 for f, _ in calls)
+
+
+def test_a_raising_progress_is_raised_when_the_job_ends(tmp_path, images):
+    calls = []
+
+    def progress(fraction, phase):
+        calls.append(fraction)
+        raise KeyError("stop")
+
+    with pytest.raises(KeyError, match="stop"):
+        mipkit.make_texture(images["photo"], tmp_path / "a.tx", progress=progress)
+    assert len(calls) == 1  # no calls after the first exception
+    assert os.path.exists(tmp_path / "a.tx")  # the job itself finished
+    with pytest.raises(TypeError, match="callable"):
+        mipkit.make_texture(images["photo"], tmp_path / "b.tx", progress=3)
+
+
+def test_batch_progress_names_each_input(tmp_path, images):
+    inputs = [images["photo"], images["rgb8"], images["rgb16"]]
+    calls = []
+    mipkit.make_textures(inputs, tmp_path / "out", progress=lambda i, f, p: calls.append((i, f, p)))
+    assert {i for i, _, _ in calls} == {0, 1, 2}
+    for i in range(3):
+        assert [c for c in calls if c[0] == i][-1][1:] == (1.0, "write")
