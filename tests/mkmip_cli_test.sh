@@ -46,16 +46,33 @@ head -c 3000 "$good" >"$dir/truncated.png"
 check truncated-input 1 "^mkmip: $dir/truncated.png: " -- "$dir/truncated.png" -o "$out"
 head -c 20000 /dev/urandom >"$dir/noise.png"
 check corrupt-input 1 "^mkmip: $dir/noise.png: " -- "$dir/noise.png" -o "$out"
-cp "$good" "$dir/unreadable.png" && chmod 000 "$dir/unreadable.png"
-# Root may read any file, so as root (CI) the job runs as nobody instead.
+# Root may read any file, so as root (CI) the job runs as nobody instead, from
+# a directory of its own that nobody can reach wherever the build tree lives
+# (a clone in a mode-0700 directory): the tool, its input and an output
+# directory nobody may write to.
 if [ "$(id -u)" = 0 ]; then
-  printf '#!/bin/sh\nexec setpriv --reuid=65534 --regid=65534 --clear-groups "%s" "$@"\n' "$tool" >"$dir/as_nobody"
-  chmod 755 "$dir/as_nobody"
-  tool=$dir/as_nobody check unreadable-input 1 "^mkmip: $dir/unreadable.png: cannot open" -- "$dir/unreadable.png" -o "$out"
+  box=$(mktemp -d /tmp/mkmip-nobody.XXXXXX) && chmod 755 "$box"
+  trap 'rm -rf "$box"' EXIT
+  cp "$mkmip" "$box/mkmip" && cp "$good" "$box/unreadable.png" && chmod 000 "$box/unreadable.png"
+  cp "$good" "$box/good.png" && chmod 644 "$box/good.png"
+  mkdir -m 700 "$box/private"
+  printf '#!/bin/sh\nexec setpriv --reuid=65534 --regid=65534 --clear-groups "%s" "$@"\n' "$box/mkmip" >"$box/as_nobody"
+  chmod 755 "$box/as_nobody"
+  mkdir -m 777 "$box/out"
+  tool=$box/as_nobody check unreadable-input 1 "^mkmip: $box/unreadable.png: cannot open" -- "$box/unreadable.png" -o "$box/out/t.tx"
+  tool=$box/as_nobody check unwritable-dir 1 "^mkmip: $box/private/x.tx: cannot write: permission denied$" -- "$box/good.png" -o "$box/private/x.tx"
+  tool=$box/as_nobody check unwritable-parent 1 "^mkmip: $box/new/x.tx: cannot create the directory $box/new: permission denied$" -- "$box/good.png" -o "$box/new/x.tx"
+  tool=$box/as_nobody check unwritable-update 1 "^mkmip: $box/private/x.tx: cannot write: permission denied$" -- "$box/good.png" -o "$box/private/x.tx" -u
 else
+  cp "$good" "$dir/unreadable.png" && chmod 000 "$dir/unreadable.png"
   check unreadable-input 1 "^mkmip: $dir/unreadable.png: cannot open" -- "$dir/unreadable.png" -o "$out"
 fi
-check unwritable-output 1 "^mkmip: $dir/no/such/dir/t.tx: " -- "$good" -o "$dir/no/such/dir/t.tx"
+# One output's directory is made as a batch's is, parents too; a file in the
+# way is one line naming the output.
+check new-output-dir 0 '' -- "$good" -o "$dir/deep/a/b/rock.tx"
+[ -f "$dir/deep/a/b/rock.tx" ] && ok || bad "new-output-dir: no $dir/deep/a/b/rock.tx"
+echo file >"$dir/plain"
+check output-under-file 1 "^mkmip: $dir/plain/t.tx: cannot write: $dir/plain is not a directory$" -- "$good" -o "$dir/plain/t.tx"
 check bad-colorconfig 1 "^mkmip: $dir/noise.png: not a usable OCIO config" -- "$good" -o "$out" --colorconfig "$dir/noise.png"
 absent failed-jobs "$out"
 
@@ -90,6 +107,13 @@ cp "$good" "$dir/u.png"
 check update-same 0 "^mkmip: $dir/u.tx: up to date$" -- "$dir/u.png" -o "$dir/u.tx" -u -v
 touch "$dir/u.png"
 check update-touched 0 "up to date" -- "$dir/u.png" -o "$dir/u.tx" -u -v
+[ "$(stat -c %y "$dir/u.tx")" = "$(stat -c %y "$dir/u.png")" ] && ok || bad "update: a skipped output did not take its input's time"
+touch -d '2001-01-01' "$dir/u.tx"; touch -d '2000-01-01' "$dir/u.png"
+check update-keep-mtime 0 "up to date" -- "$dir/u.png" -o "$dir/u.tx" -u -v --keep-mtime
+[ "$(stat -c %Y "$dir/u.tx")" = "$(date -d 2001-01-01 +%s)" ] && ok || bad "update: a newer output's time was changed"
+touch "$dir/u.png"
+check update-keep-mtime-older 0 "up to date" -- "$dir/u.png" -o "$dir/u.tx" -u -v --keep-mtime
+[ "$(stat -c %Y "$dir/u.tx")" = "$(date -d 2001-01-01 +%s)" ] && ok || bad "update --keep-mtime: the time was changed"
 check update-option 0 "^mkmip: wrote $dir/u.tx" -- "$dir/u.png" -o "$dir/u.tx" -u -v --filter mitchell
 check update-option-same 0 "up to date" -- "$dir/u.png" -o "$dir/u.tx" -u -v --filter mitchell
 # One pixel changed, the time stamp put back: rebuilt.
@@ -99,6 +123,35 @@ check update-pixel 0 "^mkmip: wrote $dir/u.tx" -- "$dir/u.png" -o "$dir/u.tx" -u
 before=$(stat -c %Y.%N "$dir/u.tx" 2>/dev/null; md5sum <"$dir/u.tx")
 "$mkmip" "$dir/u.png" -o "$dir/u.tx" -u --filter mitchell
 [ "$before" = "$(stat -c %Y.%N "$dir/u.tx" 2>/dev/null; md5sum <"$dir/u.tx")" ] && ok || bad "update rewrote an up-to-date output"
+
+# Build systems after a touch of an unchanged source: make runs mkmip once,
+# which brings the output's time level with its input, then nothing; ninja
+# with restat = 1 and --keep-mtime runs mkmip and prunes what depends on it.
+if command -v make >/dev/null && command -v ninja >/dev/null; then
+  b=$dir/build_systems && mkdir -p "$b/src" && cp "$good" "$b/src/a.png"
+  printf 'all: build/a.tx\nbuild/%%.tx: src/%%.png\n\t%s $< -o $@ -u --depfile $@.d\n-include $(wildcard build/*.tx.d)\n' "$(readlink -f "$mkmip")" >"$b/Makefile"
+  mkdir -p "$b/build" && make -s -C "$b" >/dev/null && sum=$(md5sum <"$b/build/a.tx")
+  sleep 0.01; touch "$b/src/a.png"
+  make -s -C "$b" >/dev/null
+  if make -q -C "$b"; then ok; else bad "make: a second run after touch runs mkmip again"; fi
+  [ "$sum" = "$(md5sum <"$b/build/a.tx")" ] && ok || bad "make: the up-to-date output's bytes changed"
+  cat >"$b/build.ninja" <<NINJA
+rule mkmip
+  command = $(readlink -f "$mkmip") \$in -o \$out -u --keep-mtime --depfile \$out.d
+  depfile = \$out.d
+  deps = gcc
+  restat = 1
+rule copy
+  command = cp \$in \$out
+build nbuild/a.tx: mkmip src/a.png
+build nbuild/a.copy: copy nbuild/a.tx
+NINJA
+  mkdir -p "$b/nbuild" && ninja -C "$b" >/dev/null
+  sleep 0.01; touch "$b/src/a.png"
+  ninja -C "$b" -v >"$b/ninja.txt"
+  if grep -q -- '-u --keep-mtime' "$b/ninja.txt" && ! grep -q '^\[.*cp ' "$b/ninja.txt"; then ok; else bad "ninja: restat did not prune the copy"; cat "$b/ninja.txt"; fi
+  ninja -C "$b" | grep -q 'no work to do' && ok || bad "ninja: a third run still had work"
+fi
 
 # Dependency file.
 check depfile 0 '' -- "$good" -o "$dir/d.tx" --depfile "$dir/d.d"

@@ -50,6 +50,7 @@ struct Options {
     bool opaque_detect = false;
     bool monochrome_detect = false;
     bool update = false;
+    bool keep_mtime = false;
     std::string depfile;
     bool json = false;
     int threads = 0;
@@ -117,7 +118,10 @@ void add_options(CLI::App& app, Options& o)
     app.add_flag("--monochrome-detect", o.monochrome_detect, "Write an image whose R = G = B as one channel");
     app.add_flag("-u,--update", o.update,
                  "Skip a conversion whose output records the same hash of input pixels, options and "
-                 "mipkit version (file times are never compared or touched)");
+                 "mipkit version (file times are never compared); a skipped output older than its newest "
+                 "input takes that input's modification time, so make sees it current");
+    app.add_flag("--keep-mtime", o.keep_mtime,
+                 "With -u, leave a skipped output's modification time as it is (for ninja's restat = 1)");
     app.add_option("--depfile", o.depfile,
                    "Write a make-syntax dependency file: the output and the files it depends on");
     app.add_flag("--json", o.json, "Describe every file as one JSON document on stdout");
@@ -156,6 +160,7 @@ mip::MakeTextureOptions job_options(const Options& o)
     job.opaque_detect = o.opaque_detect;
     job.monochrome_detect = o.monochrome_detect;
     job.update = o.update;
+    job.keep_mtime = o.keep_mtime;
     job.threads = o.threads;
     job.max_memory = o.max_memory;
     job.silence_codec_messages = true;  // errors are ours to report, in one line
@@ -166,8 +171,9 @@ mip::MakeTextureOptions job_options(const Options& o)
 // DIR/NAME.tx.
 bool is_batch(const Options& o)
 {
+    std::error_code ec;
     return o.inputs.size() > 1 || (!o.output.empty() && o.output.back() == '/') ||
-           std::filesystem::is_directory(o.output);
+           std::filesystem::is_directory(o.output, ec);
 }
 
 // One job per input (a batch: DIR/NAME.tx, mip/jobs/batch.h). A batch's

@@ -55,6 +55,36 @@ void commit_temp(const std::string& temp, const std::string& path)
     }
 }
 
+std::string reason_text(const std::error_code& ec)
+{
+    std::string text = ec.message();
+    if (!text.empty() && text[0] >= 'A' && text[0] <= 'Z' && !(text.size() > 1 && text[1] >= 'A' && text[1] <= 'Z'))
+        text[0] = char(text[0] - 'A' + 'a');
+    return text;
+}
+
+void prepare_output_directory(const std::string& path)
+{
+    namespace fs = std::filesystem;
+    const fs::path parent = fs::path(path).parent_path();
+    const fs::path dir = parent.empty() ? fs::path(".") : parent;
+    std::error_code ec;
+    const fs::file_status st = fs::status(dir, ec);
+    if (ec && ec != std::errc::no_such_file_or_directory)
+        throw Error(path + ": cannot write: " + reason_text(ec));
+    if (!fs::exists(st)) {
+        fs::create_directories(dir, ec);
+        if (ec)
+            throw Error(path + ": cannot create the directory " + dir.string() + ": " + reason_text(ec));
+    } else if (!fs::is_directory(st)) {
+        throw Error(path + ": cannot write: " + dir.string() + " is not a directory");
+    }
+    if (access(dir.c_str(), W_OK | X_OK) != 0)
+        throw Error(path + ": cannot write: " + reason_text(std::error_code(errno, std::generic_category())));
+    if (fs::is_directory(fs::status(path, ec)))
+        throw Error(path + ": cannot write: is a directory");
+}
+
 void remove_quietly(const std::string& path)
 {
     std::error_code ec;

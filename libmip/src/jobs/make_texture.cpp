@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "mip/jobs/make_texture.h"
 
+#include "core/temp_file.h"
 #include "jobs/job.h"
 #include "mip/core/error.h"
 #include "mip/core/parallel.h"
@@ -12,6 +13,8 @@
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
+#include <fcntl.h>
+#include <sys/stat.h>
 
 namespace mip {
 
@@ -92,6 +95,34 @@ Job open_job(const MakeTextureOptions& options)
     return job;
 }
 
+// An up-to-date output older than its newest input takes that input's time.
+void bring_mtime_level(const std::string& output, const std::vector<std::string>& inputs)
+{
+    struct stat out{};
+    if (stat(output.c_str(), &out) != 0)
+        return;
+    timespec newest = out.st_mtim;
+    for (const std::string& input : inputs) {
+        struct stat in{};
+        if (stat(input.c_str(), &in) == 0 && (in.st_mtim.tv_sec > newest.tv_sec ||
+                                             (in.st_mtim.tv_sec == newest.tv_sec && in.st_mtim.tv_nsec > newest.tv_nsec)))
+            newest = in.st_mtim;
+    }
+    if (newest.tv_sec == out.st_mtim.tv_sec && newest.tv_nsec == out.st_mtim.tv_nsec)
+        return;
+    const timespec times[2] = {{0, UTIME_OMIT}, newest};
+    if (utimensat(AT_FDCWD, output.c_str(), times, 0) != 0)
+        throw Error(output + ": cannot set the modification time: " +
+                    reason_text(std::error_code(errno, std::generic_category())));
+}
+
+bool up_to_date(const MakeTextureOptions& options, const Job& job)
+{
+    std::error_code ec;
+    return options.update && std::filesystem::is_regular_file(options.output, ec) &&
+           read_recorded(options.output, "mipkit:hash") == job.result.hash;
+}
+
 }  // namespace
 
 void validate(const MakeTextureOptions& options)
@@ -114,9 +145,11 @@ void validate(const MakeTextureOptions& options)
 MakeTextureResult make_texture(const MakeTextureOptions& options)
 {
     validate(options);
+    prepare_output_directory(options.output);
     Job job = open_job(options);
-    if (options.update && std::filesystem::exists(options.output) &&
-        read_recorded(options.output, "mipkit:hash") == job.result.hash) {
+    if (up_to_date(options, job)) {
+        if (!options.keep_mtime)
+            bring_mtime_level(options.output, job.result.dependencies);
         job.result.skipped = true;
         job.result.seconds_read = seconds_since(job.start);
         return job.result;

@@ -49,6 +49,11 @@ struct MakeTextureOptions {
     bool opaque_detect = false;
     bool monochrome_detect = false;
     bool update = false;  // skip when the output records the same hash
+    // An output update mode finds up to date but older than its newest input
+    // gets that input's modification time (its bytes untouched), so make sees
+    // it current; keep_mtime leaves the time alone (ninja's restat = 1 wants
+    // an unchanged output to keep its time).
+    bool keep_mtime = false;
     // Inputs whose float copy would exceed this many bytes stream level 0 from
     // its stored values instead (0: always, -1: never). Detection, normal maps,
     // alpha coverage and --nan fill need the whole float image and never stream.
