@@ -182,6 +182,13 @@ check batch-not-dir 2 'afile: not a directory' -- "$dir/b1.png" "$dir/b2.png" -o
 check batch-cannot-create 1 'afile/sub/: cannot create the directory' -- "$dir/b1.png" "$dir/b2.png" -o "$dir/afile/sub/"
 check batch-clash 2 'two inputs would write the same output' -- "$dir/b1.png" "$dir/b1.png" -o "$dir/out/"
 check format-single 2 '^mkmip: --format names batch outputs' -- "$good" -o "$dir/x.tx" --format exr
+check relative-single 2 '^mkmip: --relative-to names batch outputs' -- "$good" -o "$dir/x.tx" --relative-to "$dir"
+# A source tree mirrored: two inputs of one base name in different folders.
+mkdir -p "$dir/tree/a" "$dir/tree/b/c" && cp "$good" "$dir/tree/a/same.png" && cp "$data/cutout_301x203.png" "$dir/tree/b/c/same.png"
+check batch-clash-base-name 2 'two inputs would write the same output' -- "$dir/tree/a/same.png" "$dir/tree/b/c/same.png" -o "$dir/mirror/"
+check relative-to 0 '' -- "$dir/tree/a/same.png" "$dir/tree/b/c/same.png" -o "$dir/mirror/" --relative-to "$dir/tree"
+cmp -s "$dir/mirror/a/same.tx" "$dir/solo.tx" && [ -f "$dir/mirror/b/c/same.tx" ] && ok || bad "relative-to: $(find "$dir/mirror")"
+check relative-outside 2 "^mkmip: $good: not under --relative-to $dir/tree$" -- "$good" "$dir/tree/a/same.png" -o "$dir/mirror2/" --relative-to "$dir/tree"
 
 # JSON on stdout, messages on stderr.
 "$mkmip" "$dir/b1.png" "$dir/nope.png" -o "$dir/out/" --json >"$dir/j.json" 2>"$dir/j.err"

@@ -78,6 +78,24 @@ TEST(Batch, OutputsAreDirStemWithTheFormatsExtension)
     make_output_directory(dir);  // already there: fine
 }
 
+TEST(Batch, RelativeToMirrorsTheSourceTree)
+{
+    const std::string dir = "out";
+    const std::vector<std::string> inputs{"src/a/b/x.png", "src/./a/x.png", "src/c/../x.tif", "src/deep/3840x2160.png",
+                                          "src/other/3840x2160.png"};
+    const auto jobs = batch_jobs(inputs, dir, "exr", {}, "src/");
+    ASSERT_EQ(jobs.size(), 5u);
+    EXPECT_EQ(jobs[0].output, "out/a/b/x.exr");
+    EXPECT_EQ(jobs[1].output, "out/a/x.exr");
+    EXPECT_EQ(jobs[2].output, "out/x.exr");
+    EXPECT_EQ(jobs[3].output, "out/deep/3840x2160.exr");  // base names alike, paths apart
+    EXPECT_EQ(jobs[4].output, "out/other/3840x2160.exr");
+    EXPECT_EQ(batch_jobs({"/abs/src/y.png"}, dir, "", {}, "/abs/src")[0].output, "out/y.tx");
+    EXPECT_THROW(batch_jobs({"elsewhere/x.png"}, dir, "", {}, "src"), UsageError);
+    EXPECT_THROW(batch_jobs({"src/../x.png"}, dir, "", {}, "src"), UsageError);
+    EXPECT_THROW(batch_jobs({"src/a/x.png", "src/a/x.tif"}, dir, "", {}, "src"), UsageError);  // both a/x.tx
+}
+
 TEST(Batch, EveryJobIsCheckedFirst)
 {
     const std::string dir = scratch("batch_checks");

@@ -33,6 +33,7 @@ struct Options {
     std::vector<std::string> inputs;
     std::string output;
     std::string format;  // batch: tx or exr
+    std::string relative_to;  // batch: mirror the tree below this directory
     std::string filter = "box";
     std::string wrap;  // both axes; --swrap/--twrap override
     std::string swrap;
@@ -75,6 +76,10 @@ void add_options(CLI::App& app, Options& o)
         ->required();
     app.add_option("--format", o.format, "Batch outputs: tx or exr (default tx)")
         ->check(CLI::IsMember({"tx", "exr"}));
+    app.add_option("--relative-to", o.relative_to,
+                   "Batch outputs mirror the source tree below SRC: SRC/a/b/x.png becomes DIR/a/b/x.tx "
+                   "(default: DIR/x.tx, by base name)")
+        ->type_name("SRC");
     app.add_option("--filter", o.filter, filter_help())
         ->check(mip::cli::table_check(mip::parse_filter, mip::filter_names(), "filter"));
     app.add_option("--wrap", o.wrap,
@@ -181,9 +186,10 @@ bool is_batch(const Options& o)
 std::vector<mip::MakeTextureOptions> plan_jobs(const Options& o)
 {
     if (is_batch(o))
-        return mip::batch_jobs(o.inputs, o.output, o.format, job_options(o));
-    if (!o.format.empty())
-        throw mip::UsageError("--format names batch outputs; a single output's extension gives its format");
+        return mip::batch_jobs(o.inputs, o.output, o.format, job_options(o), o.relative_to);
+    if (!o.format.empty() || !o.relative_to.empty())
+        throw mip::UsageError(std::string(o.format.empty() ? "--relative-to" : "--format") +
+                              " names batch outputs; a single output's path is given by -o");
     mip::MakeTextureOptions job = job_options(o);
     job.input = o.inputs.front();
     job.output = o.output;

@@ -14,8 +14,28 @@
 
 namespace mip {
 
+namespace {
+
+// Where input's output goes inside the batch directory: its stem, or with
+// relative_to its path below that directory, without the extension.
+std::filesystem::path output_stem(const std::string& input, const std::string& relative_to)
+{
+    namespace fs = std::filesystem;
+    if (relative_to.empty())
+        return fs::path(input).stem();
+    std::error_code ec;
+    const fs::path from = fs::absolute(relative_to, ec).lexically_normal();
+    const fs::path rel = fs::absolute(input, ec).lexically_normal().lexically_relative(from);
+    if (rel.empty() || *rel.begin() == ".." || *rel.begin() == "." || rel.is_absolute())
+        throw UsageError(input + ": not under --relative-to " + relative_to);
+    return rel.parent_path() / rel.stem();
+}
+
+}  // namespace
+
 std::vector<MakeTextureOptions> batch_jobs(const std::vector<std::string>& inputs, const std::string& dir,
-                                           const std::string& format, const MakeTextureOptions& base)
+                                           const std::string& format, const MakeTextureOptions& base,
+                                           const std::string& relative_to)
 {
     namespace fs = std::filesystem;
     if (!format.empty() && format != "tx" && format != "exr")
@@ -30,8 +50,9 @@ std::vector<MakeTextureOptions> batch_jobs(const std::vector<std::string>& input
     for (const std::string& input : inputs) {
         MakeTextureOptions job = base;
         job.input = input;
-        const std::string stem = fs::path(input).stem().string();
-        job.output = (fs::path(dir) / (stem + (format == "exr" ? ".exr" : ".tx"))).string();
+        fs::path out = fs::path(dir) / output_stem(input, relative_to);
+        out += format == "exr" ? ".exr" : ".tx";
+        job.output = out.string();
         if (!outputs.insert(job.output).second)
             throw UsageError(job.output + ": two inputs would write the same output");
         validate(job);

@@ -21,8 +21,12 @@ namespace mip {
 // (make_texture.h: validate). Throws mip::UsageError for an unknown format, two
 // inputs with the same output, or a DIR that exists and is not a directory.
 // DIR need not exist yet: make_output_directory makes it.
+// With relative_to (a directory every input lies under), the outputs mirror
+// the source tree: SRC/a/b/x.png -> DIR/a/b/x.tx; an input outside it is a
+// usage error. Each job makes its own subdirectory.
 std::vector<MakeTextureOptions> batch_jobs(const std::vector<std::string>& inputs, const std::string& dir,
-                                           const std::string& format, const MakeTextureOptions& base);
+                                           const std::string& format, const MakeTextureOptions& base,
+                                           const std::string& relative_to = "");
 
 // Creates dir and its parents if missing, as build systems expect output
 // directories to appear. Throws mip::Error("DIR: cannot create the directory: ...").
