@@ -45,6 +45,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET GLOBAL libdeflate)
 # Content digests (mip/hash.h).
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET GLOBAL libxxhash)
+# oiio:SHA-1, the key OpenImageIO's TextureSystem shares identical textures by.
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET GLOBAL nettle)
 # mip/json.h: machine-readable outputs (ordered_json keeps key order).
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 # OpenEXR textures are written with OpenEXR directly, a band of tiles per call,

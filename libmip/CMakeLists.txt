@@ -28,6 +28,7 @@ add_library(mip
   src/core/text_file.cpp
   src/core/timing.cpp
   src/core/choice.cpp
+  src/core/names.cpp
   src/resample/axis_weights.cpp
   src/resample/passes.cpp
   src/resample/resample.cpp
@@ -78,7 +79,7 @@ target_include_directories(mip PUBLIC
 target_include_directories(mip PRIVATE src)
 # Not even OpenImageIO_Util: its static initialisers cost a process 20 ms and
 # 6,000 page faults (content digests are xxHash's XXH3).
-target_link_libraries(mip PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::XXHASH OpenColorIO::OpenColorIO
+target_link_libraries(mip PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::XXHASH PkgConfig::NETTLE OpenColorIO::OpenColorIO
                       TIFF::TIFF PNG::PNG PkgConfig::DEFLATE OpenEXR::OpenEXR Threads::Threads ${CMAKE_DL_LIBS}
                       $<BUILD_INTERFACE:mip_warnings>)
 # Its headers are C++20: so must be every user's compilation.

@@ -10,6 +10,7 @@ add_executable(mip_tests
   core/test_parallel.cpp
   core/test_timing.cpp
   core/test_choice.cpp
+  core/test_names.cpp
   resample/test_axis_weights.cpp
   resample/test_resample.cpp
   color/test_color.cpp

@@ -31,7 +31,10 @@ check unknown-wrap 2 "^mkmip: .*unknown wrap mode 'repeat'" -- "$good" -o "$out"
 check unknown-type 2 "^mkmip: .*unknown data type 'int7'" -- "$good" -o "$out" -d int7
 check bad-tile 2 '^mkmip: .*tile' -- "$good" -o "$out" --tile 60 64
 check bad-threads 2 '^mkmip: ' -- "$good" -o "$out" --threads -3
-check unknown-colorspace 2 "^mkmip: unknown colour space 'zz'" -- "$good" -o "$out" --colorspace zz
+check unknown-colorspace 2 "^mkmip: unknown colour space 'zz' \(srgb, linear, raw, or one of the built-in OCIO config's: .*ACEScg" -- "$good" -o "$out" --colorspace zz
+check near-colorspace 2 "\(did you mean 'ACEScg'\?\)$" -- "$good" -o "$out" --colorspace ACEScgg
+check near-option 2 "^mkmip: .*--constant-color-detect \(did you mean --constant-detect\?\)" -- "$good" -o "$out" --constant-color-detect
+check near-filter 2 "unknown filter 'lanczoz3'.*\(did you mean 'lanczos3'\?\)" -- "$good" -o "$out" --filter lanczoz3
 check unknown-compression 2 "^mkmip: .*no compression 'piz'" -- "$good" -o "$out" --compression piz
 check unknown-extension 2 '^mkmip: .*out.jpg: unknown output format' -- "$good" -o "$dir/out.jpg"
 check exr-uint8 2 '^mkmip: .*cannot store uint8' -- "$good" -o "$dir/t.exr" -d uint8
@@ -215,6 +218,35 @@ grep -q $'\r' "$dir/err.txt" && bad "progress line written to a non-terminal" ||
 check bad-nan 2 "unknown NaN policy 'zero'" -- "$dir/f.exr" -o "$dir/f.tx" --nan zero
 check bad-coverage 2 '^mkmip: --alpha-coverage' -- "$dir/f.exr" -o "$dir/f.tx" --alpha-coverage 2
 check normal-colorspace 2 'normal-map' -- "$good" -o "$dir/f.tx" --normal-map --colorspace srgb
+
+# Names in any case: the same bytes as the canonical spelling.
+"$mkmip" "$good" -o "$dir/n1.tx" --filter lanczos3 --wrap periodic --colorspace srgb
+check names-any-case 0 '' -- "$good" -o "$dir/n2.tx" --filter Lanczos3 --wrap Periodic --colorspace sRGB
+cmp -s "$dir/n1.tx" "$dir/n2.tx" && ok || bad "names-any-case: Lanczos3/Periodic/sRGB gave other bytes"
+check linear-name 0 '' -- "$dir/f.exr" -o "$dir/n3.exr" --colorspace Linear
+
+# What a renderer reads: oiio:SHA-1 (40 hex digits, the same for the same
+# pixels and options from another path, another for another filter), the
+# colour space in every format (ACEScg too), Software with the version.
+if command -v iinfo >/dev/null; then
+  sha() { iinfo -v "$1" | sed -n 's/^ *oiio:SHA-1: "\([0-9A-F]*\)"$/\1/p'; }
+  cp "$good" "$dir/elsewhere.png"
+  "$mkmip" "$dir/elsewhere.png" -o "$dir/n4.tx" --filter lanczos3 --wrap periodic
+  "$mkmip" "$good" -o "$dir/n5.tx" --filter mitchell --wrap periodic
+  s1=$(sha "$dir/n1.tx") s4=$(sha "$dir/n4.tx") s5=$(sha "$dir/n5.tx")
+  [[ $s1 =~ ^[0-9A-F]{40}$ ]] && [ "$s1" = "$s4" ] && [ "$s1" != "$s5" ] && ok || bad "oiio:SHA-1: '$s1' '$s4' '$s5'"
+  "$mkmip" "$good" -o "$dir/n6.exr" --filter lanczos3 --wrap periodic
+  [[ $(sha "$dir/n6.exr") =~ ^[0-9A-F]{40}$ ]] && [ "$(sha "$dir/n6.exr")" != "$s1" ] && ok || bad "oiio:SHA-1 in OpenEXR"
+  iinfo -v "$dir/n1.tx" | grep -q '^ *Software: "maketx-compatible mipkit [0-9.]*"$' && ok || bad "Software tag"
+  iinfo -v "$dir/n6.exr" | grep -q '^ *Software: "maketx-compatible mipkit [0-9.]*"$' && ok || bad "Software in OpenEXR"
+  "$mkmip" "$good" -o "$dir/n7.tx" --colorspace acescg
+  iinfo -v "$dir/n7.tx" | grep -q 'oiio:ColorSpace=ACEScg' && ok || bad "oiio:ColorSpace ACEScg in TIFF"
+  "$mkmip" "$good" -o "$dir/n7.exr" --colorspace acescg
+  iinfo -v "$dir/n7.exr" | grep -q 'oiio:ColorSpace: "ACEScg"' && ok || bad "oiio:ColorSpace ACEScg in OpenEXR"
+  oiiotool --pattern constant:color=0.5,0.25,0.5 8x8 3 -d uint8 -o "$dir/k.png"
+  "$mkmip" "$dir/k.png" -o "$dir/k.tx" --constant-detect
+  iinfo -v "$dir/k.tx" | grep -q 'oiio:ConstantColor: ' && ok || bad "OpenImageIO drops oiio:ConstantColor"
+fi
 
 # Time stamps: none by default, SOURCE_DATE_EPOCH when set; no paths recorded.
 if command -v iinfo >/dev/null; then

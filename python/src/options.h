@@ -7,6 +7,7 @@
 // mip::UsageError, raised in Python as mipkit.UsageError.
 
 #include "mip/core/error.h"
+#include "mip/core/names.h"
 #include "mip/jobs/make_texture.h"
 #include "mip/resample/resample.h"
 
@@ -30,7 +31,8 @@ auto parse_named(Parse parse, const std::string& name, const std::string& names,
 {
     auto value = parse(name);
     if (!value)
-        throw mip::UsageError("unknown " + what + " '" + name + "' (one of: " + names + ")");
+        throw mip::UsageError("unknown " + what + " '" + name + "' (one of: " + names + ")" +
+                              mip::did_you_mean(name, mip::split_names(names)));
     return *value;
 }
 

@@ -96,6 +96,25 @@ TEST(Color, BuiltInConfigResolvesNames)
     EXPECT_FALSE(colors.from_tag("GammaCorrected9.9"));
 }
 
+TEST(Color, NamesMatchInAnyCaseAndAnUnknownOneListsTheConfigs)
+{
+    const ColorConfig colors;
+    EXPECT_EQ(colors.resolve("sRGB").kind, TransferKind::SRGB);  // the spelling mkmip writes
+    EXPECT_EQ(colors.resolve("Linear").kind, TransferKind::Linear);
+    EXPECT_EQ(colors.resolve("RAW").kind, TransferKind::Raw);
+    EXPECT_EQ(colors.resolve("acescg").name, "ACEScg");  // OCIO's name, whatever the case typed
+    const std::vector<std::string> names = colors.names();
+    EXPECT_NE(std::find(names.begin(), names.end(), "ACEScg"), names.end());
+    try {
+        colors.resolve("ACEScgg");
+        FAIL() << "an unknown name";
+    } catch (const UsageError& e) {
+        const std::string text = e.what();
+        EXPECT_NE(text.find("sRGB - Texture, "), std::string::npos) << text;
+        EXPECT_NE(text.find("(did you mean 'ACEScg'?)"), std::string::npos) << text;
+    }
+}
+
 TEST(Color, IntegerSourcesDecodeThroughTheExactTable)
 {
     // Float values that came from 8-bit codes decode to the exact sRGB value of

@@ -8,13 +8,16 @@
 
 #include "mip/core/choice.h"
 #include "mip/core/error.h"
+#include "mip/core/names.h"
 #include "mip/io/memory_cap.h"
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <vector>
 
 namespace mip::cli {
 
@@ -26,7 +29,8 @@ CLI::Validator table_check(Parse parse, std::string names, std::string what)
         [parse, names, what](std::string& value) -> std::string {
             if (parse(value))
                 return {};
-            return "unknown " + what + " '" + value + "' (one of: " + names + ")";
+            return "unknown " + what + " '" + value + "' (one of: " + names + ")" +
+                   mip::did_you_mean(value, mip::split_names(names));
         },
         "", what);
 }
@@ -71,6 +75,29 @@ inline int unmet_target(const std::string& tool, const mip::ErrorTarget& target,
     return 1;
 }
 
+// " (did you mean --NAME?)" for the first argument of argv that looks like a
+// long option app does not have, when one of app's is near it.
+inline std::string option_suggestion(const CLI::App& app, int argc, char** argv)
+{
+    std::vector<std::string> names;
+    for (const CLI::Option* option : app.get_options())
+        for (const std::string& n : option->get_lnames())
+            names.push_back("--" + n);
+    for (int i = 1; i < argc; ++i) {
+        std::string arg = argv[i];
+        if (arg == "--")
+            break;
+        if (arg.rfind("--", 0) != 0)
+            continue;
+        arg = arg.substr(0, arg.find('='));
+        if (std::find(names.begin(), names.end(), arg) != names.end())
+            continue;
+        const std::string near = mip::nearest_name(arg, names);
+        return near.empty() ? std::string() : " (did you mean " + near + "?)";
+    }
+    return {};
+}
+
 // Parses argv into the options already added to app, then calls run().
 template <class Run>
 int main(CLI::App& app, int argc, char** argv, Run run)
@@ -82,6 +109,10 @@ int main(CLI::App& app, int argc, char** argv, Run run)
         return app.exit(e);
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
+    } catch (const CLI::ExtrasError& e) {
+        std::fprintf(stderr, "%s: %s%s (see %s --help)\n", tool.c_str(), e.what(),
+                     option_suggestion(app, argc, argv).c_str(), tool.c_str());
+        return 2;
     } catch (const CLI::ParseError& e) {
         std::fprintf(stderr, "%s: %s (see %s --help)\n", tool.c_str(), e.what(), tool.c_str());
         return 2;

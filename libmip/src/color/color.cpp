@@ -5,6 +5,9 @@
 #include "color/builtin_config.h"
 #include "resample/row_kernels.h"
 #include "mip/core/error.h"
+#include "mip/core/names.h"
+
+#include <initializer_list>
 #include "mip/core/parallel.h"
 
 #include <OpenColorIO/OpenColorIO.h>
@@ -287,21 +290,59 @@ const std::string& ColorConfig::source() const { return m_impl->source; }
 
 std::string ColorConfig::cache_id() const { return m_impl->config->getCacheID(); }
 
+namespace {
+
+// srgb, linear and raw in any case; with `tags`, also the spellings of them
+// that files' oiio:ColorSpace tags use (which, named with --colorspace, are
+// the config's own colour spaces).
+std::optional<ColorSpace> builtin_space(std::string_view name, bool tags)
+{
+    const auto any = [&](std::initializer_list<const char*> names) {
+        for (const char* n : names)
+            if (same_name(name, n) && (tags || n == *names.begin()))
+                return true;
+        return false;
+    };
+    if (any({"srgb", "srgb_texture", "srgb - texture", "srgb_tx"}))
+        return ColorSpace{TransferKind::SRGB, "srgb"};
+    if (any({"linear", "scene_linear", "lin_srgb", "lin_rec709"}))
+        return ColorSpace{TransferKind::Linear, "linear"};
+    if (any({"raw", "data", "non-color"}))
+        return ColorSpace{TransferKind::Raw, "raw"};
+    return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<std::string> ColorConfig::names() const
+{
+    std::vector<std::string> names;
+    const OCIO::ConstConfigRcPtr& config = m_impl->config;
+    for (int i = 0; i < config->getNumColorSpaces(); ++i)
+        names.emplace_back(config->getColorSpaceNameByIndex(i));
+    return names;
+}
+
 ColorSpace ColorConfig::resolve(std::string_view name) const
 {
-    if (name == "srgb")
-        return {TransferKind::SRGB, "srgb"};
-    if (name == "linear")
-        return {TransferKind::Linear, "linear"};
-    if (name == "raw")
-        return {TransferKind::Raw, "raw"};
+    if (const std::optional<ColorSpace> builtin = builtin_space(name, false))
+        return *builtin;
     const std::string n(name);
+    // OCIO matches names and aliases case-insensitively.
     auto cs = m_impl->config->getColorSpace(n.c_str());
-    if (!cs)
-        throw UsageError("unknown colour space '" + n + "' (srgb, linear, raw, or a name in " +
-                         (m_impl->source.empty() ? std::string("the built-in OCIO config")
-                                                 : m_impl->source) +
-                         ")");
+    if (!cs) {
+        const std::vector<std::string> known = names();
+        std::string list;
+        for (size_t i = 0; i < known.size() && i < 12; ++i)
+            list += (i ? ", " : "") + known[i];
+        if (known.size() > 12)
+            list += ", ... (" + std::to_string(known.size()) + " in all)";
+        std::vector<std::string> candidates{"srgb", "linear", "raw"};
+        candidates.insert(candidates.end(), known.begin(), known.end());
+        throw UsageError("unknown colour space '" + n + "' (srgb, linear, raw, or one of " +
+                         (m_impl->source.empty() ? std::string("the built-in OCIO config") : m_impl->source) +
+                         "'s: " + list + ")" + did_you_mean(n, candidates));
+    }
     if (cs->isData())
         return {TransferKind::Raw, cs->getName()};
     if (cs->getName() == m_impl->scene_linear)
@@ -311,16 +352,9 @@ ColorSpace ColorConfig::resolve(std::string_view name) const
 
 std::optional<ColorSpace> ColorConfig::from_tag(std::string_view tag) const
 {
-    std::string t(tag);
-    std::string lower = t;
-    std::transform(lower.begin(), lower.end(), lower.begin(),
-                   [](unsigned char ch) { return char(std::tolower(ch)); });
-    if (lower == "srgb" || lower == "srgb_texture" || lower == "srgb - texture" || lower == "srgb_tx")
-        return ColorSpace{TransferKind::SRGB, "srgb"};
-    if (lower == "linear" || lower == "scene_linear" || lower == "lin_srgb" || lower == "lin_rec709")
-        return ColorSpace{TransferKind::Linear, "linear"};
-    if (lower == "raw" || lower == "data" || lower == "non-color")
-        return ColorSpace{TransferKind::Raw, "raw"};
+    if (const std::optional<ColorSpace> builtin = builtin_space(tag, true))
+        return builtin;
+    const std::string t(tag);
     if (t.empty() || !m_impl->config->getColorSpace(t.c_str()))
         return std::nullopt;
     return resolve(t);

@@ -5,6 +5,8 @@
 // Look-ups shared by every enum table ({kind-field, name, ...} rows): the table is
 // the one place a kind's name lives, so parsing, printing and listing all read it.
 
+#include "mip/core/names.h"
+
 #include <optional>
 #include <string>
 #include <string_view>
@@ -20,11 +22,12 @@ const auto* find_row(const Table& table, Key Table::value_type::*field, Key key)
     return static_cast<const typename Table::value_type*>(nullptr);
 }
 
+// Names match case-insensitively: --filter Lanczos3 is lanczos3.
 template <class Table>
 const auto* find_by_name(const Table& table, std::string_view name)
 {
     for (const auto& row : table)
-        if (row.name == name)
+        if (same_name(row.name, name))
             return &row;
     return static_cast<const typename Table::value_type*>(nullptr);
 }

@@ -4,6 +4,7 @@
 
 #include "mip/core/parallel.h"
 
+#include <nettle/sha1.h>
 #include <xxhash.h>
 
 #include <algorithm>
@@ -50,6 +51,22 @@ Digest digest(const void* data, size_t bytes, int threads)
 }
 
 Digest digest(std::string_view text) { return fingerprint(text.data(), text.size()); }
+
+std::string sha1_hex(std::string_view text)
+{
+    sha1_ctx ctx;
+    sha1_init(&ctx);
+    sha1_update(&ctx, text.size(), reinterpret_cast<const uint8_t*>(text.data()));
+    uint8_t sum[SHA1_DIGEST_SIZE];
+    sha1_digest(&ctx, SHA1_DIGEST_SIZE, sum);
+    static const char hex[] = "0123456789ABCDEF";
+    std::string out;
+    for (uint8_t b : sum) {
+        out += hex[b >> 4];
+        out += hex[b & 15];
+    }
+    return out;
+}
 
 // XXH3's streaming form gives the one-shot value, so each chunk is hashed as
 // its bytes come.

@@ -301,6 +301,8 @@ void TiffTextureWriter::begin_level(int64_t width, int64_t height)
         TIFFSetField(tif, TIFFTAG_IMAGEDESCRIPTION, o.description.c_str());
     if (!o.date_time.empty())
         TIFFSetField(tif, TIFFTAG_DATETIME, o.date_time.c_str());
+    if (!o.software.empty())
+        TIFFSetField(tif, TIFFTAG_SOFTWARE, o.software.c_str());
     TIFFSetField(tif, TIFFTAG_PIXAR_TEXTUREFORMAT, o.texture_format.c_str());
     TIFFSetField(tif, TIFFTAG_PIXAR_WRAPMODES, o.wrap_modes.c_str());
 }

@@ -32,6 +32,7 @@ struct TiffTextureOptions {
     uint16_t compression = 8;  // COMPRESSION_ADOBE_DEFLATE (tiffio.h stays out of this header)
     std::string description;
     std::string date_time;  // empty: none written
+    std::string software;   // the Software tag; empty: none written
     std::string texture_format = "Plain Texture";
     std::string wrap_modes = "clamp,clamp";
     bool exif_srgb = false;  // Exif ColorSpace 1 in level 0, which OIIO reads as "sRGB"

@@ -64,7 +64,8 @@ TextureWriteOptions write_options(const MakeTextureOptions& options, const Color
     // premultiplied by alpha <= 1): nothing to clamp, and no pass to pay for it.
     write.clamp_to_range = space.kind != TransferKind::Raw && !options.normal_map &&
                            (info(options.filter).negative_lobes || !info(input_type).is_integer);
-    write.metadata = {{"mipkit:version", MIP_VERSION_STRING},
+    write.metadata = {{"oiio:SHA-1", result.sha1},
+                      {"mipkit:version", MIP_VERSION_STRING},
                       {"mipkit:hash", result.hash},
                       {"mipkit:input", input_hash},
                       {"mipkit:options", result.options}};
@@ -105,6 +106,7 @@ void set_key(MakeTextureResult& result, const MakeTextureOptions& options, const
     if (space.kind == TransferKind::OCIO)
         key_text += " ocio=" + colors.cache_id();
     result.hash = digest(key_text).hex();
+    result.sha1 = sha1_hex(key_text);
 }
 
 }  // namespace mip::detail

@@ -16,6 +16,7 @@
 #include "mip/core/buffer.h"
 #include "mip/core/error.h"
 #include "mip/core/parallel.h"
+#include "mip/version.h"
 
 #include <algorithm>
 #include <cctype>
@@ -227,7 +228,7 @@ struct TextureFile::Impl {
         e.wrap_modes = wrap_modes();
         e.date_time = stamp;
         e.attributes = attributes();
-        e.attributes.emplace_back("oiio:ColorSpace", options.colorspace.tag());
+        e.attributes.emplace_back("Software", software());
         e.threads = options.threads;
         exr = std::make_unique<detail::ExrTextureWriter>(temp, path, e, width, height);
     }
@@ -248,6 +249,7 @@ struct TextureFile::Impl {
         // record no other colour space; mipkit:options names it).
         t.exif_srgb = options.colorspace.tag() == "sRGB";
         t.date_time = stamp;
+        t.software = software();
         t.wrap_modes = wrap_modes();
         t.threads = options.threads;
         // BigTIFF only when classic TIFF's 4 GiB of offsets might not do: the
@@ -260,12 +262,19 @@ struct TextureFile::Impl {
     // The hints OIIO's TIFF reader recovers from ImageDescription, and ours.
     std::vector<std::pair<std::string, std::string>> attributes() const
     {
-        std::vector<std::pair<std::string, std::string>> a{{"oiio:AverageColor", average}};
+        std::vector<std::pair<std::string, std::string>> a{{"oiio:AverageColor", average},
+                                                           {"oiio:ColorSpace", options.colorspace.tag()}};
         if (!options.constant_color.empty())
             a.emplace_back("oiio:ConstantColor", options.constant_color);
         a.insert(a.end(), options.metadata.begin(), options.metadata.end());
         return a;
     }
+
+    // OpenImageIO drops oiio:SHA-1 and oiio:ConstantColor from a texture whose
+    // Software does not start with "maketx" or "OpenImageIO"
+    // (check_texture_metadata_sanity): the prefix says the file follows
+    // maketx's conventions, so its TextureSystem keeps them.
+    static std::string software() { return "maketx-compatible mipkit " MIP_VERSION_STRING; }
 
     std::string description() const
     {

@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace mip {
 
@@ -63,9 +64,13 @@ public:
     // OCIO's identifier of the config's content (changes when the config does).
     std::string cache_id() const;
 
-    // srgb, linear and raw are built in; anything else must name a colour space
-    // (or alias) of the config. Throws mip::UsageError for an unknown name.
+    // srgb, linear and raw are built in (in any case: sRGB, Linear); anything
+    // else must name a colour space (or alias) of the config. Names match case-insensitively,
+    // as OCIO matches them. Throws mip::UsageError for an unknown name, listing
+    // the config's names and the nearest one.
     ColorSpace resolve(std::string_view name) const;
+    // The config's active colour spaces, by name.
+    std::vector<std::string> names() const;
     // The colour space an oiio:ColorSpace tag names, if mipkit knows it.
     std::optional<ColorSpace> from_tag(std::string_view tag) const;
 

@@ -27,6 +27,10 @@ struct Digest {
 Digest digest(const void* data, size_t bytes, int threads = 1);
 Digest digest(std::string_view text);
 
+// SHA-1 of text (nettle), as 40 uppercase hex digits: the form maketx records
+// as oiio:SHA-1.
+std::string sha1_hex(std::string_view text);
+
 // digest(data, bytes) of bytes that come in pieces, in order (a file's rows as
 // they are read): the same value as the whole buffer at once.
 class DigestStream {

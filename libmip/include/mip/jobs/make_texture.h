@@ -79,6 +79,7 @@ struct MakeTextureResult {
     std::string colorspace;      // the name used
     std::string filter;
     std::string hash;            // mipkit:hash, hex
+    std::string sha1;            // oiio:SHA-1: SHA-1 of the same key, 40 hex digits
     std::string options;         // mipkit:options, the options that shape the file
     bool skipped = false;        // update mode found it up to date
     bool premultiplied = false;  // mkmip multiplied colour by alpha
