@@ -30,7 +30,9 @@ check unknown-filter 2 "^mkmip: .*unknown filter 'sinc'.*lanczos3" -- "$good" -o
 check unknown-wrap 2 "^mkmip: .*unknown wrap mode 'repeat'" -- "$good" -o "$out" --wrap repeat
 check unknown-type 2 "^mkmip: .*unknown data type 'int7'" -- "$good" -o "$out" -d int7
 check bad-tile 2 '^mkmip: .*tile' -- "$good" -o "$out" --tile 60 64
-check bad-threads 2 '^mkmip: ' -- "$good" -o "$out" --threads -3
+check bad-threads 2 "^mkmip: --threads: '-3' is not 0 \(all cores\) or more \(see mkmip --help\)$" -- "$good" -o "$out" --threads -3
+check bad-tile-zero 2 "^mkmip: --tile: '0' is not a positive number" -- "$good" -o "$out" --tile 0 64
+check passwd-colorconfig 1 "^mkmip: /etc/passwd: not a usable OCIO config: not YAML with an ocio_profile_version$" -- "$good" -o "$out" --colorconfig /etc/passwd
 check unknown-colorspace 2 "^mkmip: unknown colour space 'zz' \(srgb, linear, raw, or one of the built-in OCIO config's: .*ACEScg" -- "$good" -o "$out" --colorspace zz
 check near-colorspace 2 "\(did you mean 'ACEScg'\?\)$" -- "$good" -o "$out" --colorspace ACEScgg
 check near-option 2 "^mkmip: .*--constant-color-detect \(did you mean --constant-detect\?\)" -- "$good" -o "$out" --constant-color-detect
@@ -216,7 +218,8 @@ oiiotool --pattern constant:color=0.5,0.5,0.5 8x8 3 -d float -o "$dir/f.exr"
 check nan-none 0 '' -- "$dir/f.exr" -o "$dir/f.tx" --nan error
 grep -q $'\r' "$dir/err.txt" && bad "progress line written to a non-terminal" || ok
 check bad-nan 2 "unknown NaN policy 'zero'" -- "$dir/f.exr" -o "$dir/f.tx" --nan zero
-check bad-coverage 2 '^mkmip: --alpha-coverage' -- "$dir/f.exr" -o "$dir/f.tx" --alpha-coverage 2
+check bad-coverage 2 "^mkmip: --alpha-coverage: '2' is not a threshold in \(0, 1\]" -- "$dir/f.exr" -o "$dir/f.tx" --alpha-coverage 2
+check zero-coverage 2 "^mkmip: --alpha-coverage: '0' is not a threshold in \(0, 1\]" -- "$dir/f.exr" -o "$dir/f.tx" --alpha-coverage 0
 check normal-colorspace 2 'normal-map' -- "$good" -o "$dir/f.tx" --normal-map --colorspace srgb
 
 # Names in any case: the same bytes as the canonical spelling.

@@ -137,6 +137,18 @@ if "$tool" - -o - --format png --scale 0.5 <"$dir/junk" >"$dir/out.txt" 2>"$dir/
 else
   [ $? = 1 ] && [ ! -s "$dir/out.txt" ] && grep -q '^resample: -: ' "$dir/err.txt" && ok || { bad "junk on stdin"; cat "$dir/err.txt"; }
 fi
+# Standard input that is empty, not an image, or cut short: one line naming
+# "-" and the reason (never the temporary copy's name), and no copy left.
+mkdir -p "$dir/tmp"
+head -c 3000 "$good" >"$dir/trunc-stdin.png"
+TMPDIR=$dir/tmp check stdin-empty 1 '^resample: -: standard input is empty$' -- - -o "$dir/s.png" --scale 0.5 </dev/null
+TMPDIR=$dir/tmp check stdin-garbage 1 '^resample: -: not an image in a format mipkit or OpenImageIO reads$' -- - -o "$dir/s.png" --scale 0.5 <"$dir/junk"
+TMPDIR=$dir/tmp check stdin-truncated 1 '^resample: -: ' -- - -o "$dir/s.png" --scale 0.5 <"$dir/trunc-stdin.png"
+grep -q mipkit- "$dir/err.txt" && bad "stdin-truncated: the temporary's name in the message" || ok
+[ -z "$(ls -A "$dir/tmp")" ] && [ ! -e "$dir/s.png" ] && ok || bad "stdin: left $(ls -A "$dir/tmp") or s.png"
+check compare-output 2 '^resample: --compare measures the methods and writes no image: drop -o' -- "$good" -o "$dir/compare-out.png" --compare --scale 0.5
+[ -e "$dir/compare-out.png" ] && bad "compare-output wrote a file" || ok
+check threads-negative 2 "^resample: --threads: '-1' is not 0 \(all cores\) or more \(see resample --help\)$" -- "$good" -o "$dir/c.png" --scale 0.5 --threads -1
 check unwritable 1 "^resample: $dir/no/dir/x.png: " -- "$good" -o "$dir/no/dir/x.png" --scale 0.5
 [ -e "$dir/x.png" ] && bad "x.png written by a failed job" || ok
 ls -a "$dir" | grep -q '\.mipkit-.*\.tmp$' && bad "temporary left" || ok

@@ -72,8 +72,8 @@ const std::map<std::string, Setter>& setters()
          }},
         {"alpha_coverage", [](O& o, H v, K k) {
              const float t = cast<float>(v, k, "a number");
-             if (!(t >= 0 && t <= 1))
-                 throw mip::UsageError("alpha_coverage: a threshold in [0, 1]");
+             if (!(t > 0 && t <= 1))
+                 throw mip::UsageError("alpha_coverage: a threshold in (0, 1]");
              o.alpha_coverage = t;
          }},
         {"normal_map", [](O& o, H v, K k) { o.normal_map = flag(v, k); }},

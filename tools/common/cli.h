@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -33,6 +34,26 @@ CLI::Validator table_check(Parse parse, std::string names, std::string what)
                    mip::did_you_mean(value, mip::split_names(names));
         },
         "", what);
+}
+
+// A number in [low, high] ((low, high] when low_open), said in words when it
+// is not: "--threads: '-1' is not 0 (all cores) or more" (CLI11's own checks
+// print the range's bounds to 300 digits).
+inline CLI::Validator number_in(double low, double high, bool low_open, std::string wanted)
+{
+    return CLI::Validator(
+        [=](std::string& value) -> std::string {
+            double v = 0;
+            if (!CLI::detail::lexical_cast(value, v) || !(low_open ? v > low : v >= low) || !(v <= high))
+                return "'" + value + "' is not " + wanted;
+            return {};
+        },
+        "", wanted);
+}
+inline CLI::Validator at_least(double low, std::string wanted) { return number_in(low, HUGE_VAL, false, wanted); }
+inline CLI::Validator positive(std::string wanted = "a positive number")
+{
+    return number_in(0, HUGE_VAL, true, wanted);
 }
 
 // --max-memory SIZE into `bytes` (0 when not given: the library's default cap).
@@ -61,7 +82,7 @@ inline void add_target_options(CLI::App& app, mip::ErrorTarget& target, const st
                    scope + "print the method with the lowest median time whose rmse is at most E" + over +
                        "; exit 1 when no method meets it")
         ->type_name("E")
-        ->check(CLI::PositiveNumber);
+        ->check(positive());
     app.add_option("--target-psnr", target.psnr, scope + "as --target-rmse, for a PSNR of at least DB (peak 1)")
         ->type_name("DB");
 }

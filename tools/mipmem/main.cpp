@@ -42,14 +42,14 @@ void add_options(CLI::App& app, Options& o)
     app.add_option("files", o.files, "Texture files to account for (headers only; pixels are not decoded)");
     app.add_option("--size", o.size, "Account for a WxH texture instead of files, e.g. 4096x4096");
     app.add_option("--channels", o.channels, "Channels per texel with --size (default 4)")
-        ->check(CLI::PositiveNumber);
+        ->check(mip::cli::positive());
     app.add_option("--data-type", o.data_type,
                    "Channel type with --size: " + mip::pixel_type_names() + " (default uint8)");
     app.add_option("--tile", o.tile, "Tile width and height (default: untiled for --size, the file's tiles for files)")
         ->expected(2);
     app.add_flag("--ripmap", o.ripmap, "Every pair of per-axis levels (w>>i, h>>j) instead of a MIP pyramid (--size only)");
     app.add_option("--levels", o.levels, "At most N levels (per axis for a ripmap; default: down to 1x1)")
-        ->check(CLI::PositiveNumber);
+        ->check(mip::cli::positive());
     std::string blocks;
     for (const mip::BlockFormatInfo& b : mip::block_format_table)
         blocks += std::string(blocks.empty() ? "" : ", ") + std::string(b.name) +

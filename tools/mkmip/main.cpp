@@ -90,7 +90,7 @@ void add_options(CLI::App& app, Options& o)
     app.add_option("--twrap", o.twrap, "Wrap mode of the vertical axis (default: --wrap)")->check(wraps);
     app.add_option("--tile", o.tile, "Tile width and height (default 64 64)")
         ->expected(2)
-        ->check(CLI::PositiveNumber);
+        ->check(mip::cli::positive());
     app.add_option("-d,--data-type", o.data_type,
                    "Output data type: " + mip::pixel_type_names() +
                        " (default: the input's; half for .exr from 8/16-bit input)")
@@ -113,7 +113,7 @@ void add_options(CLI::App& app, Options& o)
     app.add_option("--alpha-coverage", o.alpha_coverage,
                    "Scale each level's alpha so the fraction of texels with alpha >= T matches level 0's "
                    "(alpha-tested foliage and fences keep their density)")
-        ->check(CLI::Range(0.0f, 1.0f));
+        ->check(mip::cli::number_in(0, 1, true, "a threshold in (0, 1]"));
     app.add_flag("--normal-map", o.normal_map,
                  "RGB are unit vectors ((n+1)/2 in integer files, signed in float files): filtered as vectors "
                  "and renormalised in every level; no colour transfer");
@@ -131,7 +131,7 @@ void add_options(CLI::App& app, Options& o)
                    "Write a make-syntax dependency file: the output and the files it depends on");
     app.add_flag("--json", o.json, "Describe every file as one JSON document on stdout");
     app.add_option("--threads", o.threads, "Worker threads, 0 = all cores (default 0)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(mip::cli::at_least(0, "0 (all cores) or more"));
     mip::cli::add_memory_cap_option(app, o.max_memory);
     app.add_flag("-v,--verbose", o.verbose, "Say what was written or found up to date");
     app.add_flag("-q,--quiet", o.quiet, "No progress line and no messages but errors");

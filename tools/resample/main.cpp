@@ -75,7 +75,7 @@ void add_options(CLI::App& app, Options& o)
         ->check(mip::cli::table_check(is_method, mip::filter_names() + ", point", "filter"));
     app.add_option("--supersample", o.supersample,
                    "Instead of a filter: the mean of NxN bilinear point samples inside each output pixel")
-        ->check(CLI::PositiveNumber);
+        ->check(mip::cli::positive());
     app.add_option("--wrap", o.wrap, "Edges: " + mip::wrap_names() + " (default clamp)")
         ->check(mip::cli::table_check(mip::parse_wrap, mip::wrap_names(), "wrap mode"));
     app.add_option("--colorspace", o.colorspace,
@@ -89,7 +89,7 @@ void add_options(CLI::App& app, Options& o)
                    "Output format: " + mip::output_format_names() + " (default: from the output's extension; required for -o -)");
     app.add_option("--compression", o.compression,
                    "TIFF or OpenEXR compression, e.g. none, zip, lzw, piz (default: the format's own, zip)");
-    app.add_option("--threads", o.threads, "Threads, 0 = all cores (default 0)")->check(CLI::NonNegativeNumber);
+    app.add_option("--threads", o.threads, "Threads, 0 = all cores (default 0)")->check(mip::cli::at_least(0, "0 (all cores) or more"));
     mip::cli::add_memory_cap_option(app, o.max_memory);
     app.add_flag("--compare", o.compare,
                  "Resize with every filter, point sampling and supersampling at N = 1, 2, 4, 8, and print each one's "
@@ -97,7 +97,7 @@ void add_options(CLI::App& app, Options& o)
     app.add_option("--time-budget", o.time_budget,
                    "With --compare: seconds of timed runs in all, the methods in turn after one untimed run "
                    "each, at least 5 runs each (default 2)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(mip::cli::at_least(0, "a number of seconds, 0 or more"));
     mip::cli::add_target_options(app, o.target, "With --compare: ", "");
     app.add_flag("--json", o.json, "With --compare: print JSON on stdout");
     app.add_flag("-v,--verbose", o.verbose, "Say what was written");
@@ -252,6 +252,9 @@ int run(const Options& o)
         throw mip::UsageError("--json goes with --compare");
     if ((o.time_budget || o.target.active()) && !o.compare)
         throw mip::UsageError("--time-budget, --target-rmse and --target-psnr go with --compare");
+    if (o.compare && !o.output.empty())
+        throw mip::UsageError("--compare measures the methods and writes no image: drop -o, or drop --compare to "
+                              "write " + o.output);
     if (o.compare)
         return run_compare(o);
     mip::ResizeOptions job;

@@ -90,11 +90,11 @@ void add_options(CLI::App& app, Options& o)
     app.add_flag("--no-labels", o.no_labels, "Bare bands: no label margin");
     app.add_option("--json", o.json, "Write the measures as JSON to FILE (- for standard output)");
     app.add_option("--plot", o.plot, "Write the error-versus-time chart to FILE.svg");
-    app.add_option("--threads", o.threads, "Worker threads, 0 = all cores (default 0)")->check(CLI::NonNegativeNumber);
+    app.add_option("--threads", o.threads, "Worker threads, 0 = all cores (default 0)")->check(mip::cli::at_least(0, "0 (all cores) or more"));
     app.add_option("--time-budget", o.time_budget,
                    "Seconds of timed runs in all: each method's band once untimed, then all in turn until the "
                    "budget is spent, at least 5 runs each; the median is reported (default 2)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(mip::cli::at_least(0, "a number of seconds, 0 or more"));
     mip::cli::add_target_options(app, o.target, "", ", for the whole band and each third");
     app.add_option("--footprints", o.footprints,
                    "Plane: the scene from FILE.exr instead of the camera: per pixel the texture coordinates and "
@@ -106,7 +106,7 @@ void add_options(CLI::App& app, Options& o)
         ->type_name("FILE");
     mip::cli::add_memory_cap_option(app, o.max_memory);
     app.add_option("--cache-mb", o.cache_mb, "Tile cache bound, MB of decoded tiles (default 256)")
-        ->check(CLI::PositiveNumber);
+        ->check(mip::cli::positive());
     app.add_flag("-q,--quiet", o.quiet, "Do not print the table");
 }
 

@@ -272,8 +272,16 @@ ColorConfig ColorConfig::from_file(const std::string& path)
     try {
         return ColorConfig(make_impl(OCIO::Config::CreateFromFile(path.c_str()), path));
     } catch (const OCIO::Exception& e) {
+        // OCIO's text names the file again and passes on its YAML parser's
+        // words; say what is wrong with the file instead.
         std::string what = e.what();
-        throw Error(path + ": not a usable OCIO config: " + what.substr(0, what.find('\n')));
+        what = what.substr(0, what.find('\n'));
+        const std::string again = "Error: Loading the OCIO profile '" + path + "' failed. ";
+        if (what.rfind(again, 0) == 0)
+            what = what.substr(again.size());
+        if (what.find("yaml-cpp") != std::string::npos)
+            what = "not YAML with an ocio_profile_version";
+        throw Error(path + ": not a usable OCIO config: " + what);
     }
 }
 

@@ -27,6 +27,8 @@
 #include <array>
 #include <cctype>
 #include <sstream>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <mutex>
 #include <optional>
@@ -119,9 +121,22 @@ public:
     StdinCopy() : m_path(detail::private_temp_file(""))
     {
         std::ofstream out(m_path, std::ios::binary);
-        out << std::cin.rdbuf();
-        if (!out)
-            throw Error("-: cannot copy standard input to " + m_path);
+        std::streamsize bytes = 0;
+        char buffer[1 << 16];
+        while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
+            out.write(buffer, std::cin.gcount());
+            bytes += std::cin.gcount();
+        }
+        out.close();
+        if (!out) {
+            const std::string why = std::strerror(errno);
+            detail::remove_quietly(m_path);
+            throw Error("-: cannot copy standard input to a temporary file in $TMPDIR: " + why);
+        }
+        if (bytes == 0) {
+            detail::remove_quietly(m_path);
+            throw Error("-: standard input is empty");
+        }
     }
     ~StdinCopy() { detail::remove_quietly(m_path); }
     StdinCopy(const StdinCopy&) = delete;

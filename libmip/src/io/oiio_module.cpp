@@ -62,8 +62,12 @@ LoadedImage Backend::read_image(const std::string& path, const ReadOptions& opti
         std::lock_guard lock(open_mutex);
         in = OIIO::ImageInput::open(path, &hints);
     }
-    if (!in)
-        throw Error(path + ": cannot read as an image: " + first_line(OIIO::geterror()));
+    if (!in) {
+        const std::string why = first_line(OIIO::geterror());
+        if (why.find("could not find a format reader") != std::string::npos)
+            throw Error(path + ": not an image in a format mipkit or OpenImageIO reads");
+        throw Error(path + ": cannot read as an image: " + why);
+    }
     in->threads(resolve_threads(options.threads));
     const OIIO::ImageSpec spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
