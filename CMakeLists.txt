@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # Copyright the mipkit authors
 cmake_minimum_required(VERSION 3.22)
-project(mipkit VERSION 0.1.0 LANGUAGES CXX
+project(mipkit VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Texture preparation and testing: filters, resampling, MIP-mapped textures")
 
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)

@@ -12,6 +12,7 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 
 using namespace mip;
@@ -83,4 +84,57 @@ TEST(Clamping, NegativeLobesClampedColourDataUntouchedHalfRange)
             for (float v : l.px)
                 EXPECT_EQ(v, 65504.0f);
     }
+}
+
+TEST(Clamping, FloatOutputsKeepLevel0AndFloorCoarserLevelsAtTheInputsMinimum)
+{
+    // Scene-linear values with negatives and highlights, as a graded plate has.
+    const int w = 67, h = 45;
+    std::vector<float> px(size_t(w * h * 3));
+    uint32_t state = 12345;
+    float low = 0;
+    for (float& v : px) {
+        state = state * 1664525u + 1013904223u;
+        const float u = float(state >> 8) / float(1 << 24);
+        v = u < 0.1f ? -0.02f * u : (u > 0.95f ? 40.0f * u : u);
+        low = std::min(low, v);
+    }
+    ASSERT_LT(low, -0.0015f);
+    const std::string input = scratch("plate.exr");
+    write_image(input, w, h, 3, px, OIIO::TypeDesc::FLOAT);
+    for (const char* out : {"plate_out.exr", "plate_out.tx"})
+        for (int64_t stream : {int64_t(-1), int64_t(0)}) {  // held in memory, and streamed
+            MakeTextureOptions job;
+            job.input = input;
+            job.output = scratch(out);
+            job.filter = FilterKind::Lanczos3;
+            job.stream_above_bytes = stream;
+            make_texture(job);
+            const std::vector<Level> levels = read_levels(job.output);
+            ASSERT_GT(levels.size(), 3u);
+            ASSERT_EQ(levels[0].px.size(), px.size());
+            EXPECT_EQ(std::memcmp(levels[0].px.data(), px.data(), px.size() * sizeof(float)), 0)
+                << out << ": level 0 is not the input, bit for bit";
+            float coarse_low = 0;
+            for (size_t i = 1; i < levels.size(); ++i)
+                for (float v : levels[i].px)
+                    coarse_low = std::min(coarse_low, v);
+            EXPECT_GE(coarse_low, low) << out;
+            EXPECT_EQ(coarse_low, low) << out << ": lanczos3 rings below the input's minimum, clamped there";
+        }
+    // Half outputs too: level 0 is the input rounded to half, negatives kept.
+    MakeTextureOptions half_job;
+    half_job.input = input;
+    half_job.output = scratch("plate_half.exr");
+    half_job.data_type = PixelType::Half;
+    make_texture(half_job);
+    const std::vector<Level> halves = read_levels(half_job.output);
+    for (size_t i = 0; i < px.size(); ++i)
+        ASSERT_EQ(halves[0].px[i], float(Imath::half(px[i]))) << i;
+    // Integer outputs clamp as before.
+    MakeTextureOptions int_job = half_job;
+    int_job.output = scratch("plate_u16.tx");
+    int_job.data_type = PixelType::UInt16;
+    int_job.filter = FilterKind::Lanczos3;
+    EXPECT_GT(make_texture(int_job).clamped, 0u);
 }

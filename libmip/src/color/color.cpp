@@ -576,7 +576,9 @@ void ColorConfig::encode(ConstImageView linear, int alpha_channel, const ColorSp
                     quantize_u16);
         return;
     case PixelType::Half: {
-        auto to_half = [](float v) { return half(v); };
+        // Saturated: an encoded value can leave half's range where the linear
+        // one did not (sRGB's linear segment scales negatives by 12.92).
+        auto to_half = [](float v) { return half(std::clamp(v, -65504.0f, 65504.0f)); };
         encode_rows(src, alpha_channel, static_cast<half*>(out), threads, to_half, to_half);
         return;
     }
@@ -624,23 +626,24 @@ void unpremultiply(ImageView image, int alpha_channel, int threads)
 
 namespace {
 
-// The colour range: colour >= 0, alpha in [0, 1]. Counts the values of one
-// pixel outside it and, with Fix, moves them inside.
+// The colour range: colour >= r.color_floor, alpha in [r.alpha_low,
+// r.alpha_high]. Counts the values of one pixel outside it and, with Fix,
+// moves them inside.
 template <bool Fix>
-uint64_t range_pixel(float* p, const std::vector<int>& cc, int alpha_channel, int channels)
+uint64_t range_pixel(float* p, const std::vector<int>& cc, int alpha_channel, int channels, const ColorRange& r)
 {
     uint64_t n = 0;
     for (int c : cc)
-        if (p[c] < 0.0f) {
+        if (p[c] < r.color_floor) {
             if constexpr (Fix)
-                p[c] = 0.0f;
+                p[c] = r.color_floor;
             ++n;
         }
     if (alpha_channel >= 0 && alpha_channel < channels) {
         float& a = p[alpha_channel];
-        if (a < 0.0f || a > 1.0f) {
+        if (a < r.alpha_low || a > r.alpha_high) {
             if constexpr (Fix)
-                a = std::clamp(a, 0.0f, 1.0f);
+                a = std::clamp(a, r.alpha_low, r.alpha_high);
             ++n;
         }
     }
@@ -648,7 +651,7 @@ uint64_t range_pixel(float* p, const std::vector<int>& cc, int alpha_channel, in
 }
 
 template <bool Fix>
-uint64_t range_pass(ImageView image, int alpha_channel, int threads)
+uint64_t range_pass(ImageView image, int alpha_channel, int threads, const ColorRange& range)
 {
     const std::vector<int> cc = color_channels(image.channels, alpha_channel);
     // Every value a colour value, packed: one flat loop per row.
@@ -660,10 +663,10 @@ uint64_t range_pass(ImageView image, int alpha_channel, int threads)
             float* p = image.row(y);
             uint64_t n = 0;
             if (all_colour)
-                n = detail::clamp_negative_row(p, image.width * image.channels, Fix);
+                n = detail::clamp_below_row(p, image.width * image.channels, range.color_floor, Fix);
             else
                 for (int64_t x = 0; x < image.width; ++x, p += image.pixel_stride)
-                    n += range_pixel<Fix>(p, cc, alpha_channel, image.channels);
+                    n += range_pixel<Fix>(p, cc, alpha_channel, image.channels, range);
             counts[size_t(y)] = n;
         }
     });
@@ -675,9 +678,10 @@ uint64_t range_pass(ImageView image, int alpha_channel, int threads)
 
 }  // namespace
 
-uint64_t clamp_to_color_range(ImageView image, int alpha_channel, int threads)
+uint64_t clamp_to_color_range(ImageView image, int alpha_channel, int threads, const ColorRange& range)
 {
-    return range_pass<true>(image, alpha_channel, threads);
+    MIP_ASSERT(range.color_floor <= 0.0f && range.alpha_low <= 0.0f && range.alpha_high >= 1.0f);
+    return range_pass<true>(image, alpha_channel, threads, range);
 }
 
 uint64_t count_outside_color_range(ConstImageView image, int alpha_channel, int threads)
@@ -685,7 +689,38 @@ uint64_t count_outside_color_range(ConstImageView image, int alpha_channel, int 
     // Nothing is written when Fix is false.
     const ImageView view{const_cast<float*>(image.data), image.width, image.height, image.channels,
                          image.pixel_stride, image.row_stride};
-    return range_pass<false>(view, alpha_channel, threads);
+    return range_pass<false>(view, alpha_channel, threads, ColorRange{});
+}
+
+ColorRange ColorRange::widened_to(ConstImageView image, int alpha_channel, int threads) const
+{
+    const std::vector<int> cc = color_channels(image.channels, alpha_channel);
+    const bool alpha = alpha_channel >= 0 && alpha_channel < image.channels;
+    // One range per row, taken together in row order (min and max are exact in
+    // any order; NaN widens nothing).
+    std::vector<ColorRange> rows(size_t(image.height), *this);
+    parallel_for(image.height, threads, [&](int64_t y0, int64_t y1) {
+        for (int64_t y = y0; y < y1; ++y) {
+            ColorRange& r = rows[size_t(y)];
+            const float* p = image.row(y);
+            for (int64_t x = 0; x < image.width; ++x, p += image.pixel_stride) {
+                for (int c : cc)
+                    r.color_floor = p[c] < r.color_floor ? p[c] : r.color_floor;
+                if (alpha) {
+                    const float a = p[alpha_channel];
+                    r.alpha_low = a < r.alpha_low ? a : r.alpha_low;
+                    r.alpha_high = a > r.alpha_high ? a : r.alpha_high;
+                }
+            }
+        }
+    });
+    ColorRange out = *this;
+    for (const ColorRange& r : rows) {
+        out.color_floor = std::min(out.color_floor, r.color_floor);
+        out.alpha_low = std::min(out.alpha_low, r.alpha_low);
+        out.alpha_high = std::max(out.alpha_high, r.alpha_high);
+    }
+    return out;
 }
 
 }  // namespace mip

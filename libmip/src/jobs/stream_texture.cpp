@@ -39,12 +39,12 @@ bool codes_kept(const Job& job)
 }
 
 // What a scan of level 0 before the pass finds: the sums for the average
-// colour, the non-finite values, and whether any value lies outside the
-// colour range (which writing would clamp).
+// colour, the non-finite values, and the range of its values (within which a
+// float texture's coarser levels are kept).
 struct Level0Scan {
     ChannelSums sums;
     NonFiniteScan found;
-    bool in_range = true;
+    ColorRange range;
 };
 
 Level0Scan scan_level0(const Job& job, const RowDecoder& raw, bool zero)
@@ -68,8 +68,8 @@ Level0Scan scan_level0(const Job& job, const RowDecoder& raw, bool zero)
         scan.found.count += s.count;
         if (zero)
             replace_nonfinite(view, NanPolicy::Black, threads);
-        if (scan.in_range && file.stored_type == PixelType::Half)
-            scan.in_range = count_outside_color_range(view, file.alpha_channel, threads) == 0;
+        if (!info(file.stored_type).is_integer)
+            scan.range = scan.range.widened_to(view, file.alpha_channel, threads);
         scan.sums.add(view, threads);
     }
     return scan;
@@ -104,12 +104,16 @@ MakeTextureResult stream_texture(Job& job)
     report(options, 0.25, "read");
     // Level 0 as stored when that is what the file takes: codes, or half
     // values in linear light (or data), which go through float and back
-    // exactly, when nothing needs clamping or replacing.
+    // exactly (level 0 of a half file is not clamped), when nothing needs
+    // replacing.
     const bool same_halves = job.type == PixelType::Half && job.space.kind != TransferKind::SRGB &&
-                             job.space.kind != TransferKind::OCIO && scan && scan->found.count == 0 && scan->in_range;
+                             job.space.kind != TransferKind::OCIO && scan && scan->found.count == 0;
     const bool same_codes = codes_kept(job) && (job.type == PixelType::UInt8 || job.type == PixelType::UInt16 || same_halves);
-    TextureFile texture(options.output, job.colors, job.write_options(file.alpha_channel, file.channel_names),
-                        file.channels, scan ? scan->sums.mean() : std::vector<double>{}, options.mipmap);
+    TextureWriteOptions write = job.write_options(file.alpha_channel, file.channel_names);
+    if (scan)
+        write.range = scan->range;
+    TextureFile texture(options.output, job.colors, write, file.channels,
+                        scan ? scan->sums.mean() : std::vector<double>{}, options.mipmap);
     const int64_t w = file.width, h = file.height;
     const bool was_associated = file.alpha_associated;
     const int channels = file.channels;

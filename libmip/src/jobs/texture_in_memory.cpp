@@ -163,8 +163,11 @@ MakeTextureResult texture_in_memory(Job& job)
                                                       d.alpha, d.image.premultiplied, d.names, result,
                                                       d.image.content.hex());
     const int channels = level0.channels();
+    // As a streamed job's scan: the range of a half or float input's values.
+    if (!info(job.type).is_integer && !info(d.image.stored_type).is_integer && write.clamp_to_range)
+        write.range = ColorRange{}.widened_to(level0.view(), d.alpha, options.threads);
     if (!d.constant.empty())
-        write.constant_color = constant_color(job, d, channels, write.clamp_to_range);
+        write.constant_color = constant_color(job, d, channels, write.clamp_to_range && info(job.type).is_integer);
     TextureFile texture(options.output, job.colors, write, channels,
                         stored_mean(level0.view(), before_write, options.tile_height), mipmapped);
 

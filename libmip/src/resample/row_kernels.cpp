@@ -77,18 +77,18 @@ MIP_ROW_CLONES void weighted_rows(float* __restrict out, const float* const* __r
 }
 #pragma GCC diagnostic pop
 
-MIP_ROW_CLONES uint64_t clamp_negative_row(float* __restrict values, int64_t n, bool fix)
+MIP_ROW_CLONES uint64_t clamp_below_row(float* __restrict values, int64_t n, float floor, bool fix)
 {
     uint64_t count = 0;
     if (fix) {
         for (int64_t i = 0; i < n; ++i) {
-            const bool below = values[i] < 0.0f;
+            const bool below = values[i] < floor;
             count += below ? 1 : 0;
-            values[i] = below ? 0.0f : values[i];
+            values[i] = below ? floor : values[i];
         }
     } else {
         for (int64_t i = 0; i < n; ++i)
-            count += values[i] < 0.0f ? 1 : 0;
+            count += values[i] < floor ? 1 : 0;
     }
     return count;
 }

@@ -56,8 +56,8 @@ inline uint8_t srgb8_code(float x, const uint32_t* start, uint32_t last_bucket, 
     return uint8_t(code + (x >= above[code] ? 1u : 0u));
 }
 
-// How many of n values are below 0 (NaN is not); with fix, those become 0.
-uint64_t clamp_negative_row(float* values, int64_t n, bool fix);
+// How many of n values are below floor (NaN is not); with fix, those become floor.
+uint64_t clamp_below_row(float* values, int64_t n, float floor, bool fix);
 
 // out[i] = table[in[i]] for n 8-bit codes (eight at a time with AVX2 gathers
 // where the CPU has them).

@@ -197,13 +197,15 @@ struct TextureFile::Impl {
         }
     }
 
-    // Linear values as the file stores them: clamped to the colour range and to
-    // half's (counted, in place), then encoded into out. Returns the count.
+    // Linear values as the file stores them: clamped to the colour range (but
+    // level 0 of a half or float file) and to half's (counted, in place), then
+    // encoded into out. Returns the count.
     uint64_t clamp_and_encode(ImageView view, unsigned char* out, int threads) const
     {
         uint64_t clamped = 0;
-        if (options.clamp_to_range)
-            clamped += clamp_to_color_range(view, options.alpha_channel, threads);
+        const bool floats = !info(options.data_type).is_integer;
+        if (options.clamp_to_range && !(floats && level == 0))
+            clamped += clamp_to_color_range(view, options.alpha_channel, threads, floats ? options.range : ColorRange{});
         if (options.data_type == PixelType::Half)
             clamped += clamp_half_range(view);
         colors.encode(view, options.alpha_channel, options.colorspace, options.data_type, out, threads);

@@ -102,10 +102,22 @@ void premultiply(ImageView image, int alpha_channel, int threads);
 // The inverse: colour divided by alpha where alpha > 0, zero where it is not.
 void unpremultiply(ImageView image, int alpha_channel, int threads);
 
-// After a filter with negative lobes: colour below 0 set to 0 and alpha clamped
-// to [0, 1], in place. Returns how many values changed. Not for data ("raw").
-uint64_t clamp_to_color_range(ImageView image, int alpha_channel, int threads);
-// How many values clamp_to_color_range would change; the image is not touched.
+// What stored colour values are kept within: colour >= color_floor, alpha in
+// [alpha_low, alpha_high]. By default the colour range (colour >= 0, alpha in
+// [0, 1]); a float texture's coarser levels keep within its level 0's own
+// values where they reach further (mkmip's RANGES).
+struct ColorRange {
+    float color_floor = 0.0f;
+    float alpha_low = 0.0f;
+    float alpha_high = 1.0f;
+    // This range, widened to every value of image.
+    ColorRange widened_to(ConstImageView image, int alpha_channel, int threads) const;
+};
+
+// After a filter with negative lobes: colour and alpha outside `range` moved
+// to its bounds, in place. Returns how many values changed. Not for data ("raw").
+uint64_t clamp_to_color_range(ImageView image, int alpha_channel, int threads, const ColorRange& range = {});
+// How many values clamp_to_color_range would change (the colour range); the image is not touched.
 uint64_t count_outside_color_range(ConstImageView image, int alpha_channel, int threads);
 
 }  // namespace mip

@@ -72,7 +72,11 @@ struct TextureWriteOptions {
     int threads = 0;
     // Clamp colour to >= 0 and alpha to [0, 1] in the stored values (never the
     // float levels), as needed after negative-lobe filters; off for data.
+    // Half and float outputs keep level 0 as it is (every input value) and
+    // clamp coarser levels to `range` instead: the colour range widened to
+    // level 0's own values, so ringing stays within what the input holds.
     bool clamp_to_range = true;
+    ColorRange range;
     std::string constant_color;  // written as oiio:ConstantColor when not empty
     // Further string attributes (mipkit:hash, mipkit:options...). OpenEXR stores
     // them as header attributes; TIFF, which has no free-form tags, in the
