@@ -47,6 +47,9 @@ pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET GLOBAL libdeflate)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET GLOBAL libxxhash)
 # oiio:SHA-1, the key OpenImageIO's TextureSystem shares identical textures by.
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET GLOBAL nettle)
+# JPEG, Targa, BMP and Radiance HDR read directly (io/jpeg_reader.h, io/stb_reader.h).
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET GLOBAL libturbojpeg)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 # mip/json.h: machine-readable outputs (ordered_json keeps key order).
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 # OpenEXR textures are written with OpenEXR directly, a band of tiles per call,

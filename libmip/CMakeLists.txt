@@ -44,6 +44,8 @@ add_library(mip
   src/io/tiff_image_writer.cpp
   src/io/tiff_reader.cpp
   src/io/png_reader.cpp
+  src/io/jpeg_reader.cpp
+  src/io/stb_reader.cpp
   src/io/png_writer.cpp
   src/io/exr_writer.cpp
   src/io/exr_header_check.cpp
@@ -79,7 +81,7 @@ target_include_directories(mip PUBLIC
 target_include_directories(mip PRIVATE src)
 # Not even OpenImageIO_Util: its static initialisers cost a process 20 ms and
 # 6,000 page faults (content digests are xxHash's XXH3).
-target_link_libraries(mip PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::XXHASH PkgConfig::NETTLE OpenColorIO::OpenColorIO
+target_link_libraries(mip PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::XXHASH PkgConfig::NETTLE PkgConfig::TURBOJPEG PkgConfig::STB OpenColorIO::OpenColorIO
                       TIFF::TIFF PNG::PNG PkgConfig::DEFLATE OpenEXR::OpenEXR Threads::Threads ${CMAKE_DL_LIBS}
                       $<BUILD_INTERFACE:mip_warnings>)
 # Its headers are C++20: so must be every user's compilation.

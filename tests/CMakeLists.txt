@@ -39,7 +39,7 @@ target_compile_definitions(mip_tests PRIVATE
 # every test sees the shared helpers here (test_util.h, reference.h, job_util.h).
 target_include_directories(mip_tests PRIVATE ${PROJECT_SOURCE_DIR}/libmip/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mip_tests PRIVATE mip::mip mip::mip_strip GTest::gtest_main OpenImageIO::OpenImageIO
-                      TIFF::TIFF PNG::PNG OpenEXR::OpenEXR ${CMAKE_DL_LIBS} mip_warnings)
+                      TIFF::TIFF PNG::PNG OpenEXR::OpenEXR PkgConfig::TURBOJPEG ${CMAKE_DL_LIBS} mip_warnings)
 add_dependencies(mip_tests mip_oiio)  # loaded at run time
 include(GoogleTest)
 gtest_discover_tests(mip_tests DISCOVERY_TIMEOUT 60)

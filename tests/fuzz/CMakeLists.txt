@@ -5,7 +5,7 @@
 # MIP_FUZZ (clang) each is a libFuzzer binary; without, each is linked with
 # replay_main.cpp, and ctest replays the committed corpus and regression inputs
 # through it on every build.
-set(MIP_FUZZ_TARGETS png tiff exr oiio texture json job resample)
+set(MIP_FUZZ_TARGETS png tiff exr jpeg stb oiio texture json job resample)
 
 add_library(mip_fuzz_util STATIC fuzz_util.cpp read_every_way.cpp)
 target_include_directories(mip_fuzz_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -29,6 +29,7 @@
 #include <gtest/gtest.h>
 #include <png.h>
 #include <tiffio.h>
+#include <turbojpeg.h>
 
 #include <algorithm>
 #include <atomic>
@@ -314,6 +315,57 @@ TEST(DirectRead, PngSameAsOpenImageIO)
     for (const PngFile& f : taken)
         check_file(write_png(f), true);
     check_file(write_png({"d_gamma.png", PNG_COLOR_TYPE_RGB, 8, false, false, 2}), false);
+}
+
+// A JPEG as other tools write them: no Exif block, any subsampling, progressive or not.
+std::string write_turbojpeg(const std::string& name, int w, int h, int channels, int subsampling, int flags)
+{
+    const std::vector<float> px = test_pixels(w, h, channels, 0.0f, 1.0f);
+    std::vector<unsigned char> codes(px.size());
+    for (size_t i = 0; i < px.size(); ++i)
+        codes[i] = static_cast<unsigned char>(px[i] * 255.0f + 0.5f);
+    tjhandle tj = tjInitCompress();
+    unsigned char* jpeg = nullptr;
+    unsigned long size = 0;
+    EXPECT_EQ(tjCompress2(tj, codes.data(), w, w * channels, h, channels == 1 ? TJPF_GRAY : TJPF_RGB, &jpeg, &size,
+                          subsampling, 90, flags),
+              0);
+    tjDestroy(tj);
+    const std::string path = testutil::scratch(name);
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(jpeg), std::streamsize(size));
+    tjFree(jpeg);
+    return path;
+}
+
+TEST(DirectRead, JpegTargaBmpHdrSameAsOpenImageIO)
+{
+    using T = OIIO::TypeDesc;
+    const OiioFile taken[] = {
+        {"d_rgb.jpg", 301, 203, 3, T::UINT8, "", -1, false, "", 0, false},
+        {"d_grey.jpg", 64, 65, 1, T::UINT8, "", -1, false, "", 0, false},
+        {"d_1xN.jpg", 1, 97, 3, T::UINT8, "", -1, false, "", 0, false},
+        {"d_rgb.tga", 129, 77, 3, T::UINT8, "", -1, false, "", 0, false},
+        {"d_rgba.tga", 129, 77, 4, T::UINT8, "", 3, true, "", 0, false},
+        {"d_rgba_rle.tga", 130, 61, 4, T::UINT8, "rle", 3, true, "", 0, false},
+        {"d_grey.tga", 33, 90, 1, T::UINT8, "", -1, false, "", 0, false},
+        {"d_rgb.bmp", 301, 203, 3, T::UINT8, "", -1, false, "", 0, false},
+        {"d_rgb.hdr", 67, 45, 3, T::FLOAT, "", -1, false, "", 0, false},
+    };
+    for (const OiioFile& f : taken)
+        check_file(write_with_oiio(f), true);
+    check_file(write_turbojpeg("d_tj420.jpg", 97, 61, 3, TJSAMP_420, 0), true);
+    check_file(write_turbojpeg("d_tj444_progressive.jpg", 64, 64, 3, TJSAMP_444, TJFLAG_PROGRESSIVE), true);
+    check_file(write_turbojpeg("d_tj_grey.jpg", 50, 31, 1, TJSAMP_GRAY, 0), true);
+    // Left to OpenImageIO: BMPs other than 24-bit, and a JPEG cut short (which
+    // libjpeg only warns about).
+    check_file(write_with_oiio({"d_rgba.bmp", 40, 30, 4, T::UINT8, "", 3, false, "", 0, false}), false);
+    const std::string whole = write_turbojpeg("d_whole.jpg", 200, 200, 3, TJSAMP_420, 0);
+    const std::string cut = testutil::scratch("d_cut.jpg");
+    std::filesystem::copy_file(whole, cut, std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::resize_file(cut, std::filesystem::file_size(whole) / 2);
+    ReadOptions o;
+    o.keep_stored = true;
+    EXPECT_FALSE(detail::read_direct(cut, o));
 }
 
 TEST(DirectRead, OpenExrSameAsOpenImageIO)

@@ -7,17 +7,21 @@
 
 #include "mip/io/image_io.h"
 
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string>
 
 namespace mip::detail {
 
-enum class Magic { Tiff, Png, OpenExr, Other };
+enum class Magic { Tiff, Png, OpenExr, Jpeg, Bmp, Hdr, Targa, Other };
 
 inline Magic sniff_format(const std::string& path)
 {
-    unsigned char b[4] = {};
+    unsigned char b[10] = {};
     std::ifstream in(path, std::ios::binary);
     in.read(reinterpret_cast<char*>(b), sizeof b);
     if (in.gcount() < 4)
@@ -30,11 +34,22 @@ inline Magic sniff_format(const std::string& path)
         return Magic::Png;
     if (b[0] == 0x76 && b[1] == 0x2f && b[2] == 0x31 && b[3] == 0x01)
         return Magic::OpenExr;
+    if (b[0] == 0xff && b[1] == 0xd8 && b[2] == 0xff)
+        return Magic::Jpeg;
+    if (b[0] == 'B' && b[1] == 'M')
+        return Magic::Bmp;
+    if (std::memcmp(b, "#?RADIANCE", 10) == 0 || std::memcmp(b, "#?RGBE", 6) == 0)
+        return Magic::Hdr;
+    // Targa has no signature: its extension says it is one.
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (ext == ".tga" || ext == ".tpic")
+        return Magic::Targa;
     return Magic::Other;
 }
 
 // The file through the direct reader its first bytes name (tiff_reader.h,
-// png_reader.h, exr_reader.h); nullopt when none takes it (then OIIO reads it).
+// png_reader.h, exr_reader.h, jpeg_reader.h, stb_reader.h); nullopt when none takes it (then OIIO reads it).
 std::optional<LoadedImage> read_direct(const std::string& path, const ReadOptions& options);
 
 }  // namespace mip::detail

@@ -10,7 +10,9 @@
 #include "io/exr_writer.h"
 #include "io/file_magic.h"
 #include "io/oiio_backend.h"
+#include "io/jpeg_reader.h"
 #include "io/png_reader.h"
+#include "io/stb_reader.h"
 #include "io/png_writer.h"
 #include "core/temp_file.h"
 #include "io/tiff_image_writer.h"
@@ -207,6 +209,10 @@ std::optional<LoadedImage> detail::read_direct(const std::string& path, const Re
     case Magic::Tiff: return read_tiff(path, options);
     case Magic::Png: return read_png(path, options);
     case Magic::OpenExr: return read_exr(path, options);
+    case Magic::Jpeg: return read_jpeg(path, options);
+    case Magic::Bmp: return read_stb(path, StbFormat::Bmp, options);
+    case Magic::Hdr: return read_stb(path, StbFormat::Hdr, options);
+    case Magic::Targa: return read_stb(path, StbFormat::Targa, options);
     case Magic::Other: break;
     }
     return std::nullopt;

@@ -149,6 +149,10 @@ std::string read_recorded(const std::string& path, const std::string& key)
         break;
     case detail::Magic::OpenExr: value = detail::read_exr_string_attribute(path, key); break;
     case detail::Magic::Png:
+    case detail::Magic::Jpeg:
+    case detail::Magic::Bmp:
+    case detail::Magic::Hdr:
+    case detail::Magic::Targa:
     case detail::Magic::Other: break;
     }
     if (value)
