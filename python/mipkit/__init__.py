@@ -14,12 +14,13 @@ works, so threads convert in parallel. For batches over a Dask cluster, see
 
 import json as _json
 import os as _os
+import tempfile as _tempfile
 
 from . import _core
 from ._core import Error, UsageError, __version__
 
-__all__ = ["Error", "UsageError", "make_texture", "make_textures", "resample", "pyramid", "memory",
-           "__version__"]
+__all__ = ["Error", "UsageError", "make_texture", "make_textures", "resample", "pyramid", "memory", "encode",
+           "write_image", "__version__"]
 
 _TABLES = _core.tables()
 
@@ -31,28 +32,67 @@ def _path(p, what):
         raise UsageError(f"{what}: expected a path, not {type(p).__name__}") from None
 
 
+def _tile(tile):
+    if tile is None:
+        return None
+    try:
+        width, height = tile
+    except (TypeError, ValueError):
+        raise UsageError(f"tile: expected (width, height), not {type(tile).__name__}") from None
+    return (width, height)
+
+
 def _texture_options(filter, wrap, swrap, twrap, tile, data_type, compression, colorspace, colorconfig,
                      mipmap, nan, alpha_coverage, normal_map, constant_detect, opaque_detect,
                      monochrome_detect, update, threads, max_memory):
-    return dict(filter=filter, wrap=wrap, swrap=swrap, twrap=twrap,
-                tile=None if tile is None else tuple(tile), data_type=data_type,
+    return dict(filter=filter, wrap=wrap, swrap=swrap, twrap=twrap, tile=_tile(tile), data_type=data_type,
                 compression=compression, colorspace=colorspace, colorconfig=colorconfig, mipmap=mipmap,
                 nan=nan, alpha_coverage=alpha_coverage, normal_map=normal_map,
                 constant_detect=constant_detect, opaque_detect=opaque_detect,
                 monochrome_detect=monochrome_detect, update=update, threads=threads, max_memory=max_memory)
 
 
+def _is_array(image):
+    return hasattr(image, "__array_interface__") or hasattr(image, "__dlpack__")
+
+
+def _float32(image):
+    """float64 arrays as float32 (libmip's float); others as they are."""
+    dtype = getattr(image, "dtype", None)
+    if dtype is not None and str(dtype) == "float64":
+        return image.astype("float32")
+    return image
+
+
 def make_texture(input, output, *, filter="box", wrap="clamp", swrap=None, twrap=None, tile=(64, 64),
                  data_type=None, compression="zip", colorspace=None, colorconfig=None, mipmap=True,
                  nan="error", alpha_coverage=None, normal_map=False, constant_detect=False,
                  opaque_detect=False, monochrome_detect=False, update=False, depfile=None, threads=0,
-                 max_memory=None, progress=None):
+                 max_memory=None, progress=None, alpha=None, premultiplied=None):
     options = _texture_options(filter, wrap, swrap, twrap, tile, data_type, compression, colorspace,
                                colorconfig, mipmap, nan, alpha_coverage, normal_map, constant_detect,
                                opaque_detect, monochrome_detect, update, threads, max_memory)
-    text = _core.make_texture(_path(input, "input"), _path(output, "output"),
-                              "" if depfile is None else _path(depfile, "depfile"), options, progress)
-    return _json.loads(text)
+    output = _path(output, "output")
+    depfile = "" if depfile is None else _path(depfile, "depfile")
+    if not _is_array(input):
+        if alpha is not None or premultiplied is not None:
+            raise UsageError("alpha and premultiplied describe an array input, not a file")
+        return _json.loads(_core.make_texture(_path(input, "input"), output, depfile, options, progress))
+    if depfile:
+        raise UsageError("depfile: an array input has no file to depend on")
+    # The array's own values in a TIFF (bit for bit), made into a texture as a file is.
+    array = _float32(input)
+    integer = str(array.dtype) in ("uint8", "uint16")
+    options["colorspace"] = colorspace or ("srgb" if integer else "linear")
+    fd, temp = _tempfile.mkstemp(suffix=".tif", prefix="mipkit-array-")
+    _os.close(fd)
+    try:
+        _core.write_array(array, temp, alpha, premultiplied)
+        entry = _json.loads(_core.make_texture(temp, output, "", options, progress))
+    finally:
+        _os.unlink(temp)
+    entry["input"] = "<array>"
+    return entry
 
 
 def make_textures(inputs, output_dir, *, format="tx", filter="box", wrap="clamp", swrap=None, twrap=None,
@@ -86,7 +126,7 @@ def _size(size, scale):
 def _image(image):
     if isinstance(image, (str, bytes, _os.PathLike)):
         return _os.fsdecode(image)
-    return image
+    return _float32(image)
 
 
 def resample(image, *, size=None, scale=None, filter="lanczos3", wrap="clamp", supersample=None,
@@ -100,6 +140,15 @@ def pyramid(image, *, filter="box", wrap="clamp", swrap=None, twrap=None, colors
             threads=0, max_memory=None):
     return _core.pyramid(_image(image), filter, swrap or wrap, twrap or wrap, colorspace or "",
                          colorconfig or "", threads, max_memory or 0)
+
+
+def encode(image, *, colorspace="srgb", data_type="uint8", colorconfig=None, threads=0):
+    return _core.encode(_float32(image), colorspace, data_type, colorconfig or "", threads)
+
+
+def write_image(image, path, *, colorspace="srgb", data_type=None, colorconfig=None, threads=0):
+    _core.write_image(_float32(image), _path(path, "path"), colorspace, data_type or "", colorconfig or "",
+                      threads)
 
 
 def memory(width, height, *, channels=4, data_type="uint8", tile=None, block=None, ripmap=False, levels=None):
@@ -116,7 +165,13 @@ byte the one mkmip writes with the same options. Raises mipkit.Error for a bad
 input or an output that cannot be written (nothing is left behind), and
 mipkit.UsageError for a bad option.
 
-input: the image, any format OpenImageIO reads.
+input: the image, any format OpenImageIO reads; or a NumPy array (height, width)
+    or (height, width, channels) of uint8, uint16, float16, float32 or float64,
+    made into the texture a file of the same values would give (its entry's
+    "input" is "<array>"). colorspace says how its values are encoded (default
+    srgb for integers, linear for floats); alpha (default: the 2nd of 2 or 4th
+    of 4 channels) and premultiplied (default: straight in integer arrays,
+    premultiplied in float ones) describe its alpha.
 output: .tx, .tif or .tiff (tiled TIFF) or .exr (tiled OpenEXR).
 filter: the downsampling filter (default box):{_TABLES["filters"]}
 wrap, swrap, twrap: wrap mode of both axes / of s / of t, used when filtering and
@@ -140,8 +195,25 @@ max_memory: refuse an input larger than this at float: "8G", "512M" or bytes
     (default: $MIPKIT_MAX_MEMORY, else a quarter of physical memory).
 progress: called as progress(fraction, phase) while the job runs (phase "read",
     "filter" or "write"; 1.0 last), from libmip's threads with the GIL taken,
-    one call at a time. An exception it raises stops its calls and is raised
-    when the job ends (the output is written).
+    one call at a time. An exception it raises cancels the job, which leaves no
+    output, and is raised. Ctrl-C (KeyboardInterrupt) cancels it the same way,
+    with or without a progress callable.
+"""
+
+encode.__doc__ = """Linear float values as a colour space encodes them: what a file would store.
+
+image: float32 or float64 (height, width[, channels]) in linear light, colour
+    premultiplied by alpha (the 2nd of 2 or 4th of 4 channels), as resample
+    and pyramid return it. colorspace: srgb (default), linear, raw or an OCIO
+    name. data_type: uint8 (default), uint16, half or float.
+Returns an array of that type: integers rounded to the nearest code with
+straight alpha (as PNG stores it), floats premultiplied.
+"""
+
+write_image.__doc__ = """Write linear float values to an image file (PNG, TIFF, OpenEXR, JPEG...).
+
+image: as for encode. data_type: default uint8 where the format stores it,
+else half. The file is written under a temporary name and renamed into place.
 """
 
 make_textures.__doc__ = f"""Make one texture per input in output_dir: ``mkmip A B C -o DIR/``.

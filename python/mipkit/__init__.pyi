@@ -16,19 +16,21 @@ DataType = Literal["uint8", "uint16", "half", "float"]
 NanPolicy = Literal["error", "black", "fill"]
 Size = Union[str, int]
 ImageIn = Union[PathLike, npt.NDArray[np.uint8], npt.NDArray[np.uint16], npt.NDArray[np.float16],
-                npt.NDArray[np.float32]]
+                npt.NDArray[np.float32], npt.NDArray[np.float64]]
+FloatIn = Union[npt.NDArray[np.float32], npt.NDArray[np.float64]]
 
 class Error(Exception): ...
 class UsageError(Error, ValueError): ...
 
-def make_texture(input: PathLike, output: PathLike, *, filter: Filter = "box", wrap: Wrap = "clamp",
+def make_texture(input: ImageIn, output: PathLike, *, filter: Filter = "box", wrap: Wrap = "clamp",
                  swrap: Optional[Wrap] = None, twrap: Optional[Wrap] = None, tile: Tuple[int, int] = (64, 64),
                  data_type: Optional[DataType] = None, compression: str = "zip", colorspace: Optional[str] = None,
                  colorconfig: Optional[PathLike] = None, mipmap: bool = True, nan: NanPolicy = "error",
                  alpha_coverage: Optional[float] = None, normal_map: bool = False, constant_detect: bool = False,
                  opaque_detect: bool = False, monochrome_detect: bool = False, update: bool = False,
                  depfile: Optional[PathLike] = None, threads: int = 0, max_memory: Optional[Size] = None,
-                 progress: Optional[Callable[[float, str], object]] = None) -> dict[str, Any]: ...
+                 progress: Optional[Callable[[float, str], object]] = None, alpha: Optional[bool] = None,
+                 premultiplied: Optional[bool] = None) -> dict[str, Any]: ...
 def make_textures(inputs: Sequence[PathLike], output_dir: PathLike, *, format: Literal["tx", "exr"] = "tx",
                   filter: Filter = "box", wrap: Wrap = "clamp", swrap: Optional[Wrap] = None,
                   twrap: Optional[Wrap] = None, tile: Tuple[int, int] = (64, 64),
@@ -48,6 +50,10 @@ def resample(image: ImageIn, *, size: Optional[Tuple[Optional[int], Optional[int
 def pyramid(image: ImageIn, *, filter: Filter = "box", wrap: Wrap = "clamp", swrap: Optional[Wrap] = None,
             twrap: Optional[Wrap] = None, colorspace: Optional[str] = None, colorconfig: Optional[PathLike] = None,
             threads: int = 0, max_memory: Optional[Size] = None) -> list[npt.NDArray[np.float32]]: ...
+def encode(image: FloatIn, *, colorspace: str = "srgb", data_type: DataType = "uint8",
+           colorconfig: Optional[PathLike] = None, threads: int = 0) -> npt.NDArray[Any]: ...
+def write_image(image: FloatIn, path: PathLike, *, colorspace: str = "srgb", data_type: Optional[DataType] = None,
+                colorconfig: Optional[PathLike] = None, threads: int = 0) -> None: ...
 def memory(width: int, height: int, *, channels: int = 4, data_type: DataType = "uint8",
            tile: Optional[Tuple[int, int]] = None, block: Optional[str] = None, ripmap: bool = False,
            levels: Optional[int] = None) -> dict[str, Any]: ...

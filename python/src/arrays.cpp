@@ -6,6 +6,8 @@
 
 #include "mip/color/color.h"
 #include "mip/core/error.h"
+#include "mip/core/names.h"
+#include "mip/core/pixel_type.h"
 #include "mip/core/filter.h"
 #include "mip/core/wrap.h"
 #include "mip/io/image_io.h"
@@ -19,6 +21,7 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include <cstring>
 #include <optional>
 #include <string>
 #include <utility>
@@ -159,12 +162,96 @@ std::vector<OutArray> pyramid(const nb::handle& image, const std::string& filter
     return arrays;
 }
 
+// An array's own values (any type pixels_of takes) as a TIFF, for a job that
+// reads a file: the stored values are the array's, bit for bit.
+void write_array(const nb::handle& image, const std::string& path, std::optional<bool> alpha,
+                 std::optional<bool> premultiplied)
+{
+    const InArray array = as_array(image, 0);
+    mip::PixelsInMemory p = pixels_of(array);
+    if (alpha)
+        p.alpha_channel = *alpha ? p.channels - 1 : -1;
+    if (alpha && *alpha && p.channels < 2)
+        throw mip::UsageError("alpha: an image with one channel has no alpha");
+    if (premultiplied)
+        p.alpha_associated = *premultiplied;
+    mip::ImageWriteOptions o;
+    o.data_type = p.type;
+    // Untagged: the job is told the colour space, as for a file without a tag.
+    o.colorspace = mip::ColorConfig().resolve("raw");
+    o.alpha_channel = p.alpha_channel;
+    o.alpha_associated = p.alpha_associated;
+    o.format = "tif";
+    o.compression = "none";
+    nb::gil_scoped_release release;
+    mip::write_encoded_image(path, p.width, p.height, p.channels, p.values, o);
+}
+
+// Linear float32 values (premultiplied where there is alpha, as resample and
+// pyramid return them) as a colour space's values of `data_type`: integers
+// with straight alpha (as PNG stores them), floats premultiplied.
+nb::ndarray<nb::numpy> encode(const nb::handle& image, const std::string& colorspace, const std::string& data_type,
+                              const std::string& colorconfig, int threads)
+{
+    const InArray array = as_array(image, 0);
+    const mip::PixelsInMemory p = pixels_of(array);
+    if (p.type != mip::PixelType::Float)
+        throw mip::UsageError("encode takes linear float values (float32 or float64), not " +
+                              std::string(mip::to_string(p.type)));
+    const mip::PixelType type = parse_named(mip::parse_pixel_type, data_type, mip::pixel_type_names(), "data type");
+    const mip::ColorConfig colors = mip::ColorConfig::load(colorconfig);
+    const mip::ColorSpace space = colors.resolve(colorspace);
+    const size_t values = size_t(p.width) * size_t(p.height) * size_t(p.channels);
+    auto* out = new std::vector<unsigned char>(values * mip::info(type).bytes);
+    nb::capsule owner(out, [](void* q) noexcept { delete static_cast<std::vector<unsigned char>*>(q); });
+    {
+        nb::gil_scoped_release release;
+        mip::Image linear = mip::Image::uninitialized(p.width, p.height, p.channels);
+        std::memcpy(linear.data(), p.values, values * sizeof(float));
+        if (mip::info(type).is_integer && space.kind != mip::TransferKind::Raw)
+            mip::unpremultiply(linear.view(), p.alpha_channel, threads);
+        colors.encode(linear.view(), p.alpha_channel, space, type, out->data(), threads);
+    }
+    const size_t shape[3] = {size_t(p.height), size_t(p.width), size_t(p.channels)};
+    const nb::dlpack::dtype dtypes[] = {nb::dtype<uint8_t>(), nb::dtype<uint16_t>(),
+                                        {uint8_t(nb::dlpack::dtype_code::Float), 16, 1}, nb::dtype<float>()};
+    return nb::ndarray<nb::numpy>(out->data(), array.ndim(), shape, owner, nullptr, dtypes[size_t(type)]);
+}
+
+// The same values written to an image file (PNG, TIFF, OpenEXR, JPEG...).
+void write_image(const nb::handle& image, const std::string& path, const std::string& colorspace,
+                 const std::string& data_type, const std::string& colorconfig, int threads)
+{
+    const InArray array = as_array(image, 0);
+    const mip::PixelsInMemory p = pixels_of(array);
+    if (p.type != mip::PixelType::Float)
+        throw mip::UsageError("write_image takes linear float values (float32 or float64), not " +
+                              std::string(mip::to_string(p.type)));
+    const mip::ColorConfig colors = mip::ColorConfig::load(colorconfig);
+    mip::ImageWriteOptions o;
+    o.colorspace = colors.resolve(colorspace);
+    o.data_type = data_type.empty()
+                      ? mip::storable_image_type(path, "", mip::PixelType::UInt8)
+                      : parse_named(mip::parse_pixel_type, data_type, mip::pixel_type_names(), "data type");
+    o.alpha_channel = p.alpha_channel;
+    o.alpha_associated = o.colorspace.kind != mip::TransferKind::Raw;  // as resample returns them
+    o.threads = threads;
+    const mip::ConstImageView view{static_cast<const float*>(p.values), p.width, p.height, p.channels, p.channels,
+                                   p.width * p.channels};
+    nb::gil_scoped_release release;
+    mip::write_image(path, view, colors, o);
+}
+
 }  // namespace
 
 void bind_arrays(nb::module_& m)
 {
     m.def("resample", &resample);
     m.def("pyramid", &pyramid);
+    m.def("write_array", &write_array, nb::arg("image"), nb::arg("path"), nb::arg("alpha").none(),
+          nb::arg("premultiplied").none());
+    m.def("encode", &encode);
+    m.def("write_image", &write_image);
 }
 
 }  // namespace mipkit

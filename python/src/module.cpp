@@ -80,14 +80,13 @@ std::string make_texture(const std::string& input, const std::string& output, co
     mipkit::PythonProgress calls(progress);
     job.progress = calls.for_job();
     std::string entry;
-    {
-        nb::gil_scoped_release release;
+    calls.run([&] {
         const mip::MakeTextureResult result = mip::make_texture(job);
         if (!depfile.empty())
             mip::write_depfile(depfile, {{result.output, result.dependencies}});
         entry = mip::describe(result).dump();
-    }
-    calls.raise_if_failed();
+    });
+    calls.raise_if_failed();  // the callback's exception, or KeyboardInterrupt
     return entry;
 }
 
@@ -101,8 +100,7 @@ std::string make_textures(const std::vector<std::string>& inputs, const std::str
     for (size_t i = 0; i < jobs.size(); ++i)
         jobs[i].progress = calls.for_job(i);
     mip::Json files = mip::Json::array();
-    {
-        nb::gil_scoped_release release;
+    calls.run([&] {
         mip::make_output_directory(dir);
         const mip::BatchResult batch = mip::make_textures(jobs, base.threads);
         std::vector<std::pair<std::string, std::vector<std::string>>> rules;
@@ -116,8 +114,8 @@ std::string make_textures(const std::vector<std::string>& inputs, const std::str
         }
         if (!depfile.empty() && !rules.empty())
             mip::write_depfile(depfile, rules);
-    }
-    calls.raise_if_failed();
+    });
+    calls.raise_if_failed();  // a batch cancelled by its callback or Ctrl-C raises why
     return files.dump();
 }
 

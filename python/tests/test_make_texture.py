@@ -104,7 +104,7 @@ def test_progress_is_reported_and_changes_nothing(tmp_path, images, threads):
     assert all(0 <= f <= 1 for f, _ in calls)
 
 
-def test_a_raising_progress_is_raised_when_the_job_ends(tmp_path, images):
+def test_a_raising_progress_is_raised_and_cancels_the_job(tmp_path, images):
     calls = []
 
     def progress(fraction, phase):
@@ -114,7 +114,7 @@ def test_a_raising_progress_is_raised_when_the_job_ends(tmp_path, images):
     with pytest.raises(KeyError, match="stop"):
         mipkit.make_texture(images["photo"], tmp_path / "a.tx", progress=progress)
     assert len(calls) == 1  # no calls after the first exception
-    assert os.path.exists(tmp_path / "a.tx")  # the job itself finished
+    assert not os.path.exists(tmp_path / "a.tx")  # the job was cancelled
     with pytest.raises(TypeError, match="callable"):
         mipkit.make_texture(images["photo"], tmp_path / "b.tx", progress=3)
 

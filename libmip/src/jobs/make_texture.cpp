@@ -145,6 +145,7 @@ void validate(const MakeTextureOptions& options)
 MakeTextureResult make_texture(const MakeTextureOptions& options)
 {
     validate(options);
+    report(options, 0.0, "read");  // a caller that cancels by throwing can do so before any work
     prepare_output_directory(options.output);
     Job job = open_job(options);
     if (up_to_date(options, job)) {

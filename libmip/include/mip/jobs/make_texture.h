@@ -68,6 +68,8 @@ struct MakeTextureOptions {
     bool silence_codec_messages = false;  // see ReadOptions
     // Called with the fraction done and the phase ("read", "filter", "write"),
     // from the filter's worker threads too (one call at a time per job).
+    // An exception it throws cancels the job: make_texture rethrows it, and
+    // leaves no output (a batch reports it as that job's error).
     std::function<void(double, std::string_view)> progress;
 };
 
