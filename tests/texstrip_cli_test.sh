@@ -125,6 +125,19 @@ PY
 )" = True ] && ok || bad "footprints round trip"
 "$mipmem" --touched "$dir/fp.json" >"$dir/touched.txt" 2>&1 && grep -qE '^  level 0 +[0-9]+ of [0-9]+ tiles' "$dir/touched.txt" \
   && ok || bad "mipmem --touched levels: $(cat "$dir/touched.txt")"
+# A reference capped for more than 1% of the pixels names no method.
+check capped-declines 1 '^texstrip: no method named for rmse <= 0.5: the reference was capped for [0-9.]+% of the pixels \(raise --reference-spp\)$' \
+  -- "$dir/photo.tx" --footprints "$dir/fp.exr" --methods point --reference-spp 1 --time-budget 0 --target-rmse 0.5 -q
+# A clamp texture on the plane is warned of; --wrap periodic tiles it instead.
+"$mkmip" "$data/photo_512.png" -o "$dir/clamped.tx" -q
+check clamp-warning 0 '^texstrip: warning: .*clamped.tx: wrap clamp,clamp: the plane runs far outside the texture' \
+  -- "$dir/clamped.tx" --size 64x32 --methods point --reference-spp 4 --time-budget 0 -q
+check clamp-overridden 0 '' -- "$dir/clamped.tx" --size 64x32 --methods point --reference-spp 4 --time-budget 0 -q \
+  --wrap periodic --json "$dir/w.json"
+grep -q warning "$dir/err.txt" && bad "--wrap periodic still warned" || ok
+"$tool" "$dir/photo.tx" --size 64x32 --methods point --reference-spp 4 --time-budget 0 -q --wrap clamp --json "$dir/w2.json" 2>/dev/null
+python3 -c "import json,sys; a=json.load(open(sys.argv[1])); b=json.load(open(sys.argv[2])); sys.exit(not (a['warnings']==[] and len(b['warnings'])==1 and a['methods'][0]['rmse']!=b['methods'][0]['rmse']))" "$dir/w.json" "$dir/w2.json" && ok || bad "--wrap: json warnings or errors"
+check wrap-checker 2 'wrap goes with a texture file' -- --wrap periodic
 check footprints-with-size 2 'size: the --footprints file sets the view' -- --footprints "$dir/fp.exr" --size 64x64
 check footprints-lines 2 'footprints goes with the plane scene only' -- --scene lines --footprints "$dir/fp.exr"
 echo text >"$dir/text.exr"

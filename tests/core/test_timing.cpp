@@ -46,6 +46,28 @@ TEST(Timing, BudgetAndCapsBoundTheRuns)
     EXPECT_EQ(capped[0].runs, 8);
 }
 
+// A job too slow for its minimum runs in its share of the budget gets fewer,
+// at least one; the fast ones keep theirs. Here no budget beyond the minimum
+// runs, 60 ms a run and a share of 0.1 s: one run (not 5, 300 ms), and 5 of
+// the fast job.
+TEST(Timing, SlowJobsGetFewerRunsWithinTheirShare)
+{
+    const auto sleep = [](int ms) {
+        return [ms] { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); };
+    };
+    TimingOptions o{0.0, 5, 1000};
+    o.least_share_seconds = 0.1;
+    const auto start = std::chrono::steady_clock::now();
+    const auto times = time_round_robin({sleep(60), [] {}}, o);
+    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(times[0].runs, 1);
+    EXPECT_GE(times[1].runs, 5);
+    EXPECT_LT(spent, 0.06 * 4);  // its warm-up and one run, far under 6 runs
+    // With a share that holds two runs of it: two.
+    o.least_share_seconds = 0.13;
+    EXPECT_EQ(time_round_robin({sleep(60)}, o)[0].runs, 2);
+}
+
 TEST(Timing, MedianOfOddAndEvenCounts)
 {
     EXPECT_EQ(median_of({3, 1, 2}), 2);

@@ -40,6 +40,7 @@ struct Options {
     double repeat = 1.0;
     std::vector<double> origin{0.0, 0.0};
     std::string lod = "max";
+    std::string wrap;  // empty: the texture's own
     int reference_spp = 1024;
     bool error_bands = false;
     bool no_labels = false;
@@ -82,6 +83,10 @@ void add_options(CLI::App& app, Options& o)
         ->expected(2)
         ->delimiter(',')
         ->type_name("S,T");
+    app.add_option("--wrap", o.wrap,
+                   "Plane with a texture file: the wrap mode of both axes instead of the file's: " +
+                       mip::wrap_names() + " (a clamp or black texture is warned of: the plane runs far past it)")
+        ->check(mip::cli::table_check(mip::parse_wrap, mip::wrap_names(), "wrap mode"));
     app.add_option("--lod", o.lod, "Level of detail from the derivatives: max or length (default max)")
         ->check(mip::cli::table_check(mip::parse_lod_formula, "max, length", "lod formula"));
     app.add_option("--reference-spp", o.reference_spp,
@@ -141,8 +146,17 @@ std::vector<std::string> split_methods(const std::string& text)
 // With a target: 0 when some method meets it, else 1 with one line saying so.
 int chosen(const mip::StripResult& result, const mip::ErrorTarget& target)
 {
-    if (!target.active() || mip::strip_choice(result, target).whole)
+    if (!target.active())
         return 0;
+    const mip::StripChoice choice = mip::strip_choice(result, target);
+    if (choice.whole)
+        return 0;
+    if (choice.declined) {
+        std::fprintf(stderr, "texstrip: no method named for %s: the reference was capped for %.1f%% of the pixels "
+                             "(raise --reference-spp)\n",
+                     target.text().c_str(), 100.0 * double(result.capped_pixels) / double(result.measured_pixels));
+        return 1;
+    }
     const mip::StripBand* best = &result.bands.front();
     for (const mip::StripBand& b : result.bands)
         if (b.rmse < best->rmse)
@@ -181,6 +195,11 @@ int run(const Options& o)
     s.camera.origin_s = o.origin[0];
     s.camera.origin_t = o.origin[1];
     s.lod = *mip::parse_lod_formula(o.lod);
+    if (!o.wrap.empty()) {
+        if (o.texture.empty() || !o.footprints.empty())
+            throw mip::UsageError("--wrap goes with a texture file on the plane");
+        s.wrap = mip::parse_wrap(o.wrap);
+    }
     s.reference_spp = o.reference_spp;
     s.methods = split_methods(o.methods);
     s.threads = o.threads;
@@ -211,6 +230,8 @@ int run(const Options& o)
         w.threads = o.threads;
         mip::write_image(o.output, image.view(), colors, w);
     }
+    for (const std::string& w : result.warnings)
+        std::fprintf(stderr, "texstrip: warning: %s\n", w.c_str());
     const std::string json = mip::strip_json(result, s, o.target).dump(2) + "\n";
     if (!o.json.empty() && o.json != "-")
         mip::write_text_file(o.json, json, "JSON report");

@@ -20,19 +20,36 @@ double median_of(std::vector<double> values)
 std::vector<RunTimes> time_round_robin(const std::vector<std::function<void()>>& jobs, const TimingOptions& options)
 {
     using Clock = std::chrono::steady_clock;
-    for (const auto& job : jobs)
-        job();
+    const auto seconds_since = [](Clock::time_point t) {
+        return std::chrono::duration<double>(Clock::now() - t).count();
+    };
+    // The warm-up, timed: a job whose minimum runs would take more than its
+    // share of the budget (or a quarter second, whichever is more) gets as
+    // many as fit in it, at least one.
+    const int least = std::max(1, options.min_runs), most = std::max(least, options.max_runs);
+    const double share = std::max(options.budget_seconds / double(std::max<size_t>(jobs.size(), 1)),
+                                  options.least_share_seconds);
+    std::vector<int> least_runs(jobs.size(), least);
+    for (size_t i = 0; i < jobs.size(); ++i) {
+        const auto t0 = Clock::now();
+        jobs[i]();
+        const double once = seconds_since(t0);
+        if (once * least > share)
+            least_runs[i] = std::clamp(int(share / once), 1, least);
+    }
     std::vector<std::vector<double>> times(jobs.size());
     const auto start = Clock::now();
-    const int least = std::max(1, options.min_runs), most = std::max(least, options.max_runs);
-    for (int round = 0; round < most; ++round) {
-        const double spent = std::chrono::duration<double>(Clock::now() - start).count();
-        if (round >= least && spent >= options.budget_seconds)
-            break;
+    for (bool ran = true; ran;) {
+        ran = false;
+        const bool budget_left = seconds_since(start) < options.budget_seconds;
         for (size_t i = 0; i < jobs.size(); ++i) {
+            const int runs = int(times[i].size());
+            if (runs >= most || (runs >= least_runs[i] && !budget_left))
+                continue;
             const auto t0 = Clock::now();
             jobs[i]();
             times[i].push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+            ran = true;
         }
     }
     std::vector<RunTimes> out(jobs.size());

@@ -162,6 +162,20 @@ uint64_t touched_bytes(const std::vector<LevelTiles>& levels, uint64_t tile_byte
     return tiles * tile_bytes;
 }
 
+// The plane reaches the horizon: its far texture coordinates grow without
+// bound on both axes, past a clamp or black texture's [0,1] square, where
+// every method shows the texture's edge and the table ranks methods by it.
+void warn_of_edges(const StripOptions& o, const SamplerOptions& sampler, StripResult& result)
+{
+    const auto edged = [](WrapMode m) { return m == WrapMode::Clamp || m == WrapMode::Black; };
+    if (!o.footprints.empty() || !(edged(sampler.wrap_s) || edged(sampler.wrap_t)))
+        return;
+    result.warnings.push_back(o.texture + ": wrap " + std::string(to_string(sampler.wrap_s)) + "," +
+                              std::string(to_string(sampler.wrap_t)) +
+                              ": the plane runs far outside the texture's [0,1] square, where every method "
+                              "shows its edge; --wrap periodic tiles it");
+}
+
 }  // namespace
 
 void texture_bands(const StripOptions& o, const ColorConfig& colors, int64_t width, int64_t rows,
@@ -173,7 +187,9 @@ void texture_bands(const StripOptions& o, const ColorConfig& colors, int64_t wid
     uint64_t tile_bytes = 0, file_tile_bytes = 0;
     const auto cached_band = [&](const CachedBand& b, std::vector<bool>& read) {
         TileCache cache(o.texture, colors, o.cache_bytes);
-        const SamplerOptions sampler{cache.wrap_s(), cache.wrap_t(), o.lod};
+        const SamplerOptions sampler{o.wrap.value_or(cache.wrap_s()), o.wrap.value_or(cache.wrap_t()), o.lod};
+        if (&b == &reference)
+            warn_of_edges(o, sampler, result);
         StripBand band = render_band(b.name, width, rows, o.threads,
                                      [&](int64_t py, float* out) { return b.row(cache, sampler, py, out); },
                                      [&] { cache.collect(); });

@@ -131,6 +131,10 @@ Image compose_strip(const StripResult& r, const StripImageOptions& o)
 StripChoice strip_choice(const StripResult& r, const ErrorTarget& target)
 {
     StripChoice out;
+    if (r.measured_pixels > 0 && double(r.capped_pixels) > choice_capped_share * double(r.measured_pixels)) {
+        out.declined = true;
+        return out;
+    }
     const auto choose = [&](const auto& error_of) {
         std::vector<Candidate> c;
         for (const StripBand& b : r.bands)
@@ -196,6 +200,10 @@ Json level_tiles_json(const std::vector<LevelTiles>& levels)
 std::string choice_line(const StripResult& r, const ErrorTarget& target)
 {
     const StripChoice c = strip_choice(r, target);
+    if (c.declined)
+        return "choice (" + target.text() + "): none named: the reference was capped for " +
+               format("%.1f%%", 100.0 * double(r.capped_pixels) / double(r.measured_pixels)) +
+               " of the pixels (raise --reference-spp)\n";
     const auto name = [&](const std::optional<size_t>& i) { return i ? r.bands[*i].name : std::string("none"); };
     std::string t = "choice (" + target.text() + "): " + name(c.whole);
     if (c.whole) {
@@ -226,6 +234,9 @@ Json choice_report(const StripResult& r, const ErrorTarget& target)
     if (!c.whole)
         choice["name"] = Json();
     choice["target"] = target.text();
+    if (c.declined)
+        choice["declined"] = "the reference was capped for more than " +
+                             format("%g%%", 100 * choice_capped_share) + " of the pixels";
     Json regions = Json::object();
     for (size_t i = 0; i < 3; ++i)
         regions[r.part_names[i]] =
@@ -406,6 +417,7 @@ Json strip_json(const StripResult& r, const StripOptions& o, const ErrorTarget& 
         out["reference_capped_pixels"] = r.capped_pixels;
     if (target.active())
         out["choice"] = choice_report(r, target);
+    out["warnings"] = r.warnings;
     return out;
 }
 

@@ -99,6 +99,8 @@ struct StripOptions {
     int64_t max_memory = 0;  // the footprints file's cap at float, bytes (0: none)
     PlaneCamera camera;    // camera.width x camera.rows is the band size (both scenes)
     LodFormula lod = LodFormula::Max;
+    // A texture file: the wrap mode of both axes instead of the file's "wrapmodes".
+    std::optional<WrapMode> wrap;
     int reference_spp = 1024;        // a square number
     std::vector<std::string> methods;  // empty: default_strip_methods
     int threads = 0;
@@ -144,6 +146,9 @@ struct StripResult {
     // Pixels whose reference was cut short: the exact reference's footprints
     // deeper than the depth cap, or footprints needing more than reference_spp.
     uint64_t capped_pixels = 0;
+    // What a reader of the table should know before trusting it, one line each
+    // (a plane that leaves a clamp or black texture's [0,1] square).
+    std::vector<std::string> warnings;
 };
 
 // Throws mip::UsageError for unknown methods or a bad camera, mip::Error for an

@@ -32,9 +32,14 @@ Image compose_strip(const StripResult& result, const StripImageOptions& options)
 
 // The cheapest band meeting the target (mip/core/choice.h) over every measured
 // row, and over each third (StripResult::part_names) by that third's error.
+// No choice is named when the reference was cut short for more than this
+// share of the measured pixels: the errors it ranks by are not the methods'.
+constexpr double choice_capped_share = 0.01;
+
 struct StripChoice {
     std::optional<size_t> whole;
     std::array<std::optional<size_t>, 3> parts;
+    bool declined = false;  // the reference was capped for more than choice_capped_share
 };
 StripChoice strip_choice(const StripResult& result, const ErrorTarget& target);
 
