@@ -40,14 +40,16 @@ fi
 check jpeg-out 0 '' -- "$good" -o "$dir/j.jpg" --scale 0.5
 check jpeg-in 0 '' -- "$dir/j.jpg" -o "$dir/j.png" --scale 0.5
 [ "$(size_of "$dir/j.png")" = 125x125 ] && ok || bad "jpeg round trip size $(size_of "$dir/j.png")"
-# Without the module, TIFF, PNG and OpenEXR inputs and TIFF, OpenEXR and sRGB
-# PNG outputs still work; a JPEG is a one-line error.
+# Without the module, TIFF, PNG, OpenEXR and JPEG inputs and TIFF, OpenEXR and
+# sRGB PNG outputs still work; a PPM is a one-line error.
+oiiotool "$good" -o "$dir/j.ppm"
 export MIPKIT_OIIO_MODULE=$dir/no-such-module.so
 check no-module-png 0 '' -- "$good" -o "$dir/nm.tif" --scale 0.5
 check no-module-tif 0 '' -- "$dir/nm.tif" -o "$dir/nm.exr" --scale 0.5
 check no-module-exr 0 '' -- "$dir/nm.exr" -o "$dir/nm2.tif" --scale 0.5 -d uint8
 check no-module-png-out 0 '' -- "$dir/nm2.tif" -o "$dir/nm3.png" --scale 0.5
-check no-module-jpeg 1 "^resample: .*needs OpenImageIO.*no-such-module.so: no such file" -- "$dir/j.jpg" -o "$dir/nm2.png" --scale 0.5
+check no-module-jpeg 0 '' -- "$dir/j.jpg" -o "$dir/nmj.png" --scale 0.5
+check no-module-ppm 1 "^resample: .*needs OpenImageIO.*no-such-module.so: no such file" -- "$dir/j.ppm" -o "$dir/nm2.png" --scale 0.5
 [ -e "$dir/nm2.png" ] && bad "no-module left an output" || ok
 unset MIPKIT_OIIO_MODULE
 # Deterministic for any thread count.

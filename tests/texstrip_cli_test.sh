@@ -138,6 +138,15 @@ grep -q warning "$dir/err.txt" && bad "--wrap periodic still warned" || ok
 "$tool" "$dir/photo.tx" --size 64x32 --methods point --reference-spp 4 --time-budget 0 -q --wrap clamp --json "$dir/w2.json" 2>/dev/null
 python3 -c "import json,sys; a=json.load(open(sys.argv[1])); b=json.load(open(sys.argv[2])); sys.exit(not (a['warnings']==[] and len(b['warnings'])==1 and a['methods'][0]['rmse']!=b['methods'][0]['rmse']))" "$dir/w.json" "$dir/w2.json" && ok || bad "--wrap: json warnings or errors"
 check wrap-checker 2 'wrap goes with a texture file' -- --wrap periodic
+# The default reference (ss1024 over 1024x192, about 20 s here) shrinks to fit
+# the budget, and says so before it is rendered; an explicit one is kept.
+start=$(date +%s)
+check reference-fitted 0 '^texstrip: warning: reference ss[0-9]+ \(about [0-9.]+ s\) instead of ss1024, which would take about [0-9]+ s, over --time-budget 0 s' \
+  -- "$dir/photo.tx" --methods point,ss4 --time-budget 0 -q --json "$dir/fit.json"
+python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['reference']; sys.exit(not (r.startswith('ss') and 16 <= int(r[2:]) < 1024))" "$dir/fit.json" && ok || bad "reference-fitted: $(grep -o '"reference": "[^"]*"' "$dir/fit.json")"
+[ $(( $(date +%s) - start )) -lt 15 ] && ok || bad "reference-fitted took $(( $(date +%s) - start )) s"
+check reference-kept 0 '^texstrip: warning: the reference, ss256, will take about' -- "$dir/photo.tx" --methods point \
+  --time-budget 0 -q --size 1024x192 --reference-spp 256 --json "$dir/kept.json"
 check footprints-with-size 2 'size: the --footprints file sets the view' -- --footprints "$dir/fp.exr" --size 64x64
 check footprints-lines 2 'footprints goes with the plane scene only' -- --scene lines --footprints "$dir/fp.exr"
 echo text >"$dir/text.exr"

@@ -5,6 +5,7 @@
 import filecmp
 import os
 
+import numpy as np
 import pytest
 
 import mipkit
@@ -84,11 +85,13 @@ def test_batch_is_mkmip_batch(tmp_path, images):
 
 
 def test_formats_through_openimageio(tmp_path, images):
-    # JPEG is read through mipkit's OpenImageIO module, found beside the extension.
-    jpg = tmp_path / "photo.jpg"
-    run_tool("resample", images["photo"], "-o", jpg, "--scale", "0.5")
-    mipkit.make_texture(jpg, tmp_path / "ours.tx", filter="lanczos3")
-    run_tool("mkmip", jpg, "-o", tmp_path / "theirs.tx", "--filter", "lanczos3")
+    # A PPM is read through mipkit's OpenImageIO module, found beside the extension
+    # (JPEG, Targa, BMP and HDR are read directly).
+    ppm = tmp_path / "noise.ppm"
+    pixels = np.random.default_rng(3).integers(0, 256, (45, 67, 3), dtype=np.uint8)
+    ppm.write_bytes(b"P6\n67 45\n255\n" + pixels.tobytes())
+    mipkit.make_texture(ppm, tmp_path / "ours.tx", filter="lanczos3")
+    run_tool("mkmip", ppm, "-o", tmp_path / "theirs.tx", "--filter", "lanczos3")
     assert filecmp.cmp(tmp_path / "ours.tx", tmp_path / "theirs.tx", shallow=False)
 
 

@@ -182,7 +182,7 @@ void check_footprint_options(const CLI::App& app, const Options& o)
             throw mip::UsageError(std::string(camera) + ": the --footprints file sets the view");
 }
 
-int run(const Options& o)
+int run(const Options& o, bool reference_spp_given)
 {
     mip::StripOptions s;
     s.scene = *mip::parse_strip_scene(o.scene);
@@ -201,6 +201,7 @@ int run(const Options& o)
         s.wrap = mip::parse_wrap(o.wrap);
     }
     s.reference_spp = o.reference_spp;
+    s.reference_spp_fixed = reference_spp_given;
     s.methods = split_methods(o.methods);
     s.threads = o.threads;
     s.cache_bytes = uint64_t(o.cache_mb) << 20;
@@ -220,6 +221,7 @@ int run(const Options& o)
     if (!o.write_footprints.empty())
         mip::write_footprints(o.write_footprints, mip::FootprintMap::of_plane(mip::PlaneView(s.camera)));
     const mip::ColorConfig colors;
+    s.on_warning = [](const std::string& w) { std::fprintf(stderr, "texstrip: warning: %s\n", w.c_str()); };
     const mip::StripResult result = mip::render_strip(s, colors);
 
     if (!o.output.empty()) {
@@ -230,8 +232,6 @@ int run(const Options& o)
         w.threads = o.threads;
         mip::write_image(o.output, image.view(), colors, w);
     }
-    for (const std::string& w : result.warnings)
-        std::fprintf(stderr, "texstrip: warning: %s\n", w.c_str());
     const std::string json = mip::strip_json(result, s, o.target).dump(2) + "\n";
     if (!o.json.empty() && o.json != "-")
         mip::write_text_file(o.json, json, "JSON report");
@@ -256,6 +256,6 @@ int main(int argc, char** argv)
     add_options(app, options);
     return mip::cli::main(app, argc, argv, [&] {
         check_footprint_options(app, options);
-        return run(options);
+        return run(options, app.count("--reference-spp") > 0);
     });
 }

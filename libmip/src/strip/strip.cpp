@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <functional>
 
@@ -161,11 +163,55 @@ void plane_over_checkerboard(const StripOptions& o, const PlaneView& view, Strip
     result.capped_pixels = capped.load();
 }
 
+// The reference's side: o's, or, when that would take longer than the budget
+// (or 1 s) and the user left it to texstrip, the largest that fits, but never
+// under twice the largest ssN side measured. Judged from an ss4 band rendered
+// once through a cold cache: the reference's cost is its samples'.
+int fitted_side(const StripOptions& o, const ColorConfig& colors, const PlaneView& view, int side,
+                StripResult& result)
+{
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point start = Clock::now();
+    {
+        TileCache cache(o.texture, colors, o.cache_bytes);
+        const SamplerOptions sampler{o.wrap.value_or(cache.wrap_s()), o.wrap.value_or(cache.wrap_t()), o.lod};
+        detail::render_band("probe", view.width(), view.rows(), o.threads, [&](int64_t py, float* out) {
+            return PlaneRender<TileCache>{view, cache, sampler}.supersample_row(2, py, out);
+        }, [&] { cache.collect(); });
+    }
+    const double per_sample = std::chrono::duration<double>(Clock::now() - start).count() / 4;
+    const double allowed = std::max(o.timing.budget_seconds, 1.0);
+    const auto seconds = [&](int s) { return per_sample * double(s) * double(s); };
+    if (seconds(side) <= allowed)
+        return side;
+    int least = 2;
+    for (SampleMethod m : detail::plane_methods(o.methods))
+        if (info(m).supersamples)
+            least = std::max(least, 2 * int(std::lround(std::sqrt(double(info(m).supersamples)))));
+    int fit = side;
+    if (!o.reference_spp_fixed)
+        while (fit > least && seconds(fit) > allowed)
+            --fit;
+    char text[320];
+    if (fit == side)
+        std::snprintf(text, sizeof text, "the reference, ss%d, will take about %.0f s, over --time-budget %g s%s",
+                      side * side, seconds(side), o.timing.budget_seconds,
+                      o.reference_spp_fixed ? " (as --reference-spp asks)" : "");
+    else
+        std::snprintf(text, sizeof text,
+                      "reference ss%d (about %.1f s) instead of ss%d, which would take about %.0f s, over "
+                      "--time-budget %g s (--reference-spp insists)",
+                      fit * fit, seconds(fit), side * side, seconds(side), o.timing.budget_seconds);
+    detail::warn(o, result, text);
+    return fit;
+}
+
 // A texture file, against level 0 supersampled; each band's tiles counted.
 void plane_over_texture(const StripOptions& o, const ColorConfig& colors, const PlaneView& view, int side,
                         StripResult& result)
 {
-    result.reference = "ss" + std::to_string(o.reference_spp);
+    side = fitted_side(o, colors, view, side, result);
+    result.reference = "ss" + std::to_string(side * side);
     std::vector<detail::CachedBand> methods;
     for (SampleMethod m : detail::plane_methods(o.methods))
         methods.push_back({std::string(info(m).name),

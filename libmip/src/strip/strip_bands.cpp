@@ -170,13 +170,20 @@ void warn_of_edges(const StripOptions& o, const SamplerOptions& sampler, StripRe
     const auto edged = [](WrapMode m) { return m == WrapMode::Clamp || m == WrapMode::Black; };
     if (!o.footprints.empty() || !(edged(sampler.wrap_s) || edged(sampler.wrap_t)))
         return;
-    result.warnings.push_back(o.texture + ": wrap " + std::string(to_string(sampler.wrap_s)) + "," +
-                              std::string(to_string(sampler.wrap_t)) +
-                              ": the plane runs far outside the texture's [0,1] square, where every method "
-                              "shows its edge; --wrap periodic tiles it");
+    warn(o, result, o.texture + ": wrap " + std::string(to_string(sampler.wrap_s)) + "," +
+                        std::string(to_string(sampler.wrap_t)) +
+                        ": the plane runs far outside the texture's [0,1] square, where every method shows its "
+                        "edge; --wrap periodic tiles it");
 }
 
 }  // namespace
+
+void warn(const StripOptions& o, StripResult& result, std::string text)
+{
+    if (o.on_warning)
+        o.on_warning(text);
+    result.warnings.push_back(std::move(text));
+}
 
 void texture_bands(const StripOptions& o, const ColorConfig& colors, int64_t width, int64_t rows,
                    const std::vector<CachedBand>& methods, const CachedBand& reference, StripResult& result)

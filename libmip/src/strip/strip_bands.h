@@ -18,6 +18,10 @@
 
 namespace mip::detail {
 
+// A warning for the reader of the table: to o.on_warning now, and into
+// result.warnings.
+void warn(const StripOptions& o, StripResult& result, std::string text);
+
 // Renders one band row by row: row(py, out_row) returns the row's cost. Rows run
 // in passes of strip_pass_rows; between passes `between` runs on one thread.
 StripBand render_band(std::string name, int64_t width, int64_t rows, int threads,

@@ -39,6 +39,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -102,6 +103,15 @@ struct StripOptions {
     // A texture file: the wrap mode of both axes instead of the file's "wrapmodes".
     std::optional<WrapMode> wrap;
     int reference_spp = 1024;        // a square number
+    // The plane over a texture file: when false (texstrip without
+    // --reference-spp), a reference of reference_spp that would take longer
+    // than the time budget (or 1 s) is made smaller to fit, down to 4 times
+    // the largest ssN measured (StripResult::warnings says so); when true, it
+    // is kept, and a warning says how long it will take.
+    bool reference_spp_fixed = true;
+    // Called with each warning as it is known, before the work it is about
+    // (they are also in StripResult::warnings).
+    std::function<void(const std::string&)> on_warning;
     std::vector<std::string> methods;  // empty: default_strip_methods
     int threads = 0;
     uint64_t cache_bytes = uint64_t(256) << 20;
