@@ -23,6 +23,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <unistd.h>
 #include <sstream>
 #include <string>
 
@@ -221,7 +222,13 @@ int run(const Options& o, bool reference_spp_given)
     if (!o.write_footprints.empty())
         mip::write_footprints(o.write_footprints, mip::FootprintMap::of_plane(mip::PlaneView(s.camera)));
     const mip::ColorConfig colors;
-    s.on_warning = [](const std::string& w) { std::fprintf(stderr, "texstrip: warning: %s\n", w.c_str()); };
+    // Warnings as they are known on a terminal (a reference that will take
+    // long is said before it is rendered); elsewhere once the run has
+    // succeeded, so that a failed run's stderr is its one error line.
+    const auto print_warning = [](const std::string& w) { std::fprintf(stderr, "texstrip: warning: %s\n", w.c_str()); };
+    const bool terminal = isatty(STDERR_FILENO) != 0;
+    if (terminal)
+        s.on_warning = print_warning;
     const mip::StripResult result = mip::render_strip(s, colors);
 
     if (!o.output.empty()) {
@@ -241,6 +248,9 @@ int run(const Options& o, bool reference_spp_given)
         std::fputs(json.c_str(), stdout);
     else if (!o.quiet)
         std::fputs(mip::strip_table(result, o.target).c_str(), stdout);
+    if (!terminal)
+        for (const std::string& w : result.warnings)
+            print_warning(w);
     return chosen(result, o.target);
 }
 
