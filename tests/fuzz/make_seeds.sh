@@ -64,7 +64,7 @@ for ext in jpg bmp hdr tga pnm gif; do
 done
 
 # The direct JPEG reader: baseline, grey, another quality; and the stb reader,
-# whose first byte picks the format (fuzz_stb.cpp: tga bmp hdr).
+# whose first byte picks the format (fuzz_stb.cpp: tga bmp hdr psd).
 oiiotool "$photo" --resize 16x12 -o "$out/jpeg/a.jpg"
 oiiotool "$photo" --resize 9x7 --ch R -o "$out/jpeg/grey.jpg"
 oiiotool "$photo" --resize 17x9 --attrib Compression jpeg:50 -o "$out/jpeg/q50.jpg"
@@ -73,7 +73,8 @@ oiiotool "$src" --resize 13x7 --compression rle -o "$tmp/rle.tga"
 oiiotool "$src" --resize 11x5 --ch R -o "$tmp/grey.tga"
 oiiotool "$photo" --resize 12x9 -o "$tmp/a.bmp"
 oiiotool "$photo" --resize 12x9 -d float -o "$tmp/a.hdr"
-for f in a.tga:0 rle.tga:0 grey.tga:0 a.bmp:1 a.hdr:2; do
+convert "$photo" -resize 12x9 "$tmp/a.psd"
+for f in a.tga:0 rle.tga:0 grey.tga:0 a.bmp:1 a.hdr:2 a.psd:3; do
   { printf "\\x0${f##*:}"; cat "$tmp/${f%%:*}"; } >"$out/stb/${f%%:*}"
 done
 

@@ -337,7 +337,35 @@ std::string write_turbojpeg(const std::string& name, int w, int h, int channels,
     return path;
 }
 
-TEST(DirectRead, JpegTargaBmpHdrSameAsOpenImageIO)
+// A Photoshop file as its format describes it: no colour mode data, image
+// resources or layers, the composite image's channels one after another.
+std::string write_psd(const std::string& name, int w, int h, int channels, int mode, int depth = 8)
+{
+    std::vector<unsigned char> b{'8', 'B', 'P', 'S', 0, 1, 0, 0, 0, 0, 0, 0};
+    const auto be = [&](uint32_t v, int bytes) {
+        for (int i = bytes - 1; i >= 0; --i)
+            b.push_back(static_cast<unsigned char>(v >> (8 * i)));
+    };
+    be(uint32_t(channels), 2);
+    be(uint32_t(h), 4);
+    be(uint32_t(w), 4);
+    be(uint32_t(depth), 2);
+    be(uint32_t(mode), 2);
+    be(0, 4);  // colour mode data
+    be(0, 4);  // image resources
+    be(0, 4);  // layer and mask information
+    be(0, 2);  // raw
+    const std::vector<float> px = test_pixels(w, h, channels, 0.0f, 1.0f);
+    for (int c = 0; c < channels; ++c)
+        for (int i = 0; i < w * h; ++i)
+            for (int k = 0; k < depth / 8; ++k)
+                b.push_back(static_cast<unsigned char>(px[size_t(i * channels + c)] * 255.0f + 0.5f));
+    const std::string path = testutil::scratch(name);
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
+    return path;
+}
+
+TEST(DirectRead, JpegTargaBmpPsdHdrSameAsOpenImageIO)
 {
     using T = OIIO::TypeDesc;
     const OiioFile taken[] = {
@@ -356,6 +384,10 @@ TEST(DirectRead, JpegTargaBmpHdrSameAsOpenImageIO)
     check_file(write_turbojpeg("d_tj420.jpg", 97, 61, 3, TJSAMP_420, 0), true);
     check_file(write_turbojpeg("d_tj444_progressive.jpg", 64, 64, 3, TJSAMP_444, TJFLAG_PROGRESSIVE), true);
     check_file(write_turbojpeg("d_tj_grey.jpg", 50, 31, 1, TJSAMP_GRAY, 0), true);
+    check_file(write_psd("d_rgb.psd", 13, 7, 3, 3), true);
+    check_file(write_psd("d_grey.psd", 9, 5, 1, 1), false);
+    check_file(write_psd("d_rgba.psd", 9, 5, 4, 3), false);  // OpenImageIO reads three of its channels
+    check_file(write_psd("d_rgb16.psd", 9, 5, 3, 3, 16), false);
     // Left to OpenImageIO: BMPs other than 24-bit, and a JPEG cut short (which
     // libjpeg only warns about).
     check_file(write_with_oiio({"d_rgba.bmp", 40, 30, 4, T::UINT8, "", 3, false, "", 0, false}), false);

@@ -17,7 +17,7 @@
 
 namespace mip::detail {
 
-enum class Magic { Tiff, Png, OpenExr, Jpeg, Bmp, Hdr, Targa, Other };
+enum class Magic { Tiff, Png, OpenExr, Jpeg, Bmp, Psd, Hdr, Targa, Other };
 
 inline Magic sniff_format(const std::string& path)
 {
@@ -38,6 +38,8 @@ inline Magic sniff_format(const std::string& path)
         return Magic::Jpeg;
     if (b[0] == 'B' && b[1] == 'M')
         return Magic::Bmp;
+    if (std::memcmp(b, "8BPS", 4) == 0)
+        return Magic::Psd;
     if (std::memcmp(b, "#?RADIANCE", 10) == 0 || std::memcmp(b, "#?RGBE", 6) == 0)
         return Magic::Hdr;
     // Targa has no signature: its extension says it is one.

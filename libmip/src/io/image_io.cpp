@@ -211,6 +211,7 @@ std::optional<LoadedImage> detail::read_direct(const std::string& path, const Re
     case Magic::OpenExr: return read_exr(path, options);
     case Magic::Jpeg: return read_jpeg(path, options);
     case Magic::Bmp: return read_stb(path, StbFormat::Bmp, options);
+    case Magic::Psd: return read_stb(path, StbFormat::Psd, options);
     case Magic::Hdr: return read_stb(path, StbFormat::Hdr, options);
     case Magic::Targa: return read_stb(path, StbFormat::Targa, options);
     case Magic::Other: break;

@@ -151,6 +151,7 @@ std::string read_recorded(const std::string& path, const std::string& key)
     case detail::Magic::Png:
     case detail::Magic::Jpeg:
     case detail::Magic::Bmp:
+    case detail::Magic::Psd:
     case detail::Magic::Hdr:
     case detail::Magic::Targa:
     case detail::Magic::Other: break;

@@ -2,8 +2,8 @@
 // Copyright the mipkit authors
 #pragma once
 
-// Reading images as stored — TIFF, PNG, OpenEXR, JPEG, Targa, BMP and
-// Radiance HDR through their codecs (stb_image for the last three),
+// Reading images as stored — TIFF, PNG, OpenEXR, JPEG, Targa, BMP, PSD and
+// Radiance HDR through their codecs (stb_image for the last four),
 // everything else through the OpenImageIO module: no colour transform, alpha
 // left as the file has it (readers that would premultiply in encoded values
 // are asked not to), integer codes normalised to [0, 1].
