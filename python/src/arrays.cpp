@@ -178,7 +178,7 @@ void write_array(const nb::handle& image, const std::string& path, std::optional
     mip::ImageWriteOptions o;
     o.data_type = p.type;
     // Untagged: the job is told the colour space, as for a file without a tag.
-    o.colorspace = mip::ColorConfig().resolve("raw");
+    o.colorspace = {mip::TransferKind::Raw, "raw"};
     o.alpha_channel = p.alpha_channel;
     o.alpha_associated = p.alpha_associated;
     o.format = "tif";

@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "io/jpeg_reader.h"
 
+#include "io/channel_names.h"
 #include "mip/io/memory_cap.h"
 
 #include <turbojpeg.h>
@@ -56,7 +57,7 @@ std::optional<LoadedImage> read_jpeg(const std::string& path, const ReadOptions&
     out.channels = channels;
     out.colorspace_tag = "sRGB";
     out.format_name = "jpeg";
-    out.channel_names = grey ? std::vector<std::string>{"Y"} : std::vector<std::string>{"R", "G", "B"};
+    out.channel_names = default_channel_names(channels, -1);
     out.stored.resize(size_t(w) * size_t(h) * size_t(channels));
     // TJFLAG_STOPONWARNING: a file libjpeg would decode with a warning (grey
     // where it was cut short) is OpenImageIO's to judge.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
 #include "io/png_reader.h"
+
+#include "io/channel_names.h"
 #include "mip/io/memory_cap.h"
 
 #include "io/pending_rows.h"
@@ -204,8 +206,7 @@ std::optional<LoadedImage> read_png(const std::string& path, const ReadOptions& 
     out.format_name = "png";
     out.alpha_channel = h.channels == 2 || h.channels == 4 ? h.channels - 1 : -1;
     out.alpha_associated = false;
-    static const std::vector<std::string> names[] = {{"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
-    out.channel_names = names[h.channels - 1];
+    out.channel_names = default_channel_names(h.channels, out.alpha_channel);
     const size_t row_bytes = size_t(h.width) * size_t(h.channels) * size_t(h.bytes);
     out.stored.resize(row_bytes * size_t(h.height));
     std::vector<png_bytep> rows(size_t(h.height));
