@@ -9,7 +9,7 @@ file(READ ${MIP_OCIO_CONFIG} MIP_OCIO_CONFIG_TEXT)
 configure_file(src/color/builtin_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp @ONLY)
 configure_file(include/mip/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/mip/version.h @ONLY)
 
-# Sources by layer, bottom first (libmip/README.md): core, resample, color, io,
+# Sources by layer, bottom first (libmip/README.md): core, color, resample, io,
 # texture, jobs, strip. The core: no OpenImageIO at link time (a program linked to Debian's
 # libOpenImageIO spends 0.25 s in the dynamic loader before main). TIFF, PNG
 # and OpenEXR are read and written with their codecs directly; everything else
@@ -29,31 +29,43 @@ add_library(mip
   src/core/timing.cpp
   src/core/choice.cpp
   src/core/names.cpp
+  src/color/srgb.cpp
+  src/color/color_kernels.cpp
+  src/color/color_config.cpp
+  src/color/color_transfer.cpp
+  src/color/alpha_range.cpp
   src/resample/axis_weights.cpp
   src/resample/passes.cpp
   src/resample/resample.cpp
   src/resample/row_kernels.cpp
-  src/color/color.cpp
-  src/io/image_io.cpp
+  src/io/read_image.cpp
+  src/io/write_image.cpp
+  src/io/row_decoder.cpp
+  src/io/decode_linear.cpp
   src/io/memory_cap.cpp
   src/io/oiio_backend.cpp
   src/io/stored_bands.cpp
   src/io/tiff_tags.cpp
   src/io/tiff_deflate.cpp
-  src/io/tiff_writer.cpp
+  src/io/tile_queue.cpp
   src/io/tiff_image_writer.cpp
   src/io/tiff_reader.cpp
   src/io/png_reader.cpp
   src/io/jpeg_reader.cpp
   src/io/stb_reader.cpp
   src/io/png_writer.cpp
-  src/io/exr_writer.cpp
+  src/io/exr_image_writer.cpp
   src/io/exr_header_check.cpp
   src/io/exr_reader.cpp
   src/texture/pyramid.cpp
   src/texture/channel_sums.cpp
   src/texture/texture_writer.cpp
+  src/texture/texture_file.cpp
+  src/texture/texture_container.cpp
+  src/texture/tiff_container.cpp
+  src/texture/exr_container.cpp
   src/texture/memory.cpp
+  src/texture/touched_report.cpp
   src/texture/alpha_coverage.cpp
   src/texture/normal_map.cpp
   src/texture/detect.cpp
@@ -82,7 +94,7 @@ target_include_directories(mip PRIVATE src)
 # Not even OpenImageIO_Util: its static initialisers cost a process 20 ms and
 # 6,000 page faults (content digests are xxHash's XXH3).
 target_link_libraries(mip PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::XXHASH PkgConfig::NETTLE PkgConfig::TURBOJPEG PkgConfig::STB OpenColorIO::OpenColorIO
-                      TIFF::TIFF PNG::PNG PkgConfig::DEFLATE OpenEXR::OpenEXR Threads::Threads ${CMAKE_DL_LIBS}
+                      TIFF::TIFF PNG::PNG PkgConfig::DEFLATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore Threads::Threads ${CMAKE_DL_LIBS}
                       $<BUILD_INTERFACE:mip_warnings>)
 # Its headers are C++20: so must be every user's compilation.
 target_compile_features(mip PUBLIC cxx_std_20)
@@ -110,7 +122,8 @@ add_library(mip_strip
   src/strip/strip.cpp
   src/strip/strip_bands.cpp
   src/strip/footprint_scene.cpp
-  src/strip/strip_report.cpp)
+  src/strip/strip_report.cpp
+  src/strip/strip_plot.cpp)
 add_library(mip::mip_strip ALIAS mip_strip)
 target_include_directories(mip_strip PRIVATE src)
 target_link_libraries(mip_strip PUBLIC mip PRIVATE OpenImageIO::OpenImageIO Threads::Threads

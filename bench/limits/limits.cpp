@@ -13,11 +13,12 @@
 //   mip_limits compress FILE.tx [THREADS]
 //                                loads every level of a texture made by mkmip as
 //                                its stored bytes (not timed), then compresses and
-//                                writes them as mkmip's TIFF writer does; prints
+//                                writes them as mkmip's texture writer does; prints
 //                                seconds
 // In-process times exclude start-up, so a job's limit is the sum of the three.
 
-#include "io/tiff_writer.h"
+#include "texture/texture_file.h"
+#include "mip/color/color.h"
 #include "mip/io/image_io.h"
 #include "mip/core/parallel.h"
 
@@ -40,7 +41,6 @@ int decode(const std::string& path)
 {
     const auto start = Clock::now();
     mip::ReadOptions options;
-    options.keep_stored = true;
     try {
         const mip::LoadedImage image = mip::load_stored(path, options, false);
         std::printf("%.4f\n", seconds_since(start));
@@ -102,8 +102,9 @@ int compress(const std::string& path, int threads)
         std::fprintf(stderr, "mip_limits: %s: compress expects an 8-bit tiled TIFF texture\n", path.c_str());
         return 1;
     }
-    mip::detail::TiffTextureOptions o;
-    o.channels = channels;
+    const mip::ColorConfig colors = mip::ColorConfig::load("");
+    mip::TextureWriteOptions o;
+    o.colorspace = colors.resolve("srgb");
     o.alpha_channel = channels == 4 || channels == 2 ? channels - 1 : -1;
     o.tile_width = tile;
     o.tile_height = tile;
@@ -111,17 +112,18 @@ int compress(const std::string& path, int threads)
     const std::string out = path + ".limits.tx";
     const auto start = Clock::now();
     {
-        mip::detail::TiffTextureWriter writer(out, out, o, false);
+        mip::detail::TextureFile writer(out, colors, o, channels, std::vector<double>(size_t(channels), 0.5),
+                                        levels.size() > 1);
         for (size_t l = 0; l < levels.size(); ++l) {
             const int64_t w = levels[l].width, h = levels[l].height;
             writer.begin_level(w, h);
-            const size_t row_bytes = size_t(w) * size_t(o.channels);
+            const size_t row_bytes = size_t(w) * size_t(channels);
             for (int64_t y = 0; y < h; y += o.tile_height)
-                writer.write_band(levels[l].pixels.data() + size_t(y) * row_bytes, y,
-                                  std::min<int64_t>(o.tile_height, h - y));
+                writer.write_encoded_band(levels[l].pixels.data() + size_t(y) * row_bytes, y,
+                                          std::min<int64_t>(o.tile_height, h - y));
             writer.end_level();
         }
-        writer.close();
+        writer.finish();
     }
     std::printf("%.4f\n", seconds_since(start));
     std::remove(out.c_str());

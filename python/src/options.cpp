@@ -96,7 +96,6 @@ const std::map<std::string, Setter>& setters()
 mip::MakeTextureOptions texture_options(const nb::dict& options)
 {
     mip::MakeTextureOptions job;
-    job.silence_codec_messages = true;  // errors are raised, in one line
     for (auto [key, value] : options) {
         const std::string name = nb::cast<std::string>(key);
         const auto setter = setters().find(name);

@@ -176,7 +176,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     if (!in)
         return 0;
     job.input = in->path;
-    job.silence_codec_messages = false;
     const std::string out = fuzz::scratch_dir() + "/out";
     const char* ext = exr ? ".exr" : ".tx";
     mip::MakeTextureResult result;

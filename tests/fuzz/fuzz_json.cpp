@@ -7,6 +7,7 @@
 
 #include "mip/core/json.h"
 #include "mip/texture/memory.h"
+#include "mip/texture/touched_report.h"
 
 #include <string_view>
 

@@ -66,7 +66,6 @@ void read_every_way(const std::string& name, const uint8_t* data, size_t size, b
         clean(path, [&] {
             mip::ReadOptions o;
             o.threads = 1;
-            o.keep_stored = true;
             o.max_bytes = max_bytes;
             o.lazy = way == 1;
             o.background = way == 2;

@@ -68,7 +68,6 @@ void check_file(const std::string& path, bool taken)
 {
     const std::string name = std::filesystem::path(path).filename().string();
     ReadOptions o;
-    o.keep_stored = true;
     o.threads = 2;
     const LoadedImage oiio = detail::oiio_backend().read_image(path, o);
     const std::optional<LoadedImage> direct = detail::read_direct(path, o);
@@ -396,7 +395,6 @@ TEST(DirectRead, JpegTargaBmpPsdHdrSameAsOpenImageIO)
     std::filesystem::copy_file(whole, cut, std::filesystem::copy_options::overwrite_existing);
     std::filesystem::resize_file(cut, std::filesystem::file_size(whole) / 2);
     ReadOptions o;
-    o.keep_stored = true;
     EXPECT_FALSE(detail::read_direct(cut, o));
 }
 
@@ -430,7 +428,6 @@ TEST(DirectRead, OpenExrColourSpaceAttribute)
     const std::string plain = write_exr("d_untagged.exr", rgb);
     check_file(tagged, true);
     ReadOptions o;
-    o.keep_stored = true;
     EXPECT_EQ(detail::read_exr(tagged, o)->colorspace_tag, "sRGB");
     EXPECT_EQ(detail::read_exr(plain, o)->colorspace_tag, "Linear");
     EXPECT_EQ(detail::read_exr_string_attribute(tagged, "oiio:ColorSpace"), std::string("sRGB"));
@@ -450,7 +447,6 @@ TEST(DirectRead, DamagedFilesAreStillErrors)
         const std::string path = write_with_oiio(f);
         std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
         ReadOptions o;
-        o.keep_stored = true;
         o.threads = 2;
         // A TIFF's strips are the direct reader's to judge (DamagedStripFailsTheWholeRead),
         // and so is a file libpng or OpenEXR cannot decode: OIIO, through the
@@ -477,7 +473,6 @@ TEST(DirectRead, PngInTheBackgroundGivesTheSameImage)
     using T = OIIO::TypeDesc;
     const std::string path = write_with_oiio({"d_background.png", 640, 480, 3, T::UINT8, "", -1, false, "", 0, false});
     ReadOptions o;
-    o.keep_stored = true;
     const LoadedImage sync = read_image(path, o);
     o.background = true;
     LoadedImage bg = read_image(path, o);
@@ -528,7 +523,6 @@ TEST(DirectRead, PngWriterRoundTripsThroughOpenImageIO)
         const std::string path = testutil::scratch("w_" + std::to_string(channels) + ".png");
         ASSERT_EQ(detail::write_png_image(path, spec, codes.data()), std::string()) << channels;
         ReadOptions o;
-        o.keep_stored = true;
         const LoadedImage back = detail::oiio_backend().read_image(path, o);
         EXPECT_EQ(back.channels, channels);
         EXPECT_EQ(back.stored_type, type);
@@ -568,7 +562,6 @@ TEST(DirectRead, LazyTiffRowsAreTheStoredRows)
     for (const OiioFile& f : files) {
         const std::string path = write_with_oiio(f);
         ReadOptions o;
-        o.keep_stored = true;
         const LoadedImage whole = read_image(path, o);
         o.lazy = true;
         LoadedImage lazy = read_image(path, o);
@@ -604,7 +597,6 @@ TEST(DirectRead, LazyTiffRowsAreTheStoredRows)
     const std::string path = write_with_oiio({"d_lazy_cut.tif", 256, 256, 3, T::UINT8, "none", -1, false, "", 8, false});
     std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
     ReadOptions o;
-    o.keep_stored = true;
     o.lazy = true;
     const LoadedImage cut = read_image(path, o);  // the header is whole
     ASSERT_TRUE(cut.lazy);
@@ -632,7 +624,6 @@ TEST(DirectRead, DamagedStripFailsTheWholeRead)
     const std::string path = write_with_oiio({"d_damaged.tif", 256, 256, 3, T::UINT8, "zip", -1, false, "", 8, false});
     const LoadedImage whole = read_image(path, [] {
         ReadOptions o;
-        o.keep_stored = true;
         return o;
     }());
     ASSERT_FALSE(whole.stored.empty());
@@ -645,7 +636,6 @@ TEST(DirectRead, DamagedStripFailsTheWholeRead)
     std::string first;
     for (int threads : {1, 2, 3}) {
         ReadOptions o;
-        o.keep_stored = true;
         o.threads = threads;
         try {
             read_image(path, o);
@@ -678,7 +668,6 @@ TEST(DirectRead, MemoryCapFailsLargerFilesBeforeReadingThem)
     for (const OiioFile& f : files) {
         const std::string path = write_with_oiio(f);
         ReadOptions o;
-        o.keep_stored = true;
         o.max_bytes = 40 * 30 * 3 * 4;
         EXPECT_EQ(read_image(path, o).width, 40) << f.name;
         o.max_bytes -= 1;

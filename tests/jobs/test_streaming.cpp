@@ -44,13 +44,16 @@ namespace {
 // -1 and 0): the same file, levels, clamp and replacement counts and hash.
 void expect_streamed_same(MakeTextureOptions job, const std::string& ext, const std::string& what)
 {
-    job.output = scratch("mem" + ext);
+    // Named after the test: ctest runs the tests of this file at once.
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    job.output = scratch(test + "_mem" + ext);
     job.stream_above_bytes = -1;
     const MakeTextureResult mem = make_texture(job);
-    job.output = scratch("str" + ext);
+    const std::string in_memory = job.output;
+    job.output = scratch(test + "_str" + ext);
     job.stream_above_bytes = 0;
     const MakeTextureResult str = make_texture(job);
-    ASSERT_EQ(testutil::read_file(scratch("mem" + ext)), testutil::read_file(job.output)) << what;
+    ASSERT_EQ(testutil::read_file(in_memory), testutil::read_file(job.output)) << what;
     EXPECT_EQ(mem.level_sizes, str.level_sizes) << what;
     EXPECT_EQ(mem.clamped, str.clamped) << what;
     EXPECT_EQ(mem.replaced, str.replaced) << what;

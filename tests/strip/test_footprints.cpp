@@ -15,6 +15,7 @@
 #include "mip/texture/pyramid.h"
 #include "mip/texture/texture_writer.h"
 #include "test_util.h"
+#include "texture_file_util.h"
 
 #include <gtest/gtest.h>
 
@@ -79,7 +80,7 @@ void write_constant_texture(const std::string& path, float value)
     w.colorspace = colors.resolve("linear");
     w.wrap_s = WrapMode::Periodic;
     w.wrap_t = WrapMode::Clamp;
-    write_texture(path, levels, colors, w);
+    testutil::write_texture(path, levels, colors, w);
 }
 
 int64_t count_footprints(const FootprintMap& map)

@@ -19,6 +19,7 @@
 #include "mip/texture/texture_writer.h"
 #include "mip/strip/tile_cache.h"
 #include "test_util.h"
+#include "texture_file_util.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -398,7 +399,7 @@ std::vector<Image> write_test_texture(const std::string& path)
     w.colorspace = colors.resolve("srgb");
     w.wrap_s = WrapMode::Periodic;
     w.wrap_t = WrapMode::Mirror;
-    write_texture(path, levels, colors, w);
+    testutil::write_texture(path, levels, colors, w);
     return levels;
 }
 
@@ -452,7 +453,7 @@ TEST(TileCache, OneLevelFileIsOneLevel)
     w.tile_width = w.tile_height = 16;
     w.colorspace = colors.resolve("linear");
     w.data_type = PixelType::Half;
-    write_texture(made, {testutil::random_image(37, 19, 3, 5)}, colors, w);
+    testutil::write_texture(made, {testutil::random_image(37, 19, 3, 5)}, colors, w);
     for (const std::string& path : {plain, made}) {
         const TileCache cache(path, colors, uint64_t(1) << 20);
         EXPECT_EQ(cache.levels(), 1) << path;

@@ -10,8 +10,13 @@
 #include "mip/texture/pyramid.h"
 #include "mip/texture/texture_writer.h"
 #include "texture/row_sums.h"
+#include "texture/texture_file.h"
 #include "test_util.h"
 
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfTiledInputFile.h>
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/texture.h>
 #include <OpenImageIO/ustring.h>
@@ -19,6 +24,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -230,7 +236,7 @@ TEST(TextureWriter, TilesCompressedByAHelpingThreadMakeTheSameFile)
         o.threads = threads;
         const std::string path = scratch(name);
         fs::remove(path);
-        TextureFile file(path, colors, o, 3, {0.5, 0.5, 0.5}, false);
+        detail::TextureFile file(path, colors, o, 3, {0.5, 0.5, 0.5}, false);
         std::atomic<bool> stop{false};
         std::thread help([&] {
             while (helper && !stop)
@@ -288,6 +294,95 @@ TEST(TextureWriter, EveryTiffCompressionStoresTheSamePixels)
             else
                 EXPECT_EQ(levels, first) << compression;
         }
+}
+
+// Every level of an OpenEXR texture as OpenEXR's own tiled reader gives it,
+// as float, channels in the file's (sorted) order.
+std::vector<std::vector<float>> exr_levels(const std::string& path)
+{
+    std::vector<std::vector<float>> out;
+    Imf::TiledInputFile file(path.c_str());
+    const Imf::ChannelList& channels = file.header().channels();
+    std::vector<std::string> names;
+    for (auto c = channels.begin(); c != channels.end(); ++c)
+        names.emplace_back(c.name());
+    for (int l = 0; l < file.numLevels(); ++l) {
+        const Imath::Box2i box = file.dataWindowForLevel(l);
+        const int w = box.max.x - box.min.x + 1, h = box.max.y - box.min.y + 1;
+        std::vector<float> px(size_t(w) * size_t(h) * names.size());
+        Imf::FrameBuffer frame;
+        for (size_t c = 0; c < names.size(); ++c)
+            frame.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(px.data() + c),
+                                              sizeof(float) * names.size(), sizeof(float) * names.size() * size_t(w)));
+        file.setFrameBuffer(frame);
+        file.readTiles(0, file.numXTiles(l) - 1, 0, file.numYTiles(l) - 1, l);
+        out.push_back(std::move(px));
+    }
+    return out;
+}
+
+TEST(TextureWriter, EveryExrCompressionStoresTheLevels)
+{
+    // OpenEXR's tiles are compressed on mipkit's threads (zip by libdeflate,
+    // the others by OpenEXR's compressors one tile at a time) and written by
+    // OpenEXRCore. OpenEXR's own reader must find every level, the edge tiles
+    // of coarse levels included (301x203 with 16x16 tiles: a partial tile at
+    // every level), equal to a float TIFF's for the lossless compressions and
+    // close for the lossy ones; the bytes do not depend on the thread count.
+    MakeTextureOptions job;
+    job.input = testutil::data_dir() + "/cutout_301x203.png";
+    job.data_type = PixelType::Float;
+    job.tile_width = job.tile_height = 16;
+    job.output = scratch("exr_ref.tx");
+    make_texture(job);
+    std::vector<std::vector<float>> tiff;
+    {
+        auto in = OIIO::ImageInput::open(job.output);
+        ASSERT_TRUE(in);
+        for (int l = 0; in->seek_subimage(0, l); ++l) {
+            const OIIO::ImageSpec& s = in->spec();
+            std::vector<float> px(size_t(s.image_pixels()) * 4);
+            // The TIFF is R,G,B,A; OpenEXR's channels are sorted: A,B,G,R.
+            in->read_image(0, l, 0, 4, OIIO::TypeDesc::FLOAT, px.data());
+            for (size_t i = 0; i < px.size(); i += 4)
+                std::reverse(px.begin() + ptrdiff_t(i), px.begin() + ptrdiff_t(i + 4));
+            tiff.push_back(std::move(px));
+        }
+    }
+    ASSERT_EQ(tiff.size(), 9u);
+    for (const char* compression : {"none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"}) {
+        const bool lossless = std::string_view("none rle zips zip piz").find(compression) != std::string_view::npos;
+        job.compression = compression;
+        // b44 and dwa keep only half's precision: store half there.
+        job.data_type = lossless ? PixelType::Float : PixelType::Half;
+        std::string bytes[2];
+        for (int t : {1, 3}) {
+            job.threads = t;
+            job.output = scratch(std::string("exr_") + compression + std::to_string(t) + ".exr");
+            make_texture(job);
+            bytes[t == 3] = testutil::read_file(job.output);
+        }
+        EXPECT_EQ(bytes[0], bytes[1]) << compression << ": bytes differ between 1 and 3 threads";
+        const auto levels = exr_levels(job.output);
+        ASSERT_EQ(levels.size(), tiff.size()) << compression;
+        for (size_t l = 0; l < levels.size(); ++l) {
+            ASSERT_EQ(levels[l].size(), tiff[l].size()) << compression << " level " << l;
+            double worst = 0;
+            for (size_t i = 0; i < levels[l].size(); ++i)
+                worst = std::max(worst, double(std::abs(levels[l][i] - tiff[l][i])));
+            if (lossless)
+                EXPECT_EQ(worst, 0.0) << compression << " level " << l;
+            else
+                EXPECT_LT(worst, 0.2) << compression << " level " << l;
+        }
+        // And OpenImageIO reads it as the same tiled MIP-mapped texture.
+        auto in = OIIO::ImageInput::open(job.output);
+        ASSERT_TRUE(in) << OIIO::geterror();
+        int n = 0;
+        while (in->seek_subimage(0, n))
+            ++n;
+        EXPECT_EQ(n, 9) << compression;
+    }
 }
 
 TEST(TextureWriter, RowSumsInAnyOrderEqualTheWholeImageSums)

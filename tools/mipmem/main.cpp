@@ -9,6 +9,7 @@
 #include "mip/io/image_io.h"
 #include "mip/core/json.h"
 #include "mip/texture/memory.h"
+#include "mip/texture/touched_report.h"
 #include "mip/core/pixel_type.h"
 #include "mip/version.h"
 
@@ -140,7 +141,7 @@ int run_files(const Options& o)
 {
     mip::Json all = mip::Json::array();
     for (const std::string& file : o.files) {
-        const mip::TextureHeader h = mip::read_texture_header(file, true);
+        const mip::TextureHeader h = mip::read_texture_header(file);
         std::vector<mip::LevelShape> shapes = shapes_of(h);
         if (o.levels > 0 && shapes.size() > size_t(o.levels))
             shapes.resize(size_t(o.levels));
@@ -204,7 +205,7 @@ int run_touched(const Options& o)
     uint64_t resident = 0, full = 0, file_bytes = 0;
     bool have_header = false;
     try {
-        const mip::TextureHeader h = mip::read_texture_header(file, true);
+        const mip::TextureHeader h = mip::read_texture_header(file);
         const mip::MemoryReport r = mip::account(shapes_of(h), storage_for(o, h.pixel_bytes, h.tile_width, h.tile_height));
         if (h.tile_width && h.tile_height)
             resident = mip::checked_mul(tiles_read, mip::checked_mul(mip::checked_mul(h.tile_width, h.tile_height), h.pixel_bytes));

@@ -168,7 +168,6 @@ mip::MakeTextureOptions job_options(const Options& o)
     job.keep_mtime = o.keep_mtime;
     job.threads = o.threads;
     job.max_memory = o.max_memory;
-    job.silence_codec_messages = true;  // errors are ours to report, in one line
     return job;
 }
 

@@ -269,7 +269,6 @@ int run(const Options& o)
     job.format = o.format;
     job.compression = o.compression;
     job.max_memory = o.max_memory;
-    job.silence_codec_messages = true;
     const mip::ResizeResult r = mip::resize_file(job);
     if (r.clamped && !o.quiet && o.verbose)
         std::fprintf(stderr, "resample: %llu value%s clamped into the colour range after filtering\n",

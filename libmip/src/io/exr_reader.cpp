@@ -60,7 +60,7 @@ std::optional<LoadedImage> read_exr(const std::string& path, const ReadOptions& 
             if (set.size() == in_file.size() && std::is_permutation(set.begin(), set.end(), in_file.begin()))
                 names = &set;
         const bool half = type == Imf::HALF;
-        if (!names || (half && !options.keep_stored))
+        if (!names)
             return std::nullopt;
 
         LoadedImage out;

@@ -17,7 +17,7 @@
 
 namespace mip::detail {
 
-// Half files only when options.keep_stored.
+// Half files keep their stored values.
 std::optional<LoadedImage> read_exr(const std::string& path, const ReadOptions& options);
 
 // A string attribute of the (first part's) header, "" when absent; nullopt when

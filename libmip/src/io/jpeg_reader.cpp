@@ -35,8 +35,6 @@ std::vector<unsigned char> file_bytes(const std::string& path)
 
 std::optional<LoadedImage> read_jpeg(const std::string& path, const ReadOptions& options)
 {
-    if (!options.keep_stored)
-        return std::nullopt;
     std::vector<unsigned char> bytes = file_bytes(path);
     const Handle handle;
     if (!handle.h || bytes.size() < 4)

@@ -17,7 +17,7 @@
 
 namespace mip::detail {
 
-// Only when options.keep_stored (JPEG stores 8-bit codes).
+// The 8-bit codes, kept as stored.
 std::optional<LoadedImage> read_jpeg(const std::string& path, const ReadOptions& options);
 
 }  // namespace mip::detail

@@ -78,7 +78,7 @@ LoadedImage Backend::read_image(const std::string& path, const ReadOptions& opti
 
     LoadedImage out;
     out.stored_type = nearest_pixel_type(spec.format);
-    const bool keep = options.keep_stored && out.stored_type != PixelType::Float;
+    const bool keep = out.stored_type != PixelType::Float;
     bool ok = false;
     try {
         if (keep) {

@@ -161,23 +161,25 @@ private:
 
 }  // namespace
 
-std::optional<LoadedImage> read_png(const std::string& path, const ReadOptions& options)
+namespace {
+
+// The file opened and its header read, or nullptr when it is no PNG. Throws
+// mip::Error("PATH: ...") for one libpng cannot read.
+std::unique_ptr<Reader> open_png(const std::string& path, PngHeader& h)
 {
-    if (!options.keep_stored)
-        return std::nullopt;
     auto r = std::make_unique<Reader>();
     r->file = std::fopen(path.c_str(), "rb");
     if (!r->file)
-        return std::nullopt;
+        return nullptr;
     png_byte signature[8];
     if (std::fread(signature, 1, 8, r->file) != 8 || png_sig_cmp(signature, 0, 8) != 0)
-        return std::nullopt;
+        return nullptr;
     r->png = png_create_read_struct(PNG_LIBPNG_VER_STRING, r->error, png_jump_on_error, png_ignore_warning);
     if (!r->png)
-        return std::nullopt;
+        return nullptr;
     r->info = png_create_info_struct(r->png);
     if (!r->info)
-        return std::nullopt;
+        return nullptr;
     png_init_io(r->png, r->file);
     png_set_sig_bytes(r->png, 8);
     // Only the chunks the reader needs: libpng reads a text chunk whole into
@@ -188,13 +190,41 @@ std::optional<LoadedImage> read_png(const std::string& path, const ReadOptions& 
     static const png_byte needed[] = "tRNS\0sRGB\0gAMA\0cHRM\0iCCP";
     png_set_keep_unknown_chunks(r->png, PNG_HANDLE_CHUNK_NEVER, nullptr, -1);
     png_set_keep_unknown_chunks(r->png, PNG_HANDLE_CHUNK_AS_DEFAULT, needed, 5);
-    PngHeader h;
     // A file libpng cannot read would fail in OIIO's reader (libpng too) after
     // libpng printed its complaint: it fails here, in one line.
     if (!read_header(r->png, r->info, h))
         throw Error(path + ": not a readable PNG" + (r->error[0] ? ": " + std::string(r->error) : std::string()));
-    if (h.width <= 0 || h.height <= 0 || h.channels < 1 || h.channels > 4 || (h.colour_chunks && !h.srgb))
+    return r;
+}
+
+}  // namespace
+
+std::optional<TextureHeader> read_png_header(const std::string& path)
+{
+    PngHeader h;
+    if (!open_png(path, h) || h.width <= 0 || h.height <= 0 || h.channels < 1 || h.channels > 4)
         return std::nullopt;
+    TextureHeader t;
+    t.format_name = "png";
+    t.channels = h.channels;
+    t.pixel_bytes = uint64_t(h.channels) * uint64_t(h.bytes);
+    t.data_type = h.bytes == 2 ? "uint16" : "uint8";
+    t.level_sizes.emplace_back(uint64_t(h.width), uint64_t(h.height));
+    return t;
+}
+
+std::optional<LoadedImage> read_png(const std::string& path, const ReadOptions& options)
+{
+    PngHeader h;
+    std::unique_ptr<Reader> r = open_png(path, h);
+    if (!r)
+        return std::nullopt;
+    if (h.width <= 0 || h.height <= 0 || h.channels < 1 || h.channels > 4)
+        return std::nullopt;
+    // Colour chunks without sRGB are OIIO's to interpret, but its libpng has no
+    // handlers of ours and prints what fails: such a file is decoded here
+    // first, so a damaged one fails in one line and OIIO reads only sound ones.
+    const bool declined = h.colour_chunks && !h.srgb;
     check_memory_cap(path, h.width, h.height, h.channels, options.max_bytes);
 
     LoadedImage out;
@@ -213,13 +243,15 @@ std::optional<LoadedImage> read_png(const std::string& path, const ReadOptions& 
     for (size_t y = 0; y < rows.size(); ++y)
         rows[y] = out.stored.data() + y * row_bytes;
     // Interlaced files fill every row in each of their passes: read at once.
-    if (options.background && png_get_interlace_type(r->png, r->info) == PNG_INTERLACE_NONE) {
+    if (!declined && options.background && png_get_interlace_type(r->png, r->info) == PNG_INTERLACE_NONE) {
         out.arrival = std::make_shared<BackgroundRows>(std::move(r), std::move(rows), path);
         return out;
     }
     if (!read_rows(r->png, r->info, rows.data(), int64_t(rows.size()), nullptr, nullptr, nullptr))
         throw Error(path + ": cannot read pixels (truncated or corrupt?)" +
                     (r->error[0] ? ": " + std::string(r->error) : std::string()));
+    if (declined)
+        return std::nullopt;
     return out;
 }
 

@@ -59,11 +59,16 @@ bool deflate_block(const unsigned char* pixels, int64_t width, int64_t rows, int
                                   reinterpret_cast<uint16_t*>(predicted.data()), width, rows, channels);
         in = predicted.data();
     }
+    return zlib_block(in, bytes, out);
+}
+
+bool zlib_block(const unsigned char* data, size_t bytes, ByteBuffer& out)
+{
     out.resize(libdeflate_zlib_compress_bound(nullptr, bytes));
     libdeflate_compressor* compressor = thread_compressor();
     if (!compressor)
         throw std::bad_alloc();
-    const size_t n = libdeflate_zlib_compress(compressor, in, bytes, out.data(), out.size());
+    const size_t n = libdeflate_zlib_compress(compressor, data, bytes, out.data(), out.size());
     out.resize(n);
     return n != 0;
 }

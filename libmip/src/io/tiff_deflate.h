@@ -18,6 +18,11 @@ namespace mip::detail {
 // Block of `rows` rows of `width` pixels of `channels` samples of `type`,
 // interleaved with no row padding, into `out` (resized to the stream). False
 // when libdeflate gave no bytes.
+// A zlib stream of `bytes` bytes from libdeflate at mipkit's level, into out
+// (resized to the stream): OpenEXR's zip chunks use it too. False when
+// libdeflate gave no bytes.
+bool zlib_block(const unsigned char* data, size_t bytes, ByteBuffer& out);
+
 bool deflate_block(const unsigned char* pixels, int64_t width, int64_t rows, int channels, PixelType type,
                    ByteBuffer& out);
 

@@ -271,7 +271,7 @@ std::optional<LoadedImage> read_tiff(const std::string& path, const ReadOptions&
         const Closer close{tif};
         layout = plain_layout(tif);
     }
-    if (!layout || (layout->type != PixelType::Float && !options.keep_stored))
+    if (!layout)
         return std::nullopt;
     const Layout& l = *layout;
     check_memory_cap(path, l.width, l.height, l.channels, options.max_bytes);

@@ -23,8 +23,7 @@
 
 namespace mip::detail {
 
-// Integer and half files only when options.keep_stored (OIIO's float
-// conversion is not redone here).
+// Integer and half files keep their stored values.
 std::optional<LoadedImage> read_tiff(const std::string& path, const ReadOptions& options);
 
 // The first directory's ImageDescription ("" without one); nullopt when

@@ -11,7 +11,7 @@
 #include "mip/color/color.h"
 #include "mip/io/image_io.h"
 #include "mip/jobs/make_texture.h"
-#include "mip/texture/texture_writer.h"
+#include "texture/texture_file.h"
 
 #include <chrono>
 #include <string>

@@ -72,7 +72,7 @@ Image Level0Pass::filter(const PyramidOptions& pyramid)
 Image Level0Pass::run(const std::optional<PyramidOptions>& level1, int threads)
 {
     m_texture.begin_level(m_source.width(), m_source.height());
-    if (!level1 || m_texture.format() == FileFormat::OpenEXR)
+    if (!level1)
         write_through(m_source.height(), threads);
     return level1 ? filter(*level1) : Image();
 }

@@ -13,7 +13,7 @@
 #include "jobs/level0_source.h"
 #include "texture/row_sums.h"
 #include "mip/texture/pyramid.h"
-#include "mip/texture/texture_writer.h"
+#include "texture/texture_file.h"
 
 #include <functional>
 #include <optional>
@@ -31,13 +31,11 @@ public:
                std::function<void(double)> progress, std::function<void(ImageView)> before_write = {});
 
     // Begins level 0, writes every band of it and, given a pyramid, filters
-    // level 1 from it (returned; empty without one). The order is the
-    // writer's: OpenEXR compresses a band on its own threads while its caller
-    // waits, so its bands go first, decoded and encoded on `threads` threads,
-    // then the filter (bench/README.md has both orders' times); mipkit's TIFF
-    // writer compresses on the pool, so its bands go as the filter moves down.
-    // Level 0 is left for the caller to end (a TIFF takes its metadata until
-    // then).
+    // level 1 from it (returned; empty without one): the bands go to the
+    // writer as the filter moves down, and its threads compress their tiles
+    // meanwhile; without a level 1 they go at once, decoded and encoded on
+    // `threads` threads. Level 0 is left for the caller to end (a container
+    // with late_metadata takes its metadata until then).
     Image run(const std::optional<PyramidOptions>& level1, int threads);
     // The average of level 0 in linear light, when its rows were summed.
     std::vector<double> mean() const;

@@ -32,7 +32,7 @@ void write_levels(TextureFile& texture, std::vector<Image> levels, MakeTextureRe
 {
     const Clock::time_point start = Clock::now();
     for (Image& level : levels) {
-        texture.write_level_in_place(level.view());
+        texture.write_level(level.view());
         result.level_sizes.emplace_back(level.width(), level.height());
         level = Image();
     }
@@ -68,10 +68,11 @@ Job open_job(const MakeTextureOptions& options)
     result.filter = std::string(to_string(options.filter));
     if (!options.colorspace.empty())
         job.colors.resolve(options.colorspace);  // a usage error before any reading
-    ReadOptions read{options.threads, options.silence_codec_messages};
+    ReadOptions read;
+    read.threads = options.threads;
     read.max_bytes = memory_cap(options.max_memory);
     read.background = !needs_whole_image(options) && !options.update && options.mipmap &&
-                      job.format == FileFormat::Tiff && options.stream_above_bytes >= 0;
+                      info(job.format).late_metadata && options.stream_above_bytes >= 0;
     read.lazy = read.background;
     job.file = load_stored(options.input, read, false);
     if (options.normal_map && job.file.channels < 3)

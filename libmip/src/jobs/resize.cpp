@@ -144,7 +144,6 @@ ReadOptions read_options(const ResizeOptions& options)
 {
     ReadOptions read;
     read.threads = options.resample.threads;
-    read.silence_codec_messages = options.silence_codec_messages;
     read.lazy = true;
     read.background = true;
     read.max_bytes = memory_cap(options.max_memory);

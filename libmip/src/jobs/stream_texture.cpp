@@ -7,6 +7,7 @@
 #include "jobs/job.h"
 #include "jobs/level0_pass.h"
 #include "jobs/level0_source.h"
+#include "texture/channel_sums.h"
 #include "mip/core/error.h"
 
 #include <algorithm>
@@ -15,13 +16,13 @@
 namespace mip::detail {
 
 // Whether a streamed job learns the average colour and the hash on its way
-// (no scan first): a TIFF (which takes them until level 0's directory is
-// written) with a level 1 (whose filter sums every row) from integer values
+// (no scan first): a file that takes them until level 0 ends (TIFF) with a
+// level 1 (whose filter sums every row) from integer values
 // (which hold no non-finite values).
 bool learns_on_the_way(const Job& job)
 {
     const LoadedImage& f = job.file;
-    return job.format == FileFormat::Tiff && info(f.stored_type).is_integer &&
+    return info(job.format).late_metadata && info(f.stored_type).is_integer &&
            has_level1(job.options, f.width, f.height);
 }
 

@@ -9,6 +9,7 @@
 #include "jobs/job.h"
 #include "jobs/level0_pass.h"
 #include "jobs/level0_source.h"
+#include "texture/channel_sums.h"
 #include "mip/core/error.h"
 #include "mip/texture/alpha_coverage.h"
 #include "mip/texture/detect.h"

@@ -163,7 +163,7 @@ void footprint_scene(const StripOptions& o, const ColorConfig& colors, StripResu
     result.reference = "footprint";
     int64_t width0 = checkerboard_size, height0 = checkerboard_size;
     if (!o.texture.empty()) {
-        const TextureHeader h = read_texture_header(o.texture, true);
+        const TextureHeader h = read_texture_header(o.texture);
         if (h.level_sizes.empty())
             throw Error(o.texture + ": has no image");
         width0 = int64_t(h.level_sizes[0].first);

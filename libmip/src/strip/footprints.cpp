@@ -51,10 +51,16 @@ void FootprintMap::set(int64_t px, int64_t py, const Footprint& fp)
 FootprintMap read_footprints(const std::string& path, int64_t max_bytes)
 {
     ReadOptions options;
-    options.silence_codec_messages = true;
     options.max_bytes = max_bytes;
     LoadedImage file = read_image(path, options);
-    finish_loading(file);  // without keep_stored, pixels are float
+    finish_loading(file);
+    // The values as numbers (raw: no transfer, no alpha), whatever the type.
+    static const ColorConfig colors;
+    const Image values = [&] {
+        Image out = Image::uninitialized(file.width, file.height, file.channels);
+        RowDecoder(file, colors, colors.resolve("raw"), false, false).decode(0, out.view(), 1);
+        return out;
+    }();
     int index[6];
     for (size_t k = 0; k < footprint_channel_names.size(); ++k) {
         const auto it = std::find(file.channel_names.begin(), file.channel_names.end(), footprint_channel_names[k]);
@@ -65,7 +71,7 @@ FootprintMap read_footprints(const std::string& path, int64_t max_bytes)
     }
     FootprintMap map(file.width, file.height);
     for (int64_t y = 0; y < file.height; ++y) {
-        const float* in = file.pixels.row(y);
+        const float* in = values.row(y);
         for (int64_t x = 0; x < file.width; ++x, in += file.channels)
             map.set(x, y, {in[index[0]], in[index[1]], in[index[2]], in[index[3]], in[index[4]], in[index[5]]});
     }

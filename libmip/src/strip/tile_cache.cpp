@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
 #include "mip/strip/tile_cache.h"
+#include "mip/texture/pyramid.h"
 
 #include "mip/core/error.h"
 #include "io/exr_header_check.h"
@@ -100,7 +101,7 @@ TileCache::TileCache(const std::string& path, const ColorConfig& colors, uint64_
     // Each level halves the one before (rounded down or up) to 1x1. OIIO 2.4
     // gives a single-level tiled TIFF's level 0 again for every level after
     // it: a level the size of the one before ends the pyramid.
-    const auto halves = [](int64_t before, int64_t now) { return now == std::max<int64_t>(1, before / 2) ||
+    const auto halves = [](int64_t before, int64_t now) { return now == next_level_size(before) ||
                                                                  now == (before + 1) / 2; };
     for (int l = 0;; ++l) {
         const OIIO::ImageSpec s = in.spec_dimensions(0, l);

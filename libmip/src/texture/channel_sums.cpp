@@ -4,7 +4,7 @@
 // Sums of every channel in double, row by row, in order: the same totals
 // whether the rows come at once, in bands, or in any order (RowSums).
 
-#include "mip/texture/texture_writer.h"
+#include "texture/channel_sums.h"
 #include "texture/row_sums.h"
 
 #include "mip/core/error.h"

@@ -12,11 +12,9 @@ namespace mip {
 
 namespace {
 
-int64_t half_size(int64_t n) { return std::max<int64_t>(1, n / 2); }
-
 AxisWeights axis_plan(int64_t n, FilterKind filter, WrapMode wrap)
 {
-    const int64_t m = half_size(n);
+    const int64_t m = next_level_size(n);
     return m == n ? AxisWeights::identity(n) : AxisWeights(n, m, filter, wrap);
 }
 
@@ -27,8 +25,8 @@ std::vector<std::pair<int64_t, int64_t>> level_sizes(int64_t width, int64_t heig
     MIP_ASSERT(width > 0 && height > 0);
     std::vector<std::pair<int64_t, int64_t>> sizes{{width, height}};
     while (width > 1 || height > 1) {
-        width = half_size(width);
-        height = half_size(height);
+        width = next_level_size(width);
+        height = next_level_size(height);
         sizes.emplace_back(width, height);
     }
     return sizes;

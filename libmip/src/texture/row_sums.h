@@ -3,7 +3,7 @@
 #pragma once
 
 #include "mip/core/image.h"
-#include "mip/texture/texture_writer.h"
+#include "texture/channel_sums.h"
 
 #include <atomic>
 #include <cstdint>

@@ -32,9 +32,11 @@ struct LoadedImage {
     // Set while rows are still arriving. First member, and reset first by the
     // destructor: the decoding thread stops before `stored` goes away.
     std::shared_ptr<const detail::RowArrival> arrival;
-    Image pixels;  // empty when the stored values are kept instead (ReadOptions)
-    // Files read with ReadOptions::keep_stored, except float ones: the values as
-    // the file stores them (uint8, uint16 or half, per stored_type), interleaved.
+    Image pixels;  // float files' values; empty for the others, kept in `stored`
+    // Every file but float ones: the values as the file stores them (uint8,
+    // uint16 or half, per stored_type), interleaved (8-bit, 16-bit and half
+    // files kept in their own type: a quarter to a half of float's memory,
+    // decoded a band at a time by RowDecoder through exact tables).
     ByteBuffer stored;
     // ReadOptions::lazy: `stored` stays empty and its rows come from here.
     std::shared_ptr<const detail::StoredRows> lazy;
@@ -71,20 +73,11 @@ Digest content_digest(const LoadedImage& file, const Digest& values);
 
 struct ReadOptions {
     int threads = 0;
-    // Some codecs (libpng) print their own complaints on stderr besides the error
-    // OIIO returns. A command-line tool that reports errors in one line sets this
-    // to drop them; it redirects the process's stderr while reading, so a library
-    // user with other threads printing should leave it off.
-    bool silence_codec_messages = false;
-    // Keep 8-bit, 16-bit and half files in their own type instead of float (a
-    // quarter to a half of the memory), for RowDecoder to decode a band at a
-    // time through exact tables.
-    bool keep_stored = false;
-    // With keep_stored: decode the rows of a non-interlaced PNG on a thread of
+    // Decode the rows of a non-interlaced PNG on a thread of
     // their own after the header, so the caller can work on the first rows
     // (LoadedImage::arrival; other files are read at once). Not for "-".
     bool background = false;
-    // With keep_stored: leave the stored rows in the file until RowDecoder asks
+    // Leave the stored rows in the file until RowDecoder asks
     // for them (LoadedImage::lazy), for a caller that reads each row about once
     // (resample; mkmip's one-pass path, which hashes them as they come): strip
     // TIFFs in 8-bit, 16-bit or half (other files are read at once). Not for "-".
@@ -238,8 +231,6 @@ struct TextureHeader {
 
 // Through the OpenImageIO module. Throws mip::Error("PATH: ...") for a file it
 // cannot read as an image.
-// silence_codec_messages as ReadOptions has it: a tool that reports errors in
-// one line sets it, so libpng's own complaint does not come first.
-TextureHeader read_texture_header(const std::string& path, bool silence_codec_messages = false);
+TextureHeader read_texture_header(const std::string& path);
 
 }  // namespace mip

@@ -65,7 +65,6 @@ struct MakeTextureOptions {
     // The cap on the input's size at float, in bytes (mip/io/memory_cap.h);
     // 0: MIPKIT_MAX_MEMORY, else a quarter of physical memory.
     int64_t max_memory = 0;
-    bool silence_codec_messages = false;  // see ReadOptions
     // Called with the fraction done and the phase ("read", "filter", "write"),
     // from the filter's worker threads too (one call at a time per job).
     // An exception it throws cancels the job: make_texture rethrows it, and

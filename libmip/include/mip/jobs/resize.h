@@ -45,7 +45,6 @@ struct ResizeOptions {
     // The cap on the input's and the output's size at float, in bytes
     // (mip/io/memory_cap.h); 0: MIPKIT_MAX_MEMORY, else a quarter of physical memory.
     int64_t max_memory = 0;
-    bool silence_codec_messages = false;
 };
 
 struct ResizeResult {

@@ -31,6 +31,10 @@ struct PyramidOptions {
     std::function<void(ImageView level, int index)> after_level;
 };
 
+// The size of a level's axis from the one above: half, rounded down, never
+// below 1 (OpenEXR's ROUND_DOWN; maketx's and every level mipkit writes).
+constexpr int64_t next_level_size(int64_t n) { return n / 2 > 0 ? n / 2 : 1; }
+
 // Sizes of every level of a w x h pyramid, level 0 first.
 std::vector<std::pair<int64_t, int64_t>> level_sizes(int64_t width, int64_t height);
 

@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+//
+// The Pareto chart of a strip: every method's error against its median time,
+// the front of methods no other beats on both, as SVG.
+
+#include "mip/strip/strip_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace mip {
+
+namespace {
+
+std::string format(const char* fmt, double v)
+{
+    char buf[64];
+    std::snprintf(buf, sizeof buf, fmt, v);
+    return buf;
+}
+
+}  // namespace
+
+std::vector<size_t> pareto_front(const StripResult& r)
+{
+    std::vector<size_t> order(r.bands.size());
+    std::iota(order.begin(), order.end(), size_t(0));
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+        return r.bands[a].ms < r.bands[b].ms || (r.bands[a].ms == r.bands[b].ms && r.bands[a].rmse < r.bands[b].rmse);
+    });
+    std::vector<size_t> front;
+    double best = INFINITY;
+    for (size_t i : order)
+        if (r.bands[i].rmse < best) {
+            front.push_back(i);
+            best = r.bands[i].rmse;
+        }
+    return front;
+}
+
+std::string strip_plot_svg(const StripResult& r)
+{
+    constexpr double W = 720, H = 460, left = 80, right = 30, top = 40, bottom = 60;
+    double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+    const auto lx = [](double ms) { return std::log10(std::max(ms, 1e-3)); };
+    const auto ly = [](double e) { return std::log10(std::max(e, 1e-9)); };
+    for (const StripBand& b : r.bands) {
+        xmin = std::min(xmin, lx(b.runs ? b.ms_min : b.ms));
+        xmax = std::max(xmax, lx(b.runs ? b.ms_max : b.ms));
+        ymin = std::min(ymin, ly(b.rmse));
+        ymax = std::max(ymax, ly(b.rmse));
+    }
+    if (r.bands.empty())
+        xmin = ymin = 0, xmax = ymax = 1;
+    xmin = std::floor(xmin), xmax = std::max(std::ceil(xmax), xmin + 1);
+    ymin = std::floor(ymin), ymax = std::max(std::ceil(ymax), ymin + 1);
+    const auto px = [&](double v) { return left + (v - xmin) / (xmax - xmin) * (W - left - right); };
+    const auto py = [&](double v) { return top + (ymax - v) / (ymax - ymin) * (H - top - bottom); };
+    std::string s;
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" viewBox=\"0 0 %g %g\" "
+                  "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
+                  W, H, W, H);
+    s += buf;
+    const std::string title = "texstrip " + r.scene + ": error against " + r.reference + " vs render time";
+    std::snprintf(buf, sizeof buf, "<text x=\"%g\" y=\"24\" font-size=\"14\">%s</text>\n", left, title.c_str());
+    s += buf;
+    // Axes, with a tick and grid line at every power of ten.
+    for (double d = xmin; d <= xmax + 1e-9; d += 1) {
+        std::snprintf(buf, sizeof buf,
+                      "<line x1=\"%.1f\" y1=\"%g\" x2=\"%.1f\" y2=\"%g\" stroke=\"#ddd\"/>"
+                      "<text x=\"%.1f\" y=\"%g\" text-anchor=\"middle\">%g</text>\n",
+                      px(d), top, px(d), H - bottom, px(d), H - bottom + 16, std::pow(10.0, d));
+        s += buf;
+    }
+    for (double d = ymin; d <= ymax + 1e-9; d += 1) {
+        std::snprintf(buf, sizeof buf,
+                      "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#ddd\"/>"
+                      "<text x=\"%g\" y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n",
+                      left, py(d), W - right, py(d), left - 6, py(d) + 4, int(d));
+        s += buf;
+    }
+    std::snprintf(buf, sizeof buf,
+                  "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"none\" stroke=\"black\"/>\n"
+                  "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">median render time of the band (ms, log)</text>\n"
+                  "<text x=\"18\" y=\"%g\" text-anchor=\"middle\" transform=\"rotate(-90 18 %g)\">rmse, linear light "
+                  "(log)</text>\n",
+                  left, top, W - left - right, H - top - bottom, (left + W - right) / 2, H - 18, (top + H - bottom) / 2,
+                  (top + H - bottom) / 2);
+    s += buf;
+    std::string points;
+    for (size_t i : pareto_front(r)) {
+        std::snprintf(buf, sizeof buf, "%.1f,%.1f ", px(lx(r.bands[i].ms)), py(ly(r.bands[i].rmse)));
+        points += buf;
+    }
+    s += "<polyline fill=\"none\" stroke=\"#c33\" stroke-width=\"2\" points=\"" + points + "\"/>\n";
+    // Each method's spread: a bar from its fastest to its slowest run.
+    for (const StripBand& b : r.bands) {
+        if (b.runs < 2)
+            continue;
+        std::snprintf(buf, sizeof buf,
+                      "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#89a\" stroke-width=\"3\"/>\n",
+                      px(lx(b.ms_min)), py(ly(b.rmse)), px(lx(b.ms_max)), py(ly(b.rmse)));
+        s += buf;
+    }
+    for (const StripBand& b : r.bands) {
+        std::snprintf(buf, sizeof buf,
+                      "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"#236\"/>"
+                      "<text x=\"%.1f\" y=\"%.1f\">%s</text>\n",
+                      px(lx(b.ms)), py(ly(b.rmse)), px(lx(b.ms)) + 6, py(ly(b.rmse)) - 6, b.name.c_str());
+        s += buf;
+    }
+    s += "<text x=\"" + format("%g", W - right) + "\" y=\"" + format("%g", H - 4) +
+         "\" text-anchor=\"end\" fill=\"#c33\">red: Pareto front of the median times (nothing else is both faster and "
+         "more accurate); grey bars: fastest to slowest run</text>\n";
+    s += "</svg>\n";
+    return s;
+}
+
+}  // namespace mip
