@@ -12,7 +12,8 @@
 # adds the 4096^2 TIFF and the 5120x2880 PNG. Prints the number of outputs
 # compared and each one that differs; exits 1 if any does. With
 # ALLOW_RECOMPRESSED=1, files whose bytes differ but whose pixels idiff finds
-# identical (a change of compressor) are counted apart instead.
+# identical at every level (-a -fail 0: no difference at all; a change of
+# compressor) are counted apart instead.
 set -euo pipefail
 old=$(cd "$1" && pwd); new=$(cd "$2" && pwd); big=${3:-}
 cd "$(dirname "$0")/.."
@@ -47,7 +48,7 @@ run() {
     failed=$((failed + 1))
   elif cmp -s "$work/a/$name" "$work/b/$name"; then
     :
-  elif [ "${ALLOW_RECOMPRESSED:-}" ] && idiff -a "$work/a/$name" "$work/b/$name" >/dev/null 2>&1; then
+  elif [ "${ALLOW_RECOMPRESSED:-}" ] && idiff -a -fail 0 -warn 0 "$work/a/$name" "$work/b/$name" >/dev/null 2>&1; then
     recompressed=$((recompressed + 1))
   else
     echo "differs: $name: $tool $*"; bad=$((bad + 1))

@@ -72,8 +72,9 @@ add_library(mip
   src/jobs/job_options.cpp
   src/jobs/level0_source.cpp
   src/jobs/level0_pass.cpp
-  src/jobs/stream_texture.cpp
-  src/jobs/texture_in_memory.cpp
+  src/jobs/prepare_stored.cpp
+  src/jobs/prepare_whole.cpp
+  src/jobs/texture_job.cpp
   src/jobs/make_texture.cpp
   src/jobs/batch.cpp
   src/jobs/resize.cpp

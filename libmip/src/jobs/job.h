@@ -3,9 +3,10 @@
 #pragma once
 
 // A texture job once its input is open (make_texture.cpp): the file and what
-// the options make of it, handed to the way that writes it — streamed
-// (stream_texture.cpp) or, when the whole image is needed as float, in memory
-// (texture_in_memory.cpp).
+// the options make of it, handed to the preparation of level 0 — streamed
+// from its stored values (prepare_stored.cpp) or, when the whole image is
+// needed as float, held in memory (prepare_whole.cpp) — and then to the one
+// job that writes it (texture_job.cpp).
 
 #include "jobs/job_options.h"
 #include "mip/color/color.h"
@@ -62,7 +63,5 @@ inline bool has_level1(const MakeTextureOptions& options, int64_t w, int64_t h)
 // would be work for one core after the other has finished).
 void write_levels(TextureFile& texture, std::vector<Image> levels, MakeTextureResult& result);
 
-MakeTextureResult stream_texture(Job& job);
-MakeTextureResult texture_in_memory(Job& job);
 
 }  // namespace mip::detail

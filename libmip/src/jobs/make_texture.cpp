@@ -4,6 +4,7 @@
 
 #include "core/temp_file.h"
 #include "jobs/job.h"
+#include "jobs/level0_plan.h"
 #include "mip/core/error.h"
 #include "mip/core/parallel.h"
 #include "mip/core/text_file.h"
@@ -21,22 +22,11 @@ namespace mip {
 namespace detail {
 
 // Detection, normal maps, alpha coverage and --nan fill need the whole image
-// as float: such a job keeps it in memory (texture_in_memory).
+// as float: such a job holds it in memory (prepare_whole).
 bool needs_whole_image(const MakeTextureOptions& o)
 {
     return o.normal_map || o.constant_detect || o.opaque_detect || o.monochrome_detect || o.alpha_coverage ||
            o.nan == NanPolicy::Fill;
-}
-
-void write_levels(TextureFile& texture, std::vector<Image> levels, MakeTextureResult& result)
-{
-    const Clock::time_point start = Clock::now();
-    for (Image& level : levels) {
-        texture.write_level(level.view());
-        result.level_sizes.emplace_back(level.width(), level.height());
-        level = Image();
-    }
-    result.seconds_write += seconds_since(start);
 }
 
 }  // namespace detail
@@ -156,7 +146,8 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
         job.result.seconds_read = seconds_since(job.start);
         return job.result;
     }
-    return streams(job) ? stream_texture(job) : texture_in_memory(job);
+    Level0Plan plan = streams(job) ? prepare_stored(job) : prepare_whole(job);
+    return write_texture_job(job, plan);
 }
 
 BatchResult make_textures(const std::vector<MakeTextureOptions>& jobs, int threads)

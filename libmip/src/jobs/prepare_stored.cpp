@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
 //
-// The streamed way through a texture job: level 0 in its stored type, one
-// pass over it, only level 1 and below held as float.
+// The preparation of a streamed texture job: level 0 stays in its stored type
+// (only level 1 and below are ever held as float), a scan first when the file
+// must say its average colour before its first tile or level 0 may hold
+// non-finite values, and the choice of handing its bands to the writer as
+// stored.
 
-#include "jobs/job.h"
-#include "jobs/level0_pass.h"
-#include "jobs/level0_source.h"
+#include "jobs/level0_plan.h"
 #include "texture/channel_sums.h"
 #include "mip/core/error.h"
 
@@ -78,74 +79,46 @@ Level0Scan scan_level0(const Job& job, const RowDecoder& raw, bool zero)
 
 }  // namespace
 
-// Large inputs: level 0 stays in its stored type and goes through one pass
-// (Level0Pass), its tile bands written as the level-1 filter moves down; only
-// level 1 and below are held as float. A scan first finds the average colour
-// and any non-finite value when the file must say them before its first tile
-// (OpenEXR's header) or level 0 may hold such values (half and float inputs);
-// otherwise the filter's rows give the average and a file read on the way its
-// hash, at the end. Every byte written is the same as texture_in_memory's.
-MakeTextureResult stream_texture(Job& job)
+// Large inputs: level 0 stays in its stored type. A scan first finds the
+// average colour and any non-finite value when the file must say them
+// before its first tile (OpenEXR's header) or level 0 may hold such values
+// (half and float inputs); otherwise the filter's rows give the average and a
+// file read on the way its hash, at the end. Every byte written is the same as
+// prepare_whole's.
+Level0Plan prepare_stored(Job& job)
 {
     const MakeTextureOptions& options = job.options;
     LoadedImage& file = job.file;
     MakeTextureResult& result = job.result;
     const bool zero = options.nan == NanPolicy::Black;
     const bool premultiply = job.premultiplied && !file.alpha_associated;
-    const RowDecoder decoder(file, job.colors, job.space, premultiply, zero);
     std::optional<Level0Scan> scan;
     if (!learns_on_the_way(job)) {
         scan = scan_level0(job, RowDecoder(file, job.colors, job.space, premultiply, false), zero);
-        result.nonfinite = scan->found.count;
-        if (scan->found.count && options.nan == NanPolicy::Error)
-            throw detail::nonfinite_error(options.input, scan->found);
+        check_nonfinite(job, scan->found);
         result.replaced = zero ? scan->found.count : 0;
     }
-    result.seconds_read = seconds_since(job.start);
-    report(options, 0.25, "read");
+    Level0Plan plan;
+    plan.decoder.emplace(file, job.colors, job.space, premultiply, zero);
     // Level 0 as stored when that is what the file takes: codes, or half
     // values in linear light (or data), which go through float and back
     // exactly (level 0 of a half file is not clamped), when nothing needs
     // replacing.
     const bool same_halves = job.type == PixelType::Half && job.space.kind != TransferKind::SRGB &&
                              job.space.kind != TransferKind::OCIO && scan && scan->found.count == 0;
-    const bool same_codes = codes_kept(job) && (job.type == PixelType::UInt8 || job.type == PixelType::UInt16 || same_halves);
-    TextureWriteOptions write = job.write_options(file.alpha_channel, file.channel_names);
-    if (scan)
-        write.range = scan->range;
-    TextureFile texture(options.output, job.colors, write, file.channels,
-                        scan ? scan->sums.mean() : std::vector<double>{}, options.mipmap);
-    const int64_t w = file.width, h = file.height;
-    const bool was_associated = file.alpha_associated;
-    const int channels = file.channels;
-    Image level1;
-    const Clock::time_point start = Clock::now();
-    {
-        detail::Level0Source source(file, decoder, options.tile_height);
-        detail::Level0Pass pass(source, texture, same_codes, !scan,
-                                [&](double f) { report(options, 0.25 + 0.6 * f, "filter"); });
-        level1 = pass.run(has_level1(options, w, h) ? std::optional(pyramid_options(options)) : std::nullopt,
-                          options.threads);
-        if (!scan) {
-            source.content(options.threads);
-            job.set_key();
-            texture.set_level0_metadata(pass.mean(),
-                                        job.write_options(file.alpha_channel, file.channel_names).metadata);
-        }
-        texture.end_level();
+    plan.same_codes =
+        codes_kept(job) && (job.type == PixelType::UInt8 || job.type == PixelType::UInt16 || same_halves);
+    plan.write = job.write_options(file.alpha_channel, file.channel_names);
+    if (scan) {
+        plan.write.range = scan->range;
+        plan.mean = scan->sums.mean();
     }
-    result.level_sizes.emplace_back(w, h);
-    file = LoadedImage();  // level 0 is written and filtered: release it
-    std::vector<Image> levels;
-    if (!level1.empty())
-        levels = build_pyramid(std::move(level1), detail::pyramid_options(options));
-    result.seconds_filter = seconds_since(start);
-    write_levels(texture, std::move(levels), result);
-    result.clamped = texture.finish().clamped;
-    result.channels = channels;
-    result.premultiplied = job.premultiplied && !was_associated;
-    report(options, 1.0, "write");
-    return std::move(result);
+    plan.channels = file.channels;
+    plan.mipmapped = options.mipmap;
+    plan.filter_level1 = has_level1(options, file.width, file.height);
+    plan.pyramid = pyramid_options(options);
+    plan.premultiplied = job.premultiplied && !file.alpha_associated;
+    return plan;
 }
 
 }  // namespace mip::detail

@@ -1,14 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
 //
-// The way through a texture job that holds the whole image as float: small
+// The preparation of a texture job that holds the whole image as float: small
 // inputs, and the jobs whose steps need every texel first (detection, normal
-// maps, alpha coverage, --nan fill). Read and decode, repair non-finite
-// values, detect, build the pyramid, write.
+// maps, alpha coverage, --nan fill). Decode, repair non-finite values,
+// detect, decode normals; the smaller levels are renormalised, kept at the
+// input's alpha coverage and encoded as normals as they are built.
 
-#include "jobs/job.h"
-#include "jobs/level0_pass.h"
-#include "jobs/level0_source.h"
+#include "jobs/level0_plan.h"
 #include "texture/channel_sums.h"
 #include "mip/core/error.h"
 #include "mip/texture/alpha_coverage.h"
@@ -98,24 +97,6 @@ std::vector<double> stored_mean(ConstImageView level0, const std::function<void(
     return sums.mean();
 }
 
-// Levels 1 and below from level 1: normals renormalised as they go and
-// encoded last, alpha coverage kept level by level.
-std::vector<Image> smaller_levels(const MakeTextureOptions& options, Image level1, int alpha, double coverage,
-                                  PixelType type)
-{
-    PyramidOptions pyramid = pyramid_options(options);
-    if (options.normal_map)
-        pyramid.after_level = [&](ImageView level, int) { renormalize(level, options.threads); };
-    std::vector<Image> levels = build_pyramid(std::move(level1), pyramid);
-    for (Image& level : levels) {
-        if (options.alpha_coverage && alpha >= 0)
-            preserve_alpha_coverage(level.view(), alpha, *options.alpha_coverage, coverage);
-        if (options.normal_map)
-            encode_normals(level.view(), info(type).is_integer, options.threads);
-    }
-    return levels;
-}
-
 // oiio:ConstantColor: the constant colour as the file stores it.
 std::string constant_color(const Job& job, const Decoded& d, int channels, bool clamp)
 {
@@ -130,7 +111,7 @@ std::string constant_color(const Job& job, const Decoded& d, int channels, bool 
 
 }  // namespace
 
-MakeTextureResult texture_in_memory(Job& job)
+Level0Plan prepare_whole(Job& job)
 {
     const MakeTextureOptions& options = job.options;
     MakeTextureResult& result = job.result;
@@ -141,13 +122,9 @@ MakeTextureResult texture_in_memory(Job& job)
     // Non-finite values (integer files cannot hold any).
     const NonFiniteScan scan =
         info(d.image.stored_type).is_integer ? NonFiniteScan{} : scan_nonfinite(pixels, options.threads);
-    result.nonfinite = scan.count;
-    if (scan.count && options.nan == NanPolicy::Error)
-        throw nonfinite_error(options.input, scan);
+    check_nonfinite(job, scan);
     if (scan.count)
         result.replaced = replace_nonfinite(pixels, options.nan, options.threads);
-    result.seconds_read = seconds_since(job.start);
-    report(options, 0.25, "read");
 
     detect(options, d, result);
     Image& level0 = d.image.pixels;
@@ -155,48 +132,42 @@ MakeTextureResult texture_in_memory(Job& job)
         decode_normals(level0.view(), info(d.image.stored_type).is_integer, options.threads);
         renormalize(level0.view(), options.threads);
     }
+    Level0Plan plan;
     // A constant image is one small level.
-    const bool mipmapped = has_level1(options, level0.width(), level0.height()) && d.constant.empty();
-    std::function<void(ImageView)> before_write;
+    plan.mipmapped = plan.filter_level1 = has_level1(options, level0.width(), level0.height()) && d.constant.empty();
+    const PixelType type = job.type;
     if (options.normal_map)
-        before_write = [&](ImageView band) { encode_normals(band, info(job.type).is_integer, 1); };
-    TextureWriteOptions write = detail::write_options(options, d.image.space, job.type, d.image.stored_type,
-                                                      d.alpha, d.image.premultiplied, d.names, result,
-                                                      d.image.content.hex());
-    const int channels = level0.channels();
+        plan.before_write = [type](ImageView band) { encode_normals(band, info(type).is_integer, 1); };
+    plan.write = detail::write_options(options, d.image.space, job.type, d.image.stored_type, d.alpha,
+                                       d.image.premultiplied, d.names, result, d.image.content.hex());
+    plan.channels = level0.channels();
     // As a streamed job's scan: the range of a half or float input's values.
-    if (!info(job.type).is_integer && !info(d.image.stored_type).is_integer && write.clamp_to_range)
-        write.range = ColorRange{}.widened_to(level0.view(), d.alpha, options.threads);
+    if (!info(job.type).is_integer && !info(d.image.stored_type).is_integer && plan.write.clamp_to_range)
+        plan.write.range = ColorRange{}.widened_to(level0.view(), d.alpha, options.threads);
     if (!d.constant.empty())
-        write.constant_color = constant_color(job, d, channels, write.clamp_to_range && info(job.type).is_integer);
-    TextureFile texture(options.output, job.colors, write, channels,
-                        stored_mean(level0.view(), before_write, options.tile_height), mipmapped);
-
-    // The one pass over level 0, as a streamed job's, then the smaller levels.
-    const Clock::time_point start = Clock::now();
-    Image level1;
-    {
-        Level0Source source(level0.view(), options.tile_height);
-        Level0Pass pass(source, texture, false, false, [&](double f) { report(options, 0.25 + 0.6 * f, "filter"); },
-                        before_write);
-        level1 = pass.run(mipmapped ? std::optional(pyramid_options(options)) : std::nullopt, options.threads);
-        texture.end_level();
-    }
-    result.level_sizes.emplace_back(level0.width(), level0.height());
-    const double coverage = options.alpha_coverage && d.alpha >= 0
-                                ? alpha_coverage(level0.view(), d.alpha, *options.alpha_coverage)
-                                : 0.0;
-    level0 = Image();
-    std::vector<Image> levels;
-    if (!level1.empty())
-        levels = smaller_levels(options, std::move(level1), d.alpha, coverage, job.type);
-    result.seconds_filter = seconds_since(start);
-    write_levels(texture, std::move(levels), result);
-    result.clamped = texture.finish().clamped;
-    report(options, 1.0, "write");
-    result.channels = channels;
-    result.premultiplied = d.image.premultiplied && !d.image.was_associated;
-    return result;
+        plan.write.constant_color =
+            constant_color(job, d, plan.channels, plan.write.clamp_to_range && info(job.type).is_integer);
+    plan.mean = stored_mean(level0.view(), plan.before_write, options.tile_height);
+    // Levels 2 and below: normals renormalised as they go; every smaller
+    // level kept at level 0's alpha coverage, normals encoded last.
+    plan.pyramid = pyramid_options(options);
+    const int threads = options.threads;
+    if (options.normal_map)
+        plan.pyramid.after_level = [threads](ImageView level, int) { renormalize(level, threads); };
+    const int alpha = d.alpha;
+    const std::optional<float> threshold = alpha >= 0 ? options.alpha_coverage : std::nullopt;
+    const double coverage = threshold ? alpha_coverage(level0.view(), alpha, *threshold) : 0.0;
+    const bool normals = options.normal_map;
+    if (threshold || normals)
+        plan.after_build = [=](ImageView level) {
+            if (threshold)
+                preserve_alpha_coverage(level, alpha, *threshold, coverage);
+            if (normals)
+                encode_normals(level, info(type).is_integer, threads);
+        };
+    plan.premultiplied = d.image.premultiplied && !d.image.was_associated;
+    plan.linear = std::move(level0);
+    return plan;
 }
 
 }  // namespace mip::detail
