@@ -40,7 +40,7 @@ void BM_Resample(benchmark::State& state)
     const mip::AxisWeights wy(2048, 768, filter, mip::WrapMode::Clamp);
     mip::Image out(768, 768, channels);
     for (auto _ : state) {
-        mip::resample(in.view(), out.view(), wx, wy, {.threads = 1});
+        mip::resample(in.view(), out.view(), wx, wy, 1);
         benchmark::DoNotOptimize(out.data());
     }
     state.SetLabel(std::string(mip::filter_table[size_t(state.range(0))].name));

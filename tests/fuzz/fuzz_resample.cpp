@@ -73,7 +73,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         for (int64_t y = 0; y < band.height; ++y)
             std::memcpy(sunk.row(y0 + y), band.row(y), size_t(ow * channels) * sizeof(float));
     };
-    mip::resample(rows, sink, wx, wy, {.threads = 2});
+    mip::resample(rows, sink, wx, wy, 2);
     check(same_bits(one, sunk), "other bits through a RowSource and a RowSink");
 
     if (!tame)

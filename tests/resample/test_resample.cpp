@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
 #include "mip/resample/resample.h"
+#include "resample/resample_run.h"
 
 #include "mip/core/error.h"
 
@@ -200,7 +201,7 @@ struct Results {
     Image view_to_view, rows_to_view, view_to_sink, rows_to_sink;
 };
 
-Results every_way(const Image& in, const AxisWeights& wx, const AxisWeights& wy, const ResampleRun& run)
+Results every_way(const Image& in, const AxisWeights& wx, const AxisWeights& wy, int threads)
 {
     const int c = in.channels();
     const ResampleSource rows(in.width(), in.height(), c, [&](int64_t y0, ImageView out) {
@@ -215,10 +216,10 @@ Results every_way(const Image& in, const AxisWeights& wx, const AxisWeights& wy,
                 std::memcpy(dst.row(y0 + y), band.row(y), size_t(band.width * c) * sizeof(float));
         });
     };
-    resample(in.view(), r.view_to_view.view(), wx, wy, run);
-    resample(rows, r.rows_to_view.view(), wx, wy, run);
-    resample(in.view(), copy_to(r.view_to_sink), wx, wy, run);
-    resample(rows, copy_to(r.rows_to_sink), wx, wy, run);
+    resample(in.view(), r.view_to_view.view(), wx, wy, threads);
+    resample(rows, r.rows_to_view.view(), wx, wy, threads);
+    resample(in.view(), copy_to(r.view_to_sink), wx, wy, threads);
+    resample(rows, copy_to(r.rows_to_sink), wx, wy, threads);
     return r;
 }
 
@@ -248,7 +249,7 @@ TEST(Resample, EverySourceAndSinkMatchesThePlainTwoPasses)
                     const AxisWeights wy(h, oh, f, wrap);
                     const Image plain = two_passes(in, wx, wy);
                     for (int threads : {1, 2, 3}) {
-                        const Results r = every_way(in, wx, wy, {.threads = threads});
+                        const Results r = every_way(in, wx, wy, threads);
                         const std::string what = std::to_string(w) + "x" + std::to_string(h) + "->" +
                                                  std::to_string(ow) + "x" + std::to_string(oh) + " c" +
                                                  std::to_string(channels) + " t" + std::to_string(threads);
@@ -285,7 +286,7 @@ TEST(Resample, ConcurrentDoneHearsEachRowOnceWhileWorkersHelp)
         std::atomic<bool> inside{false};
         int64_t next = 0, held = 0;
         bool in_order = true, alone = true;
-        const RowsDone done = [&](int64_t begin, int64_t end) {
+        const detail::RowsDone done = [&](int64_t begin, int64_t end) {
             alone = alone && !inside.exchange(true);
             in_order = in_order && begin == next && end > begin;
             next = end;
@@ -295,14 +296,14 @@ TEST(Resample, ConcurrentDoneHearsEachRowOnceWhileWorkersHelp)
         };
         // A caller with 200 pieces of work of 0.2 ms each.
         std::atomic<int> helped{0};
-        const HelpWork help = [&] {
+        const detail::HelpWork help = [&] {
             if (++helped > 200)
                 return false;
             std::this_thread::sleep_for(std::chrono::microseconds(200));
             return true;
         };
         Image out(w / 2, h / 2, 1);
-        resample({w, h, 1, source}, out.view(), wx, wy, {threads, done, help});
+        detail::resample({w, h, 1, source}, out.view(), wx, wy, {threads, done, help});
         EXPECT_TRUE(same_bytes(out, memory)) << threads << " threads";
         EXPECT_TRUE(in_order) << threads << " threads";
         EXPECT_TRUE(alone) << threads << " threads";
@@ -330,13 +331,13 @@ TEST(Resample, ConcurrentDoneThatThrowsEndsTheResample)
     };
     for (int threads : {2, 3}) {
         int calls = 0;
-        const RowsDone done = [&](int64_t, int64_t) {
+        const detail::RowsDone done = [&](int64_t, int64_t) {
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
             if (++calls == 1)
                 throw Error("done failed");
         };
         Image out(w / 2, h / 2, 1);
-        EXPECT_THROW(resample({w, h, 1, source}, out.view(), wx, wy, {threads, done, [] { return false; }}),
+        EXPECT_THROW(detail::resample({w, h, 1, source}, out.view(), wx, wy, {threads, done, [] { return false; }}),
                      Error)
             << threads << " threads";
         EXPECT_EQ(calls, 1) << threads << " threads";
@@ -351,12 +352,12 @@ TEST(Resample, ConcurrentDoneThatThrowsEndsTheResample)
                 throw Error("row " + std::to_string(y0) + " unreadable");
             source(y0, rows);
         };
-        const RowsDone slow = [&](int64_t begin, int64_t end) {
+        const detail::RowsDone slow = [&](int64_t begin, int64_t end) {
             in_order = in_order && begin == told;
             told = end;
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
         };
-        EXPECT_THROW(resample({w, h, 1, failing}, out.view(), wx, wy, {threads, slow, [] { return false; }}),
+        EXPECT_THROW(detail::resample({w, h, 1, failing}, out.view(), wx, wy, {threads, slow, [] { return false; }}),
                      Error)
             << threads << " threads";
         EXPECT_TRUE(in_order) << threads << " threads";

@@ -3,6 +3,7 @@
 #include "jobs/level0_pass.h"
 
 #include "mip/core/error.h"
+#include "texture/pyramid_step.h"
 
 #include <algorithm>
 

@@ -58,7 +58,7 @@ uint64_t resample_linear(ConstImageView linear, ImageView out, int alpha_channel
 {
     const AxisWeights wx = axis_plan(linear.width, out.width, options.wrap_x, options);
     const AxisWeights wy = axis_plan(linear.height, out.height, options.wrap_y, options);
-    resample(linear, out, wx, wy, {.threads = options.threads});
+    resample(linear, out, wx, wy, options.threads);
     return data ? 0 : clamp_to_color_range(out, alpha_channel, options.threads);
 }
 
@@ -206,7 +206,7 @@ ResizeResult resize_file(const ResizeOptions& options)
         };
         const ResampleSource source(file.width, file.height, file.channels,
                                     [&](int64_t y0, ImageView rows) { decoder.decode(y0, rows, 1); });
-        resample(source, sink, wx, wy, {.threads = workers});
+        resample(source, sink, wx, wy, workers);
         result.clamped = clamped;
     } catch (...) {
         // The reading's error, not the writer's giving up for want of rows.

@@ -9,6 +9,7 @@
 #include "mip/core/error.h"
 #include "mip/core/image.h"
 #include "mip/resample/resample.h"
+#include "resample/resample_run.h"
 
 #include <condition_variable>
 #include <cstdint>

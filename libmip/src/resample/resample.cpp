@@ -6,6 +6,7 @@
 #include "mip/core/parallel.h"
 #include "resample/part_schedule.h"
 #include "resample/passes.h"
+#include "resample/resample_run.h"
 
 #include <algorithm>
 #include <atomic>
@@ -163,8 +164,8 @@ private:
 
 }  // namespace
 
-void resample(const ResampleSource& source, const ResampleSink& sink, const AxisWeights& wx,
-              const AxisWeights& wy, const ResampleRun& run)
+void detail::resample(const ResampleSource& source, const ResampleSink& sink, const AxisWeights& wx,
+                      const AxisWeights& wy, const ResampleRun& run)
 {
     MIP_ASSERT(source.channels > 0 && (source.view.data || source.rows));
     MIP_ASSERT(!source.view.data || source.view.pixel_stride == source.channels);
@@ -174,6 +175,12 @@ void resample(const ResampleSource& source, const ResampleSink& sink, const Axis
                                    sink.view.pixel_stride == sink.view.channels &&
                                    sink.view.width == wx.out_size() && sink.view.height == wy.out_size()));
     Resampler(source, sink, wx, wy, run).run();
+}
+
+void resample(const ResampleSource& source, const ResampleSink& sink, const AxisWeights& wx,
+              const AxisWeights& wy, int threads)
+{
+    detail::resample(source, sink, wx, wy, detail::ResampleRun{threads});
 }
 
 AxisWeights axis_plan(int64_t in_size, int64_t out_size, WrapMode wrap, const ResampleOptions& options)
@@ -199,7 +206,7 @@ Image resample(ConstImageView src, int64_t out_width, int64_t out_height,
     const AxisWeights wx = axis_plan(src.width, out_width, options.wrap_x, options);
     const AxisWeights wy = axis_plan(src.height, out_height, options.wrap_y, options);
     Image out = Image::uninitialized(out_width, out_height, src.channels);
-    resample(src, out.view(), wx, wy, {.threads = options.threads});
+    resample(src, out.view(), wx, wy, options.threads);
     return out;
 }
 

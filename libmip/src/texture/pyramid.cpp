@@ -5,6 +5,8 @@
 #include "mip/resample/axis_weights.h"
 #include "mip/core/error.h"
 #include "mip/resample/resample.h"
+#include "resample/resample_run.h"
+#include "texture/pyramid_step.h"
 
 #include <algorithm>
 
@@ -32,14 +34,19 @@ std::vector<std::pair<int64_t, int64_t>> level_sizes(int64_t width, int64_t heig
     return sizes;
 }
 
-Image next_level(const ResampleSource& level, const PyramidOptions& options, const RowsDone& done,
-                 const HelpWork& help)
+Image detail::next_level(const ResampleSource& level, const PyramidOptions& options, const RowsDone& done,
+                         const HelpWork& help)
 {
     const AxisWeights wx = axis_plan(level.width, options.filter, options.wrap_s);
     const AxisWeights wy = axis_plan(level.height, options.filter, options.wrap_t);
     Image out = Image::uninitialized(wx.out_size(), wy.out_size(), level.channels);
-    resample(level, out.view(), wx, wy, {options.threads, done, help});
+    detail::resample(level, out.view(), wx, wy, {options.threads, done, help});
     return out;
+}
+
+Image next_level(const ResampleSource& level, const PyramidOptions& options)
+{
+    return detail::next_level(level, options, {}, {});
 }
 
 std::vector<Image> build_pyramid(Image level0, const PyramidOptions& options)

@@ -48,7 +48,7 @@ public:
     void end_level();
     // Compresses one tile of those bands still waiting for a thread, on the
     // calling one (any thread, while another writes bands): false when there
-    // is none. A HelpWork for resample's workers (ResampleRun).
+    // is none. A HelpWork for resample's workers (resample/resample_run.h).
     bool help_compress();
     // Whether the metadata may still be given until level 0 ends.
     bool late_metadata() const;

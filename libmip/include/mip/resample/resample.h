@@ -36,19 +36,10 @@ AxisWeights axis_plan(int64_t in_size, int64_t out_size, WrapMode wrap, const Re
 // Fills out (source width x out.height rows) with source rows [y0, y0 + out.height).
 using RowSource = std::function<void(int64_t y0, ImageView out)>;
 
-// Told the source rows [begin, end) that no later output row reads (each
-// source row exactly once, wrapped rows included), so a caller holding the
-// source can release them as it goes.
-using RowsDone = std::function<void(int64_t begin, int64_t end)>;
-
 // Told of a few finished output rows [y0, y0 + rows.height); their memory is
 // reused for the next ones, so the sink may change them in place but must not
 // keep them.
 using RowSink = std::function<void(int64_t y0, ImageView rows)>;
-
-// Work a caller can hand to a resampler's workers: does a piece of it on the
-// calling thread and returns true, or returns false when there is none.
-using HelpWork = std::function<bool()>;
 
 // Where a resample's input rows come from: an image in memory, read where it
 // is (pixel_stride == channels; rows may be strided), or a RowSource called
@@ -77,19 +68,6 @@ struct ResampleSink {
     RowSink rows;
 };
 
-// How a resample runs. done (when given) is told of the source rows every
-// output row reading them has finished with: in order, each row once, from one
-// worker at a time (so done need not be thread-safe). A worker that has got a
-// few parts ahead of done() calls help (when given) before it starts another
-// part, or waits, so the rows done() has not yet been told of stay a few
-// parts' worth; a worker with no part left calls help until it returns false,
-// so the caller's work is done when resample returns.
-struct ResampleRun {
-    int threads = 0;  // 0: all hardware threads
-    RowsDone done = {};
-    HelpWork help = {};
-};
-
 // The one resampler: source (wx.in_size() x wy.in_size()) through the plans
 // into sink (wx.out_size() x wy.out_size()), with the source's channel count.
 // The output rows are split into parts the workers take in turn, each
@@ -97,8 +75,9 @@ struct ResampleRun {
 // small cache of its own when the source is a RowSource): the vertical pass
 // first, then the horizontal one. Every output value is the same whatever the
 // source, the sink, the thread count or which worker took which part.
+// threads 0: all hardware threads.
 void resample(const ResampleSource& source, const ResampleSink& sink, const AxisWeights& wx,
-              const AxisWeights& wy, const ResampleRun& run = {});
+              const AxisWeights& wy, int threads = 0);
 
 // Convenience: builds the plans and returns a new image.
 Image resample(ConstImageView src, int64_t out_width, int64_t out_height,

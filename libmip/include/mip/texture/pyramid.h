@@ -42,9 +42,8 @@ std::vector<std::pair<int64_t, int64_t>> level_sizes(int64_t width, int64_t heig
 std::vector<Image> build_pyramid(Image level0, const PyramidOptions& options);
 
 // One step: the next level of `level`, an image in memory or rows read a few
-// at a time (resample.h: ResampleSource, with done and help as ResampleRun
-// has them). The same values whichever the source is.
-Image next_level(const ResampleSource& level, const PyramidOptions& options, const RowsDone& done = {},
-                 const HelpWork& help = {});
+// at a time (resample.h: ResampleSource). The same values whichever the
+// source is.
+Image next_level(const ResampleSource& level, const PyramidOptions& options);
 
 }  // namespace mip
