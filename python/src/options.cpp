@@ -117,14 +117,9 @@ mip::ResampleOptions resample_options(const std::string& filter, const std::stri
     r.threads = threads;
     if (supersample < 0)
         throw mip::UsageError("supersample: a positive number of samples per axis");
-    if (supersample > 0) {
-        r.method = mip::ResampleMethod::Supersample;
-        r.samples = supersample;
-    } else if (filter == "point") {
-        r.method = mip::ResampleMethod::Point;
-    } else {
-        r.filter = parse_named(mip::parse_filter, filter, mip::filter_names() + ", point", "filter");
-    }
+    if (!mip::set_resample_method(r, filter, supersample))
+        throw mip::UsageError("unknown filter '" + filter + "' (one of: " + mip::resample_method_names() + ")" +
+                              mip::did_you_mean(filter, mip::split_names(mip::resample_method_names())));
     return r;
 }
 

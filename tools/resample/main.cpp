@@ -54,7 +54,11 @@ struct Options {
 };
 
 
-bool is_method(const std::string& name) { return name == "point" || mip::parse_filter(name).has_value(); }
+bool is_method(const std::string& name)
+{
+    mip::ResampleOptions probe;
+    return mip::set_resample_method(probe, name, 0);
+}
 
 std::string filter_help()
 {
@@ -72,7 +76,7 @@ void add_options(CLI::App& app, Options& o)
     app.add_option("--width", o.width, "Output width; the height keeps the aspect");
     app.add_option("--height", o.height, "Output height; the width keeps the aspect");
     app.add_option("--filter", o.filter, filter_help())
-        ->check(mip::cli::table_check(is_method, mip::filter_names() + ", point", "filter"));
+        ->check(mip::cli::table_check(is_method, mip::resample_method_names(), "filter"));
     app.add_option("--supersample", o.supersample,
                    "Instead of a filter: the mean of NxN bilinear point samples inside each output pixel")
         ->check(mip::cli::positive());
@@ -155,14 +159,7 @@ mip::ResampleOptions resample_options(const Options& o)
     mip::ResampleOptions r;
     r.wrap_x = r.wrap_y = *mip::parse_wrap(o.wrap);
     r.threads = o.threads;
-    if (o.supersample > 0) {
-        r.method = mip::ResampleMethod::Supersample;
-        r.samples = o.supersample;
-    } else if (o.filter == "point") {
-        r.method = mip::ResampleMethod::Point;
-    } else {
-        r.filter = *mip::parse_filter(o.filter);
-    }
+    mip::set_resample_method(r, o.filter, o.supersample);  // the name was checked when parsed
     return r;
 }
 

@@ -3,6 +3,7 @@
 #include "mip/resample/resample.h"
 
 #include "mip/core/error.h"
+#include "mip/core/names.h"
 #include "mip/core/parallel.h"
 #include "resample/part_schedule.h"
 #include "resample/passes.h"
@@ -182,6 +183,25 @@ void resample(const ResampleSource& source, const ResampleSink& sink, const Axis
 {
     detail::resample(source, sink, wx, wy, detail::ResampleRun{threads});
 }
+
+bool set_resample_method(ResampleOptions& options, std::string_view name, int supersample)
+{
+    const std::optional<FilterKind> filter = parse_filter(name);
+    if (!filter && !same_name(name, "point"))
+        return false;
+    if (supersample > 0) {
+        options.method = ResampleMethod::Supersample;
+        options.samples = supersample;
+    } else if (!filter) {
+        options.method = ResampleMethod::Point;
+    } else {
+        options.method = ResampleMethod::Filter;
+        options.filter = *filter;
+    }
+    return true;
+}
+
+std::string resample_method_names() { return filter_names() + ", point"; }
 
 AxisWeights axis_plan(int64_t in_size, int64_t out_size, WrapMode wrap, const ResampleOptions& options)
 {

@@ -14,6 +14,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
+#include <string_view>
 
 namespace mip {
 
@@ -29,6 +31,14 @@ struct ResampleOptions {
     ResampleMethod method = ResampleMethod::Filter;
     int samples = 1;  // per axis, for Supersample
 };
+
+// The method as the resample tool and the Python package name it: "point" or
+// a filter's name (resample_method_names()), and a supersampling count (N x
+// N samples; 0: none, the name decides). False, options unchanged, for an
+// unknown name.
+bool set_resample_method(ResampleOptions& options, std::string_view name, int supersample);
+// The filters' names and "point".
+std::string resample_method_names();
 
 // The plan of one axis for these options.
 AxisWeights axis_plan(int64_t in_size, int64_t out_size, WrapMode wrap, const ResampleOptions& options);
