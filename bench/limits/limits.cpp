@@ -19,7 +19,7 @@
 
 #include "texture/texture_file.h"
 #include "mip/color/color.h"
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 #include "mip/core/parallel.h"
 
 #include <tiffio.h>
@@ -40,7 +40,7 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 int decode(const std::string& path)
 {
     const auto start = Clock::now();
-    mip::ReadOptions options;
+    mip::LoadOptions options;
     try {
         const mip::LoadedImage image = mip::load_stored(path, options, false);
         std::printf("%.4f\n", seconds_since(start));

@@ -8,7 +8,9 @@
 set(MIP_FUZZ_TARGETS png tiff exr jpeg stb oiio texture json job resample)
 
 add_library(mip_fuzz_util STATIC fuzz_util.cpp read_every_way.cpp)
-target_include_directories(mip_fuzz_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The readers and jobs are fuzzed through their internal entry points too
+# (stored, lazy and background reads): libmip/src holds their headers.
+target_include_directories(mip_fuzz_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/libmip/src)
 target_link_libraries(mip_fuzz_util PUBLIC mip::mip mip::mip_strip mip_warnings)
 
 foreach(target IN LISTS MIP_FUZZ_TARGETS)

@@ -18,7 +18,8 @@
 #include "mip/core/filter.h"
 #include "mip/core/image.h"
 #include "mip/core/wrap.h"
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
+#include "jobs/job_tuning.h"
 #include "mip/jobs/make_texture.h"
 #include "mip/strip/tile_cache.h"
 #include "mip/texture/pyramid.h"
@@ -81,7 +82,7 @@ std::string bytes_of(const std::string& path)
 // The input as the job reads it: non-finite anywhere (half turns 1e30 into Inf).
 bool input_nonfinite(const std::string& path)
 {
-    mip::ReadOptions o;
+    mip::LoadOptions o;
     o.threads = 1;
     const mip::LoadedImage f = mip::read_image(path, o);
     for (size_t i = 0; i < f.pixels.size(); ++i)
@@ -190,8 +191,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         mip::MakeTextureOptions again = job;
         again.output = out + "3" + ext;
         again.threads = 3;
-        again.stream_above_bytes = stream;
-        check(fuzz::clean(again.input, [&] { mip::make_texture(again); }), "fails at 3 threads only");
+        check(fuzz::clean(again.input, [&] { mip::detail::make_texture(again, {stream}); }), "fails at 3 threads only");
         check(bytes_of(again.output) == one,
               std::string("other bytes at 3 threads") + (stream == 0 ? ", streamed" : ""));
     }

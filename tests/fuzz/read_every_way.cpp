@@ -6,7 +6,7 @@
 
 #include "mip/color/color.h"
 #include "mip/core/image.h"
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 
 #include <algorithm>
 #include <cmath>
@@ -56,7 +56,7 @@ void read_every_way(const std::string& name, const uint8_t* data, size_t size, b
     const std::string path = put(name, data, size);
     if (float_read)
         clean(path, [&] {
-            mip::ReadOptions o;
+            mip::LoadOptions o;
             o.threads = 1;
             o.max_bytes = max_bytes;
             const mip::LoadedImage f = mip::read_image(path, o);
@@ -64,7 +64,7 @@ void read_every_way(const std::string& name, const uint8_t* data, size_t size, b
         });
     for (int way = 0; way < 3; ++way)
         clean(path, [&] {
-            mip::ReadOptions o;
+            mip::LoadOptions o;
             o.threads = 1;
             o.max_bytes = max_bytes;
             o.lazy = way == 1;

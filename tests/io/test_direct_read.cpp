@@ -16,7 +16,7 @@
 #include "io/png_writer.h"
 #include "io/tiff_reader.h"
 #include "mip/core/error.h"
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 #include "test_util.h"
 
 #include <Imath/half.h>
@@ -67,7 +67,7 @@ void expect_same_image(const LoadedImage& a, const LoadedImage& b, const std::st
 void check_file(const std::string& path, bool taken)
 {
     const std::string name = std::filesystem::path(path).filename().string();
-    ReadOptions o;
+    LoadOptions o;
     o.threads = 2;
     const LoadedImage oiio = detail::oiio_backend().read_image(path, o);
     const std::optional<LoadedImage> direct = detail::read_direct(path, o);
@@ -394,7 +394,7 @@ TEST(DirectRead, JpegTargaBmpPsdHdrSameAsOpenImageIO)
     const std::string cut = testutil::scratch("d_cut.jpg");
     std::filesystem::copy_file(whole, cut, std::filesystem::copy_options::overwrite_existing);
     std::filesystem::resize_file(cut, std::filesystem::file_size(whole) / 2);
-    ReadOptions o;
+    LoadOptions o;
     EXPECT_FALSE(detail::read_direct(cut, o));
 }
 
@@ -427,7 +427,7 @@ TEST(DirectRead, OpenExrColourSpaceAttribute)
     const std::string tagged = write_exr("d_tagged.exr", rgb, 0, "sRGB");
     const std::string plain = write_exr("d_untagged.exr", rgb);
     check_file(tagged, true);
-    ReadOptions o;
+    LoadOptions o;
     EXPECT_EQ(detail::read_exr(tagged, o)->colorspace_tag, "sRGB");
     EXPECT_EQ(detail::read_exr(plain, o)->colorspace_tag, "Linear");
     EXPECT_EQ(detail::read_exr_string_attribute(tagged, "oiio:ColorSpace"), std::string("sRGB"));
@@ -446,7 +446,7 @@ TEST(DirectRead, DamagedFilesAreStillErrors)
     for (const OiioFile& f : files) {
         const std::string path = write_with_oiio(f);
         std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
-        ReadOptions o;
+        LoadOptions o;
         o.threads = 2;
         // A TIFF's strips are the direct reader's to judge (DamagedStripFailsTheWholeRead),
         // and so is a file libpng or OpenEXR cannot decode: OIIO, through the
@@ -472,7 +472,7 @@ TEST(DirectRead, PngInTheBackgroundGivesTheSameImage)
     // while its rows are still arriving stops the decoding.
     using T = OIIO::TypeDesc;
     const std::string path = write_with_oiio({"d_background.png", 640, 480, 3, T::UINT8, "", -1, false, "", 0, false});
-    ReadOptions o;
+    LoadOptions o;
     const LoadedImage sync = read_image(path, o);
     o.background = true;
     LoadedImage bg = read_image(path, o);
@@ -522,7 +522,7 @@ TEST(DirectRead, PngWriterRoundTripsThroughOpenImageIO)
             codes[i] = (unsigned char)((i * 37 + i / 7) & 0xff);
         const std::string path = testutil::scratch("w_" + std::to_string(channels) + ".png");
         ASSERT_EQ(detail::write_png_image(path, spec, codes.data()), std::string()) << channels;
-        ReadOptions o;
+        LoadOptions o;
         const LoadedImage back = detail::oiio_backend().read_image(path, o);
         EXPECT_EQ(back.channels, channels);
         EXPECT_EQ(back.stored_type, type);
@@ -546,7 +546,7 @@ TEST(DirectRead, PngWriterRoundTripsThroughOpenImageIO)
 
 TEST(DirectRead, LazyTiffRowsAreTheStoredRows)
 {
-    // ReadOptions::lazy: no rows at load; each decoded band, asked for in any
+    // LoadOptions::lazy: no rows at load; each decoded band, asked for in any
     // order from several threads at once, is what the whole read stores; a
     // file cut short fails when a missing strip is asked for, in one line.
     // Float files (OIIO writes half as float too) are read at once.
@@ -561,7 +561,7 @@ TEST(DirectRead, LazyTiffRowsAreTheStoredRows)
     const ColorConfig colors = ColorConfig::load("");
     for (const OiioFile& f : files) {
         const std::string path = write_with_oiio(f);
-        ReadOptions o;
+        LoadOptions o;
         const LoadedImage whole = read_image(path, o);
         o.lazy = true;
         LoadedImage lazy = read_image(path, o);
@@ -596,7 +596,7 @@ TEST(DirectRead, LazyTiffRowsAreTheStoredRows)
 
     const std::string path = write_with_oiio({"d_lazy_cut.tif", 256, 256, 3, T::UINT8, "none", -1, false, "", 8, false});
     std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
-    ReadOptions o;
+    LoadOptions o;
     o.lazy = true;
     const LoadedImage cut = read_image(path, o);  // the header is whole
     ASSERT_TRUE(cut.lazy);
@@ -623,7 +623,7 @@ TEST(DirectRead, DamagedStripFailsTheWholeRead)
     using T = OIIO::TypeDesc;
     const std::string path = write_with_oiio({"d_damaged.tif", 256, 256, 3, T::UINT8, "zip", -1, false, "", 8, false});
     const LoadedImage whole = read_image(path, [] {
-        ReadOptions o;
+        LoadOptions o;
         return o;
     }());
     ASSERT_FALSE(whole.stored.empty());
@@ -635,7 +635,7 @@ TEST(DirectRead, DamagedStripFailsTheWholeRead)
     }
     std::string first;
     for (int threads : {1, 2, 3}) {
-        ReadOptions o;
+        LoadOptions o;
         o.threads = threads;
         try {
             read_image(path, o);
@@ -667,7 +667,7 @@ TEST(DirectRead, MemoryCapFailsLargerFilesBeforeReadingThem)
     };
     for (const OiioFile& f : files) {
         const std::string path = write_with_oiio(f);
-        ReadOptions o;
+        LoadOptions o;
         o.max_bytes = 40 * 30 * 3 * 4;
         EXPECT_EQ(read_image(path, o).width, 40) << f.name;
         o.max_bytes -= 1;

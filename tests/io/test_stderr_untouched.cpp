@@ -9,7 +9,7 @@
 // did, loses them).
 
 #include "mip/core/error.h"
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 #include "mip/jobs/make_texture.h"
 #include "test_util.h"
 
@@ -61,11 +61,11 @@ TEST(Stderr, AnotherThreadsLinesSurviveEveryRead)
     int reads = 0, errors = 0;
     const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(150);
     while (std::chrono::steady_clock::now() < until) {
-        (void)read_image(testutil::data_dir() + "/photo_500.png", ReadOptions{});
-        (void)read_image(testutil::data_dir() + "/cutout_301x203.png", ReadOptions{});
+        (void)read_image(testutil::data_dir() + "/photo_500.png");
+        (void)read_image(testutil::data_dir() + "/cutout_301x203.png");
         for (const std::string& path : {bad, garbage}) {
             try {
-                (void)read_image(path, ReadOptions{});
+                (void)read_image(path);
             } catch (const Error&) {
                 ++errors;
             }

@@ -4,6 +4,7 @@
 // What is clamped when levels are stored: colour after negative lobes, never data, half's range.
 
 #include "mip/core/error.h"
+#include "jobs/job_tuning.h"
 #include "mip/jobs/make_texture.h"
 #include "job_util.h"
 #include "test_util.h"
@@ -108,8 +109,7 @@ TEST(Clamping, FloatOutputsKeepLevel0AndFloorCoarserLevelsAtTheInputsMinimum)
             job.input = input;
             job.output = scratch(out);
             job.filter = FilterKind::Lanczos3;
-            job.stream_above_bytes = stream;
-            make_texture(job);
+            detail::make_texture(job, {stream});
             const std::vector<Level> levels = read_levels(job.output);
             ASSERT_GT(levels.size(), 3u);
             ASSERT_EQ(levels[0].px.size(), px.size());

@@ -4,6 +4,7 @@
 // Tiny and skinny inputs, and level 0 streamed from its stored values: the same bytes as in memory.
 
 #include "mip/core/error.h"
+#include "jobs/job_tuning.h"
 #include "mip/jobs/make_texture.h"
 #include "mip/core/nonfinite.h"
 #include "job_util.h"
@@ -40,19 +41,17 @@ TEST(Streaming, TinyAndSkinnyInputs)
 
 namespace {
 
-// The job in memory and streamed from its stored values (stream_above_bytes
+// The job in memory and streamed from its stored values (JobTuning::stream_above_bytes
 // -1 and 0): the same file, levels, clamp and replacement counts and hash.
 void expect_streamed_same(MakeTextureOptions job, const std::string& ext, const std::string& what)
 {
     // Named after the test: ctest runs the tests of this file at once.
     const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
     job.output = scratch(test + "_mem" + ext);
-    job.stream_above_bytes = -1;
-    const MakeTextureResult mem = make_texture(job);
+    const MakeTextureResult mem = detail::make_texture(job, {-1});
     const std::string in_memory = job.output;
     job.output = scratch(test + "_str" + ext);
-    job.stream_above_bytes = 0;
-    const MakeTextureResult str = make_texture(job);
+    const MakeTextureResult str = detail::make_texture(job, {0});
     ASSERT_EQ(testutil::read_file(in_memory), testutil::read_file(job.output)) << what;
     EXPECT_EQ(mem.level_sizes, str.level_sizes) << what;
     EXPECT_EQ(mem.clamped, str.clamped) << what;
@@ -99,16 +98,14 @@ TEST(Streaming, StreamingLevelZeroWritesTheSameBytes)
     MakeTextureOptions strict;
     strict.input = hdr;
     strict.output = scratch("strict.exr");
-    strict.stream_above_bytes = 0;
     std::string streamed, in_memory;
     try {
-        make_texture(strict);
+        detail::make_texture(strict, {0});
     } catch (const Error& e) {
         streamed = e.what();
     }
-    strict.stream_above_bytes = -1;
     try {
-        make_texture(strict);
+        detail::make_texture(strict, {-1});
     } catch (const Error& e) {
         in_memory = e.what();
     }
@@ -147,12 +144,10 @@ TEST(Streaming, StreamingReleasesRowsWithoutChangingBytes)
             job.wrap_s = job.wrap_t = wrap;
             job.tile_height = std::array<int, 3>{64, 16, 96}[size_t(case_number % 3)];
             job.output = scratch("wide_mem.tx");
-            job.stream_above_bytes = -1;
-            const MakeTextureResult mem = make_texture(job);
+            const MakeTextureResult mem = detail::make_texture(job, {-1});
             job.output = scratch("wide_str.tx");
-            job.stream_above_bytes = 0;
             job.threads = int(1 + case_number++ % 3);
-            const MakeTextureResult str = make_texture(job);
+            const MakeTextureResult str = detail::make_texture(job, {0});
             ASSERT_TRUE(testutil::read_file(scratch("wide_mem.tx")) == testutil::read_file(scratch("wide_str.tx")))
                 << input << " " << to_string(filter) << " " << to_string(wrap);
             EXPECT_EQ(mem.hash, str.hash) << input;
@@ -161,10 +156,9 @@ TEST(Streaming, StreamingReleasesRowsWithoutChangingBytes)
     MakeTextureOptions again;
     again.input = scratch("wide8.tif");
     again.output = scratch("wide_str.tx");
-    again.stream_above_bytes = 0;
-    make_texture(again);
+    detail::make_texture(again, {0});
     again.update = true;
-    EXPECT_TRUE(make_texture(again).skipped);
+    EXPECT_TRUE(detail::make_texture(again, {0}).skipped);
 }
 
 // Every kind of level-0 source the streamed pass takes, against the in-memory

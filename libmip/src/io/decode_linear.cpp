@@ -5,7 +5,7 @@
 // or from values in memory (the Python arrays), the colour space chosen from
 // the caller's name, the file's tag or its type.
 
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 
 #include "mip/core/error.h"
 

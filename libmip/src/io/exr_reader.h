@@ -10,7 +10,7 @@
 // associated alpha, the oiio:ColorSpace attribute or "Linear"); anything else,
 // and any file OpenEXR fails on, is declined and read through OIIO.
 
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 
 #include <optional>
 #include <string>

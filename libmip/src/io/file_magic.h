@@ -5,7 +5,7 @@
 // Which direct reader to try for a file, by its first bytes (each reader
 // checks the file again, and declines what it does not take).
 
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 
 #include <algorithm>
 #include <cctype>
@@ -52,6 +52,6 @@ inline Magic sniff_format(const std::string& path)
 
 // The file through the direct reader its first bytes name (tiff_reader.h,
 // png_reader.h, exr_reader.h, jpeg_reader.h, stb_reader.h); nullopt when none takes it (then OIIO reads it).
-std::optional<LoadedImage> read_direct(const std::string& path, const ReadOptions& options);
+std::optional<LoadedImage> read_direct(const std::string& path, const LoadOptions& options);
 
 }  // namespace mip::detail

@@ -10,7 +10,7 @@
 // libjpeg only warns about (extraneous bytes, a premature end), are declined
 // and left to OpenImageIO, which decides as it always has.
 
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 
 #include <optional>
 #include <string>

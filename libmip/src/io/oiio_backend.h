@@ -13,7 +13,7 @@
 // readers decline, and to report errors in OIIO's words.
 
 #include "io/plain_image.h"
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 
 #include <string>
 #include <vector>

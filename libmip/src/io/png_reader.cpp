@@ -213,7 +213,7 @@ std::optional<TextureHeader> read_png_header(const std::string& path)
     return t;
 }
 
-std::optional<LoadedImage> read_png(const std::string& path, const ReadOptions& options)
+std::optional<LoadedImage> read_png(const std::string& path, const LoadOptions& options)
 {
     PngHeader h;
     std::unique_ptr<Reader> r = open_png(path, h);

@@ -12,7 +12,7 @@
 // files libpng cannot decode throw mip::Error("PATH: ...") (OIIO, through
 // libpng too, would fail as well, after printing libpng's complaint).
 
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 
 #include <optional>
 #include <string>
@@ -25,6 +25,6 @@ namespace mip::detail {
 std::optional<TextureHeader> read_png_header(const std::string& path);
 
 // The 8- or 16-bit codes, kept as stored.
-std::optional<LoadedImage> read_png(const std::string& path, const ReadOptions& options);
+std::optional<LoadedImage> read_png(const std::string& path, const LoadOptions& options);
 
 }  // namespace mip::detail

@@ -6,7 +6,7 @@
 // OpenImageIO module; every failure one line naming the input. Codecs report
 // through their own handlers, per call: the process's streams are left alone.
 
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 
 #include "core/temp_file.h"
 #include "io/error_text.h"
@@ -83,7 +83,7 @@ private:
     std::string m_path;
 };
 
-LoadedImage read_file(const std::string& path, const ReadOptions& options);
+LoadedImage read_file(const std::string& path, const LoadOptions& options);
 
 // Runs a read; what a codec or OpenImageIO throws besides mip::Error (OIIO
 // 2.4's GIF reader throws std::length_error for some files) becomes the one
@@ -104,12 +104,12 @@ auto one_line_errors(const std::string& path, F&& read)
 
 }  // namespace
 
-LoadedImage read_image(const std::string& path, const ReadOptions& options)
+LoadedImage read_image(const std::string& path, const LoadOptions& options)
 {
     if (path != "-")
         return read_file(path, options);
     const StdinCopy copy;
-    ReadOptions once = options;
+    LoadOptions once = options;
     once.background = false;  // the copy goes away on return; errors name "-"
     once.lazy = false;
     try {
@@ -125,7 +125,7 @@ LoadedImage read_image(const std::string& path, const ReadOptions& options)
 
 namespace {
 
-LoadedImage read_file(const std::string& path, const ReadOptions& options)
+LoadedImage read_file(const std::string& path, const LoadOptions& options)
 {
     check_readable(path);
     return one_line_errors(path, [&] {
@@ -136,7 +136,7 @@ LoadedImage read_file(const std::string& path, const ReadOptions& options)
 
 }  // namespace
 
-std::optional<LoadedImage> detail::read_direct(const std::string& path, const ReadOptions& options)
+std::optional<LoadedImage> detail::read_direct(const std::string& path, const LoadOptions& options)
 {
     switch (sniff_format(path)) {
     case Magic::Tiff: return read_tiff(path, options);
@@ -152,9 +152,9 @@ std::optional<LoadedImage> detail::read_direct(const std::string& path, const Re
     return std::nullopt;
 }
 
-LoadedImage load_stored(const std::string& path, const ReadOptions& options, bool hash)
+LoadedImage load_stored(const std::string& path, const LoadOptions& options, bool hash)
 {
-    ReadOptions read = options;
+    LoadOptions read = options;
     LoadedImage file = read_image(path, read);
     if (hash) {
         finish_loading(file);

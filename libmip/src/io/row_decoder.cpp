@@ -5,7 +5,7 @@
 // or read from the file as asked), decoded, non-finite values zeroed and
 // colour premultiplied as the job asks.
 
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 
 #include "io/pending_rows.h"
 #include "mip/core/buffer.h"

@@ -261,7 +261,7 @@ private:
 
 }  // namespace
 
-std::optional<LoadedImage> read_tiff(const std::string& path, const ReadOptions& options)
+std::optional<LoadedImage> read_tiff(const std::string& path, const LoadOptions& options)
 {
     std::optional<Layout> layout;
     {

@@ -16,7 +16,7 @@
 // and any file that does not decode, is declined and read through OIIO, which
 // reports the problem in its words.
 
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 
 #include <optional>
 #include <string>
@@ -24,7 +24,7 @@
 namespace mip::detail {
 
 // Integer and half files keep their stored values.
-std::optional<LoadedImage> read_tiff(const std::string& path, const ReadOptions& options);
+std::optional<LoadedImage> read_tiff(const std::string& path, const LoadOptions& options);
 
 // The first directory's ImageDescription ("" without one); nullopt when
 // libtiff cannot open the file.

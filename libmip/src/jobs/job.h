@@ -9,8 +9,9 @@
 // job that writes it (texture_job.cpp).
 
 #include "jobs/job_options.h"
+#include "jobs/job_tuning.h"
 #include "mip/color/color.h"
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 #include "mip/jobs/make_texture.h"
 #include "texture/texture_file.h"
 
@@ -29,6 +30,7 @@ inline double seconds_since(Clock::time_point t)
 
 struct Job {
     const MakeTextureOptions& options;
+    JobTuning tuning;
     ColorConfig colors;
     Clock::time_point start;
     FileFormat format;

@@ -13,7 +13,7 @@
 #include "io/stored_bands.h"
 #include "mip/color/color.h"
 #include "mip/core/hash.h"
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 
 #include <cstdint>
 #include <optional>

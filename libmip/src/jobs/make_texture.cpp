@@ -40,29 +40,29 @@ bool streams(const Job& job)
 {
     const LoadedImage& f = job.file;
     const double float_bytes = double(f.width) * double(f.height) * f.channels * sizeof(float);
-    return !needs_whole_image(job.options) && job.options.stream_above_bytes >= 0 &&
-           float_bytes > double(job.options.stream_above_bytes);
+    return !needs_whole_image(job.options) && job.tuning.stream_above_bytes >= 0 &&
+           float_bytes > double(job.tuning.stream_above_bytes);
 }
 
 // Reads the input keeping its stored values (a quarter to a half of float's
 // memory) and decides the colour space, the type and the key. A PNG a pass
 // may start on is decoded on its own thread, and a strip TIFF read as the
 // pass asks for its rows; their hash comes at the end.
-Job open_job(const MakeTextureOptions& options)
+Job open_job(const MakeTextureOptions& options, const JobTuning& tuning)
 {
-    Job job{options, ColorConfig::load(options.colorconfig), Clock::now(), *format_for_path(options.output), {},
-            {}, PixelType::UInt8, false, {}};
+    Job job{options, tuning, ColorConfig::load(options.colorconfig), Clock::now(), *format_for_path(options.output),
+            {}, {}, PixelType::UInt8, false, {}};
     MakeTextureResult& result = job.result;
     result.input = options.input;
     result.output = options.output;
     result.filter = std::string(to_string(options.filter));
     if (!options.colorspace.empty())
         job.colors.resolve(options.colorspace);  // a usage error before any reading
-    ReadOptions read;
+    LoadOptions read;
     read.threads = options.threads;
     read.max_bytes = memory_cap(options.max_memory);
     read.background = !needs_whole_image(options) && !options.update && options.mipmap &&
-                      info(job.format).late_metadata && options.stream_above_bytes >= 0;
+                      info(job.format).late_metadata && tuning.stream_above_bytes >= 0;
     read.lazy = read.background;
     job.file = load_stored(options.input, read, false);
     if (options.normal_map && job.file.channels < 3)
@@ -133,12 +133,12 @@ void validate(const MakeTextureOptions& options)
         throw UsageError("--normal-map stores vectors, not colour: no --colorspace but raw");
 }
 
-MakeTextureResult make_texture(const MakeTextureOptions& options)
+MakeTextureResult detail::make_texture(const MakeTextureOptions& options, const JobTuning& tuning)
 {
     validate(options);
     report(options, 0.0, "read");  // a caller that cancels by throwing can do so before any work
     prepare_output_directory(options.output);
-    Job job = open_job(options);
+    Job job = open_job(options, tuning);
     if (up_to_date(options, job)) {
         if (!options.keep_mtime)
             bring_mtime_level(options.output, job.result.dependencies);
@@ -149,6 +149,8 @@ MakeTextureResult make_texture(const MakeTextureOptions& options)
     Level0Plan plan = streams(job) ? prepare_stored(job) : prepare_whole(job);
     return write_texture_job(job, plan);
 }
+
+MakeTextureResult make_texture(const MakeTextureOptions& options) { return detail::make_texture(options, {}); }
 
 BatchResult make_textures(const std::vector<MakeTextureOptions>& jobs, int threads)
 {

@@ -4,7 +4,7 @@
 
 #include "mip/core/error.h"
 #include "mip/core/parallel.h"
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 #include "mip/io/memory_cap.h"
 #include "mip/texture/texture_writer.h"
 #include "jobs/finished_rows.h"
@@ -140,9 +140,9 @@ ImageWriteOptions write_options(const ResizeOptions& options, const LoadedImage&
 
 // A strip TIFF's rows are read by the workers as they need them; a PNG's are
 // decoded on a thread of their own while the workers start on the first.
-ReadOptions read_options(const ResizeOptions& options)
+LoadOptions read_options(const ResizeOptions& options)
 {
-    ReadOptions read;
+    LoadOptions read;
     read.threads = options.resample.threads;
     read.lazy = true;
     read.background = true;
@@ -161,7 +161,7 @@ ResizeResult resize_file(const ResizeOptions& options)
     // files) and is decoded a band of rows at a time as the resampler needs it.
     if (!options.colorspace.empty())
         colors.resolve(options.colorspace);  // a usage error before any reading
-    const ReadOptions read = read_options(options);
+    const LoadOptions read = read_options(options);
     const LoadedImage file = load_stored(options.input, read, false);
     const ColorSpace space = choose_colorspace(file, colors, options.colorspace);
     const std::pair<int64_t, int64_t> out_size = target_size(file.width, file.height, options.size);

@@ -4,7 +4,7 @@
 
 #include "mip/color/color.h"
 #include "mip/core/error.h"
-#include "mip/io/image_io.h"
+#include "io/loaded_image.h"
 
 #include <algorithm>
 #include <cmath>

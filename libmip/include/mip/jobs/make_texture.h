@@ -54,13 +54,6 @@ struct MakeTextureOptions {
     // it current; keep_mtime leaves the time alone (ninja's restat = 1 wants
     // an unchanged output to keep its time).
     bool keep_mtime = false;
-    // Inputs whose float copy would exceed this many bytes stream level 0 from
-    // its stored values instead (0: always, -1: never). Detection, normal maps,
-    // alpha coverage and --nan fill need the whole float image and never stream.
-    // 64 MiB (a 2048^2 RGBA level 0): above it, streaming halves peak memory
-    // in the same time; small textures keep the in-memory path, a few percent
-    // faster for PNG (bench/README.md).
-    int64_t stream_above_bytes = int64_t(64) << 20;
     int threads = 0;
     // The cap on the input's size at float, in bytes (mip/io/memory_cap.h);
     // 0: MIPKIT_MAX_MEMORY, else a quarter of physical memory.
