@@ -5,6 +5,7 @@
 // the front of methods no other beats on both, as SVG.
 
 #include "mip/strip/strip_report.h"
+#include "strip/format_number.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,17 +15,6 @@
 #include <vector>
 
 namespace mip {
-
-namespace {
-
-std::string format(const char* fmt, double v)
-{
-    char buf[64];
-    std::snprintf(buf, sizeof buf, fmt, v);
-    return buf;
-}
-
-}  // namespace
 
 std::vector<size_t> pareto_front(const StripResult& r)
 {
@@ -116,7 +106,7 @@ std::string strip_plot_svg(const StripResult& r)
                       px(lx(b.ms)), py(ly(b.rmse)), px(lx(b.ms)) + 6, py(ly(b.rmse)) - 6, b.name.c_str());
         s += buf;
     }
-    s += "<text x=\"" + format("%g", W - right) + "\" y=\"" + format("%g", H - 4) +
+    s += "<text x=\"" + detail::format_number("%g", W - right) + "\" y=\"" + detail::format_number("%g", H - 4) +
          "\" text-anchor=\"end\" fill=\"#c33\">red: Pareto front of the median times (nothing else is both faster and "
          "more accurate); grey bars: fastest to slowest run</text>\n";
     s += "</svg>\n";

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
 #include "mip/strip/strip_report.h"
+#include "strip/format_number.h"
 
 #include "io/error_text.h"
 #include "mip/core/error.h"
@@ -18,13 +19,6 @@
 namespace mip {
 
 namespace {
-
-std::string format(const char* fmt, double v)
-{
-    char buf[64];
-    std::snprintf(buf, sizeof buf, fmt, v);
-    return buf;
-}
 
 // A font OIIO can render with: DejaVu Sans (fonts-dejavu-core) where it is,
 // else OIIO's own search.
@@ -96,7 +90,7 @@ void draw_labels(Image& image, const std::vector<Label>& labels, int64_t band_ro
 // No times in the image: they vary from run to run, the pixels must not.
 std::string error_text(const StripBand& b)
 {
-    return "rmse " + format("%.3g", b.rmse) + ", " + format("%.3g", b.cost_per_pixel) + " per px";
+    return "rmse " + detail::format_number("%.3g", b.rmse) + ", " + detail::format_number("%.3g", b.cost_per_pixel) + " per px";
 }
 
 }  // namespace
@@ -117,12 +111,12 @@ Image compose_strip(const StripResult& r, const StripImageOptions& o)
         top += h;
         if (o.error_bands) {
             copy_error_band(b.pixels, r.reference_band.pixels, out, margin, top);
-            labels.push_back({top, "|" + b.name + " - ref|", "black 0, white " + format("%g", strip_error_scale)});
+            labels.push_back({top, "|" + b.name + " - ref|", "black 0, white " + detail::format_number("%g", strip_error_scale)});
             top += h;
         }
     }
     copy_band(r.reference_band.pixels, out, margin, top);
-    labels.push_back({top, "reference: " + r.reference, format("%.3g per px", r.reference_band.cost_per_pixel)});
+    labels.push_back({top, "reference: " + r.reference, detail::format_number("%.3g per px", r.reference_band.cost_per_pixel)});
     if (o.labels)
         draw_labels(out, labels, h);
     return out;
@@ -174,10 +168,10 @@ std::string needs_line(const StripResult& r)
         if (l.touched)
             t += " level " + std::to_string(l.level) + " " + std::to_string(l.touched) + "/" +
                  std::to_string(l.tiles) + " tiles (" +
-                 format("%.1f%%", 100.0 * double(l.touched) / double(std::max<uint64_t>(1, l.tiles))) + "),";
-    t += " " + format("%.2f MB", double(r.resident_bytes) / 1e6) + " of the file's " +
-         format("%.2f MB", double(r.file_tile_bytes) / 1e6) + " of tiles as stored (" +
-         format("%.1f%%", 100.0 * double(r.resident_bytes) / double(std::max<uint64_t>(1, r.file_tile_bytes))) + ")";
+                 detail::format_number("%.1f%%", 100.0 * double(l.touched) / double(std::max<uint64_t>(1, l.tiles))) + "),";
+    t += " " + detail::format_number("%.2f MB", double(r.resident_bytes) / 1e6) + " of the file's " +
+         detail::format_number("%.2f MB", double(r.file_tile_bytes) / 1e6) + " of tiles as stored (" +
+         detail::format_number("%.1f%%", 100.0 * double(r.resident_bytes) / double(std::max<uint64_t>(1, r.file_tile_bytes))) + ")";
     return t + "\n";
 }
 
@@ -202,13 +196,13 @@ std::string choice_line(const StripResult& r, const ErrorTarget& target)
     const StripChoice c = strip_choice(r, target);
     if (c.declined)
         return "choice (" + target.text() + "): none named: the reference was capped for " +
-               format("%.1f%%", 100.0 * double(r.capped_pixels) / double(r.measured_pixels)) +
+               detail::format_number("%.1f%%", 100.0 * double(r.capped_pixels) / double(r.measured_pixels)) +
                " of the pixels (raise --reference-spp)\n";
     const auto name = [&](const std::optional<size_t>& i) { return i ? r.bands[*i].name : std::string("none"); };
     std::string t = "choice (" + target.text() + "): " + name(c.whole);
     if (c.whole) {
         const StripBand& b = r.bands[*c.whole];
-        t += format(", rmse %.3e", b.rmse) + format(", psnr %.2f dB", b.psnr) + format(", %.2f ms", b.ms);
+        t += detail::format_number(", rmse %.3e", b.rmse) + detail::format_number(", psnr %.2f dB", b.psnr) + detail::format_number(", %.2f ms", b.ms);
     }
     t += ";";
     for (size_t i = 0; i < 3; ++i)
@@ -236,7 +230,7 @@ Json choice_report(const StripResult& r, const ErrorTarget& target)
     choice["target"] = target.text();
     if (c.declined)
         choice["declined"] = "the reference was capped for more than " +
-                             format("%g%%", 100 * choice_capped_share) + " of the pixels";
+                             detail::format_number("%g%%", 100 * choice_capped_share) + " of the pixels";
     Json regions = Json::object();
     for (size_t i = 0; i < 3; ++i)
         regions[r.part_names[i]] =
@@ -259,7 +253,7 @@ std::string strip_table(const StripResult& r, const ErrorTarget& target)
                                     : r.texture;
     const std::string size = std::to_string(w) + "x" + std::to_string(h);
     if (r.scene == "plane")
-        t += "texstrip: plane, " + texture + ", " + size + ", horizon at y = " + format("%.2f", r.horizon);
+        t += "texstrip: plane, " + texture + ", " + size + ", horizon at y = " + detail::format_number("%.2f", r.horizon);
     else if (r.scene == "footprints")
         t += "texstrip: footprints " + r.footprints + ", " + texture + ", " + size;
     else
@@ -278,7 +272,7 @@ std::string strip_table(const StripResult& r, const ErrorTarget& target)
                   "ms_min-ms_max", "runs", cost.c_str(), r.tiles ? "tiles levels" : "");
     t += line;
     for (const StripBand& b : r.bands) {
-        const std::string spread = format("%.2f", b.ms_min) + "-" + format("%.2f", b.ms_max);
+        const std::string spread = detail::format_number("%.2f", b.ms_min) + "-" + detail::format_number("%.2f", b.ms_max);
         std::snprintf(line, sizeof line, "%-14s %10.3e %8.2f %10.3e %10.3e %10.3e %10.2f %17s %5d %11.2f %s\n",
                       b.name.c_str(), b.rmse, b.psnr, b.part_rmse[0], b.part_rmse[1], b.part_rmse[2], b.ms,
                       spread.c_str(), b.runs, b.cost_per_pixel, tiles(b).c_str());
@@ -305,7 +299,7 @@ std::string strip_table(const StripResult& r, const ErrorTarget& target)
     else if (r.capped_pixels)
         t += "note: " + std::to_string(r.capped_pixels) +
              " footprints needed more than --reference-spp samples at " +
-             format("%g", footprint_reference_density) + " per texel; their reference was sampled more sparsely\n";
+             detail::format_number("%g", footprint_reference_density) + " per texel; their reference was sampled more sparsely\n";
     if (target.active())
         t += choice_line(r, target);
     return t;
