@@ -76,7 +76,7 @@ std::string make_texture(const std::string& input, const std::string& output, co
     mip::MakeTextureOptions job = mipkit::texture_options(options);
     job.input = input;
     job.output = output;
-    mip::validate(job);
+    mip::validate(job, mip::OptionSpelling::Python);
     mipkit::PythonProgress calls(progress);
     job.progress = calls.for_job();
     std::string entry;
@@ -95,7 +95,7 @@ std::string make_textures(const std::vector<std::string>& inputs, const std::str
                           const std::string& depfile, const nb::dict& options, nb::handle progress)
 {
     const mip::MakeTextureOptions base = mipkit::texture_options(options);
-    std::vector<mip::MakeTextureOptions> jobs = mip::batch_jobs(inputs, dir, format, base);
+    std::vector<mip::MakeTextureOptions> jobs = mip::batch_jobs(inputs, dir, format, base, "", mip::OptionSpelling::Python);
     mipkit::PythonProgress calls(progress);
     for (size_t i = 0; i < jobs.size(); ++i)
         jobs[i].progress = calls.for_job(i);
@@ -129,7 +129,7 @@ std::string batch_entry(const std::string& input, const std::string& output, con
     job.output = output;
     nb::gil_scoped_release release;
     try {
-        mip::validate(job);
+        mip::validate(job, mip::OptionSpelling::Python);
         mip::remove_abandoned_temporaries(output);
         return mip::describe(mip::make_texture(job)).dump();
     } catch (const std::exception& e) {
@@ -155,7 +155,7 @@ std::vector<std::string> batch_outputs(const std::vector<std::string>& inputs, c
 {
     std::vector<std::string> outputs;
     for (const mip::MakeTextureOptions& job :
-         mip::batch_jobs(inputs, dir, format, mipkit::texture_options(options)))
+         mip::batch_jobs(inputs, dir, format, mipkit::texture_options(options), "", mip::OptionSpelling::Python))
         outputs.push_back(job.output);
     return outputs;
 }

@@ -47,7 +47,6 @@ def test_corrupt_input_leaves_an_existing_output_alone(tmp_path, images):
     ({"nan": "zero"}, ["--nan", "zero"]),
     ({"compression": "jpeg"}, ["--compression", "jpeg"]),
     ({"colorspace": "no such space"}, ["--colorspace", "no such space"]),
-    ({"normal_map": True, "colorspace": "srgb"}, ["--normal-map", "--colorspace", "srgb"]),
 ])
 def test_bad_options_are_usage_errors(tmp_path, images, keywords, args):
     status, message = tool_message("mkmip", images["rgb8"], "-o", tmp_path / "a.tx", *args)
@@ -57,6 +56,20 @@ def test_bad_options_are_usage_errors(tmp_path, images, keywords, args):
     # CLI11 names the option ("--filter: ..."); the library's own words are the same.
     assert str(e.value) in message
     assert isinstance(e.value, mipkit.Error) and isinstance(e.value, ValueError)
+    assert os.listdir(tmp_path) == []
+
+
+def test_errors_name_options_as_python_spells_them(tmp_path, images):
+    # The same check as mkmip's, worded with the keywords, not the flags.
+    status, message = tool_message("mkmip", images["rgb8"], "-o", tmp_path / "a.tx", "--normal-map",
+                                   "--colorspace", "srgb")
+    assert status == 2 and "--normal-map" in message and "--colorspace" in message
+    with pytest.raises(mipkit.UsageError) as e:
+        mipkit.make_texture(images["rgb8"], tmp_path / "a.tx", normal_map=True, colorspace="srgb")
+    assert "normal_map" in str(e.value) and "colorspace" in str(e.value) and "--" not in str(e.value)
+    with pytest.raises(mipkit.UsageError) as e:
+        mipkit.make_textures([images["rgb8"]], tmp_path / "d", normal_map=True, colorspace="srgb")
+    assert "normal_map" in str(e.value) and "--" not in str(e.value)
     assert os.listdir(tmp_path) == []
 
 

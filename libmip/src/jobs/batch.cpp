@@ -35,7 +35,7 @@ std::filesystem::path output_stem(const std::string& input, const std::string& r
 
 std::vector<MakeTextureOptions> batch_jobs(const std::vector<std::string>& inputs, const std::string& dir,
                                            const std::string& format, const MakeTextureOptions& base,
-                                           const std::string& relative_to)
+                                           const std::string& relative_to, OptionSpelling spelling)
 {
     namespace fs = std::filesystem;
     if (!format.empty() && format != "tx" && format != "exr")
@@ -55,7 +55,7 @@ std::vector<MakeTextureOptions> batch_jobs(const std::vector<std::string>& input
         job.output = out.string();
         if (!outputs.insert(job.output).second)
             throw UsageError(job.output + ": two inputs would write the same output");
-        validate(job);
+        validate(job, spelling);
         jobs.push_back(std::move(job));
     }
     return jobs;

@@ -26,7 +26,8 @@ namespace mip {
 // usage error. Each job makes its own subdirectory.
 std::vector<MakeTextureOptions> batch_jobs(const std::vector<std::string>& inputs, const std::string& dir,
                                            const std::string& format, const MakeTextureOptions& base,
-                                           const std::string& relative_to = "");
+                                           const std::string& relative_to = "",
+                                           OptionSpelling spelling = OptionSpelling::Cli);
 
 // Creates dir and its parents if missing, as build systems expect output
 // directories to appear. Throws mip::Error("DIR: cannot create the directory: ...").

@@ -85,9 +85,13 @@ struct MakeTextureResult {
     double seconds_read = 0, seconds_filter = 0, seconds_write = 0;
 };
 
+// How a caller names the options, for errors to name them as it does:
+// mkmip's flags (--alpha-coverage) or the Python keywords (alpha_coverage).
+enum class OptionSpelling { Cli, Python };
+
 // Checks every option that does not need the input (format, compression, tile
 // size, data type, filter), throwing mip::UsageError, before any work is done.
-void validate(const MakeTextureOptions& options);
+void validate(const MakeTextureOptions& options, OptionSpelling spelling = OptionSpelling::Cli);
 
 // Throws mip::UsageError for bad options, mip::Error for bad files.
 MakeTextureResult make_texture(const MakeTextureOptions& options);
