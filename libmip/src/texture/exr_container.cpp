@@ -106,6 +106,50 @@ public:
                  int64_t height)
         : m_shown(shown), m_options(options)
     {
+        try {
+            create(path, width, height);
+        } catch (...) {
+            if (m_ctx)
+                exr_finish(&m_ctx);  // closes the file; the caller removes it
+            throw;
+        }
+    }
+
+    ~ExrContainer() override
+    {
+        if (m_ctx)
+            exr_finish(&m_ctx);
+    }
+
+    TileCodec codec() override
+    {
+        TileCodec c;
+        c.compress = [this](TileJob& job) { encode(job); };
+        c.write = [this](const TileJob& job) {
+            check(exr_write_tile_chunk(m_ctx, 0, int(job.x0 / m_options.tile_width),
+                                       int(job.y0 / m_options.tile_height), job.level, job.level,
+                                       job.compressed.data(), job.compressed.size()),
+                  "cannot write MIP level " + std::to_string(job.level));
+        };
+        return c;
+    }
+
+    void begin_level(int, int64_t, int64_t) override {}
+    void end_level(int) override {}
+    void set_attributes(const Attributes&) override { MIP_UNREACHABLE("OpenEXR's attributes go in its header"); }
+
+    void close() override
+    {
+        const exr_result_t r = exr_finish(&m_ctx);
+        m_ctx = nullptr;
+        check(r, "cannot finish writing");
+    }
+
+private:
+    // The context, the part, its channels and attributes, and the header.
+    void create(const std::string& path, int64_t width, int64_t height)
+    {
+        const ContainerOptions& options = m_options;
         const auto* c = std::find_if(compressions.begin(), compressions.end(),
                                      [&](const Compression& row) { return row.name == options.compression; });
         MIP_ASSERT(c != compressions.end());
@@ -145,37 +189,6 @@ public:
         }
     }
 
-    ~ExrContainer() override
-    {
-        if (m_ctx)
-            exr_finish(&m_ctx);
-    }
-
-    TileCodec codec() override
-    {
-        TileCodec c;
-        c.compress = [this](TileJob& job) { encode(job); };
-        c.write = [this](const TileJob& job) {
-            check(exr_write_tile_chunk(m_ctx, 0, int(job.x0 / m_options.tile_width),
-                                       int(job.y0 / m_options.tile_height), job.level, job.level,
-                                       job.compressed.data(), job.compressed.size()),
-                  "cannot write MIP level " + std::to_string(job.level));
-        };
-        return c;
-    }
-
-    void begin_level(int, int64_t, int64_t) override {}
-    void end_level(int) override {}
-    void set_attributes(const Attributes&) override { MIP_UNREACHABLE("OpenEXR's attributes go in its header"); }
-
-    void close() override
-    {
-        const exr_result_t r = exr_finish(&m_ctx);
-        m_ctx = nullptr;
-        check(r, "cannot finish writing");
-    }
-
-private:
     static void record_error(exr_const_context_t ctx, exr_result_t, const char* message)
     {
         void* user = nullptr;
@@ -223,16 +236,15 @@ private:
 
     void encode(TileJob& job) const
     {
-        switch (m_compression.core) {
-        case EXR_COMPRESSION_NONE: pack(job, job.compressed); return;
-        case EXR_COMPRESSION_ZIP:
-        case EXR_COMPRESSION_ZIPS: {
+        const exr_compression_t c = m_compression.core;
+        if (c == EXR_COMPRESSION_NONE) {
+            pack(job, job.compressed);
+        } else if (c == EXR_COMPRESSION_ZIP || c == EXR_COMPRESSION_ZIPS) {
             thread_local ByteBuffer packed;
             pack(job, packed);
             zip_chunk(packed.data(), packed.size(), job.compressed);
-            return;
-        }
-        default: imf_compress(job); return;
+        } else {
+            imf_compress(job);
         }
     }
 
