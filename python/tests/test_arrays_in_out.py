@@ -115,13 +115,20 @@ def big_inputs(tmp_path, n):
 
 
 def test_ctrl_c_stops_a_batch_within_a_second(tmp_path):
-    inputs = big_inputs(tmp_path, 24)
+    # 48 jobs take about 3 s here, so the interrupt at 0.5 s lands well inside
+    # the batch. (With 24, about 1.4 s, one CI run saw no KeyboardInterrupt;
+    # the cause was not found, and a failure now says how long the batch ran.)
+    inputs = big_inputs(tmp_path, 48)
     out = tmp_path / "out"
     timer = threading.Timer(0.5, _thread.interrupt_main)
     timer.start()
     start = time.monotonic()
-    with pytest.raises(KeyboardInterrupt):
+    try:
         mipkit.make_textures(inputs, out, filter="kaiser", threads=1)
+    except KeyboardInterrupt:
+        pass
+    else:
+        pytest.fail(f"the batch ran to its end in {time.monotonic() - start:.2f} s, not interrupted at 0.5 s")
     stopped = time.monotonic() - start
     timer.join()
     assert stopped < 0.5 + 1.0, f"stopped {stopped:.2f} s after starting"
