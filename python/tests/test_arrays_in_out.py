@@ -7,6 +7,7 @@ no partial output."""
 import _thread
 import filecmp
 import os
+import signal
 import threading
 import time
 
@@ -115,11 +116,12 @@ def big_inputs(tmp_path, n):
 
 
 def test_ctrl_c_stops_a_batch_within_a_second(tmp_path):
-    # 48 jobs take about 3 s here, so the interrupt at 0.5 s lands well inside
-    # the batch. (With 24, about 1.4 s, one CI run saw no KeyboardInterrupt;
-    # the cause was not found, and a failure now says how long the batch ran.)
+    # A shell that starts the suite in the background (`... &`) starts Python
+    # with SIGINT ignored, and then interrupt_main() does nothing: the test
+    # installs Python's own handler for its run.
     inputs = big_inputs(tmp_path, 48)
     out = tmp_path / "out"
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(0.5, _thread.interrupt_main)
     timer.start()
     start = time.monotonic()
@@ -129,6 +131,8 @@ def test_ctrl_c_stops_a_batch_within_a_second(tmp_path):
         pass
     else:
         pytest.fail(f"the batch ran to its end in {time.monotonic() - start:.2f} s, not interrupted at 0.5 s")
+    finally:
+        signal.signal(signal.SIGINT, previous)
     stopped = time.monotonic() - start
     timer.join()
     assert stopped < 0.5 + 1.0, f"stopped {stopped:.2f} s after starting"
