@@ -47,8 +47,6 @@ const Imf::Compression* find_compression(const std::string& name)
 
 }  // namespace
 
-bool exr_compression_known(const std::string& name) { return find_compression(name) != nullptr; }
-
 std::optional<std::string> write_exr_image(const std::string& path, const PlainImageSpec& spec,
                                            const unsigned char* pixels, int threads)
 {

@@ -17,9 +17,6 @@
 
 namespace mip::detail {
 
-// Whether OpenEXR knows the compression name.
-bool exr_compression_known(const std::string& name);
-
 // A plain (scanline) OpenEXR image of half or float values: channels as named
 // (channel_names.h when not), the oiio:ColorSpace attribute unless linear, no
 // date. Returns "" when written, the reason when not, nullopt (nothing written)
