@@ -75,6 +75,7 @@ add_library(mip
   src/jobs/prepare_stored.cpp
   src/jobs/prepare_whole.cpp
   src/jobs/texture_job.cpp
+  src/jobs/texture_options.cpp
   src/jobs/make_texture.cpp
   src/jobs/batch.cpp
   src/jobs/resize.cpp

@@ -12,9 +12,13 @@ works, so threads convert in parallel. For batches over a Dask cluster, see
 :mod:`mipkit.distributed`.
 """
 
+import difflib as _difflib
+import functools as _functools
+import inspect as _inspect
 import json as _json
 import os as _os
 import tempfile as _tempfile
+import textwrap as _textwrap
 
 from . import _core
 from ._core import Error, UsageError, __version__
@@ -32,24 +36,57 @@ def _path(p, what):
         raise UsageError(f"{what}: expected a path, not {type(p).__name__}") from None
 
 
-def _tile(tile):
-    if tile is None:
-        return None
-    try:
-        width, height = tile
-    except (TypeError, ValueError):
-        raise UsageError(f"tile: expected (width, height), not {type(tile).__name__}") from None
-    return (width, height)
+# mkmip's options, one row each (libmip's mip/jobs/texture_options.h): the
+# keywords, their defaults and their docstring lines are built from it.
+_OPTIONS = _core.texture_option_table()
+_OPTION_NAMES = frozenset(o["name"] for o in _OPTIONS)
 
 
-def _texture_options(filter, wrap, swrap, twrap, tile, data_type, compression, colorspace, colorconfig,
-                     mipmap, nan, alpha_coverage, normal_map, constant_detect, opaque_detect,
-                     monochrome_detect, update, threads, max_memory):
-    return dict(filter=filter, wrap=wrap, swrap=swrap, twrap=twrap, tile=_tile(tile), data_type=data_type,
-                compression=compression, colorspace=colorspace, colorconfig=colorconfig, mipmap=mipmap,
-                nan=nan, alpha_coverage=alpha_coverage, normal_map=normal_map,
-                constant_detect=constant_detect, opaque_detect=opaque_detect,
-                monochrome_detect=monochrome_detect, update=update, threads=threads, max_memory=max_memory)
+def _signature(positional, before=(), after=()):
+    P = _inspect.Parameter
+    return _inspect.Signature([P(n, P.POSITIONAL_OR_KEYWORD) for n in positional] +
+                              [P(n, P.KEYWORD_ONLY, default=d) for n, d in before] +
+                              [P(o["name"], P.KEYWORD_ONLY, default=o["default"]) for o in _OPTIONS] +
+                              [P(n, P.KEYWORD_ONLY, default=d) for n, d in after])
+
+
+def _takes_texture_options(positional, before=(), after=()):
+    """Gives fn the signature positional, *, before, mkmip's options, after;
+    fn is called with the options given (a dict, for libmip) as `options` and
+    every other argument by name, defaults applied."""
+    signature = _signature(positional, before, after)
+
+    def wrap(fn):
+        @_functools.wraps(fn)
+        def call(*args, **kwargs):
+            try:
+                bound = signature.bind(*args, **kwargs)
+            except TypeError as e:
+                near = [_difflib.get_close_matches(k, list(signature.parameters), 1) for k in kwargs
+                        if k not in signature.parameters]
+                hint = f" (did you mean '{near[0][0]}'?)" if near and near[0] else ""
+                raise TypeError(f"{fn.__name__}() {e}{hint}") from None
+            options = {k: v for k, v in bound.arguments.items() if k in _OPTION_NAMES}
+            bound.apply_defaults()
+            rest = {k: v for k, v in bound.arguments.items() if k not in _OPTION_NAMES}
+            return fn(options=options, **rest)
+
+        call.__signature__ = signature
+        return call
+
+    return wrap
+
+
+def _option_docs():
+    """The docstring's lines for mkmip's options, from the same rows as --help."""
+    lines = []
+    for o in _OPTIONS:
+        first, *rest = o["help"].split("\n")
+        if o["negates"]:
+            first = f"False: {first[0].lower()}{first[1:]} (mkmip {o['flag']})"
+        text = _textwrap.fill(f"{o['name']}: {first}", 80, subsequent_indent="    ")
+        lines.append("\n".join([text] + ["  " + r for r in rest]))
+    return "\n".join(lines)
 
 
 def _is_array(image):
@@ -64,14 +101,9 @@ def _float32(image):
     return image
 
 
-def make_texture(input, output, *, filter="box", wrap="clamp", swrap=None, twrap=None, tile=(64, 64),
-                 data_type=None, compression="zip", colorspace=None, colorconfig=None, mipmap=True,
-                 nan="error", alpha_coverage=None, normal_map=False, constant_detect=False,
-                 opaque_detect=False, monochrome_detect=False, update=False, depfile=None, threads=0,
-                 max_memory=None, progress=None, alpha=None, premultiplied=None):
-    options = _texture_options(filter, wrap, swrap, twrap, tile, data_type, compression, colorspace,
-                               colorconfig, mipmap, nan, alpha_coverage, normal_map, constant_detect,
-                               opaque_detect, monochrome_detect, update, threads, max_memory)
+@_takes_texture_options(["input", "output"],
+                        after=[("depfile", None), ("progress", None), ("alpha", None), ("premultiplied", None)])
+def make_texture(input, output, *, options, depfile, progress, alpha, premultiplied):
     output = _path(output, "output")
     depfile = "" if depfile is None else _path(depfile, "depfile")
     if not _is_array(input):
@@ -83,7 +115,7 @@ def make_texture(input, output, *, filter="box", wrap="clamp", swrap=None, twrap
     # The array's own values in a TIFF (bit for bit), made into a texture as a file is.
     array = _float32(input)
     integer = str(array.dtype) in ("uint8", "uint16")
-    options["colorspace"] = colorspace or ("srgb" if integer else "linear")
+    options["colorspace"] = options.get("colorspace") or ("srgb" if integer else "linear")
     fd, temp = _tempfile.mkstemp(suffix=".tif", prefix="mipkit-array-")
     _os.close(fd)
     try:
@@ -95,14 +127,9 @@ def make_texture(input, output, *, filter="box", wrap="clamp", swrap=None, twrap
     return entry
 
 
-def make_textures(inputs, output_dir, *, format="tx", filter="box", wrap="clamp", swrap=None, twrap=None,
-                  tile=(64, 64), data_type=None, compression="zip", colorspace=None, colorconfig=None,
-                  mipmap=True, nan="error", alpha_coverage=None, normal_map=False, constant_detect=False,
-                  opaque_detect=False, monochrome_detect=False, update=False, depfile=None, threads=0,
-                  max_memory=None, progress=None):
-    options = _texture_options(filter, wrap, swrap, twrap, tile, data_type, compression, colorspace,
-                               colorconfig, mipmap, nan, alpha_coverage, normal_map, constant_detect,
-                               opaque_detect, monochrome_detect, update, threads, max_memory)
+@_takes_texture_options(["inputs", "output_dir"], before=[("format", "tx")],
+                        after=[("depfile", None), ("progress", None)])
+def make_textures(inputs, output_dir, *, options, format, depfile, progress):
     inputs = [_path(p, "input") for p in inputs]
     text = _core.make_textures(inputs, _path(output_dir, "output_dir"), format or "",
                                "" if depfile is None else _path(depfile, "depfile"), options, progress)
@@ -173,26 +200,8 @@ input: the image, any format OpenImageIO reads; or a NumPy array (height, width)
     of 4 channels) and premultiplied (default: straight in integer arrays,
     premultiplied in float ones) describe its alpha.
 output: .tx, .tif or .tiff (tiled TIFF) or .exr (tiled OpenEXR).
-filter: the downsampling filter (default box):{_TABLES["filters"]}
-wrap, swrap, twrap: wrap mode of both axes / of s / of t, used when filtering and
-    recorded in the file: {_TABLES["wraps"]} (default clamp).
-tile: (width, height) of the tiles (default (64, 64)).
-data_type: {_TABLES["data_types"]} (default: the input's; half for .exr from 8/16-bit input).
-compression: the tiles' compression (default zip):{_TABLES["compressions"]}
-colorspace: the input's: srgb, linear, raw, or a name in the OCIO config (default:
-    the file's tag; else srgb for 8/16-bit, linear for half/float).
-colorconfig: an OpenColorIO config file (default: $OCIO, else mipkit's own).
-mipmap: False writes level 0 only (mkmip --nomipmap).
-nan: NaN and Inf in the input (default error):{_TABLES["nans"]}
-alpha_coverage: a threshold T: each level's alpha is scaled so the share of texels
-    with alpha >= T matches level 0's.
-normal_map: RGB are unit vectors, filtered as vectors and renormalised per level.
-constant_detect, opaque_detect, monochrome_detect: as mkmip's --*-detect flags.
-update: skip the job when the output records the same hash (mkmip -u).
+{_option_docs()}
 depfile: write a make-syntax dependency file for the output.
-threads: worker threads, 0 for all cores. The bytes do not depend on it.
-max_memory: refuse an input larger than this at float: "8G", "512M" or bytes
-    (default: $MIPKIT_MAX_MEMORY, else a quarter of physical memory).
 progress: called as progress(fraction, phase) while the job runs (phase "read",
     "filter" or "write"; 1.0 last), from libmip's threads with the GIL taken,
     one call at a time. An exception it raises cancels the job, which leaves no

@@ -27,7 +27,7 @@ def make_texture(input: ImageIn, output: PathLike, *, filter: Filter = "box", wr
                  data_type: Optional[DataType] = None, compression: str = "zip", colorspace: Optional[str] = None,
                  colorconfig: Optional[PathLike] = None, mipmap: bool = True, nan: NanPolicy = "error",
                  alpha_coverage: Optional[float] = None, normal_map: bool = False, constant_detect: bool = False,
-                 opaque_detect: bool = False, monochrome_detect: bool = False, update: bool = False,
+                 opaque_detect: bool = False, monochrome_detect: bool = False, update: bool = False, keep_mtime: bool = False,
                  depfile: Optional[PathLike] = None, threads: int = 0, max_memory: Optional[Size] = None,
                  progress: Optional[Callable[[float, str], object]] = None, alpha: Optional[bool] = None,
                  premultiplied: Optional[bool] = None) -> dict[str, Any]: ...
@@ -38,7 +38,7 @@ def make_textures(inputs: Sequence[PathLike], output_dir: PathLike, *, format: L
                   colorspace: Optional[str] = None, colorconfig: Optional[PathLike] = None, mipmap: bool = True,
                   nan: NanPolicy = "error", alpha_coverage: Optional[float] = None, normal_map: bool = False,
                   constant_detect: bool = False, opaque_detect: bool = False, monochrome_detect: bool = False,
-                  update: bool = False, depfile: Optional[PathLike] = None, threads: int = 0,
+                  update: bool = False, keep_mtime: bool = False, depfile: Optional[PathLike] = None, threads: int = 0,
                   max_memory: Optional[Size] = None,
                   progress: Optional[Callable[[int, float, str], object]] = None) -> list[dict[str, Any]]: ...
 def resample(image: ImageIn, *, size: Optional[Tuple[Optional[int], Optional[int]]] = None,

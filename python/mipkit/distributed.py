@@ -16,7 +16,7 @@ import json as _json
 import os as _os
 import uuid as _uuid
 
-from . import _core, _texture_options, _path, UsageError
+from . import _core, _path, _takes_texture_options, UsageError
 
 
 def _convert(input, output, options):
@@ -26,11 +26,8 @@ def _convert(input, output, options):
     return _json.loads(_core.batch_entry(input, output, options))
 
 
-def make_textures(client, inputs, output_dir, *, format="tx", progress=True, filter="box", wrap="clamp",
-                  swrap=None, twrap=None, tile=(64, 64), data_type=None, compression="zip", colorspace=None,
-                  colorconfig=None, mipmap=True, nan="error", alpha_coverage=None, normal_map=False,
-                  constant_detect=False, opaque_detect=False, monochrome_detect=False, update=False,
-                  threads=0, max_memory=None):
+@_takes_texture_options(["client", "inputs", "output_dir"], before=[("format", "tx"), ("progress", True)])
+def make_textures(client, inputs, output_dir, *, options, format, progress):
     """mipkit.make_textures on the cluster `client` is connected to: one task per input.
 
     The outputs are output_dir/NAME.tx (format="exr": NAME.exr), byte for byte
@@ -46,9 +43,6 @@ def make_textures(client, inputs, output_dir, *, format="tx", progress=True, fil
     threads is per task (0: all the worker machine's cores); the bytes do not
     depend on it. The other keywords are mipkit.make_texture's.
     """
-    options = _texture_options(filter, wrap, swrap, twrap, tile, data_type, compression, colorspace,
-                               colorconfig, mipmap, nan, alpha_coverage, normal_map, constant_detect,
-                               opaque_detect, monochrome_detect, update, threads, max_memory)
     inputs = [_path(p, "input") for p in inputs]
     output_dir = _path(output_dir, "output_dir")
     outputs = _core.batch_outputs(inputs, output_dir, format or "", options)

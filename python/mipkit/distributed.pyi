@@ -11,5 +11,5 @@ def make_textures(client: Any, inputs: Sequence[PathLike], output_dir: PathLike,
                   colorspace: Optional[str] = None, colorconfig: Optional[PathLike] = None, mipmap: bool = True,
                   nan: NanPolicy = "error", alpha_coverage: Optional[float] = None, normal_map: bool = False,
                   constant_detect: bool = False, opaque_detect: bool = False, monochrome_detect: bool = False,
-                  update: bool = False, threads: int = 0,
+                  update: bool = False, keep_mtime: bool = False, threads: int = 0,
                   max_memory: Optional[Size] = None) -> list[dict[str, Any]]: ...

@@ -21,6 +21,7 @@
 #include "mip/io/memory_cap.h"
 #include "mip/jobs/batch.h"
 #include "mip/jobs/make_texture.h"
+#include "mip/jobs/texture_options.h"
 #include "mip/jobs/resize.h"
 #include "mip/texture/memory.h"
 #include "mip/texture/pyramid.h"
@@ -207,6 +208,39 @@ nb::dict tables()
     return t;
 }
 
+// mkmip's option table (mip/jobs/texture_options.h), which the package builds
+// its keywords, signatures and docstrings from: one dict per row, in order,
+// with the default a fresh job holds (None: unset).
+nb::list texture_option_table()
+{
+    struct ToPython {
+        nb::object operator()(bool b) const { return nb::bool_(b); }
+        nb::object operator()(int64_t n) const { return nb::int_(n); }
+        nb::object operator()(double d) const { return nb::float_(d); }
+        nb::object operator()(const std::string& s) const { return nb::str(s.c_str()); }
+        nb::object operator()(const std::pair<int64_t, int64_t>& p) const
+        {
+            return nb::make_tuple(p.first, p.second);
+        }
+    };
+    static const char* kinds[] = {"flag", "choice", "text", "number", "count", "pair", "size"};
+    const mip::MakeTextureOptions fresh;
+    nb::list rows;
+    for (const mip::TextureOption& row : mip::texture_option_table()) {
+        nb::dict d;
+        d["name"] = std::string(row.python);
+        d["flag"] = mip::option_name(row, mip::OptionSpelling::Cli);
+        d["kind"] = kinds[size_t(row.kind)];
+        d["negates"] = row.cli_negates;
+        d["help"] = mip::option_help(row, mip::OptionSpelling::Python);
+        d["choices"] = row.names ? nb::cast(mip::split_names(row.names())) : nb::none();
+        const auto value = row.get(fresh);
+        d["default"] = value ? std::visit(ToPython{}, *value) : nb::none();
+        rows.append(d);
+    }
+    return rows;
+}
+
 }  // namespace
 
 NB_MODULE(_core, m)
@@ -224,5 +258,6 @@ NB_MODULE(_core, m)
     m.def("make_output_directory", &make_output_directory);
     m.def("memory", &memory);
     m.def("tables", &tables);
+    m.def("texture_option_table", &texture_option_table);
     mipkit::bind_arrays(m);
 }

@@ -8,12 +8,12 @@
 #include "mip/core/pixel_type.h"
 #include "mip/core/wrap.h"
 #include "mip/io/memory_cap.h"
+#include "mip/jobs/texture_options.h"
 
 #include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
 
-#include <functional>
-#include <map>
+#include <vector>
 
 namespace nb = nanobind;
 
@@ -32,77 +32,52 @@ T cast(const nb::handle& value, const std::string& key, const char* expected)
     }
 }
 
-std::string text(const nb::handle& v, const std::string& key) { return cast<std::string>(v, key, "a string"); }
-bool flag(const nb::handle& v, const std::string& key) { return cast<bool>(v, key, "True or False"); }
-
-mip::WrapMode wrap(const nb::handle& v, const std::string& key)
+// The Python value as the row's kind takes it.
+mip::OptionValue option_value(const mip::TextureOption& row, const nb::handle& v, const std::string& key)
 {
-    return parse_named(mip::parse_wrap, text(v, key), mip::wrap_names(), "wrap mode");
-}
-
-using Setter = std::function<void(mip::MakeTextureOptions&, const nb::handle&, const std::string&)>;
-
-// One entry per keyword, as mkmip has its options.
-const std::map<std::string, Setter>& setters()
-{
-    using O = mip::MakeTextureOptions;
-    using H = const nb::handle&;
-    using K = const std::string&;
-    static const std::map<std::string, Setter> table{
-        {"filter", [](O& o, H v, K k) { o.filter = parse_named(mip::parse_filter, text(v, k), mip::filter_names(), "filter"); }},
-        {"wrap", [](O& o, H v, K k) { o.wrap_s = o.wrap_t = wrap(v, k); }},
-        {"swrap", [](O& o, H v, K k) { o.wrap_s = wrap(v, k); }},
-        {"twrap", [](O& o, H v, K k) { o.wrap_t = wrap(v, k); }},
-        {"tile", [](O& o, H v, K k) {
-             const auto t = cast<std::pair<int, int>>(v, k, "(width, height)");
-             if (t.first <= 0 || t.second <= 0)
-                 throw mip::UsageError("tile: width and height must be positive");
-             o.tile_width = t.first;
-             o.tile_height = t.second;
-         }},
-        {"data_type", [](O& o, H v, K k) {
-             o.data_type = parse_named(mip::parse_pixel_type, text(v, k), mip::pixel_type_names(), "data type");
-         }},
-        {"compression", [](O& o, H v, K k) { o.compression = text(v, k); }},
-        {"colorspace", [](O& o, H v, K k) { o.colorspace = text(v, k); }},
-        {"colorconfig", [](O& o, H v, K k) { o.colorconfig = text(v, k); }},
-        {"mipmap", [](O& o, H v, K k) { o.mipmap = flag(v, k); }},
-        {"nan", [](O& o, H v, K k) {
-             o.nan = parse_named(mip::parse_nan_policy, text(v, k), mip::nan_policy_names(), "NaN policy");
-         }},
-        {"alpha_coverage", [](O& o, H v, K k) {
-             const float t = cast<float>(v, k, "a number");
-             if (!(t > 0 && t <= 1))
-                 throw mip::UsageError("alpha_coverage: a threshold in (0, 1]");
-             o.alpha_coverage = t;
-         }},
-        {"normal_map", [](O& o, H v, K k) { o.normal_map = flag(v, k); }},
-        {"constant_detect", [](O& o, H v, K k) { o.constant_detect = flag(v, k); }},
-        {"opaque_detect", [](O& o, H v, K k) { o.opaque_detect = flag(v, k); }},
-        {"monochrome_detect", [](O& o, H v, K k) { o.monochrome_detect = flag(v, k); }},
-        {"update", [](O& o, H v, K k) { o.update = flag(v, k); }},
-        {"threads", [](O& o, H v, K k) {
-             o.threads = cast<int>(v, k, "a whole number");
-             if (o.threads < 0)
-                 throw mip::UsageError("threads: 0 (all cores) or more");
-         }},
-        {"max_memory", [](O& o, H v, K) { o.max_memory = memory_cap_option(v); }},
-    };
-    return table;
+    switch (row.kind) {
+    case mip::OptionKind::Flag:
+        return cast<bool>(v, key, "True or False");
+    case mip::OptionKind::Choice:
+    case mip::OptionKind::Text:
+        return cast<std::string>(v, key, "a string");
+    case mip::OptionKind::Number:
+        return cast<double>(v, key, "a number");
+    case mip::OptionKind::Count:
+        return cast<int64_t>(v, key, "a whole number");
+    case mip::OptionKind::Pair:
+        return cast<std::pair<int64_t, int64_t>>(v, key, "(width, height)");
+    case mip::OptionKind::ByteSize:
+        if (nb::isinstance<nb::str>(v))
+            return nb::cast<std::string>(v);
+        return cast<int64_t>(v, key, "a size such as \"8G\" or a number of bytes");
+    }
+    throw mip::UsageError(key + ": unknown kind of option");
 }
 
 }  // namespace
 
 mip::MakeTextureOptions texture_options(const nb::dict& options)
 {
-    mip::MakeTextureOptions job;
+    // Every keyword is checked before any is applied; they apply in the
+    // table's order, as mkmip's flags do (wrap before swrap and twrap).
     for (auto [key, value] : options) {
         const std::string name = nb::cast<std::string>(key);
-        const auto setter = setters().find(name);
-        if (setter == setters().end())
-            throw mip::UsageError("unknown option '" + name + "'");
+        if (!mip::find_texture_option(name)) {
+            std::vector<std::string> names;
+            for (const mip::TextureOption& row : mip::texture_option_table())
+                names.emplace_back(row.python);
+            throw mip::UsageError("unknown option '" + name + "'" + mip::did_you_mean(name, names));
+        }
+    }
+    mip::MakeTextureOptions job;
+    for (const mip::TextureOption& row : mip::texture_option_table()) {
+        const std::string key(row.python);
+        if (!options.contains(key.c_str()))
+            continue;
+        const nb::handle value = options[key.c_str()];
         if (!value.is_none())
-            setter->second(job, value, name);
+            mip::set_option(job, row, option_value(row, value, key), mip::OptionSpelling::Python);
     }
     return job;
 }

@@ -53,8 +53,14 @@ def test_bad_options_are_usage_errors(tmp_path, images, keywords, args):
     with pytest.raises(mipkit.UsageError) as e:
         mipkit.make_texture(images["rgb8"], tmp_path / "a.tx", **keywords)
     assert status == 2
-    # CLI11 names the option ("--filter: ..."); the library's own words are the same.
-    assert str(e.value) in message
+    # Both name the option as their caller spells it ("--data-type: ...",
+    # "data_type: ..."); the words after the name are the same.
+    (keyword,) = keywords
+    flag = next(o["flag"] for o in mipkit._OPTIONS if o["name"] == keyword)
+    text = str(e.value)
+    if text.startswith(keyword + ": "):
+        text = flag + text[len(keyword):]
+    assert text in message
     assert isinstance(e.value, mipkit.Error) and isinstance(e.value, ValueError)
     assert os.listdir(tmp_path) == []
 

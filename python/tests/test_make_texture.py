@@ -27,6 +27,9 @@ CASES = [
      ["--alpha-coverage", "0.5", "--opaque-detect", "--colorspace", "linear"], ".exr"),
     ("rgb8", {"normal_map": True, "colorspace": "raw", "filter": "triangle", "threads": 1},
      ["--normal-map", "--colorspace", "raw", "--filter", "triangle", "--threads", "1"], ".tx"),
+    # --swrap overrides --wrap on its axis wherever it stands on the line.
+    ("rgb8", {"swrap": "periodic", "wrap": "mirror", "update": True, "keep_mtime": True},
+     ["--swrap", "periodic", "--wrap", "mirror", "-u", "--keep-mtime"], ".tx"),
 ]
 
 
@@ -50,6 +53,27 @@ def test_update_skips_an_up_to_date_output(tmp_path, images):
     assert os.stat(out).st_mtime_ns == before
     # Other options: another hash, so written again.
     assert not mipkit.make_texture(images["photo"], out, filter="box", update=True)["skipped"]
+
+
+def test_wrap_then_one_axis(tmp_path, images):
+    out = tmp_path / "w.tx"
+    entry = mipkit.make_texture(images["rgb8"], out, swrap="periodic", wrap="mirror")
+    assert "swrap=periodic,twrap=mirror" in entry["options"]
+    run_tool("mkmip", images["rgb8"], "-o", tmp_path / "c.tx", "--twrap", "black", "--wrap", "periodic")
+    assert filecmp.cmp(tmp_path / "c.tx", mipkit.make_texture(images["rgb8"], tmp_path / "p.tx", wrap="periodic",
+                                                              twrap="black")["output"], shallow=False)
+
+
+def test_keep_mtime_leaves_a_skipped_outputs_time(tmp_path, images):
+    src, out = tmp_path / "in.tif", tmp_path / "t.tx"
+    with open(images["rgb8"], "rb") as f, open(src, "wb") as g:
+        g.write(f.read())
+    mipkit.make_texture(src, out)
+    os.utime(out, (1e9, 1e9))  # older than its input
+    assert mipkit.make_texture(src, out, update=True, keep_mtime=True)["skipped"]
+    assert os.stat(out).st_mtime == 1e9
+    assert mipkit.make_texture(src, out, update=True)["skipped"]
+    assert os.stat(out).st_mtime == os.stat(src).st_mtime
 
 
 def test_depfile_as_mkmip_writes_it(tmp_path, images):

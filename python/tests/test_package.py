@@ -57,6 +57,38 @@ def test_help_lists_the_filters_and_wraps_of_mkmip_help():
     assert mipkit.memory.__doc__ and mipkit.distributed.make_textures.__doc__
 
 
+def stub_literals():
+    tree = ast.parse(open(os.path.join(STUBS, "__init__.pyi")).read())
+    out = {}
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and isinstance(node.value, ast.Subscript) and \
+                getattr(node.value.value, "id", "") == "Literal":
+            out[node.targets[0].id] = set(ast.literal_eval(node.value.slice))
+    return out
+
+
+def test_keywords_come_from_mkmips_option_table():
+    _, help_text, _ = run_tool("mkmip", "--help")
+    literals = stub_literals()
+    stub_types = {a.arg: a.annotation for node in ast.parse(open(os.path.join(STUBS, "__init__.pyi")).read()).body
+                  if isinstance(node, ast.FunctionDef) and node.name == "make_texture" for a in node.args.kwonlyargs}
+    doc = mipkit.make_texture.__doc__
+    for fn in (mipkit.make_texture, mipkit.make_textures, mipkit.distributed.make_textures):
+        params = inspect.signature(fn).parameters
+        for o in mipkit._OPTIONS:
+            assert params[o["name"]].default == o["default"], (fn.__name__, o["name"])
+    for o in mipkit._OPTIONS:
+        assert re.search(rf"^\s+(-\w,)?{o['flag']}\b", help_text, re.M), o["flag"]
+        assert re.search(rf"^{o['name']}: ", doc, re.M), o["name"]
+        if o["choices"]:
+            # The stub's Literal (Filter, Wrap, ...) names exactly the table's choices.
+            annotation = ast.unparse(stub_types[o["name"]])
+            name = re.sub(r"Optional\[(\w+)\]", r"\1", annotation)
+            assert literals[name] == set(o["choices"]), o["name"]
+    with pytest.raises(TypeError, match="did you mean 'filter'"):
+        mipkit.make_texture("in.png", "out.tx", filtr="box")
+
+
 def test_version_is_the_tools():
     _, text, _ = run_tool("mkmip", "--version")
     assert text.strip().endswith(mipkit.__version__)

@@ -61,8 +61,7 @@ inline CLI::Option* add_memory_cap_option(CLI::App& app, int64_t& bytes)
 {
     CLI::Option* option = app.add_option_function<std::string>(
         "--max-memory", [&bytes](const std::string& value) { bytes = *mip::parse_byte_size(value); },
-        "Refuse an image larger than SIZE at float (width x height x channels x 4 bytes), checked from its "
-        "header, such as 8G or 512M (default: $MIPKIT_MAX_MEMORY, else a quarter of physical memory)");
+        mip::memory_cap_help());
     option->type_name("SIZE");
     option->check(CLI::Validator(
         [](std::string& value) -> std::string {

@@ -5,15 +5,11 @@
 // (mip/make_texture.h); this file is the command line.
 
 #include "mip/core/error.h"
-#include "mip/core/filter.h"
 #include "mip/jobs/batch.h"
 #include "mip/jobs/make_texture.h"
-#include "mip/core/pixel_type.h"
-#include "mip/texture/texture_writer.h"
+#include "mip/jobs/texture_options.h"
 #include "mip/version.h"
 #include "mip/core/json.h"
-#include "mip/core/nonfinite.h"
-#include "mip/core/wrap.h"
 
 #include "common/cli.h"
 
@@ -34,41 +30,56 @@ struct Options {
     std::string output;
     std::string format;  // batch: tx or exr
     std::string relative_to;  // batch: mirror the tree below this directory
-    std::string filter = "box";
-    std::string wrap;  // both axes; --swrap/--twrap override
-    std::string swrap;
-    std::string twrap;
-    std::vector<int> tile{64, 64};
-    std::string data_type;  // empty: the input's
-    std::string compression = "zip";
-    std::string colorspace;
-    std::string colorconfig;
-    bool nomipmap = false;
-    std::string nan = "error";
-    float alpha_coverage = -1;
-    bool normal_map = false;
-    bool constant_detect = false;
-    bool opaque_detect = false;
-    bool monochrome_detect = false;
-    bool update = false;
-    bool keep_mtime = false;
+    mip::MakeTextureOptions job;  // every option of mip/jobs/texture_options.h
     std::string depfile;
     bool json = false;
-    int threads = 0;
-    int64_t max_memory = 0;
     bool verbose = false;
     bool quiet = false;
 };
 
-std::string filter_help()
+// One CLI11 option per row of libmip's option table, each storing into `job`
+// as it is parsed (CLI11 runs the callbacks in the table's order); a value the
+// row refuses is CLI11's usage error, "--NAME: what is wrong".
+void add_texture_options(CLI::App& app, mip::MakeTextureOptions& job)
 {
-    std::string text = "Downsampling filter (default box):" + mip::filter_list_text();
-    return text;
+    for (const mip::TextureOption& row : mip::texture_option_table()) {
+        const auto store = [&job, &row](mip::OptionValue value) {
+            try {
+                mip::set_option(job, row, value, mip::OptionSpelling::Cli);
+            } catch (const mip::UsageError& e) {
+                throw CLI::ValidationError(e.what());
+            }
+        };
+        const std::string name(row.cli), help = mip::option_help(row, mip::OptionSpelling::Cli);
+        CLI::Option* option = nullptr;
+        switch (row.kind) {
+        case mip::OptionKind::Flag:
+            option = app.add_flag_function(name, [store, &row](int64_t) { store(!row.cli_negates); }, help);
+            break;
+        case mip::OptionKind::Choice:
+        case mip::OptionKind::Text:
+        case mip::OptionKind::ByteSize:
+            option = app.add_option_function<std::string>(name, store, help);
+            break;
+        case mip::OptionKind::Number:
+            option = app.add_option_function<double>(name, store, help);
+            break;
+        case mip::OptionKind::Count:
+            option = app.add_option_function<int64_t>(name, store, help);
+            break;
+        case mip::OptionKind::Pair:
+            option = app.add_option_function<std::vector<int64_t>>(
+                             name, [store](const std::vector<int64_t>& v) { store(std::pair(v[0], v[1])); }, help)
+                         ->expected(2);
+            break;
+        }
+        if (!row.value_name.empty())
+            option->type_name(std::string(row.value_name));
+    }
 }
 
 void add_options(CLI::App& app, Options& o)
 {
-    const auto wraps = mip::cli::table_check(mip::parse_wrap, mip::wrap_names(), "wrap mode");
     app.add_option("inputs", o.inputs, "Input image(s), any format OpenImageIO reads")->required();
     app.add_option("-o,--output", o.output,
                    "Output texture: .tx/.tif/.tiff (tiled TIFF) or .exr (tiled OpenEXR); with several inputs, "
@@ -80,95 +91,12 @@ void add_options(CLI::App& app, Options& o)
                    "Batch outputs mirror the source tree below SRC: SRC/a/b/x.png becomes DIR/a/b/x.tx "
                    "(default: DIR/x.tx, by base name)")
         ->type_name("SRC");
-    app.add_option("--filter", o.filter, filter_help())
-        ->check(mip::cli::table_check(mip::parse_filter, mip::filter_names(), "filter"));
-    app.add_option("--wrap", o.wrap,
-                   "Wrap mode of both axes, used when filtering and recorded in the file: " +
-                       mip::wrap_names() + " (default clamp)")
-        ->check(wraps);
-    app.add_option("--swrap", o.swrap, "Wrap mode of the horizontal axis (default: --wrap)")->check(wraps);
-    app.add_option("--twrap", o.twrap, "Wrap mode of the vertical axis (default: --wrap)")->check(wraps);
-    app.add_option("--tile", o.tile, "Tile width and height (default 64 64)")
-        ->expected(2)
-        ->check(mip::cli::positive());
-    app.add_option("-d,--data-type", o.data_type,
-                   "Output data type: " + mip::pixel_type_names() +
-                       " (default: the input's; half for .exr from 8/16-bit input)")
-        ->check(mip::cli::table_check(mip::parse_pixel_type, mip::pixel_type_names(), "data type"));
-    std::string compressions;
-    for (const mip::FileFormatInfo& f : mip::file_format_table)
-        compressions += "\n  " + std::string(f.name) + ": " + std::string(f.compressions);
-    app.add_option("--compression", o.compression, "Tile compression (default zip):" + compressions);
-    app.add_option("--colorspace", o.colorspace,
-                   "Colour space of the input: srgb, linear, raw, or a name in the OCIO config "
-                   "(default: the file's tag; else srgb for 8/16-bit, linear for half/float)");
-    app.add_option("--colorconfig", o.colorconfig,
-                   "OpenColorIO config file (default: $OCIO, else mipkit's built-in config)");
-    app.add_flag("--nomipmap", o.nomipmap, "Write level 0 only (tiled, no MIP levels)");
-    std::string nans;
-    for (const mip::NanPolicyInfo& n : mip::nan_policy_table)
-        nans += "\n  " + std::string(n.name) + ": " + std::string(n.description);
-    app.add_option("--nan", o.nan, "NaN and Inf in the input (default error):" + nans)
-        ->check(mip::cli::table_check(mip::parse_nan_policy, mip::nan_policy_names(), "NaN policy"));
-    app.add_option("--alpha-coverage", o.alpha_coverage,
-                   "Scale each level's alpha so the fraction of texels with alpha >= T matches level 0's "
-                   "(alpha-tested foliage and fences keep their density)")
-        ->check(mip::cli::number_in(0, 1, true, "a threshold in (0, 1]"));
-    app.add_flag("--normal-map", o.normal_map,
-                 "RGB are unit vectors ((n+1)/2 in integer files, signed in float files): filtered as vectors "
-                 "and renormalised in every level; no colour transfer");
-    app.add_flag("--constant-detect", o.constant_detect,
-                 "A constant image becomes one small level with oiio:ConstantColor");
-    app.add_flag("--opaque-detect", o.opaque_detect, "Drop an alpha channel that is 1 everywhere");
-    app.add_flag("--monochrome-detect", o.monochrome_detect, "Write an image whose R = G = B as one channel");
-    app.add_flag("-u,--update", o.update,
-                 "Skip a conversion whose output records the same hash of input pixels, options and "
-                 "mipkit version (file times are never compared); a skipped output older than its newest "
-                 "input takes that input's modification time, so make sees it current");
-    app.add_flag("--keep-mtime", o.keep_mtime,
-                 "With -u, leave a skipped output's modification time as it is (for ninja's restat = 1)");
+    add_texture_options(app, o.job);
     app.add_option("--depfile", o.depfile,
                    "Write a make-syntax dependency file: the output and the files it depends on");
     app.add_flag("--json", o.json, "Describe every file as one JSON document on stdout");
-    app.add_option("--threads", o.threads, "Worker threads, 0 = all cores (default 0)")
-        ->check(mip::cli::at_least(0, "0 (all cores) or more"));
-    mip::cli::add_memory_cap_option(app, o.max_memory);
     app.add_flag("-v,--verbose", o.verbose, "Say what was written or found up to date");
     app.add_flag("-q,--quiet", o.quiet, "No progress line and no messages but errors");
-}
-
-mip::WrapMode wrap_of(const std::string& axis, const std::string& both)
-{
-    const std::string& name = !axis.empty() ? axis : both;
-    return name.empty() ? mip::WrapMode::Clamp : *mip::parse_wrap(name);
-}
-
-mip::MakeTextureOptions job_options(const Options& o)
-{
-    mip::MakeTextureOptions job;
-    job.filter = *mip::parse_filter(o.filter);
-    job.wrap_s = wrap_of(o.swrap, o.wrap);
-    job.wrap_t = wrap_of(o.twrap, o.wrap);
-    job.tile_width = o.tile[0];
-    job.tile_height = o.tile[1];
-    if (!o.data_type.empty())
-        job.data_type = mip::parse_pixel_type(o.data_type);
-    job.compression = o.compression;
-    job.colorspace = o.colorspace;
-    job.colorconfig = o.colorconfig;
-    job.mipmap = !o.nomipmap;
-    job.nan = *mip::parse_nan_policy(o.nan);
-    if (o.alpha_coverage >= 0)
-        job.alpha_coverage = o.alpha_coverage;
-    job.normal_map = o.normal_map;
-    job.constant_detect = o.constant_detect;
-    job.opaque_detect = o.opaque_detect;
-    job.monochrome_detect = o.monochrome_detect;
-    job.update = o.update;
-    job.keep_mtime = o.keep_mtime;
-    job.threads = o.threads;
-    job.max_memory = o.max_memory;
-    return job;
 }
 
 // With several inputs, or -o DIR/ or an existing directory, the outputs are
@@ -185,11 +113,11 @@ bool is_batch(const Options& o)
 std::vector<mip::MakeTextureOptions> plan_jobs(const Options& o)
 {
     if (is_batch(o))
-        return mip::batch_jobs(o.inputs, o.output, o.format, job_options(o), o.relative_to);
+        return mip::batch_jobs(o.inputs, o.output, o.format, o.job, o.relative_to);
     if (!o.format.empty() || !o.relative_to.empty())
         throw mip::UsageError(std::string(o.format.empty() ? "--relative-to" : "--format") +
                               " names batch outputs; a single output's path is given by -o");
-    mip::MakeTextureOptions job = job_options(o);
+    mip::MakeTextureOptions job = o.job;
     job.input = o.inputs.front();
     job.output = o.output;
     mip::validate(job);
@@ -280,7 +208,7 @@ int run(const Options& o)
             one.errors[0] = e.what();
         }
         return one;
-    }() : mip::make_textures(jobs, o.threads);
+    }() : mip::make_textures(jobs, o.job.threads);
     progress.clear();
 
     int failed = 0;

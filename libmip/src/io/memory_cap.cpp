@@ -68,6 +68,12 @@ int64_t default_memory_cap()
     return int64_t(pages) * int64_t(page) / 4;
 }
 
+std::string memory_cap_help()
+{
+    return "Refuse an image larger than SIZE at float (width x height x channels x 4 bytes), checked from its "
+           "header, such as 8G or 512M (default: $MIPKIT_MAX_MEMORY, else a quarter of physical memory)";
+}
+
 int64_t memory_cap(int64_t requested)
 {
     return requested > 0 ? requested : default_memory_cap();

@@ -2,35 +2,12 @@
 // Copyright the mipkit authors
 #include "jobs/job_options.h"
 
+#include "mip/jobs/texture_options.h"
 #include "mip/version.h"
 
-#include <algorithm>
 #include <cstdio>
 
 namespace mip::detail {
-
-namespace {
-
-// Every option that changes the output file, in one canonical string (no
-// spaces: TIFF keeps it in the ImageDescription). Threads, verbosity and update
-// mode do not change the file and are left out.
-std::string options_string(const MakeTextureOptions& o, const ColorSpace& space, PixelType type)
-{
-    char coverage[32] = "none";
-    if (o.alpha_coverage)
-        std::snprintf(coverage, sizeof coverage, "%.9g", double(*o.alpha_coverage));
-    std::string s = "filter=" + std::string(to_string(o.filter)) + ",swrap=" + std::string(to_string(o.wrap_s)) +
-                    ",twrap=" + std::string(to_string(o.wrap_t)) + ",tile=" + std::to_string(o.tile_width) + "x" +
-                    std::to_string(o.tile_height) + ",type=" + std::string(to_string(type)) +
-                    ",compression=" + o.compression + ",colorspace=" + space.name + ",mipmap=" + (o.mipmap ? "1" : "0") +
-                    ",nan=" + std::string(nan_policy_table[size_t(o.nan)].name) + ",coverage=" + coverage +
-                    ",normal=" + (o.normal_map ? "1" : "0") + ",detect=" + (o.constant_detect ? "c" : "") +
-                    (o.opaque_detect ? "o" : "") + (o.monochrome_detect ? "m" : "");
-    std::replace(s.begin(), s.end(), ' ', '_');
-    return s;
-}
-
-}  // namespace
 
 std::string values_string(const std::vector<float>& v)
 {
@@ -101,7 +78,7 @@ PyramidOptions pyramid_options(const MakeTextureOptions& options)
 void set_key(MakeTextureResult& result, const MakeTextureOptions& options, const ColorConfig& colors,
              const ColorSpace& space, PixelType type, const Digest& content)
 {
-    result.options = options_string(options, space, type);
+    result.options = recorded_options(options, space.name, type);
     std::string key_text = content.hex() + " " + result.options + " mipkit-" MIP_VERSION_STRING;
     if (space.kind == TransferKind::OCIO)
         key_text += " ocio=" + colors.cache_id();

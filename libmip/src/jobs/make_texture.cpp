@@ -10,6 +10,7 @@
 #include "mip/core/text_file.h"
 #include "mip/io/image_io.h"
 #include "mip/io/memory_cap.h"
+#include "mip/jobs/texture_options.h"
 
 #include <algorithm>
 #include <atomic>
@@ -117,39 +118,23 @@ bool up_to_date(const MakeTextureOptions& options, const Job& job)
 
 }  // namespace
 
-namespace {
-
-// The options validate() names, as each caller spells them.
-struct Spelled {
-    std::string_view cli, python;
-};
-constexpr Spelled output_option{"-o", "output"}, coverage_option{"--alpha-coverage", "alpha_coverage"},
-    normal_option{"--normal-map", "normal_map"}, colorspace_option{"--colorspace", "colorspace"};
-
-std::string spelled(const Spelled& option, OptionSpelling spelling)
-{
-    return std::string(spelling == OptionSpelling::Cli ? option.cli : option.python);
-}
-
-}  // namespace
-
 void validate(const MakeTextureOptions& options, OptionSpelling spelling)
 {
-    const auto name = [&](const Spelled& option) { return spelled(option, spelling); };
+    const auto name = [&](std::string_view python) { return option_name(*find_texture_option(python), spelling); };
     if (options.input.empty())
         throw UsageError("no input file");
     if (options.output.empty())
-        throw UsageError("no output file (" + name(output_option) + ")");
+        throw UsageError(std::string("no output file (") + (spelling == OptionSpelling::Cli ? "-o" : "output") + ")");
+    for (const TextureOption& option : texture_option_table())
+        if (const std::string problem = option.problem(options); !problem.empty())
+            throw UsageError(option_name(option, spelling) + ": " + problem);
     const FileFormat format =
         check_output(options.output, options.compression, options.tile_width, options.tile_height);
     if (options.data_type && storable_type(format, *options.data_type) != *options.data_type)
         throw UsageError(options.output + ": " + std::string(info(format).name) + " cannot store " +
                          std::string(to_string(*options.data_type)) + " (use half or float)");
-    if (options.alpha_coverage && !(*options.alpha_coverage > 0.0f && *options.alpha_coverage <= 1.0f))
-        throw UsageError(name(coverage_option) + " takes a threshold in (0, 1]");
     if (options.normal_map && !options.colorspace.empty() && options.colorspace != "raw")
-        throw UsageError(name(normal_option) + " stores vectors, not colour: no " + name(colorspace_option) +
-                         " but raw");
+        throw UsageError(name("normal_map") + " stores vectors, not colour: no " + name("colorspace") + " but raw");
 }
 
 MakeTextureResult detail::make_texture(const MakeTextureOptions& options, const JobTuning& tuning)

@@ -33,6 +33,9 @@ std::string byte_size_text(int64_t bytes);
 // to something parse_byte_size refuses.
 int64_t default_memory_cap();
 
+// What --max-memory and max_memory do, for the tools' --help and the docstrings.
+std::string memory_cap_help();
+
 // `requested` when positive, else default_memory_cap().
 int64_t memory_cap(int64_t requested);
 
