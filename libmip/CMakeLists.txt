@@ -74,6 +74,8 @@ add_library(mip
   src/jobs/level0_pass.cpp
   src/jobs/prepare_stored.cpp
   src/jobs/prepare_whole.cpp
+  src/jobs/option_table.cpp
+  src/jobs/resize_options.cpp
   src/jobs/texture_job.cpp
   src/jobs/texture_options.cpp
   src/jobs/make_texture.cpp

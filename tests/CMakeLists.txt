@@ -29,7 +29,7 @@ add_executable(mip_tests
   jobs/test_nan_policy.cpp
   jobs/test_resize.cpp
   jobs/test_streaming.cpp
-  jobs/test_texture_options.cpp
+  jobs/test_option_tables.cpp
   jobs/test_update.cpp
   strip/test_sampler.cpp
   strip/test_footprints.cpp

@@ -36,25 +36,30 @@ def _path(p, what):
         raise UsageError(f"{what}: expected a path, not {type(p).__name__}") from None
 
 
-# mkmip's options, one row each (libmip's mip/jobs/texture_options.h): the
-# keywords, their defaults and their docstring lines are built from it.
+# mkmip's and resample's options, one row each (libmip's
+# mip/jobs/texture_options.h and resize_options.h): the keywords, their
+# defaults and their docstring lines are built from them.
 _OPTIONS = _core.texture_option_table()
-_OPTION_NAMES = frozenset(o["name"] for o in _OPTIONS)
+_RESIZE_OPTIONS = _core.resize_option_table()
+# The rows of mkmip's that shape the levels pyramid() returns.
+_PYRAMID_OPTIONS = [o for o in _OPTIONS if o["name"] in
+                    ("filter", "wrap", "swrap", "twrap", "colorspace", "colorconfig", "threads", "max_memory")]
 
 
-def _signature(positional, before=(), after=()):
+def _signature(rows, positional, before=(), after=()):
     P = _inspect.Parameter
     return _inspect.Signature([P(n, P.POSITIONAL_OR_KEYWORD) for n in positional] +
                               [P(n, P.KEYWORD_ONLY, default=d) for n, d in before] +
-                              [P(o["name"], P.KEYWORD_ONLY, default=o["default"]) for o in _OPTIONS] +
+                              [P(o["name"], P.KEYWORD_ONLY, default=o["default"]) for o in rows] +
                               [P(n, P.KEYWORD_ONLY, default=d) for n, d in after])
 
 
-def _takes_texture_options(positional, before=(), after=()):
-    """Gives fn the signature positional, *, before, mkmip's options, after;
+def _takes_options(rows, positional, before=(), after=()):
+    """Gives fn the signature positional, *, before, the rows' options, after;
     fn is called with the options given (a dict, for libmip) as `options` and
     every other argument by name, defaults applied."""
-    signature = _signature(positional, before, after)
+    signature = _signature(rows, positional, before, after)
+    names = frozenset(o["name"] for o in rows)
 
     def wrap(fn):
         @_functools.wraps(fn)
@@ -66,9 +71,9 @@ def _takes_texture_options(positional, before=(), after=()):
                         if k not in signature.parameters]
                 hint = f" (did you mean '{near[0][0]}'?)" if near and near[0] else ""
                 raise TypeError(f"{fn.__name__}() {e}{hint}") from None
-            options = {k: v for k, v in bound.arguments.items() if k in _OPTION_NAMES}
+            options = {k: v for k, v in bound.arguments.items() if k in names}
             bound.apply_defaults()
-            rest = {k: v for k, v in bound.arguments.items() if k not in _OPTION_NAMES}
+            rest = {k: v for k, v in bound.arguments.items() if k not in names}
             return fn(options=options, **rest)
 
         call.__signature__ = signature
@@ -77,10 +82,14 @@ def _takes_texture_options(positional, before=(), after=()):
     return wrap
 
 
-def _option_docs():
-    """The docstring's lines for mkmip's options, from the same rows as --help."""
+def _takes_texture_options(positional, before=(), after=()):
+    return _takes_options(_OPTIONS, positional, before, after)
+
+
+def _option_docs(rows=_OPTIONS):
+    """The docstring's lines for the rows' options, from the same text as --help."""
     lines = []
-    for o in _OPTIONS:
+    for o in rows:
         first, *rest = o["help"].split("\n")
         if o["negates"]:
             first = f"False: {first[0].lower()}{first[1:]} (mkmip {o['flag']})"
@@ -156,17 +165,15 @@ def _image(image):
     return _float32(image)
 
 
-def resample(image, *, size=None, scale=None, filter="lanczos3", wrap="clamp", supersample=None,
-             colorspace=None, colorconfig=None, threads=0, max_memory=None):
+@_takes_options(_RESIZE_OPTIONS, ["image"], before=[("size", None), ("scale", None)])
+def resample(image, *, options, size, scale):
     width, height, sx, sy = _size(size, scale)
-    return _core.resample(_image(image), width, height, sx, sy, filter, wrap, supersample or 0,
-                          colorspace or "", colorconfig or "", threads, max_memory or 0)
+    return _core.resample(_image(image), width, height, sx, sy, options)
 
 
-def pyramid(image, *, filter="box", wrap="clamp", swrap=None, twrap=None, colorspace=None, colorconfig=None,
-            threads=0, max_memory=None):
-    return _core.pyramid(_image(image), filter, swrap or wrap, twrap or wrap, colorspace or "",
-                         colorconfig or "", threads, max_memory or 0)
+@_takes_options(_PYRAMID_OPTIONS, ["image"])
+def pyramid(image, *, options):
+    return _core.pyramid(_image(image), options)
 
 
 def encode(image, *, colorspace="srgb", data_type="uint8", colorconfig=None, threads=0):
@@ -249,10 +256,7 @@ image: a path, or a NumPy array (height, width) or (height, width, channels) of
     ones, as PNG and OpenEXR store them.
 size: (width, height), either one None to keep the aspect; or
 scale: a factor, or (x, y) factors (output = round(input x factor)).
-filter: {_TABLES["filter_names"]}, or point:{_TABLES["filters"]}
-wrap: the edges: {_TABLES["wraps"]} (default clamp).
-supersample: instead of a filter, the mean of N x N bilinear samples per pixel.
-colorspace, colorconfig, threads, max_memory: as for make_texture.
+{_option_docs(_RESIZE_OPTIONS)}
 
 Returns a float32 array (height, width, channels) of linear-light values, colour
 premultiplied by alpha where there is alpha (raw data is neither): the values
@@ -266,8 +270,7 @@ Each level is max(1, floor(n/2)) of the one before on each axis, down to 1x1,
 filtered from the previous level's float values. image and colorspace are as
 for resample. Returns float32 arrays (height, width, channels) in linear light,
 premultiplied, before any clamping or quantisation to the file's type.
-filter (default box):{_TABLES["filters"]}
-wrap, swrap, twrap: {_TABLES["wraps"]} (default clamp).
+{_option_docs(_PYRAMID_OPTIONS)}
 """
 
 memory.__doc__ = """The exact memory of a width x height texture: ``mipmem --size WxH --json``.

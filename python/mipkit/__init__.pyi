@@ -43,8 +43,8 @@ def make_textures(inputs: Sequence[PathLike], output_dir: PathLike, *, format: L
                   progress: Optional[Callable[[int, float, str], object]] = None) -> list[dict[str, Any]]: ...
 def resample(image: ImageIn, *, size: Optional[Tuple[Optional[int], Optional[int]]] = None,
              scale: Union[None, float, Tuple[float, float]] = None,
-             filter: Union[Filter, Literal["point"]] = "lanczos3", wrap: Wrap = "clamp",
-             supersample: Optional[int] = None, colorspace: Optional[str] = None,
+             filter: Union[Filter, Literal["point"]] = "lanczos3", supersample: Optional[int] = None,
+             wrap: Wrap = "clamp", colorspace: Optional[str] = None,
              colorconfig: Optional[PathLike] = None, threads: int = 0,
              max_memory: Optional[Size] = None) -> npt.NDArray[np.float32]: ...
 def pyramid(image: ImageIn, *, filter: Filter = "box", wrap: Wrap = "clamp", swrap: Optional[Wrap] = None,

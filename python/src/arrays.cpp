@@ -117,13 +117,15 @@ mip::LinearImage load(const nb::handle& image, const mip::ColorConfig& colors, c
 // An array is read in place where its values need no decoding (float32 in
 // linear light, alpha premultiplied or none).
 OutArray resample(const nb::handle& image, int64_t width, int64_t height, double scale_x, double scale_y,
-                  const std::string& filter, const std::string& wrap, int supersample, const std::string& colorspace,
-                  const std::string& colorconfig, int threads, const nb::handle& max_memory)
+                  const nb::dict& keywords)
 {
-    const mip::ResampleOptions options = resample_options(filter, wrap, supersample, threads);
+    const mip::ResizeOptions job = resize_options(keywords);
+    const mip::ResampleOptions& options = job.resample;
+    const std::string& colorspace = job.colorspace;
+    const int threads = options.threads;
     const mip::SizeRequest size{width, height, scale_x, scale_y};
-    const int64_t cap = memory_cap_option(max_memory);
-    const mip::ColorConfig colors = mip::ColorConfig::load(colorconfig);
+    const int64_t cap = job.max_memory;
+    const mip::ColorConfig colors = mip::ColorConfig::load(job.colorconfig);
     mip::Image out;
     if (is_path(image)) {
         const mip::LinearImage linear = load_file(image, colors, colorspace, threads, cap);
@@ -138,19 +140,18 @@ OutArray resample(const nb::handle& image, int64_t width, int64_t height, double
     return to_array(std::move(out));
 }
 
-std::vector<OutArray> pyramid(const nb::handle& image, const std::string& filter, const std::string& swrap,
-                              const std::string& twrap, const std::string& colorspace, const std::string& colorconfig,
-                              int threads, const nb::handle& max_memory)
+// keywords: mkmip's (texture_options) that shape the levels: filter, wraps,
+// colour space and config, threads, max_memory.
+std::vector<OutArray> pyramid(const nb::handle& image, const nb::dict& keywords)
 {
+    const mip::MakeTextureOptions job = texture_options(keywords);
     mip::PyramidOptions options;
-    options.filter = parse_named(mip::parse_filter, filter, mip::filter_names(), "filter");
-    options.wrap_s = parse_named(mip::parse_wrap, swrap, mip::wrap_names(), "wrap mode");
-    options.wrap_t = parse_named(mip::parse_wrap, twrap, mip::wrap_names(), "wrap mode");
-    if (threads < 0)
-        throw mip::UsageError("threads: 0 (all cores) or more");
-    options.threads = threads;
-    const mip::ColorConfig colors = mip::ColorConfig::load(colorconfig);
-    mip::LinearImage linear = load(image, colors, colorspace, threads, memory_cap_option(max_memory));
+    options.filter = job.filter;
+    options.wrap_s = job.wrap_s;
+    options.wrap_t = job.wrap_t;
+    options.threads = job.threads;
+    const mip::ColorConfig colors = mip::ColorConfig::load(job.colorconfig);
+    mip::LinearImage linear = load(image, colors, job.colorspace, job.threads, job.max_memory);
     std::vector<mip::Image> levels;
     {
         nb::gil_scoped_release release;

@@ -195,50 +195,8 @@ nb::dict tables()
 {
     nb::dict t;
     t["filters"] = mip::filter_list_text();
-    t["filter_names"] = mip::filter_names();
     t["wraps"] = mip::wrap_names();
-    t["data_types"] = mip::pixel_type_names();
-    std::string nans, compressions;
-    for (const mip::NanPolicyInfo& n : mip::nan_policy_table)
-        nans += "\n  " + std::string(n.name) + ": " + std::string(n.description);
-    for (const mip::FileFormatInfo& f : mip::file_format_table)
-        compressions += "\n  " + std::string(f.name) + ": " + std::string(f.compressions);
-    t["nans"] = nans;
-    t["compressions"] = compressions;
     return t;
-}
-
-// mkmip's option table (mip/jobs/texture_options.h), which the package builds
-// its keywords, signatures and docstrings from: one dict per row, in order,
-// with the default a fresh job holds (None: unset).
-nb::list texture_option_table()
-{
-    struct ToPython {
-        nb::object operator()(bool b) const { return nb::bool_(b); }
-        nb::object operator()(int64_t n) const { return nb::int_(n); }
-        nb::object operator()(double d) const { return nb::float_(d); }
-        nb::object operator()(const std::string& s) const { return nb::str(s.c_str()); }
-        nb::object operator()(const std::pair<int64_t, int64_t>& p) const
-        {
-            return nb::make_tuple(p.first, p.second);
-        }
-    };
-    static const char* kinds[] = {"flag", "choice", "text", "number", "count", "pair", "size"};
-    const mip::MakeTextureOptions fresh;
-    nb::list rows;
-    for (const mip::TextureOption& row : mip::texture_option_table()) {
-        nb::dict d;
-        d["name"] = std::string(row.python);
-        d["flag"] = mip::option_name(row, mip::OptionSpelling::Cli);
-        d["kind"] = kinds[size_t(row.kind)];
-        d["negates"] = row.cli_negates;
-        d["help"] = mip::option_help(row, mip::OptionSpelling::Python);
-        d["choices"] = row.names ? nb::cast(mip::split_names(row.names())) : nb::none();
-        const auto value = row.get(fresh);
-        d["default"] = value ? std::visit(ToPython{}, *value) : nb::none();
-        rows.append(d);
-    }
-    return rows;
 }
 
 }  // namespace
@@ -258,6 +216,7 @@ NB_MODULE(_core, m)
     m.def("make_output_directory", &make_output_directory);
     m.def("memory", &memory);
     m.def("tables", &tables);
-    m.def("texture_option_table", &texture_option_table);
+    m.def("texture_option_table", &mipkit::texture_option_rows);
+    m.def("resize_option_table", &mipkit::resize_option_rows);
     mipkit::bind_arrays(m);
 }

@@ -8,10 +8,15 @@
 #include "mip/core/pixel_type.h"
 #include "mip/core/wrap.h"
 #include "mip/io/memory_cap.h"
+#include "mip/jobs/resize_options.h"
 #include "mip/jobs/texture_options.h"
 
 #include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include <algorithm>
+#include <variant>
 
 #include <vector>
 
@@ -33,7 +38,8 @@ T cast(const nb::handle& value, const std::string& key, const char* expected)
 }
 
 // The Python value as the row's kind takes it.
-mip::OptionValue option_value(const mip::TextureOption& row, const nb::handle& v, const std::string& key)
+template <class Job>
+mip::OptionValue option_value(const mip::OptionRow<Job>& row, const nb::handle& v, const std::string& key)
 {
     switch (row.kind) {
     case mip::OptionKind::Flag:
@@ -55,25 +61,25 @@ mip::OptionValue option_value(const mip::TextureOption& row, const nb::handle& v
     throw mip::UsageError(key + ": unknown kind of option");
 }
 
-}  // namespace
-
-mip::MakeTextureOptions texture_options(const nb::dict& options)
+// The job's options from keywords: each checked by its row and applied in
+// the table's order, as the tool's flags are (mkmip's wrap before swrap and
+// twrap); None leaves the default.
+template <class Job>
+Job options_from(const std::vector<mip::OptionRow<Job>>& table, const nb::dict& options)
 {
-    // Every keyword is checked before any is applied; they apply in the
-    // table's order, as mkmip's flags do (wrap before swrap and twrap).
+    std::vector<std::string> names;
+    for (const mip::OptionRow<Job>& row : table)
+        if (!row.python.empty())
+            names.emplace_back(row.python);
     for (auto [key, value] : options) {
         const std::string name = nb::cast<std::string>(key);
-        if (!mip::find_texture_option(name)) {
-            std::vector<std::string> names;
-            for (const mip::TextureOption& row : mip::texture_option_table())
-                names.emplace_back(row.python);
+        if (std::find(names.begin(), names.end(), name) == names.end())
             throw mip::UsageError("unknown option '" + name + "'" + mip::did_you_mean(name, names));
-        }
     }
-    mip::MakeTextureOptions job;
-    for (const mip::TextureOption& row : mip::texture_option_table()) {
+    Job job;
+    for (const mip::OptionRow<Job>& row : table) {
         const std::string key(row.python);
-        if (!options.contains(key.c_str()))
+        if (key.empty() || !options.contains(key.c_str()))
             continue;
         const nb::handle value = options[key.c_str()];
         if (!value.is_none())
@@ -82,37 +88,50 @@ mip::MakeTextureOptions texture_options(const nb::dict& options)
     return job;
 }
 
-mip::ResampleOptions resample_options(const std::string& filter, const std::string& wrap_name, int supersample,
-                                      int threads)
+template <class Job>
+nb::list rows_of(const std::vector<mip::OptionRow<Job>>& table)
 {
-    mip::ResampleOptions r;
-    r.wrap_x = r.wrap_y = parse_named(mip::parse_wrap, wrap_name, mip::wrap_names(), "wrap mode");
-    if (threads < 0)
-        throw mip::UsageError("threads: 0 (all cores) or more");
-    r.threads = threads;
-    if (supersample < 0)
-        throw mip::UsageError("supersample: a positive number of samples per axis");
-    if (!mip::set_resample_method(r, filter, supersample))
-        throw mip::UsageError("unknown filter '" + filter + "' (one of: " + mip::resample_method_names() + ")" +
-                              mip::did_you_mean(filter, mip::split_names(mip::resample_method_names())));
-    return r;
+    struct ToPython {
+        nb::object operator()(bool b) const { return nb::bool_(b); }
+        nb::object operator()(int64_t n) const { return nb::int_(n); }
+        nb::object operator()(double d) const { return nb::float_(d); }
+        nb::object operator()(const std::string& s) const { return nb::str(s.c_str()); }
+        nb::object operator()(const std::pair<int64_t, int64_t>& p) const
+        {
+            return nb::make_tuple(p.first, p.second);
+        }
+    };
+    static const char* kinds[] = {"flag", "choice", "text", "number", "count", "pair", "size"};
+    const Job fresh;
+    nb::list rows;
+    for (const mip::OptionRow<Job>& row : table) {
+        if (row.python.empty())
+            continue;  // the tool's alone
+        nb::dict d;
+        d["name"] = std::string(row.python);
+        d["flag"] = mip::option_name(row, mip::OptionSpelling::Cli);
+        d["kind"] = kinds[size_t(row.kind)];
+        d["negates"] = row.cli_negates;
+        d["help"] = mip::option_help(row, table, mip::OptionSpelling::Python);
+        d["choices"] = row.names ? nb::cast(mip::split_names(row.names())) : nb::none();
+        const auto value = row.get(fresh);
+        d["default"] = value ? std::visit(ToPython{}, *value) : nb::none();
+        rows.append(d);
+    }
+    return rows;
 }
 
-int64_t memory_cap_option(const nb::handle& value)
+}  // namespace
+
+mip::MakeTextureOptions texture_options(const nb::dict& options)
 {
-    if (value.is_none())
-        return 0;  // the default cap
-    if (nb::isinstance<nb::str>(value)) {
-        const std::string size = nb::cast<std::string>(value);
-        const auto bytes = mip::parse_byte_size(size);
-        if (!bytes)
-            throw mip::UsageError("max_memory: not a size: '" + size + "' (such as 8G or 512M)");
-        return *bytes;
-    }
-    const int64_t bytes = cast<int64_t>(value, "max_memory", "a size such as \"8G\" or a number of bytes");
-    if (bytes < 0)
-        throw mip::UsageError("max_memory: a positive number of bytes (0: the default cap)");
-    return bytes;
+    return options_from(mip::texture_option_table(), options);
 }
+
+mip::ResizeOptions resize_options(const nb::dict& options) { return options_from(mip::resize_option_table(), options); }
+
+nb::list texture_option_rows() { return rows_of(mip::texture_option_table()); }
+
+nb::list resize_option_rows() { return rows_of(mip::resize_option_table()); }
 
 }  // namespace mipkit

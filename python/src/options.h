@@ -9,7 +9,7 @@
 #include "mip/core/error.h"
 #include "mip/core/names.h"
 #include "mip/jobs/make_texture.h"
-#include "mip/resample/resample.h"
+#include "mip/jobs/resize.h"
 
 #include <nanobind/nanobind.h>
 
@@ -17,13 +17,18 @@
 
 namespace mipkit {
 
-// make_texture's keywords (None: the default). `format` and `depfile` are not
-// job options: they are taken out by the caller.
+// The jobs' options from keywords (None: the default), by their libmip
+// option tables (mip/jobs/texture_options.h, resize_options.h), with the
+// tables' checks and messages, named as keywords.
 mip::MakeTextureOptions texture_options(const nanobind::dict& options);
+mip::ResizeOptions resize_options(const nanobind::dict& options);
 
-// filter ("point" too), wrap, supersample and threads.
-mip::ResampleOptions resample_options(const std::string& filter, const std::string& wrap, int supersample,
-                                      int threads);
+// The tables' rows with a keyword, for the package to build its signatures
+// and docstrings from: one dict per row, in order ({"name", "flag", "kind",
+// "negates", "help", "choices", "default"}, the default a fresh job holds,
+// None when unset).
+nanobind::list texture_option_rows();
+nanobind::list resize_option_rows();
 
 // Parses with a libmip table or throws "unknown WHAT 'NAME' (one of: NAMES)".
 template <class Parse>
@@ -35,8 +40,5 @@ auto parse_named(Parse parse, const std::string& name, const std::string& names,
                               mip::did_you_mean(name, mip::split_names(names)));
     return *value;
 }
-
-// max_memory as a size ("8G") or a number of bytes; 0 (the default cap) for None or 0.
-int64_t memory_cap_option(const nanobind::handle& value);
 
 }  // namespace mipkit

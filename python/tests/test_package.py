@@ -89,6 +89,19 @@ def test_keywords_come_from_mkmips_option_table():
         mipkit.make_texture("in.png", "out.tx", filtr="box")
 
 
+@pytest.mark.parametrize("fn,rows,tool", [(mipkit.resample, mipkit._RESIZE_OPTIONS, "resample"),
+                                          (mipkit.pyramid, mipkit._PYRAMID_OPTIONS, "mkmip")])
+def test_resample_and_pyramid_keywords_come_from_the_tables(fn, rows, tool):
+    _, help_text, _ = run_tool(tool, "--help")
+    params = inspect.signature(fn).parameters
+    assert rows
+    for o in rows:
+        assert params[o["name"]].default == o["default"], o["name"]
+        assert re.search(rf"^\s+(-\w,)?{o['flag']}\b", help_text, re.M), o["flag"]
+        assert re.search(rf"^{o['name']}: ", fn.__doc__, re.M), o["name"]
+    assert params["filter"].default == ("lanczos3" if tool == "resample" else "box")
+
+
 def test_version_is_the_tools():
     _, text, _ = run_tool("mkmip", "--version")
     assert text.strip().endswith(mipkit.__version__)

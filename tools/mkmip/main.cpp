@@ -12,6 +12,7 @@
 #include "mip/core/json.h"
 
 #include "common/cli.h"
+#include "common/option_cli.h"
 
 #include <CLI/CLI.hpp>
 
@@ -37,47 +38,6 @@ struct Options {
     bool quiet = false;
 };
 
-// One CLI11 option per row of libmip's option table, each storing into `job`
-// as it is parsed (CLI11 runs the callbacks in the table's order); a value the
-// row refuses is CLI11's usage error, "--NAME: what is wrong".
-void add_texture_options(CLI::App& app, mip::MakeTextureOptions& job)
-{
-    for (const mip::TextureOption& row : mip::texture_option_table()) {
-        const auto store = [&job, &row](mip::OptionValue value) {
-            try {
-                mip::set_option(job, row, value, mip::OptionSpelling::Cli);
-            } catch (const mip::UsageError& e) {
-                throw CLI::ValidationError(e.what());
-            }
-        };
-        const std::string name(row.cli), help = mip::option_help(row, mip::OptionSpelling::Cli);
-        CLI::Option* option = nullptr;
-        switch (row.kind) {
-        case mip::OptionKind::Flag:
-            option = app.add_flag_function(name, [store, &row](int64_t) { store(!row.cli_negates); }, help);
-            break;
-        case mip::OptionKind::Choice:
-        case mip::OptionKind::Text:
-        case mip::OptionKind::ByteSize:
-            option = app.add_option_function<std::string>(name, store, help);
-            break;
-        case mip::OptionKind::Number:
-            option = app.add_option_function<double>(name, store, help);
-            break;
-        case mip::OptionKind::Count:
-            option = app.add_option_function<int64_t>(name, store, help);
-            break;
-        case mip::OptionKind::Pair:
-            option = app.add_option_function<std::vector<int64_t>>(
-                             name, [store](const std::vector<int64_t>& v) { store(std::pair(v[0], v[1])); }, help)
-                         ->expected(2);
-            break;
-        }
-        if (!row.value_name.empty())
-            option->type_name(std::string(row.value_name));
-    }
-}
-
 void add_options(CLI::App& app, Options& o)
 {
     app.add_option("inputs", o.inputs, "Input image(s), any format OpenImageIO reads")->required();
@@ -91,7 +51,7 @@ void add_options(CLI::App& app, Options& o)
                    "Batch outputs mirror the source tree below SRC: SRC/a/b/x.png becomes DIR/a/b/x.tx "
                    "(default: DIR/x.tx, by base name)")
         ->type_name("SRC");
-    add_texture_options(app, o.job);
+    mip::cli::add_table_options(app, o.job, mip::texture_option_table());
     app.add_option("--depfile", o.depfile,
                    "Write a make-syntax dependency file: the output and the files it depends on");
     app.add_flag("--json", o.json, "Describe every file as one JSON document on stdout");

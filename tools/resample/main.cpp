@@ -14,10 +14,12 @@
 #include "mip/core/json.h"
 #include "mip/core/pixel_type.h"
 #include "mip/jobs/resize.h"
+#include "mip/jobs/resize_options.h"
 #include "mip/version.h"
 #include "mip/core/wrap.h"
 
 #include "common/cli.h"
+#include "common/option_cli.h"
 
 #include <CLI/CLI.hpp>
 
@@ -35,16 +37,7 @@ struct Options {
     std::string scale;  // F or FxG
     int64_t width = 0;
     int64_t height = 0;
-    std::string filter = "lanczos3";
-    int supersample = 0;
-    std::string wrap = "clamp";
-    std::string colorspace;
-    std::string colorconfig;
-    std::string data_type;
-    std::string format;
-    std::string compression;
-    int threads = 0;
-    int64_t max_memory = 0;
+    mip::ResizeOptions job;  // every option of mip/jobs/resize_options.h
     bool compare = false;
     std::optional<double> time_budget;  // --compare only; default 2 s
     mip::ErrorTarget target;            // --compare only
@@ -54,19 +47,6 @@ struct Options {
 };
 
 
-bool is_method(const std::string& name)
-{
-    mip::ResampleOptions probe;
-    return mip::set_resample_method(probe, name, 0);
-}
-
-std::string filter_help()
-{
-    std::string text = "Filter (default lanczos3):" + mip::filter_list_text();
-    text += "\n  point: nearest neighbour, the input pixel under each output centre";
-    return text;
-}
-
 void add_options(CLI::App& app, Options& o)
 {
     app.add_option("input", o.input, "Input image, or - for standard input")->required();
@@ -75,26 +55,7 @@ void add_options(CLI::App& app, Options& o)
     app.add_option("--scale", o.scale, "Scale factor F, or FxG per axis (output = round(input x F))");
     app.add_option("--width", o.width, "Output width; the height keeps the aspect");
     app.add_option("--height", o.height, "Output height; the width keeps the aspect");
-    app.add_option("--filter", o.filter, filter_help())
-        ->check(mip::cli::table_check(is_method, mip::resample_method_names(), "filter"));
-    app.add_option("--supersample", o.supersample,
-                   "Instead of a filter: the mean of NxN bilinear point samples inside each output pixel")
-        ->check(mip::cli::positive());
-    app.add_option("--wrap", o.wrap, "Edges: " + mip::wrap_names() + " (default clamp)")
-        ->check(mip::cli::table_check(mip::parse_wrap, mip::wrap_names(), "wrap mode"));
-    app.add_option("--colorspace", o.colorspace,
-                   "Colour space of the input: srgb, linear, raw, or a name in the OCIO config "
-                   "(default: the file's tag; else srgb for 8/16-bit, linear for half/float)");
-    app.add_option("--colorconfig", o.colorconfig, "OpenColorIO config file (default: $OCIO, else built-in)");
-    app.add_option("-d,--data-type", o.data_type,
-                   "Output data type: " + mip::pixel_type_names() + " (default: the input's, if the format stores it)")
-        ->check(mip::cli::table_check(mip::parse_pixel_type, mip::pixel_type_names(), "data type"));
-    app.add_option("--format", o.format,
-                   "Output format: " + mip::output_format_names() + " (default: from the output's extension; required for -o -)");
-    app.add_option("--compression", o.compression,
-                   "TIFF or OpenEXR compression, e.g. none, zip, lzw, piz (default: the format's own, zip)");
-    app.add_option("--threads", o.threads, "Threads, 0 = all cores (default 0)")->check(mip::cli::at_least(0, "0 (all cores) or more"));
-    mip::cli::add_memory_cap_option(app, o.max_memory);
+    mip::cli::add_table_options(app, o.job, mip::resize_option_table());
     app.add_flag("--compare", o.compare,
                  "Resize with every filter, point sampling and supersampling at N = 1, 2, 4, 8, and print each one's "
                  "time and error against a Kaiser-windowed sinc reference (no -o needed)");
@@ -154,13 +115,15 @@ mip::SizeRequest size_request(const Options& o)
     return r;
 }
 
-mip::ResampleOptions resample_options(const Options& o)
+// "lanczos3", "point", "supersample 4": the method, as -v reports it.
+std::string method_name(const mip::ResampleOptions& r)
 {
-    mip::ResampleOptions r;
-    r.wrap_x = r.wrap_y = *mip::parse_wrap(o.wrap);
-    r.threads = o.threads;
-    mip::set_resample_method(r, o.filter, o.supersample);  // the name was checked when parsed
-    return r;
+    switch (r.method) {
+    case mip::ResampleMethod::Filter: return std::string(mip::to_string(r.filter));
+    case mip::ResampleMethod::Point: return "point";
+    case mip::ResampleMethod::Supersample: return "supersample " + std::to_string(r.samples);
+    }
+    return {};
 }
 
 // With a target: 0 when some method meets it, else 1 with one line saying so.
@@ -178,16 +141,17 @@ int chosen(const std::vector<mip::CompareRow>& rows, const std::optional<size_t>
 int run_compare(const Options& o)
 {
     const mip::SizeRequest request = size_request(o);
-    const mip::ColorConfig colors = mip::ColorConfig::load(o.colorconfig);
-    mip::ReadOptions read{o.threads, true};
-    read.max_bytes = mip::memory_cap(o.max_memory);
-    mip::LinearImage image = mip::load_linear(o.input, colors, o.colorspace, read);
+    const mip::ColorConfig colors = mip::ColorConfig::load(o.job.colorconfig);
+    mip::ReadOptions read{o.job.resample.threads, true};
+    read.max_bytes = mip::memory_cap(o.job.max_memory);
+    mip::LinearImage image = mip::load_linear(o.input, colors, o.job.colorspace, read);
     const auto [w, h] = mip::target_size(image.pixels.width(), image.pixels.height(), request);
     mip::check_memory_cap(o.input, w, h, image.pixels.channels(), read.max_bytes);
     const mip::ColorSpace& space = image.space;
     mip::CompareOptions options;
-    options.wrap_x = options.wrap_y = *mip::parse_wrap(o.wrap);
-    options.threads = o.threads;
+    options.wrap_x = o.job.resample.wrap_x;
+    options.wrap_y = o.job.resample.wrap_y;
+    options.threads = o.job.resample.threads;
     options.timing.budget_seconds = o.time_budget.value_or(2.0);
     const auto rows = mip::compare_methods(image.pixels.view(), w, h, image.alpha_channel, space, colors, options);
     std::vector<mip::Candidate> candidates;
@@ -254,18 +218,10 @@ int run(const Options& o)
                               "write " + o.output);
     if (o.compare)
         return run_compare(o);
-    mip::ResizeOptions job;
+    mip::ResizeOptions job = o.job;
     job.input = o.input;
     job.output = o.output;
     job.size = size_request(o);
-    job.resample = resample_options(o);
-    job.colorspace = o.colorspace;
-    job.colorconfig = o.colorconfig;
-    if (!o.data_type.empty())
-        job.data_type = mip::parse_pixel_type(o.data_type);
-    job.format = o.format;
-    job.compression = o.compression;
-    job.max_memory = o.max_memory;
     const mip::ResizeResult r = mip::resize_file(job);
     if (r.clamped && !o.quiet && o.verbose)
         std::fprintf(stderr, "resample: %llu value%s clamped into the colour range after filtering\n",
@@ -275,7 +231,7 @@ int run(const Options& o)
                      o.output.c_str(), (long long)r.in_width, (long long)r.in_height, (long long)r.out_width,
                      (long long)r.out_height, r.channels, r.channels == 1 ? "" : "s",
                      std::string(mip::to_string(r.data_type)).c_str(), r.colorspace.c_str(),
-                     o.supersample ? ("supersample " + std::to_string(o.supersample)).c_str() : o.filter.c_str());
+                     method_name(job.resample).c_str());
     return 0;
 }
 

@@ -125,9 +125,7 @@ void validate(const MakeTextureOptions& options, OptionSpelling spelling)
         throw UsageError("no input file");
     if (options.output.empty())
         throw UsageError(std::string("no output file (") + (spelling == OptionSpelling::Cli ? "-o" : "output") + ")");
-    for (const TextureOption& option : texture_option_table())
-        if (const std::string problem = option.problem(options); !problem.empty())
-            throw UsageError(option_name(option, spelling) + ": " + problem);
+    check_options(options, texture_option_table(), spelling);
     const FileFormat format =
         check_output(options.output, options.compression, options.tile_width, options.tile_height);
     if (options.data_type && storable_type(format, *options.data_type) != *options.data_type)

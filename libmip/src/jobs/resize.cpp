@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
 #include "mip/jobs/resize.h"
+#include "mip/jobs/resize_options.h"
 
 #include "mip/core/error.h"
 #include "mip/core/parallel.h"
@@ -98,8 +99,9 @@ Image resample_image(const PixelsInMemory& pixels, const ColorConfig& colors, co
 namespace {
 
 // Everything that does not need the pixels, before any reading.
-void check_options(const ResizeOptions& options)
+void check_job(const ResizeOptions& options)
 {
+    check_options(options, resize_option_table(), OptionSpelling::Cli);
     if (options.input.empty())
         throw UsageError("no input file");
     if (options.output.empty())
@@ -154,7 +156,7 @@ LoadOptions read_options(const ResizeOptions& options)
 
 ResizeResult resize_file(const ResizeOptions& options)
 {
-    check_options(options);
+    check_job(options);
     const ColorConfig colors = ColorConfig::load(options.colorconfig);
 
     // The input stays in its stored type (a quarter of float's memory for 8-bit

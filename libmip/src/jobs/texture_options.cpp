@@ -2,19 +2,15 @@
 // Copyright the mipkit authors
 #include "mip/jobs/texture_options.h"
 
-#include "mip/core/error.h"
+#include "jobs/option_values.h"
 #include "mip/core/filter.h"
-#include "mip/core/names.h"
 #include "mip/core/nonfinite.h"
 #include "mip/core/wrap.h"
 #include "mip/io/memory_cap.h"
 #include "mip/texture/texture_writer.h"
 
 #include <algorithm>
-#include <climits>
-#include <cstdint>
 #include <cstdio>
-#include <type_traits>
 
 namespace mip {
 
@@ -24,59 +20,14 @@ using O = MakeTextureOptions;
 using V = OptionValue;
 using Got = std::optional<OptionValue>;
 
-const char* expected(OptionKind kind)
-{
-    switch (kind) {
-    case OptionKind::Flag: return "True or False";
-    case OptionKind::Choice:
-    case OptionKind::Text: return "a string";
-    case OptionKind::Number: return "a number";
-    case OptionKind::Count: return "a whole number";
-    case OptionKind::Pair: return "(width, height)";
-    case OptionKind::ByteSize: return "a size such as \"8G\" or a number of bytes";
-    }
-    return "";
-}
-
-// The value as T (a whole number serves as a Number); else "expected ...".
-template <class T>
-T as(const V& v, OptionKind kind)
-{
-    if (const T* p = std::get_if<T>(&v))
-        return *p;
-    if constexpr (std::is_same_v<T, double>)
-        if (const int64_t* i = std::get_if<int64_t>(&v))
-            return double(*i);
-    throw UsageError(std::string("expected ") + expected(kind));
-}
-
-// A whole number as an int option holds it (out-of-range values stay out of range).
-int narrow(int64_t n) { return int(std::clamp<int64_t>(n, INT32_MIN, INT32_MAX)); }
-
-std::string text(const V& v) { return as<std::string>(v, OptionKind::Text); }
-bool flag(const V& v) { return as<bool>(v, OptionKind::Flag); }
-
-template <class Parse>
-auto parse_named(Parse parse, const V& v, const std::string& names, const char* what)
-{
-    const std::string name = as<std::string>(v, OptionKind::Choice);
-    const auto value = parse(name);
-    if (!value)
-        throw UsageError("unknown " + std::string(what) + " '" + name + "' (one of: " + names + ")" +
-                         did_you_mean(name, split_names(names)));
-    return *value;
-}
-
-std::string quoted(double value)
-{
-    char text[40];
-    std::snprintf(text, sizeof text, "'%.9g'", value);
-    return text;
-}
-
-std::string no_problem(const O&) { return {}; }
-Got unset(const O&) { return std::nullopt; }
-Got text_or_unset(const std::string& s) { return s.empty() ? Got() : Got(s); }
+using detail::narrow_count;
+using detail::no_problem;
+using detail::option_flag;
+using detail::option_named;
+using detail::option_text;
+using detail::quoted_number;
+using detail::text_or_unset;
+constexpr auto unset = detail::unset<O>;
 
 void record_flag(std::string& out, std::string_view key, bool value)
 {
@@ -110,21 +61,21 @@ TextureOption choice(std::string_view python, std::string_view cli, std::string 
                      void (*set)(O&, const V&), Got (*get)(const O&),
                      void (*record)(const O&, std::string_view, PixelType, std::string&))
 {
-    return {python, cli, OptionKind::Choice, false, "", std::move(help), names, set, get, no_problem, record};
+    return {python, cli, OptionKind::Choice, false, "", std::move(help), names, set, get, no_problem<O>, record};
 }
 
 TextureOption boolean(std::string_view python, std::string_view cli, std::string help, void (*set)(O&, const V&),
                       Got (*get)(const O&),
                       void (*record)(const O&, std::string_view, PixelType, std::string&) = nullptr)
 {
-    return {python, cli, OptionKind::Flag, false, "", std::move(help), nullptr, set, get, no_problem, record};
+    return {python, cli, OptionKind::Flag, false, "", std::move(help), nullptr, set, get, no_problem<O>, record};
 }
 
 // The wrap, filter, type and NaN rows.
 void add_choices(std::vector<TextureOption>& t)
 {
     t.push_back(choice("filter", "--filter", filter_help(), filter_list,
-                       [](O& o, const V& v) { o.filter = parse_named(parse_filter, v, filter_names(), "filter"); },
+                       [](O& o, const V& v) { o.filter = option_named(parse_filter, v, filter_names(), "filter"); },
                        [](const O& o) { return Got(std::string(to_string(o.filter))); },
                        [](const O& o, std::string_view, PixelType, std::string& out) {
                            out += ",filter=" + std::string(to_string(o.filter));
@@ -133,17 +84,17 @@ void add_choices(std::vector<TextureOption>& t)
                        "Wrap mode of both axes, used when filtering and recorded in the file: " + wrap_names() +
                            " (default clamp)",
                        wrap_list,
-                       [](O& o, const V& v) { o.wrap_s = o.wrap_t = parse_named(parse_wrap, v, wrap_names(), "wrap mode"); },
+                       [](O& o, const V& v) { o.wrap_s = o.wrap_t = option_named(parse_wrap, v, wrap_names(), "wrap mode"); },
                        [](const O& o) { return o.wrap_s == o.wrap_t ? Got(std::string(to_string(o.wrap_s))) : Got(); },
                        nullptr));
     t.push_back(choice("swrap", "--swrap", "Wrap mode of the horizontal axis (default: that of {wrap})", wrap_list,
-                       [](O& o, const V& v) { o.wrap_s = parse_named(parse_wrap, v, wrap_names(), "wrap mode"); },
+                       [](O& o, const V& v) { o.wrap_s = option_named(parse_wrap, v, wrap_names(), "wrap mode"); },
                        unset,
                        [](const O& o, std::string_view, PixelType, std::string& out) {
                            out += ",swrap=" + std::string(to_string(o.wrap_s));
                        }));
     t.push_back(choice("twrap", "--twrap", "Wrap mode of the vertical axis (default: that of {wrap})", wrap_list,
-                       [](O& o, const V& v) { o.wrap_t = parse_named(parse_wrap, v, wrap_names(), "wrap mode"); },
+                       [](O& o, const V& v) { o.wrap_t = option_named(parse_wrap, v, wrap_names(), "wrap mode"); },
                        unset,
                        [](const O& o, std::string_view, PixelType, std::string& out) {
                            out += ",twrap=" + std::string(to_string(o.wrap_t));
@@ -154,15 +105,15 @@ void add_layout(std::vector<TextureOption>& t)
 {
     t.push_back({"tile", "--tile", OptionKind::Pair, false, "", "Tile width and height (default 64 64)", nullptr,
                  [](O& o, const V& v) {
-                     const auto [w, h] = as<std::pair<int64_t, int64_t>>(v, OptionKind::Pair);
-                     o.tile_width = narrow(w);
-                     o.tile_height = narrow(h);
+                     const auto [w, h] = detail::option_as<std::pair<int64_t, int64_t>>(v, OptionKind::Pair);
+                     o.tile_width = narrow_count(w);
+                     o.tile_height = narrow_count(h);
                  },
                  [](const O& o) { return Got(std::pair<int64_t, int64_t>(o.tile_width, o.tile_height)); },
                  [](const O& o) {
                      for (int n : {o.tile_width, o.tile_height})
                          if (n <= 0)
-                             return quoted(n) + " is not a positive number";
+                             return quoted_number(n) + " is not a positive number";
                      return std::string();
                  },
                  [](const O& o, std::string_view, PixelType, std::string& out) {
@@ -173,42 +124,35 @@ void add_layout(std::vector<TextureOption>& t)
                            " (default: the input's; half for .exr from 8/16-bit input)",
                        type_list,
                        [](O& o, const V& v) {
-                           o.data_type = parse_named(parse_pixel_type, v, pixel_type_names(), "data type");
+                           o.data_type = option_named(parse_pixel_type, v, pixel_type_names(), "data type");
                        },
                        [](const O& o) { return o.data_type ? Got(std::string(to_string(*o.data_type))) : Got(); },
                        [](const O&, std::string_view, PixelType type, std::string& out) {
                            out += ",type=" + std::string(to_string(type));
                        }));
     t.push_back({"compression", "--compression", OptionKind::Text, false, "", compression_help(), nullptr,
-                 [](O& o, const V& v) { o.compression = text(v); },
-                 [](const O& o) { return Got(o.compression); }, no_problem,
+                 [](O& o, const V& v) { o.compression = option_text(v); },
+                 [](const O& o) { return Got(o.compression); }, no_problem<O>,
                  [](const O& o, std::string_view, PixelType, std::string& out) { out += ",compression=" + o.compression; }});
 }
 
 void add_colour(std::vector<TextureOption>& t)
 {
-    t.push_back({"colorspace", "--colorspace", OptionKind::Text, false, "",
-                 "Colour space of the input: srgb, linear, raw, or a name in the OCIO config "
-                 "(default: the file's tag; else srgb for 8/16-bit, linear for half/float)",
-                 nullptr, [](O& o, const V& v) { o.colorspace = text(v); },
-                 [](const O& o) { return text_or_unset(o.colorspace); }, no_problem,
-                 [](const O&, std::string_view space, PixelType, std::string& out) {
-                     out += ",colorspace=" + std::string(space);
-                 }});
-    t.push_back({"colorconfig", "--colorconfig", OptionKind::Text, false, "",
-                 "OpenColorIO config file (default: $OCIO, else mipkit's built-in config)", nullptr,
-                 [](O& o, const V& v) { o.colorconfig = text(v); },
-                 [](const O& o) { return text_or_unset(o.colorconfig); }, no_problem, nullptr});
+    t.push_back(detail::text_row<O, &O::colorspace>(
+        "colorspace", "--colorspace", detail::colorspace_help(),
+        [](const O&, std::string_view space, PixelType, std::string& out) { out += ",colorspace=" + std::string(space); }));
+    t.push_back(detail::text_row<O, &O::colorconfig>(
+        "colorconfig", "--colorconfig", "OpenColorIO config file (default: $OCIO, else mipkit's built-in config)"));
 }
 
 void add_levels(std::vector<TextureOption>& t)
 {
     t.push_back({"mipmap", "--nomipmap", OptionKind::Flag, true, "", "Write level 0 only (tiled, no MIP levels)",
-                 nullptr, [](O& o, const V& v) { o.mipmap = flag(v); }, [](const O& o) { return Got(o.mipmap); },
-                 no_problem,
+                 nullptr, [](O& o, const V& v) { o.mipmap = option_flag(v); }, [](const O& o) { return Got(o.mipmap); },
+                 no_problem<O>,
                  [](const O& o, std::string_view, PixelType, std::string& out) { record_flag(out, "mipmap", o.mipmap); }});
     t.push_back(choice("nan", "--nan", nan_help(), nan_list,
-                       [](O& o, const V& v) { o.nan = parse_named(parse_nan_policy, v, nan_policy_names(), "NaN policy"); },
+                       [](O& o, const V& v) { o.nan = option_named(parse_nan_policy, v, nan_policy_names(), "NaN policy"); },
                        [](const O& o) { return Got(std::string(nan_policy_table[size_t(o.nan)].name)); },
                        [](const O& o, std::string_view, PixelType, std::string& out) {
                            out += ",nan=" + std::string(nan_policy_table[size_t(o.nan)].name);
@@ -216,11 +160,11 @@ void add_levels(std::vector<TextureOption>& t)
     t.push_back({"alpha_coverage", "--alpha-coverage", OptionKind::Number, false, "T",
                  "Scale each level's alpha so the fraction of texels with alpha >= T matches level 0's "
                  "(alpha-tested foliage and fences keep their density)",
-                 nullptr, [](O& o, const V& v) { o.alpha_coverage = float(as<double>(v, OptionKind::Number)); },
+                 nullptr, [](O& o, const V& v) { o.alpha_coverage = float(detail::option_as<double>(v, OptionKind::Number)); },
                  [](const O& o) { return o.alpha_coverage ? Got(double(*o.alpha_coverage)) : Got(); },
                  [](const O& o) {
                      if (o.alpha_coverage && !(*o.alpha_coverage > 0.0f && *o.alpha_coverage <= 1.0f))
-                         return quoted(*o.alpha_coverage) + " is not a threshold in (0, 1]";
+                         return quoted_number(*o.alpha_coverage) + " is not a threshold in (0, 1]";
                      return std::string();
                  },
                  [](const O& o, std::string_view, PixelType, std::string& out) {
@@ -232,7 +176,7 @@ void add_levels(std::vector<TextureOption>& t)
     t.push_back(boolean("normal_map", "--normal-map",
                         "RGB are unit vectors ((n+1)/2 in integer files, signed in float files): filtered as vectors "
                         "and renormalised in every level; no colour transfer",
-                        [](O& o, const V& v) { o.normal_map = flag(v); },
+                        [](O& o, const V& v) { o.normal_map = option_flag(v); },
                         [](const O& o) { return Got(o.normal_map); },
                         [](const O& o, std::string_view, PixelType, std::string& out) {
                             record_flag(out, "normal", o.normal_map);
@@ -244,19 +188,19 @@ void add_detections(std::vector<TextureOption>& t)
 {
     t.push_back(boolean("constant_detect", "--constant-detect",
                         "A constant image becomes one small level with oiio:ConstantColor",
-                        [](O& o, const V& v) { o.constant_detect = flag(v); },
+                        [](O& o, const V& v) { o.constant_detect = option_flag(v); },
                         [](const O& o) { return Got(o.constant_detect); },
                         [](const O& o, std::string_view, PixelType, std::string& out) {
                             out += std::string(",detect=") + (o.constant_detect ? "c" : "");
                         }));
     t.push_back(boolean("opaque_detect", "--opaque-detect", "Drop an alpha channel that is 1 everywhere",
-                        [](O& o, const V& v) { o.opaque_detect = flag(v); },
+                        [](O& o, const V& v) { o.opaque_detect = option_flag(v); },
                         [](const O& o) { return Got(o.opaque_detect); },
                         [](const O& o, std::string_view, PixelType, std::string& out) {
                             out += o.opaque_detect ? "o" : "";
                         }));
     t.push_back(boolean("monochrome_detect", "--monochrome-detect", "Write an image whose R = G = B as one channel",
-                        [](O& o, const V& v) { o.monochrome_detect = flag(v); },
+                        [](O& o, const V& v) { o.monochrome_detect = option_flag(v); },
                         [](const O& o) { return Got(o.monochrome_detect); },
                         [](const O& o, std::string_view, PixelType, std::string& out) {
                             out += o.monochrome_detect ? "m" : "";
@@ -269,40 +213,24 @@ void add_running(std::vector<TextureOption>& t)
                         "Skip a conversion whose output records the same hash of input pixels, options and "
                         "mipkit version (file times are never compared); a skipped output older than its newest "
                         "input takes that input's modification time, so make sees it current",
-                        [](O& o, const V& v) { o.update = flag(v); },
+                        [](O& o, const V& v) { o.update = option_flag(v); },
                         [](const O& o) { return Got(o.update); }));
     t.push_back(boolean("keep_mtime", "--keep-mtime",
                         "With {update}, leave a skipped output's modification time as it is (for ninja's "
                         "restat = 1)",
-                        [](O& o, const V& v) { o.keep_mtime = flag(v); },
+                        [](O& o, const V& v) { o.keep_mtime = option_flag(v); },
                         [](const O& o) { return Got(o.keep_mtime); }));
     t.push_back({"threads", "--threads", OptionKind::Count, false, "", "Worker threads, 0 = all cores (default 0)",
                  nullptr,
                  [](O& o, const V& v) {
-                     o.threads = narrow(as<int64_t>(v, OptionKind::Count));
+                     o.threads = narrow_count(detail::option_as<int64_t>(v, OptionKind::Count));
                  },
                  [](const O& o) { return Got(int64_t(o.threads)); },
                  [](const O& o) {
-                     return o.threads < 0 ? quoted(o.threads) + " is not 0 (all cores) or more" : std::string();
+                     return o.threads < 0 ? quoted_number(o.threads) + " is not 0 (all cores) or more" : std::string();
                  },
                  nullptr});
-    t.push_back({"max_memory", "--max-memory", OptionKind::ByteSize, false, "SIZE", memory_cap_help(), nullptr,
-                 [](O& o, const V& v) {
-                     if (const std::string* s = std::get_if<std::string>(&v)) {
-                         const auto bytes = parse_byte_size(*s);
-                         if (!bytes)
-                             throw UsageError("not a size: '" + *s + "' (such as 8G or 512M)");
-                         o.max_memory = *bytes;
-                     } else {
-                         o.max_memory = as<int64_t>(v, OptionKind::ByteSize);
-                     }
-                 },
-                 [](const O& o) { return o.max_memory ? Got(o.max_memory) : Got(); },
-                 [](const O& o) {
-                     return o.max_memory < 0 ? quoted(double(o.max_memory)) + " is not a number of bytes (0: the default cap)"
-                                             : std::string();
-                 },
-                 nullptr});
+    t.push_back(detail::memory_cap_row<O, &O::max_memory>());
 }
 
 std::vector<TextureOption> build_table()
@@ -327,59 +255,7 @@ const std::vector<TextureOption>& texture_option_table()
 
 const TextureOption* find_texture_option(std::string_view python)
 {
-    for (const TextureOption& option : texture_option_table())
-        if (option.python == python)
-            return &option;
-    return nullptr;
-}
-
-std::string option_name(const TextureOption& option, OptionSpelling spelling)
-{
-    if (spelling == OptionSpelling::Python)
-        return std::string(option.python);
-    const size_t comma = option.cli.rfind(',');
-    return std::string(comma == std::string_view::npos ? option.cli : option.cli.substr(comma + 1));
-}
-
-std::string option_help(const TextureOption& option, OptionSpelling spelling)
-{
-    std::string text = option.help;
-    for (size_t open = text.find('{'); open != std::string::npos; open = text.find('{', open + 1)) {
-        const size_t close = text.find('}', open);
-        const TextureOption* other =
-            close == std::string::npos ? nullptr : find_texture_option(std::string_view(text).substr(open + 1, close - open - 1));
-        if (other)
-            text.replace(open, close - open + 1, option_name(*other, spelling));
-    }
-    return text;
-}
-
-void set_option(MakeTextureOptions& options, const TextureOption& option, const OptionValue& value,
-                OptionSpelling spelling)
-{
-    try {
-        option.set(options, value);
-        const std::string problem = option.problem(options);
-        if (!problem.empty())
-            throw UsageError(problem);
-    } catch (const UsageError& e) {
-        throw UsageError(option_name(option, spelling) + ": " + e.what());
-    }
-}
-
-std::string option_value_text(const OptionValue& value)
-{
-    struct Text {
-        std::string operator()(bool b) const { return b ? "true" : "false"; }
-        std::string operator()(int64_t n) const { return std::to_string(n); }
-        std::string operator()(double d) const { return quoted(d).substr(1, quoted(d).size() - 2); }
-        std::string operator()(const std::string& s) const { return s; }
-        std::string operator()(const std::pair<int64_t, int64_t>& p) const
-        {
-            return std::to_string(p.first) + " " + std::to_string(p.second);
-        }
-    };
-    return std::visit(Text{}, value);
+    return find_option(texture_option_table(), python);
 }
 
 std::string recorded_options(const MakeTextureOptions& options, std::string_view colorspace, PixelType type)

@@ -18,6 +18,7 @@
 #include "mip/core/pixel_type.h"
 #include "mip/texture/texture_writer.h"
 #include "mip/core/wrap.h"
+#include "mip/jobs/option_table.h"
 
 #include <cstdint>
 #include <functional>
@@ -84,10 +85,6 @@ struct MakeTextureResult {
     std::vector<std::string> dependencies;   // files the output depends on
     double seconds_read = 0, seconds_filter = 0, seconds_write = 0;
 };
-
-// How a caller names the options, for errors to name them as it does:
-// mkmip's flags (--alpha-coverage) or the Python keywords (alpha_coverage).
-enum class OptionSpelling { Cli, Python };
 
 // Checks every option that does not need the input (format, compression, tile
 // size, data type, filter), throwing mip::UsageError, before any work is done.

@@ -36,7 +36,7 @@ struct ResizeOptions {
     std::string input;   // "-": standard input
     std::string output;  // "-": standard output (format required)
     SizeRequest size;
-    ResampleOptions resample;
+    ResampleOptions resample{FilterKind::Lanczos3};  // the resample tool's default filter
     std::string colorspace;   // of the input; empty: its tag, else by type
     std::string colorconfig;  // empty: $OCIO, else built-in
     std::optional<PixelType> data_type;  // empty: the input's, if the format stores it

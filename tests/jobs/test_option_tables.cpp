@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
 //
-// mkmip's option table: the recorded options string keeps the text earlier
+// The option tables (mkmip's and resample's): the recorded options string keeps the text earlier
 // versions wrote (so hashes and -u decisions carry over), every row's value
 // is checked and named as the caller spells it, and help, defaults and names
 // agree with the job's own defaults.
 
 #include "mip/core/error.h"
+#include "mip/jobs/resize_options.h"
 #include "mip/jobs/texture_options.h"
 
 #include <gtest/gtest.h>
@@ -134,7 +135,7 @@ TEST(TextureOptions, NamesHelpAndDefaultsAgree)
         EXPECT_EQ(option_name(option, OptionSpelling::Cli), dashed);
         // No {keyword} left unresolved; the help names other options as spelled.
         for (OptionSpelling s : {OptionSpelling::Cli, OptionSpelling::Python})
-            EXPECT_EQ(option_help(option, s).find('{'), std::string::npos) << option.python;
+            EXPECT_EQ(option_help(option, texture_option_table(), s).find('{'), std::string::npos) << option.python;
         // Where a fresh job holds a name or count, the help gives it as the default.
         const auto value = option.get(fresh);
         if (value && option.kind != OptionKind::Flag) {
@@ -148,7 +149,74 @@ TEST(TextureOptions, NamesHelpAndDefaultsAgree)
             EXPECT_EQ(recorded_options(again, "srgb", PixelType::UInt8), recorded_options(fresh, "srgb", PixelType::UInt8));
         }
     }
-    EXPECT_EQ(option_help(row("swrap"), OptionSpelling::Cli), "Wrap mode of the horizontal axis (default: that of --wrap)");
-    EXPECT_EQ(option_help(row("swrap"), OptionSpelling::Python), "Wrap mode of the horizontal axis (default: that of wrap)");
+    EXPECT_EQ(option_help(row("swrap"), texture_option_table(), OptionSpelling::Cli), "Wrap mode of the horizontal axis (default: that of --wrap)");
+    EXPECT_EQ(option_help(row("swrap"), texture_option_table(), OptionSpelling::Python), "Wrap mode of the horizontal axis (default: that of wrap)");
     EXPECT_EQ(option_name(row("data_type"), OptionSpelling::Cli), "--data-type");
+}
+
+// Both tables: one row per name, flags spelt as the keywords are, every
+// {keyword} in the help resolved, and a fresh job's value given in the help
+// as the default.
+template <class Job>
+void check_table(const std::vector<OptionRow<Job>>& table)
+{
+    std::set<std::string> names;
+    const Job fresh;
+    for (const OptionRow<Job>& row : table) {
+        const std::string flag = option_name(row, OptionSpelling::Cli);
+        EXPECT_TRUE(names.insert(flag).second) << flag;
+        EXPECT_EQ(flag.rfind("--", 0), 0u) << flag;
+        for (OptionSpelling s : {OptionSpelling::Cli, OptionSpelling::Python})
+            EXPECT_EQ(option_help(row, table, s).find('{'), std::string::npos) << flag;
+        const auto value = row.get(fresh);
+        if (value && row.kind != OptionKind::Flag) {
+            EXPECT_NE(row.help.find("(default " + option_value_text(*value) + ")"), std::string::npos)
+                << flag << ": " << row.help;
+        }
+        if (row.kind == OptionKind::Choice) {
+            EXPECT_NE(row.names, nullptr) << flag;
+        }
+    }
+}
+
+TEST(ResizeOptions, TheTableDrivesTheToolAndItsChecks)
+{
+    check_table(resize_option_table());
+    check_table(texture_option_table());
+    ResizeOptions o;
+    EXPECT_EQ(std::get<std::string>(*find_resize_option("filter")->get(o)), "lanczos3");
+    // A filter, then supersampling, which replaces it (table order: filter first).
+    set_option(o, *find_resize_option("filter"), std::string("point"), OptionSpelling::Cli);
+    EXPECT_EQ(o.resample.method, ResampleMethod::Point);
+    set_option(o, *find_resize_option("supersample"), int64_t(4), OptionSpelling::Cli);
+    EXPECT_EQ(o.resample.method, ResampleMethod::Supersample);
+    EXPECT_EQ(o.resample.samples, 4);
+    try {
+        set_option(o, *find_resize_option("supersample"), int64_t(0), OptionSpelling::Python);
+        ADD_FAILURE() << "supersample 0 accepted";
+    } catch (const UsageError& e) {
+        EXPECT_STREQ(e.what(), "supersample: '0' is not a positive number");
+    }
+    try {
+        set_option(o, *find_resize_option("filter"), std::string("sinc"), OptionSpelling::Cli);
+        ADD_FAILURE() << "filter sinc accepted";
+    } catch (const UsageError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("--filter: unknown filter 'sinc' (one of: box, ", 0), 0u) << e.what();
+    }
+    // The output file's options are the tool's alone: found by flag, no keyword.
+    const ResizeOption* format = find_resize_option("format");
+    ASSERT_NE(format, nullptr);
+    EXPECT_TRUE(format->python.empty());
+    EXPECT_EQ(option_name(*format, OptionSpelling::Python), "--format");
+    // resize_file asks the rows of options set in C++.
+    ResizeOptions direct;
+    direct.input = "in.png";
+    direct.output = "out.png";
+    direct.resample.threads = -2;
+    try {
+        resize_file(direct);
+        ADD_FAILURE() << "threads -2 accepted";
+    } catch (const UsageError& e) {
+        EXPECT_STREQ(e.what(), "--threads: '-2' is not 0 (all cores) or more");
+    }
 }
