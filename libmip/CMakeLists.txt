@@ -39,6 +39,7 @@ add_library(mip
   src/resample/resample.cpp
   src/resample/row_kernels.cpp
   src/io/read_image.cpp
+  src/io/read_stored.cpp
   src/io/write_image.cpp
   src/io/row_decoder.cpp
   src/io/decode_linear.cpp
@@ -60,6 +61,7 @@ add_library(mip
   src/texture/pyramid.cpp
   src/texture/channel_sums.cpp
   src/texture/texture_writer.cpp
+  src/texture/encoded_texture.cpp
   src/texture/texture_file.cpp
   src/texture/texture_container.cpp
   src/texture/tiff_container.cpp

@@ -3,6 +3,5 @@
 # The limit of a job on this machine, in parts: start-up of a program linked like
 # mkmip, decoding the input, compressing and writing the output's tiles.
 add_executable(mip_limits limits.cpp)
-target_include_directories(mip_limits PRIVATE ${PROJECT_SOURCE_DIR}/libmip/src)
 target_link_libraries(mip_limits PRIVATE mip::mip TIFF::TIFF mip_warnings)
 add_dependencies(mip_limits mip_oiio)

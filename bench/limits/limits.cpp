@@ -17,10 +17,9 @@
 //                                seconds
 // In-process times exclude start-up, so a job's limit is the sum of the three.
 
-#include "texture/texture_file.h"
 #include "mip/color/color.h"
-#include "io/loaded_image.h"
-#include "mip/core/parallel.h"
+#include "mip/io/image_io.h"
+#include "mip/texture/texture_writer.h"
 
 #include <tiffio.h>
 
@@ -40,9 +39,8 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 int decode(const std::string& path)
 {
     const auto start = Clock::now();
-    mip::LoadOptions options;
     try {
-        const mip::LoadedImage image = mip::load_stored(path, options, false);
+        const mip::StoredImage image = mip::read_stored(path);
         std::printf("%.4f\n", seconds_since(start));
     } catch (const std::exception& e) {
         std::fprintf(stderr, "mip_limits: %s\n", e.what());
@@ -110,20 +108,15 @@ int compress(const std::string& path, int threads)
     o.tile_height = tile;
     o.threads = threads;
     const std::string out = path + ".limits.tx";
+    std::vector<mip::EncodedLevel> encoded;
+    for (const Level& l : levels)
+        encoded.push_back({l.width, l.height, l.pixels.data()});
     const auto start = Clock::now();
-    {
-        mip::detail::TextureFile writer(out, colors, o, channels, std::vector<double>(size_t(channels), 0.5),
-                                        levels.size() > 1);
-        for (size_t l = 0; l < levels.size(); ++l) {
-            const int64_t w = levels[l].width, h = levels[l].height;
-            writer.begin_level(w, h);
-            const size_t row_bytes = size_t(w) * size_t(channels);
-            for (int64_t y = 0; y < h; y += o.tile_height)
-                writer.write_encoded_band(levels[l].pixels.data() + size_t(y) * row_bytes, y,
-                                          std::min<int64_t>(o.tile_height, h - y));
-            writer.end_level();
-        }
-        writer.finish();
+    try {
+        mip::write_encoded_texture(out, encoded, colors, o, std::vector<double>(size_t(channels), 0.5));
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "mip_limits: %s\n", e.what());
+        return 1;
     }
     std::printf("%.4f\n", seconds_since(start));
     std::remove(out.c_str());

@@ -682,3 +682,32 @@ TEST(DirectRead, MemoryCapFailsLargerFilesBeforeReadingThem)
         }
     }
 }
+
+// The public read_stored gives the stored values OpenImageIO reads (asked
+// not to premultiply), for an 8-bit PNG with straight alpha, a 16-bit TIFF and a float OpenEXR.
+TEST(DirectRead, ReadStoredIsTheFilesValues)
+{
+    using T = OIIO::TypeDesc;
+    const OiioFile files[] = {
+        {"rs_rgba8.png", 129, 77, 4, T::UINT8, "", 3, true, "", 0, false},
+        {"rs_rgb16.tif", 40, 31, 3, T::UINT16, "", -1, false, "", 0, false},
+        {"rs_float.exr", 23, 9, 3, T::FLOAT, "", -1, false, "", 0, false},
+    };
+    for (const OiioFile& f : files) {
+        const std::string path = write_with_oiio(f);
+        const mip::StoredImage got = mip::read_stored(path, {2, 0});
+        ASSERT_EQ(got.width(), f.w);
+        ASSERT_EQ(got.height(), f.h);
+        ASSERT_EQ(got.channels(), f.channels);
+        EXPECT_EQ(got.alpha_channel(), f.alpha);
+        OIIO::ImageSpec hints;  // the stored values, not premultiplied on the way
+        hints.attribute("oiio:UnassociatedAlpha", 1);
+        auto in = OIIO::ImageInput::open(path, &hints);
+        ASSERT_TRUE(in);
+        std::vector<unsigned char> want(size_t(f.w) * f.h * f.channels * f.type.size());
+        ASSERT_TRUE(in->read_image(0, 0, 0, f.channels, f.type, want.data()));
+        EXPECT_EQ(mip::info(got.type()).bytes, f.type.size()) << path;
+        EXPECT_EQ(std::memcmp(got.values(), want.data(), want.size()), 0) << path;
+    }
+    EXPECT_THROW(mip::read_stored(testutil::scratch("no_such_file.png")), mip::Error);
+}

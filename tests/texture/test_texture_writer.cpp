@@ -418,3 +418,52 @@ TEST(TextureWriter, RowSumsInAnyOrderEqualTheWholeImageSums)
     for (int c = 0; c < 3; ++c)
         EXPECT_EQ(total.sum[size_t(c)], whole.sum[size_t(c)]) << c;  // bit for bit
 }
+
+// A caller's own encoded levels (write_encoded_texture) are stored exactly,
+// every level, as OpenImageIO reads them back; the same bytes at 1 and 3
+// threads; levels of the wrong size are refused before any file appears.
+TEST(TextureWriter, CallersEncodedLevelsAreStoredAsGiven)
+{
+    std::mt19937 random(7);
+    std::vector<std::vector<unsigned char>> values;
+    std::vector<EncodedLevel> levels;
+    for (int64_t w = 37, h = 21;; w = next_level_size(w), h = next_level_size(h)) {
+        values.emplace_back(size_t(w * h * 4));
+        for (unsigned char& v : values.back())
+            v = static_cast<unsigned char>(random());
+        levels.push_back({w, h, values.back().data()});
+        if (w == 1 && h == 1)
+            break;
+    }
+    const ColorConfig colors = ColorConfig::load("");
+    TextureWriteOptions o;
+    o.colorspace = colors.resolve("srgb");
+    o.alpha_channel = 3;
+    o.tile_width = o.tile_height = 16;
+    std::string bytes[2];
+    for (int threads : {1, 3}) {
+        o.threads = threads;
+        const std::string path = scratch("encoded_" + std::to_string(threads) + ".tx");
+        write_encoded_texture(path, levels, colors, o, {0.5, 0.5, 0.5, 1.0});
+        std::ifstream in(path, std::ios::binary);
+        bytes[threads == 3] = std::string(std::istreambuf_iterator<char>(in), {});
+        auto file = OIIO::ImageInput::open(path);
+        ASSERT_TRUE(file);
+        for (size_t l = 0; l < levels.size(); ++l) {
+            ASSERT_TRUE(file->seek_subimage(0, int(l)));
+            ASSERT_EQ(file->spec().width, levels[l].width);
+            std::vector<unsigned char> got(values[l].size());
+            ASSERT_TRUE(file->read_image(0, int(l), 0, 4, OIIO::TypeDesc::UINT8, got.data()));
+            EXPECT_EQ(got, values[l]) << "level " << l;
+        }
+    }
+    EXPECT_EQ(bytes[0], bytes[1]);
+    std::vector<EncodedLevel> wrong = levels;
+    wrong[2].width += 1;
+    const std::string bad = scratch("encoded_bad.tx");
+    fs::remove(bad);
+    EXPECT_THROW(write_encoded_texture(bad, wrong, colors, o, {0.5, 0.5, 0.5, 1.0}), UsageError);
+    wrong = {levels[0], levels[1]};  // stops before 1x1
+    EXPECT_THROW(write_encoded_texture(bad, wrong, colors, o, {0.5, 0.5, 0.5, 1.0}), UsageError);
+    EXPECT_FALSE(fs::exists(bad));
+}

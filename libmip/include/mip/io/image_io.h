@@ -31,6 +31,32 @@ struct ReadOptions {
     int64_t max_bytes = 0;
 };
 
+struct LoadedImage;  // what the readers give (private: io/loaded_image.h)
+
+// An image as its file stores it, not decoded: values of type() (the file's
+// type mapped to the nearest of uint8, uint16, half and float), interleaved,
+// rows without padding; no colour transform, alpha as the file has it.
+class StoredImage {
+public:
+    explicit StoredImage(std::shared_ptr<const LoadedImage> file);
+    int64_t width() const;
+    int64_t height() const;
+    int channels() const;
+    PixelType type() const;
+    int alpha_channel() const;         // -1: none
+    bool alpha_associated() const;     // colour already multiplied by alpha in the file
+    const std::string& colorspace_tag() const;  // the file's, may be empty
+    const void* values() const;
+
+private:
+    std::shared_ptr<const LoadedImage> m_file;
+};
+
+// The first subimage, level 0, read with the codecs mkmip reads it with, on
+// options.threads threads. Throws mip::Error("PATH: what went wrong") for a
+// missing, unreadable or corrupt file, and for one over options.max_bytes.
+StoredImage read_stored(const std::string& path, const ReadOptions& options = {});
+
 // An image decoded to linear light, colour premultiplied by alpha (except data).
 struct LinearImage {
     Image pixels;

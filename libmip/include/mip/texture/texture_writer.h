@@ -91,6 +91,26 @@ struct TextureWriteStats {
     uint64_t clamped = 0;  // stored values clamped: colour < 0, alpha outside [0, 1], |half| > 65504
 };
 
+// One level a caller made, already encoded as the file stores it:
+// options.data_type values in options.colorspace (alpha as
+// options.alpha_associated says), interleaved, rows without padding.
+struct EncodedLevel {
+    int64_t width = 0, height = 0;
+    const void* values = nullptr;
+};
+
+// Writes a caller's own levels as a tiled texture, tiled, compressed on
+// options.threads threads and written by the writer mkmip's jobs use (the
+// container from the path, as check_output takes it): level 0 first, then
+// either no more or every level down to 1x1, each next_level_size() of the one
+// before on each axis (mip/texture/pyramid.h). level0_mean_linear is level
+// 0's mean per channel in linear light (oiio:AverageColor). The bytes do not
+// depend on the thread count. The file appears complete or not at all. Throws
+// mip::UsageError for a bad path, options or level sizes, mip::Error for I/O.
+TextureWriteStats write_encoded_texture(const std::string& path, const std::vector<EncodedLevel>& levels,
+                                        const ColorConfig& colors, const TextureWriteOptions& options,
+                                        const std::vector<double>& level0_mean_linear);
+
 // The value of a mipkit metadata key recorded in an existing texture (either
 // storage), or empty when absent or the file is not readable.
 std::string read_recorded(const std::string& path, const std::string& key);
