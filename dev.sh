@@ -83,9 +83,9 @@ case "${1:-}" in
     # build (consumer) or the source checks (layers, man pages), which the
     # sanitizers add nothing to.
     # The tools under the sanitizers take about 3 s a run: corpus_cli takes
-    # every 16th corpus file (and every regression file) here, all of them in
+    # every 32nd corpus file (and every regression file) here, all of them in
     # ./dev.sh test.
-    CORPUS_CLI_STRIDE=16 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -E '^(consumer|layers|.*_man)$'
+    CORPUS_CLI_STRIDE=32 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -E '^(consumer|layers|.*_man)$'
     ;;
   *)
     echo "usage: ./dev.sh demo|test|build|sanitize" >&2

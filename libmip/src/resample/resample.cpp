@@ -48,8 +48,14 @@ public:
         m_workers = int(std::min<int64_t>(resolve_threads(run.threads), out_h));
         // More parts than workers, taken in turn, so a core slowed by something
         // else does not hold the others up; each part re-reads the few source
-        // rows its first output rows share with the part above.
-        m_part_rows = std::max<int64_t>(16, (out_h + 8 * m_workers - 1) / (8 * m_workers));
+        // rows its first output rows share with the part above. A part reads
+        // at most about 32 MiB of source rows at float: what a streaming
+        // caller holds until done() hears of it is a few parts (a 16384-wide
+        // RGBA level 0 went in parts of 1024 rows, 256 MiB, otherwise).
+        const int64_t row_bytes = std::max<int64_t>(1, source.width * source.channels * int64_t(sizeof(float)));
+        const int64_t rows_in_budget = std::max<int64_t>(1, (int64_t(32) << 20) / row_bytes);
+        const int64_t budget_rows = rows_in_budget * out_h / std::max<int64_t>(1, wy.in_size());
+        m_part_rows = std::max<int64_t>(16, std::min((out_h + 8 * m_workers - 1) / (8 * m_workers), budget_rows));
         m_parts = (out_h + m_part_rows - 1) / m_part_rows;
         m_workers = int(std::min<int64_t>(m_workers, m_parts));
         if (!source.view.data)
