@@ -14,11 +14,17 @@
 #include <climits>
 #include <cstdint>
 #include <string>
+#include <initializer_list>
 #include <optional>
 #include <string_view>
 #include <type_traits>
+#include <vector>
 
 namespace mip::detail {
+
+// The rows' own shorthand.
+using V = OptionValue;
+using Got = std::optional<OptionValue>;
 
 // "True or False", "a string", ...: what a kind takes, in Python's words.
 const char* expected_value(OptionKind kind);
@@ -95,6 +101,30 @@ OptionRow<Job> memory_cap_row()
             [](const Job& o) {
                 return o.*member < 0 ? quoted_number(double(o.*member)) + " is not a number of bytes (0: the default cap)"
                                      : std::string();
+            },
+            nullptr};
+}
+
+// A table made once from its parts, in order.
+template <class Job>
+std::vector<OptionRow<Job>> table_of(std::initializer_list<void (*)(std::vector<OptionRow<Job>>&)> parts)
+{
+    std::vector<OptionRow<Job>> table;
+    for (const auto part : parts)
+        part(table);
+    return table;
+}
+
+// --threads, on the field `Field{}(options)` names (a captureless lambda
+// such as [](auto& o) -> auto& { return o.threads; }).
+template <class Job, class Field>
+OptionRow<Job> threads_row(Field, std::string help)
+{
+    return {"threads", "--threads", OptionKind::Count, false, "", std::move(help), nullptr,
+            [](Job& o, const OptionValue& v) { Field{}(o) = narrow_count(option_as<int64_t>(v, OptionKind::Count)); },
+            [](const Job& o) { return std::optional<OptionValue>(int64_t(Field{}(o))); },
+            [](const Job& o) {
+                return Field{}(o) < 0 ? quoted_number(Field{}(o)) + " is not 0 (all cores) or more" : std::string();
             },
             nullptr};
 }

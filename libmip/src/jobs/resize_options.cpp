@@ -13,14 +13,8 @@ namespace mip {
 namespace {
 
 using O = ResizeOptions;
-using V = OptionValue;
-using Got = std::optional<OptionValue>;
-using detail::narrow_count;
-using detail::no_problem;
-using detail::option_named;
-using detail::option_text;
-using detail::quoted_number;
-constexpr auto unset = detail::unset<O>;
+using namespace detail;  // option_values.h: what the rows share
+constexpr auto unset_value = unset<O>;
 
 std::string filter_help()
 {
@@ -31,8 +25,6 @@ std::string filter_help()
 std::string method_list() { return resample_method_names(); }
 std::string wrap_list() { return wrap_names(); }
 std::string type_list() { return pixel_type_names(); }
-
-using detail::text_row;
 
 // How each output pixel is made: a filter, point sampling or supersampling.
 void add_method(std::vector<ResizeOption>& t)
@@ -106,34 +98,16 @@ void add_output(std::vector<ResizeOption>& t)
 
 void add_running(std::vector<ResizeOption>& t)
 {
-    t.push_back({"threads", "--threads", OptionKind::Count, false, "", "Threads, 0 = all cores (default 0)", nullptr,
-                 [](O& o, const V& v) {
-                     o.resample.threads = narrow_count(detail::option_as<int64_t>(v, OptionKind::Count));
-                 },
-                 [](const O& o) { return Got(int64_t(o.resample.threads)); },
-                 [](const O& o) {
-                     return o.resample.threads < 0 ? quoted_number(o.resample.threads) + " is not 0 (all cores) or more"
-                                                   : std::string();
-                 },
-                 nullptr});
+    t.push_back(detail::threads_row<O>([](auto& o) -> auto& { return o.resample.threads; },
+                                       "Threads, 0 = all cores (default 0)"));
     t.push_back(detail::memory_cap_row<O, &O::max_memory>());
-}
-
-std::vector<ResizeOption> build_table()
-{
-    std::vector<ResizeOption> t;
-    add_method(t);
-    add_colour(t);
-    add_output(t);
-    add_running(t);
-    return t;
 }
 
 }  // namespace
 
 const std::vector<ResizeOption>& resize_option_table()
 {
-    static const std::vector<ResizeOption> table = build_table();
+    static const std::vector<ResizeOption> table = detail::table_of<O>({add_method, add_colour, add_output, add_running});
     return table;
 }
 

@@ -17,17 +17,8 @@ namespace mip {
 namespace {
 
 using O = MakeTextureOptions;
-using V = OptionValue;
-using Got = std::optional<OptionValue>;
-
-using detail::narrow_count;
-using detail::no_problem;
-using detail::option_flag;
-using detail::option_named;
-using detail::option_text;
-using detail::quoted_number;
-using detail::text_or_unset;
-constexpr auto unset = detail::unset<O>;
+using namespace detail;  // option_values.h: what the rows share
+constexpr auto unset_value = unset<O>;
 
 void record_flag(std::string& out, std::string_view key, bool value)
 {
@@ -89,13 +80,13 @@ void add_choices(std::vector<TextureOption>& t)
                        nullptr));
     t.push_back(choice("swrap", "--swrap", "Wrap mode of the horizontal axis (default: that of {wrap})", wrap_list,
                        [](O& o, const V& v) { o.wrap_s = option_named(parse_wrap, v, wrap_names(), "wrap mode"); },
-                       unset,
+                       unset_value,
                        [](const O& o, std::string_view, PixelType, std::string& out) {
                            out += ",swrap=" + std::string(to_string(o.wrap_s));
                        }));
     t.push_back(choice("twrap", "--twrap", "Wrap mode of the vertical axis (default: that of {wrap})", wrap_list,
                        [](O& o, const V& v) { o.wrap_t = option_named(parse_wrap, v, wrap_names(), "wrap mode"); },
-                       unset,
+                       unset_value,
                        [](const O& o, std::string_view, PixelType, std::string& out) {
                            out += ",twrap=" + std::string(to_string(o.wrap_t));
                        }));
@@ -220,36 +211,16 @@ void add_running(std::vector<TextureOption>& t)
                         "restat = 1)",
                         [](O& o, const V& v) { o.keep_mtime = option_flag(v); },
                         [](const O& o) { return Got(o.keep_mtime); }));
-    t.push_back({"threads", "--threads", OptionKind::Count, false, "", "Worker threads, 0 = all cores (default 0)",
-                 nullptr,
-                 [](O& o, const V& v) {
-                     o.threads = narrow_count(detail::option_as<int64_t>(v, OptionKind::Count));
-                 },
-                 [](const O& o) { return Got(int64_t(o.threads)); },
-                 [](const O& o) {
-                     return o.threads < 0 ? quoted_number(o.threads) + " is not 0 (all cores) or more" : std::string();
-                 },
-                 nullptr});
+    t.push_back(detail::threads_row<O>([](auto& o) -> auto& { return o.threads; },
+                                       "Worker threads, 0 = all cores (default 0)"));
     t.push_back(detail::memory_cap_row<O, &O::max_memory>());
-}
-
-std::vector<TextureOption> build_table()
-{
-    std::vector<TextureOption> t;
-    add_choices(t);
-    add_layout(t);
-    add_colour(t);
-    add_levels(t);
-    add_detections(t);
-    add_running(t);
-    return t;
 }
 
 }  // namespace
 
 const std::vector<TextureOption>& texture_option_table()
 {
-    static const std::vector<TextureOption> table = build_table();
+    static const std::vector<TextureOption> table = detail::table_of<O>({add_choices, add_layout, add_colour, add_levels, add_detections, add_running});
     return table;
 }
 
