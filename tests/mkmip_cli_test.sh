@@ -221,6 +221,10 @@ check bad-nan 2 "unknown NaN policy 'zero'" -- "$dir/f.exr" -o "$dir/f.tx" --nan
 check bad-coverage 2 "^mkmip: --alpha-coverage: '2' is not a threshold in \(0, 1\]" -- "$dir/f.exr" -o "$dir/f.tx" --alpha-coverage 2
 check zero-coverage 2 "^mkmip: --alpha-coverage: '0' is not a threshold in \(0, 1\]" -- "$dir/f.exr" -o "$dir/f.tx" --alpha-coverage 0
 check normal-colorspace 2 'normal-map' -- "$good" -o "$dir/f.tx" --normal-map --colorspace srgb
+# Bump slopes with maketx's spellings; an integer type cannot hold slopes.
+check bumpslopes 0 '' -- "$good" -o "$dir/b.exr" --bumpslopes --bumpformat height --uvslopes_scale 256
+[ "$(iinfo -v "$dir/b.exr" | grep -c 'b0_h, b1_dhds, b2_dhdt, b3_dhds2, b4_dhdt2, b5_dh2dsdt')" -ge 1 ] && ok || bad "bumpslopes: not the six channels by name"
+check bumpslopes-uint8 2 '^mkmip: --bumpslopes makes six channels of its own: not with --data-type$' -- "$good" -o "$dir/b.tx" --bumpslopes -d uint8
 
 # Names in any case: the same bytes as the canonical spelling.
 "$mkmip" "$good" -o "$dir/n1.tx" --filter lanczos3 --wrap periodic --colorspace srgb

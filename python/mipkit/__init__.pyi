@@ -14,6 +14,7 @@ Filter = Literal["box", "triangle", "gaussian", "bspline", "mitchell", "catmull-
 Wrap = Literal["black", "clamp", "periodic", "mirror"]
 DataType = Literal["uint8", "uint16", "half", "float"]
 NanPolicy = Literal["error", "black", "fill"]
+BumpFormat = Literal["height", "normal", "auto"]
 Size = Union[str, int]
 ImageIn = Union[PathLike, npt.NDArray[np.uint8], npt.NDArray[np.uint16], npt.NDArray[np.float16],
                 npt.NDArray[np.float32], npt.NDArray[np.float64]]
@@ -26,7 +27,8 @@ def make_texture(input: ImageIn, output: PathLike, *, filter: Filter = "box", wr
                  swrap: Optional[Wrap] = None, twrap: Optional[Wrap] = None, tile: Tuple[int, int] = (64, 64),
                  data_type: Optional[DataType] = None, compression: str = "zip", colorspace: Optional[str] = None,
                  colorconfig: Optional[PathLike] = None, mipmap: bool = True, nan: NanPolicy = "error",
-                 alpha_coverage: Optional[float] = None, normal_map: bool = False, constant_detect: bool = False,
+                 alpha_coverage: Optional[float] = None, normal_map: bool = False, bumpslopes: bool = False, bumpformat: BumpFormat = "auto",
+                 uvslopes_scale: Optional[float] = None, constant_detect: bool = False,
                  opaque_detect: bool = False, monochrome_detect: bool = False, update: bool = False, keep_mtime: bool = False,
                  depfile: Optional[PathLike] = None, threads: int = 0, max_memory: Optional[Size] = None,
                  progress: Optional[Callable[[float, str], object]] = None, alpha: Optional[bool] = None,
@@ -36,7 +38,8 @@ def make_textures(inputs: Sequence[PathLike], output_dir: PathLike, *, format: L
                   twrap: Optional[Wrap] = None, tile: Tuple[int, int] = (64, 64),
                   data_type: Optional[DataType] = None, compression: str = "zip",
                   colorspace: Optional[str] = None, colorconfig: Optional[PathLike] = None, mipmap: bool = True,
-                  nan: NanPolicy = "error", alpha_coverage: Optional[float] = None, normal_map: bool = False,
+                  nan: NanPolicy = "error", alpha_coverage: Optional[float] = None, normal_map: bool = False, bumpslopes: bool = False, bumpformat: BumpFormat = "auto",
+                 uvslopes_scale: Optional[float] = None,
                   constant_detect: bool = False, opaque_detect: bool = False, monochrome_detect: bool = False,
                   update: bool = False, keep_mtime: bool = False, depfile: Optional[PathLike] = None, threads: int = 0,
                   max_memory: Optional[Size] = None,

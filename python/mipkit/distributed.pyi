@@ -2,14 +2,15 @@
 # Copyright the mipkit authors
 from typing import Any, Literal, Optional, Sequence, Tuple
 
-from . import DataType, Filter, NanPolicy, PathLike, Size, Wrap
+from . import BumpFormat, DataType, Filter, NanPolicy, PathLike, Size, Wrap
 
 def make_textures(client: Any, inputs: Sequence[PathLike], output_dir: PathLike, *,
                   format: Literal["tx", "exr"] = "tx", progress: bool = True, filter: Filter = "box",
                   wrap: Wrap = "clamp", swrap: Optional[Wrap] = None, twrap: Optional[Wrap] = None,
                   tile: Tuple[int, int] = (64, 64), data_type: Optional[DataType] = None, compression: str = "zip",
                   colorspace: Optional[str] = None, colorconfig: Optional[PathLike] = None, mipmap: bool = True,
-                  nan: NanPolicy = "error", alpha_coverage: Optional[float] = None, normal_map: bool = False,
+                  nan: NanPolicy = "error", alpha_coverage: Optional[float] = None, normal_map: bool = False, bumpslopes: bool = False, bumpformat: BumpFormat = "auto",
+                 uvslopes_scale: Optional[float] = None,
                   constant_detect: bool = False, opaque_detect: bool = False, monochrome_detect: bool = False,
                   update: bool = False, keep_mtime: bool = False, threads: int = 0,
                   max_memory: Optional[Size] = None) -> list[dict[str, Any]]: ...

@@ -27,6 +27,8 @@ CASES = [
      ["--alpha-coverage", "0.5", "--opaque-detect", "--colorspace", "linear"], ".exr"),
     ("rgb8", {"normal_map": True, "colorspace": "raw", "filter": "triangle", "threads": 1},
      ["--normal-map", "--colorspace", "raw", "--filter", "triangle", "--threads", "1"], ".tx"),
+    ("gray", {"bumpslopes": True, "uvslopes_scale": 256, "data_type": "half"},
+     ["--bumpslopes", "--uvslopes_scale", "256", "-d", "half"], ".exr"),
     # --swrap overrides --wrap on its axis wherever it stands on the line.
     ("rgb8", {"swrap": "periodic", "wrap": "mirror", "update": True, "keep_mtime": True},
      ["--swrap", "periodic", "--wrap", "mirror", "-u", "--keep-mtime"], ".tx"),

@@ -78,7 +78,7 @@ def test_keywords_come_from_mkmips_option_table():
         for o in mipkit._OPTIONS:
             assert params[o["name"]].default == o["default"], (fn.__name__, o["name"])
     for o in mipkit._OPTIONS:
-        assert re.search(rf"^\s+(-\w,)?{o['flag']}\b", help_text, re.M), o["flag"]
+        assert re.search(rf"^\s+(-\w,)?(--[\w-]+,)*{o['flag']}\b", help_text, re.M), o["flag"]
         assert re.search(rf"^{o['name']}: ", doc, re.M), o["name"]
         if o["choices"]:
             # The stub's Literal (Filter, Wrap, ...) names exactly the table's choices.
@@ -97,7 +97,7 @@ def test_resample_and_pyramid_keywords_come_from_the_tables(fn, rows, tool):
     assert rows
     for o in rows:
         assert params[o["name"]].default == o["default"], o["name"]
-        assert re.search(rf"^\s+(-\w,)?{o['flag']}\b", help_text, re.M), o["flag"]
+        assert re.search(rf"^\s+(-\w,)?(--[\w-]+,)*{o['flag']}\b", help_text, re.M), o["flag"]
         assert re.search(rf"^{o['name']}: ", fn.__doc__, re.M), o["name"]
     assert params["filter"].default == ("lanczos3" if tool == "resample" else "box")
 

@@ -27,7 +27,7 @@ namespace detail {
 // as float: such a job holds it in memory (prepare_whole).
 bool needs_whole_image(const MakeTextureOptions& o)
 {
-    return o.normal_map || o.constant_detect || o.opaque_detect || o.monochrome_detect || o.alpha_coverage ||
+    return o.normal_map || o.bump_slopes || o.constant_detect || o.opaque_detect || o.monochrome_detect || o.alpha_coverage ||
            o.nan == NanPolicy::Fill;
 }
 
@@ -70,9 +70,10 @@ Job open_job(const MakeTextureOptions& options, const JobTuning& tuning)
     if (options.normal_map && job.file.channels < 3)
         throw Error(options.input + ": a normal map needs three channels (x, y, z), this image has " +
                     std::to_string(job.file.channels));
-    job.space = options.normal_map ? job.colors.resolve("raw")
-                                   : choose_colorspace(job.file, job.colors, options.colorspace);
-    job.type = options.data_type.value_or(storable_type(job.format, job.file.stored_type));
+    const bool data = options.normal_map || options.bump_slopes;  // vectors or slopes, not colour
+    job.space = data ? job.colors.resolve("raw") : choose_colorspace(job.file, job.colors, options.colorspace);
+    job.type = options.data_type.value_or(options.bump_slopes ? PixelType::Float
+                                                              : storable_type(job.format, job.file.stored_type));
     job.premultiplied = job.file.alpha_channel >= 0 && job.space.kind != TransferKind::Raw;
     result.colorspace = options.normal_map ? "normal" : job.space.name;
     result.data_type = job.type;
@@ -133,6 +134,16 @@ void validate(const MakeTextureOptions& options, OptionSpelling spelling)
                          std::string(to_string(*options.data_type)) + " (use half or float)");
     if (options.normal_map && !options.colorspace.empty() && options.colorspace != "raw")
         throw UsageError(name("normal_map") + " stores vectors, not colour: no " + name("colorspace") + " but raw");
+    if (options.bump_slopes) {
+        const auto conflict = [&](bool given, std::string_view other) {
+            if (given)
+                throw UsageError(name("bumpslopes") + " makes six channels of its own: not with " + name(other));
+        };
+        conflict(options.normal_map, "normal_map");
+        conflict(options.alpha_coverage.has_value(), "alpha_coverage");
+        conflict(!options.colorspace.empty() && options.colorspace != "raw", "colorspace");
+        conflict(options.data_type && info(*options.data_type).is_integer, "data_type");
+    }
 }
 
 MakeTextureResult detail::make_texture(const MakeTextureOptions& options, const JobTuning& tuning)

@@ -10,7 +10,9 @@
 #include "jobs/level0_plan.h"
 #include "texture/channel_sums.h"
 #include "mip/core/error.h"
+#include "mip/io/memory_cap.h"
 #include "mip/texture/alpha_coverage.h"
+#include "mip/texture/bump_slopes.h"
 #include "mip/texture/detect.h"
 #include "mip/texture/normal_map.h"
 #include "mip/texture/pyramid.h"
@@ -77,6 +79,29 @@ void detect(const MakeTextureOptions& options, Decoded& d, MakeTextureResult& re
     }
 }
 
+// The image replaced by its six channels of bump slopes (raw data, no alpha).
+void to_bump_slopes(const MakeTextureOptions& options, Decoded& d)
+{
+    BumpSlopeOptions bump;
+    bump.format = resolve_bump_format(d.image.pixels.view(), d.alpha, options.bump_format);
+    bump.normals_encoded = info(d.image.stored_type).is_integer;
+    bump.uv_scale = options.uvslopes_scale;
+    bump.wrap_s = options.wrap_s;
+    bump.wrap_t = options.wrap_t;
+    bump.threads = options.threads;
+    if (bump.format == BumpFormat::Normal && d.image.pixels.channels() < 3)
+        throw Error(options.input + ": bump slopes from normals need three channels (x, y, z), this image has " +
+                    std::to_string(d.image.pixels.channels()));
+    // The six channels beside the image they come from, under the job's cap.
+    const Image& source = d.image.pixels;
+    check_memory_cap(options.input, source.width(), source.height(),
+                     source.channels() + int64_t(bump_slope_channels.size()), memory_cap(options.max_memory));
+    d.image.pixels = bump_slopes(d.image.pixels.view(), bump);
+    d.image.premultiplied = false;
+    d.alpha = -1;
+    d.names.assign(bump_slope_channels.begin(), bump_slope_channels.end());
+}
+
 // The mean of level 0 as it is stored: after before_write (normal maps are
 // averaged encoded), band by band, the same totals as mean_linear's.
 std::vector<double> stored_mean(ConstImageView level0, const std::function<void(ImageView)>& before_write,
@@ -126,6 +151,8 @@ Level0Plan prepare_whole(Job& job)
     if (scan.count)
         result.replaced = replace_nonfinite(pixels, options.nan, options.threads);
 
+    if (options.bump_slopes)
+        to_bump_slopes(options, d);
     detect(options, d, result);
     Image& level0 = d.image.pixels;
     if (options.normal_map) {

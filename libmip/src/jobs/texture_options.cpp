@@ -44,6 +44,14 @@ std::string nan_help()
 }
 
 std::string wrap_list() { return wrap_names(); }
+std::string bump_list() { return bump_format_names(); }
+std::string bump_list_text()
+{
+    std::string text;
+    for (const BumpFormatInfo& b : bump_format_table)
+        text += "\n  " + std::string(b.name) + ": " + std::string(b.description);
+    return text;
+}
 std::string filter_list() { return filter_names(); }
 std::string type_list() { return pixel_type_names(); }
 std::string nan_list() { return nan_policy_names(); }
@@ -174,6 +182,43 @@ void add_levels(std::vector<TextureOption>& t)
                         }));
 }
 
+// A bump-slopes job records its fields only when on: every other job's
+// string is the one earlier versions wrote.
+void add_bump(std::vector<TextureOption>& t)
+{
+    t.push_back(boolean("bumpslopes", "--bumpslopes",
+                        "Write six channels of bump slopes instead of the image: b0_h (height), b1_dhds, b2_dhdt "
+                        "(its slopes) and b3_dhds2, b4_dhdt2, b5_dh2dsdt (their products), float (or half), as "
+                        "maketx does; filtered linearly, so a coarse level's b3_dhds2 - b1_dhds^2 is the slope "
+                        "variance under its texel",
+                        [](O& o, const V& v) { o.bump_slopes = option_flag(v); },
+                        [](const O& o) { return Got(o.bump_slopes); },
+                        [](const O& o, std::string_view, PixelType, std::string& out) {
+                            if (o.bump_slopes)
+                                out += ",bump=" + std::string(to_string(o.bump_format));
+                        }));
+    t.push_back(choice("bumpformat", "--bumpformat", "With {bumpslopes}, the input (default auto):" + bump_list_text(),
+                       bump_list,
+                       [](O& o, const V& v) {
+                           o.bump_format = option_named(parse_bump_format, v, bump_format_names(), "bump format");
+                       },
+                       [](const O& o) { return Got(std::string(to_string(o.bump_format))); }, nullptr));
+    t.push_back({"uvslopes_scale", "--uvslopes_scale,--uvslopes-scale", OptionKind::Number, false, "S",
+                 "With {bumpslopes}, slopes per unit of s and t divided by S (256 keeps a 32k texture's slopes in "
+                 "half's range) instead of per texel",
+                 nullptr, [](O& o, const V& v) { o.uvslopes_scale = detail::option_as<double>(v, OptionKind::Number); },
+                 [](const O& o) { return o.uvslopes_scale != 0 ? Got(o.uvslopes_scale) : Got(); },
+                 [](const O& o) {
+                     return !(o.uvslopes_scale >= 0 && o.uvslopes_scale < 1e30)
+                                ? quoted_number(o.uvslopes_scale) + " is not 0 (per texel) or a positive scale"
+                                : std::string();
+                 },
+                 [](const O& o, std::string_view, PixelType, std::string& out) {
+                     if (o.bump_slopes && o.uvslopes_scale > 0)
+                         out += ",uvscale=" + option_value_text(o.uvslopes_scale);
+                 }});
+}
+
 // The three detections record as one field, detect=com (each letter when on).
 void add_detections(std::vector<TextureOption>& t)
 {
@@ -220,7 +265,7 @@ void add_running(std::vector<TextureOption>& t)
 
 const std::vector<TextureOption>& texture_option_table()
 {
-    static const std::vector<TextureOption> table = detail::table_of<O>({add_choices, add_layout, add_colour, add_levels, add_detections, add_running});
+    static const std::vector<TextureOption> table = detail::table_of<O>({add_choices, add_layout, add_colour, add_levels, add_bump, add_detections, add_running});
     return table;
 }
 

@@ -19,6 +19,7 @@
 #include "mip/texture/texture_writer.h"
 #include "mip/core/wrap.h"
 #include "mip/jobs/option_table.h"
+#include "mip/texture/bump_slopes.h"
 
 #include <cstdint>
 #include <functional>
@@ -46,6 +47,12 @@ struct MakeTextureOptions {
     NanPolicy nan = NanPolicy::Error;
     std::optional<float> alpha_coverage;  // alpha-test threshold to preserve
     bool normal_map = false;
+    // Six channels of height, slopes and their moments instead of the
+    // image (mip/texture/bump_slopes.h), stored as float unless data_type
+    // says half.
+    bool bump_slopes = false;
+    BumpFormat bump_format = BumpFormat::Auto;
+    double uvslopes_scale = 0;  // 0: slopes per texel
     bool constant_detect = false;
     bool opaque_detect = false;
     bool monochrome_detect = false;
