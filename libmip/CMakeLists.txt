@@ -71,6 +71,7 @@ add_library(mip
   src/texture/alpha_coverage.cpp
   src/texture/normal_map.cpp
   src/texture/bump_slopes.cpp
+  src/texture/latlong.cpp
   src/texture/detect.cpp
   src/jobs/job_options.cpp
   src/jobs/level0_source.cpp

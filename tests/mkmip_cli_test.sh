@@ -225,6 +225,10 @@ check normal-colorspace 2 'normal-map' -- "$good" -o "$dir/f.tx" --normal-map --
 check bumpslopes 0 '' -- "$good" -o "$dir/b.exr" --bumpslopes --bumpformat height --uvslopes_scale 256
 [ "$(iinfo -v "$dir/b.exr" | grep -c 'b0_h, b1_dhds, b2_dhdt, b3_dhds2, b4_dhdt2, b5_dh2dsdt')" -ge 1 ] && ok || bad "bumpslopes: not the six channels by name"
 check bumpslopes-uint8 2 '^mkmip: --bumpslopes makes six channels of its own: not with --data-type$' -- "$good" -o "$dir/b.tx" --bumpslopes -d uint8
+check envlatl 0 '' -- "$good" -o "$dir/env.exr" --envlatl --filter lanczos3
+[ "$(iinfo -v "$dir/env.exr" | grep -c 'textureformat: "LatLong Environment"\|wrapmodes: "periodic,clamp"')" = 2 ] && ok || bad "envlatl: not a LatLong Environment wrapping periodic,clamp"
+check envlatl-wrap 2 '^mkmip: --envlatl wraps periodic,clamp \(longitude goes round, latitude ends at the poles\): t cannot wrap mirror$' -- "$good" -o "$dir/env.tx" --envlatl --twrap mirror
+check lightprobe-normals 2 '^mkmip: --lightprobe makes an environment of colour: not with --normal-map$' -- "$good" -o "$dir/env.tx" --lightprobe --normal-map
 
 # Names in any case: the same bytes as the canonical spelling.
 "$mkmip" "$good" -o "$dir/n1.tx" --filter lanczos3 --wrap periodic --colorspace srgb

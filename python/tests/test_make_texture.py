@@ -29,6 +29,9 @@ CASES = [
      ["--normal-map", "--colorspace", "raw", "--filter", "triangle", "--threads", "1"], ".tx"),
     ("gray", {"bumpslopes": True, "uvslopes_scale": 256, "data_type": "half"},
      ["--bumpslopes", "--uvslopes_scale", "256", "-d", "half"], ".exr"),
+    ("rgb16", {"envlatl": True, "filter": "lanczos3", "data_type": "float"},
+     ["--envlatl", "--filter", "lanczos3", "-d", "float"], ".exr"),
+    ("rgb8", {"lightprobe": True}, ["--lightprobe"], ".tx"),
     # --swrap overrides --wrap on its axis wherever it stands on the line.
     ("rgb8", {"swrap": "periodic", "wrap": "mirror", "update": True, "keep_mtime": True},
      ["--swrap", "periodic", "--wrap", "mirror", "-u", "--keep-mtime"], ".tx"),

@@ -152,6 +152,22 @@ TEST(Streaming, StreamingReleasesRowsWithoutChangingBytes)
                 << input << " " << to_string(filter) << " " << to_string(wrap);
             EXPECT_EQ(mem.hash, str.hash) << input;
         }
+    // A lat-long map reads rows across its poles, each source row twice near
+    // them: the rows are released only when both readings are done.
+    for (const char* input : {"wide8.png", "wide16.exr", "wide8.tif"})
+        for (FilterKind filter : {FilterKind::Lanczos3, FilterKind::Box}) {
+            MakeTextureOptions job;
+            job.input = scratch(input);
+            job.filter = filter;
+            job.envlatl = true;
+            job.output = scratch("wide_mem.tx");
+            detail::make_texture(job, {-1});
+            job.output = scratch("wide_str.tx");
+            job.threads = int(1 + case_number++ % 3);
+            detail::make_texture(job, {0});
+            ASSERT_TRUE(testutil::read_file(scratch("wide_mem.tx")) == testutil::read_file(scratch("wide_str.tx")))
+                << input << " envlatl " << to_string(filter);
+        }
     // What the TIFF's lazy pass recorded is what an update finds up to date.
     MakeTextureOptions again;
     again.input = scratch("wide8.tif");

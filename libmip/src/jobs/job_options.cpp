@@ -32,6 +32,8 @@ TextureWriteOptions write_options(const MakeTextureOptions& options, const Color
     write.compression = options.compression;
     write.wrap_s = options.wrap_s;
     write.wrap_t = options.wrap_t;
+    if (options.envlatl)
+        write.texture_format = "LatLong Environment";
     write.colorspace = space;
     write.alpha_channel = alpha;
     write.alpha_associated = premultiplied;
@@ -69,6 +71,7 @@ PyramidOptions pyramid_options(const MakeTextureOptions& options)
     pyramid.filter = options.filter;
     pyramid.wrap_s = options.wrap_s;
     pyramid.wrap_t = options.wrap_t;
+    pyramid.latlong = options.envlatl;
     pyramid.threads = options.threads;
     return pyramid;
 }

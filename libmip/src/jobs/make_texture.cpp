@@ -27,7 +27,7 @@ namespace detail {
 // as float: such a job holds it in memory (prepare_whole).
 bool needs_whole_image(const MakeTextureOptions& o)
 {
-    return o.normal_map || o.bump_slopes || o.constant_detect || o.opaque_detect || o.monochrome_detect || o.alpha_coverage ||
+    return o.normal_map || o.bump_slopes || o.lightprobe || o.constant_detect || o.opaque_detect || o.monochrome_detect || o.alpha_coverage ||
            o.nan == NanPolicy::Fill;
 }
 
@@ -144,11 +144,38 @@ void validate(const MakeTextureOptions& options, OptionSpelling spelling)
         conflict(!options.colorspace.empty() && options.colorspace != "raw", "colorspace");
         conflict(options.data_type && info(*options.data_type).is_integer, "data_type");
     }
+    if (options.envlatl || options.lightprobe) {
+        const std::string kind = name(options.lightprobe ? "lightprobe" : "envlatl");
+        if (options.normal_map || options.bump_slopes)
+            throw UsageError(kind + " makes an environment of colour: not with " +
+                             name(options.normal_map ? "normal_map" : "bumpslopes"));
+        const bool s_ok = options.wrap_s == WrapMode::Clamp || options.wrap_s == WrapMode::Periodic;
+        if (!s_ok || options.wrap_t != WrapMode::Clamp)
+            throw UsageError(kind + " wraps periodic,clamp (longitude goes round, latitude ends at the poles): " +
+                             (s_ok ? "t cannot wrap " + std::string(to_string(options.wrap_t))
+                                   : "s cannot wrap " + std::string(to_string(options.wrap_s))));
+    }
 }
 
-MakeTextureResult detail::make_texture(const MakeTextureOptions& options, const JobTuning& tuning)
+namespace {
+
+// What the options make of the job: an environment's wraps and kind.
+MakeTextureOptions resolved(const MakeTextureOptions& options)
 {
-    validate(options);
+    MakeTextureOptions o = options;
+    if (o.lightprobe)
+        o.envlatl = true;
+    if (o.envlatl)
+        o.wrap_s = WrapMode::Periodic, o.wrap_t = WrapMode::Clamp;
+    return o;
+}
+
+}  // namespace
+
+MakeTextureResult detail::make_texture(const MakeTextureOptions& given, const JobTuning& tuning)
+{
+    validate(given);
+    const MakeTextureOptions options = resolved(given);
     report(options, 0.0, "read");  // a caller that cancels by throwing can do so before any work
     prepare_output_directory(options.output);
     Job job = open_job(options, tuning);

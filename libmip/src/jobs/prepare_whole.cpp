@@ -13,6 +13,7 @@
 #include "mip/io/memory_cap.h"
 #include "mip/texture/alpha_coverage.h"
 #include "mip/texture/bump_slopes.h"
+#include "mip/texture/latlong.h"
 #include "mip/texture/detect.h"
 #include "mip/texture/normal_map.h"
 #include "mip/texture/pyramid.h"
@@ -102,6 +103,15 @@ void to_bump_slopes(const MakeTextureOptions& options, Decoded& d)
     d.names.assign(bump_slope_channels.begin(), bump_slope_channels.end());
 }
 
+// A light probe replaced by the lat-long map made of it.
+void to_latlong(const MakeTextureOptions& options, Decoded& d)
+{
+    const Image& probe = d.image.pixels;
+    check_memory_cap(options.input, probe.width(), probe.height() + probe.height() / 2, probe.channels(),
+                     memory_cap(options.max_memory));
+    d.image.pixels = lightprobe_to_latlong(probe.view(), options.threads);
+}
+
 // The mean of level 0 as it is stored: after before_write (normal maps are
 // averaged encoded), band by band, the same totals as mean_linear's.
 std::vector<double> stored_mean(ConstImageView level0, const std::function<void(ImageView)>& before_write,
@@ -153,6 +163,8 @@ Level0Plan prepare_whole(Job& job)
 
     if (options.bump_slopes)
         to_bump_slopes(options, d);
+    if (options.lightprobe)
+        to_latlong(options, d);
     detect(options, d, result);
     Image& level0 = d.image.pixels;
     if (options.normal_map) {

@@ -219,6 +219,27 @@ void add_bump(std::vector<TextureOption>& t)
                  }});
 }
 
+// An environment records its field only when on, as bump slopes do.
+void add_environment(std::vector<TextureOption>& t)
+{
+    t.push_back(boolean("envlatl", "--envlatl",
+                        "A lat-long environment map (s: longitude, a full turn; t: the north pole down to the "
+                        "south): every level filtered on the sphere, each texel the solid-angle mean of what lies "
+                        "under it and taps beyond a pole read across it; wrap periodic,clamp and textureformat "
+                        "\"LatLong Environment\", as TextureSystem::environment() reads it",
+                        [](O& o, const V& v) { o.envlatl = option_flag(v); },
+                        [](const O& o) { return Got(o.envlatl); },
+                        [](const O& o, std::string_view, PixelType, std::string& out) {
+                            if (o.envlatl || o.lightprobe)
+                                out += std::string(",env=") + (o.lightprobe ? "lightprobe" : "latlong");
+                        }));
+    t.push_back(boolean("lightprobe", "--lightprobe",
+                        "The input is a light probe (an angular map, as maketx --lightprobe takes it): made into "
+                        "a lat-long map as wide as the probe and half as high, then as {envlatl}",
+                        [](O& o, const V& v) { o.lightprobe = option_flag(v); },
+                        [](const O& o) { return Got(o.lightprobe); }));
+}
+
 // The three detections record as one field, detect=com (each letter when on).
 void add_detections(std::vector<TextureOption>& t)
 {
@@ -265,7 +286,7 @@ void add_running(std::vector<TextureOption>& t)
 
 const std::vector<TextureOption>& texture_option_table()
 {
-    static const std::vector<TextureOption> table = detail::table_of<O>({add_choices, add_layout, add_colour, add_levels, add_bump, add_detections, add_running});
+    static const std::vector<TextureOption> table = detail::table_of<O>({add_choices, add_layout, add_colour, add_levels, add_bump, add_environment, add_detections, add_running});
     return table;
 }
 

@@ -2,6 +2,8 @@
 // Copyright the mipkit authors
 #include "mip/texture/pyramid.h"
 
+#include "mip/texture/latlong.h"
+
 #include "mip/resample/axis_weights.h"
 #include "mip/core/error.h"
 #include "mip/resample/resample.h"
@@ -18,6 +20,31 @@ AxisWeights axis_plan(int64_t n, FilterKind filter, WrapMode wrap)
 {
     const int64_t m = next_level_size(n);
     return m == n ? AxisWeights::identity(n) : AxisWeights(n, m, filter, wrap);
+}
+
+// A lat-long level's rows, with those across the poles added. done hears of
+// the source's own rows in order: a row read again across a pole only once
+// both readings are finished (the bottom rows' second readings finish last
+// row first, so they are told of together at the end).
+Image next_latlong_level(const ResampleSource& level, const AxisWeights& wx, const PyramidOptions& options,
+                         const detail::RowsDone& done, const detail::HelpWork& help)
+{
+    MIP_ASSERT(options.wrap_s == WrapMode::Periodic);
+    const int64_t n = level.height;
+    const LatlongRows rows = latlong_rows(n, next_level_size(n), options.filter);
+    detail::RowsDone told;
+    if (done)
+        told = [&, reported = int64_t(0)](int64_t, int64_t end) mutable {
+            const int64_t whole = n + rows.pad_top + rows.pad_bottom;
+            const int64_t real = end == whole ? n : std::clamp(end - rows.pad_top, int64_t(0), n - rows.pad_bottom);
+            if (real > reported)
+                done(reported, real);
+            reported = std::max(reported, real);
+        };
+    Image out = Image::uninitialized(wx.out_size(), rows.plan.out_size(), level.channels);
+    detail::resample(across_the_poles(level, rows.pad_top, rows.pad_bottom), out.view(), wx, rows.plan,
+                     {options.threads, told, help});
+    return out;
 }
 
 }  // namespace
@@ -38,6 +65,8 @@ Image detail::next_level(const ResampleSource& level, const PyramidOptions& opti
                          const HelpWork& help)
 {
     const AxisWeights wx = axis_plan(level.width, options.filter, options.wrap_s);
+    if (options.latlong && next_level_size(level.height) != level.height)
+        return next_latlong_level(level, wx, options, done, help);
     const AxisWeights wy = axis_plan(level.height, options.filter, options.wrap_t);
     Image out = Image::uninitialized(wx.out_size(), wy.out_size(), level.channels);
     detail::resample(level, out.view(), wx, wy, {options.threads, done, help});

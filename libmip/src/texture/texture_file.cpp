@@ -138,6 +138,7 @@ struct TextureFile::Impl {
         c.tile_height = options.tile_height;
         c.compression = options.compression;
         c.mipmapped = mipmapped;
+        c.texture_format = options.texture_format;
         c.wrap_modes = std::string(to_string(options.wrap_s)) + "," + std::string(to_string(options.wrap_t));
         c.date_time = date_time();
         c.software = software;

@@ -53,6 +53,13 @@ struct MakeTextureOptions {
     bool bump_slopes = false;
     BumpFormat bump_format = BumpFormat::Auto;
     double uvslopes_scale = 0;  // 0: slopes per texel
+    // A lat-long environment map (mip/texture/latlong.h): every level filtered
+    // on the sphere, wrap modes periodic,clamp, textureformat "LatLong
+    // Environment" as TextureSystem::environment() reads it.
+    bool envlatl = false;
+    // The input is a light probe (an angular map, as Debevec's and maketx's
+    // --lightprobe take it) made into a lat-long map first; implies envlatl.
+    bool lightprobe = false;
     bool constant_detect = false;
     bool opaque_detect = false;
     bool monochrome_detect = false;

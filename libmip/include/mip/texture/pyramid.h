@@ -26,6 +26,10 @@ struct PyramidOptions {
     WrapMode wrap_t = WrapMode::Clamp;  // vertical
     int threads = 0;
     int max_levels = 0;  // 0: down to 1x1
+    // A lat-long environment map, filtered on the sphere (latlong.h): wrap_s
+    // must be periodic; wrap_t is not used (rows beyond a pole are read across
+    // it).
+    bool latlong = false;
     // Called on every level (level 0 first) once it is complete and before the
     // next is computed from it, e.g. to renormalise normal vectors.
     std::function<void(ImageView level, int index)> after_level;

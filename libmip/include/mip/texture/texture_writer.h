@@ -67,6 +67,9 @@ struct TextureWriteOptions {
     std::string compression = "zip";
     WrapMode wrap_s = WrapMode::Clamp;
     WrapMode wrap_t = WrapMode::Clamp;
+    // The textureformat TextureSystem reads: "Plain Texture" or "LatLong
+    // Environment".
+    std::string texture_format = "Plain Texture";
     ColorSpace colorspace;              // the encoding of the stored values
     int alpha_channel = -1;
     bool alpha_associated = true;       // stored colour is premultiplied by alpha
