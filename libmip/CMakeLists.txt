@@ -72,6 +72,7 @@ add_library(mip
   src/texture/normal_map.cpp
   src/texture/bump_slopes.cpp
   src/texture/latlong.cpp
+  src/texture/highlights.cpp
   src/texture/detect.cpp
   src/jobs/job_options.cpp
   src/jobs/level0_source.cpp

@@ -23,6 +23,7 @@ add_executable(mip_tests
   texture/test_normal_map.cpp
   texture/test_bump_slopes.cpp
   texture/test_latlong.cpp
+  texture/test_highlights.cpp
   texture/test_pyramid.cpp
   texture/test_texture_writer.cpp
   jobs/test_clamping.cpp

@@ -228,6 +228,7 @@ check bumpslopes-uint8 2 '^mkmip: --bumpslopes makes six channels of its own: no
 check envlatl 0 '' -- "$good" -o "$dir/env.exr" --envlatl --filter lanczos3
 [ "$(iinfo -v "$dir/env.exr" | grep -c 'textureformat: "LatLong Environment"\|wrapmodes: "periodic,clamp"')" = 2 ] && ok || bad "envlatl: not a LatLong Environment wrapping periodic,clamp"
 check envlatl-wrap 2 '^mkmip: --envlatl wraps periodic,clamp \(longitude goes round, latitude ends at the poles\): t cannot wrap mirror$' -- "$good" -o "$dir/env.tx" --envlatl --twrap mirror
+check hicomp 0 '' -- "$good" -o "$dir/hicomp.tx" --hicomp --filter lanczos3
 check lightprobe-normals 2 '^mkmip: --lightprobe makes an environment of colour: not with --normal-map$' -- "$good" -o "$dir/env.tx" --lightprobe --normal-map
 
 # Names in any case: the same bytes as the canonical spelling.

@@ -10,7 +10,7 @@ def make_textures(client: Any, inputs: Sequence[PathLike], output_dir: PathLike,
                   tile: Tuple[int, int] = (64, 64), data_type: Optional[DataType] = None, compression: str = "zip",
                   colorspace: Optional[str] = None, colorconfig: Optional[PathLike] = None, mipmap: bool = True,
                   nan: NanPolicy = "error", alpha_coverage: Optional[float] = None, normal_map: bool = False, bumpslopes: bool = False, bumpformat: BumpFormat = "auto",
-                 uvslopes_scale: Optional[float] = None, envlatl: bool = False, lightprobe: bool = False,
+                 uvslopes_scale: Optional[float] = None, envlatl: bool = False, lightprobe: bool = False, hicomp: bool = False,
                   constant_detect: bool = False, opaque_detect: bool = False, monochrome_detect: bool = False,
                   update: bool = False, keep_mtime: bool = False, threads: int = 0,
                   max_memory: Optional[Size] = None) -> list[dict[str, Any]]: ...

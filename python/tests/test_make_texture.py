@@ -32,6 +32,8 @@ CASES = [
     ("rgb16", {"envlatl": True, "filter": "lanczos3", "data_type": "float"},
      ["--envlatl", "--filter", "lanczos3", "-d", "float"], ".exr"),
     ("rgb8", {"lightprobe": True}, ["--lightprobe"], ".tx"),
+    ("rgb16", {"hicomp": True, "filter": "lanczos3", "data_type": "half"},
+     ["--hicomp", "--filter", "lanczos3", "-d", "half"], ".exr"),
     # --swrap overrides --wrap on its axis wherever it stands on the line.
     ("rgb8", {"swrap": "periodic", "wrap": "mirror", "update": True, "keep_mtime": True},
      ["--swrap", "periodic", "--wrap", "mirror", "-u", "--keep-mtime"], ".tx"),

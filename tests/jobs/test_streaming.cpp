@@ -153,20 +153,23 @@ TEST(Streaming, StreamingReleasesRowsWithoutChangingBytes)
             EXPECT_EQ(mem.hash, str.hash) << input;
         }
     // A lat-long map reads rows across its poles, each source row twice near
-    // them: the rows are released only when both readings are done.
+    // them: the rows are released only when both readings are done. Highlight
+    // compensation reads them compressed, alone and with a lat-long map.
     for (const char* input : {"wide8.png", "wide16.exr", "wide8.tif"})
-        for (FilterKind filter : {FilterKind::Lanczos3, FilterKind::Box}) {
+        for (int kind = 0; kind < 3; ++kind) {
+            const FilterKind filter = kind == 1 ? FilterKind::Box : FilterKind::Lanczos3;
             MakeTextureOptions job;
             job.input = scratch(input);
             job.filter = filter;
-            job.envlatl = true;
+            job.envlatl = kind < 2;
+            job.hicomp = kind != 1;
             job.output = scratch("wide_mem.tx");
             detail::make_texture(job, {-1});
             job.output = scratch("wide_str.tx");
             job.threads = int(1 + case_number++ % 3);
             detail::make_texture(job, {0});
             ASSERT_TRUE(testutil::read_file(scratch("wide_mem.tx")) == testutil::read_file(scratch("wide_str.tx")))
-                << input << " envlatl " << to_string(filter);
+                << input << " kind " << kind;
         }
     // What the TIFF's lazy pass recorded is what an update finds up to date.
     MakeTextureOptions again;

@@ -65,13 +65,15 @@ void report(const MakeTextureOptions& o, double fraction, std::string_view phase
         o.progress(fraction, phase);
 }
 
-PyramidOptions pyramid_options(const MakeTextureOptions& options)
+PyramidOptions pyramid_options(const MakeTextureOptions& options, int alpha_channel)
 {
     PyramidOptions pyramid;
     pyramid.filter = options.filter;
     pyramid.wrap_s = options.wrap_s;
     pyramid.wrap_t = options.wrap_t;
     pyramid.latlong = options.envlatl;
+    pyramid.highlight_compensation = options.hicomp;
+    pyramid.alpha_channel = alpha_channel;
     pyramid.threads = options.threads;
     return pyramid;
 }

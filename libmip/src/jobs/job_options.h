@@ -32,7 +32,7 @@ TextureWriteOptions write_options(const MakeTextureOptions& options, const Color
                                   const std::vector<std::string>& names, const MakeTextureResult& result,
                                   const std::string& input_hash);
 
-PyramidOptions pyramid_options(const MakeTextureOptions& options);
+PyramidOptions pyramid_options(const MakeTextureOptions& options, int alpha_channel);
 
 // "1,0.5,0.25": oiio:ConstantColor's text.
 std::string values_string(const std::vector<float>& values);

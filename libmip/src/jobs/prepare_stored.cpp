@@ -116,7 +116,7 @@ Level0Plan prepare_stored(Job& job)
     plan.channels = file.channels;
     plan.mipmapped = options.mipmap;
     plan.filter_level1 = has_level1(options, file.width, file.height);
-    plan.pyramid = pyramid_options(options);
+    plan.pyramid = pyramid_options(options, file.alpha_channel);
     plan.premultiplied = job.premultiplied && !file.alpha_associated;
     return plan;
 }

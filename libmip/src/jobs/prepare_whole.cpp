@@ -189,7 +189,7 @@ Level0Plan prepare_whole(Job& job)
     plan.mean = stored_mean(level0.view(), plan.before_write, options.tile_height);
     // Levels 2 and below: normals renormalised as they go; every smaller
     // level kept at level 0's alpha coverage, normals encoded last.
-    plan.pyramid = pyramid_options(options);
+    plan.pyramid = pyramid_options(options, d.alpha);
     const int threads = options.threads;
     if (options.normal_map)
         plan.pyramid.after_level = [threads](ImageView level, int) { renormalize(level, threads); };

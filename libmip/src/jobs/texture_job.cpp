@@ -47,7 +47,7 @@ MakeTextureResult write_texture_job(Job& job, Level0Plan& plan)
         const bool late = plan.mean.empty();
         Level0Pass pass(source, texture, plan.same_codes, late,
                         [&](double f) { report(options, 0.25 + 0.6 * f, "filter"); }, plan.before_write);
-        level1 = pass.run(plan.filter_level1 ? std::optional(pyramid_options(options)) : std::nullopt,
+        level1 = pass.run(plan.filter_level1 ? std::optional(pyramid_options(options, plan.write.alpha_channel)) : std::nullopt,
                           options.threads);
         if (late) {
             source.content(options.threads);

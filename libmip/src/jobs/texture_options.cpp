@@ -240,6 +240,21 @@ void add_environment(std::vector<TextureOption>& t)
                         [](const O& o) { return Got(o.lightprobe); }));
 }
 
+// Recorded only when on, as the environment is.
+void add_highlights(std::vector<TextureOption>& t)
+{
+    t.push_back(boolean("hicomp", "--hicomp",
+                        "With a filter that has negative lobes, filter colour compressed to a log scale and expand "
+                        "it after (maketx's --hicomp): no dark rings around HDR highlights, at the cost of their "
+                        "energy in the coarse levels",
+                        [](O& o, const V& v) { o.hicomp = option_flag(v); },
+                        [](const O& o) { return Got(o.hicomp); },
+                        [](const O& o, std::string_view, PixelType, std::string& out) {
+                            if (o.hicomp)
+                                out += ",hicomp=1";
+                        }));
+}
+
 // The three detections record as one field, detect=com (each letter when on).
 void add_detections(std::vector<TextureOption>& t)
 {
@@ -286,7 +301,7 @@ void add_running(std::vector<TextureOption>& t)
 
 const std::vector<TextureOption>& texture_option_table()
 {
-    static const std::vector<TextureOption> table = detail::table_of<O>({add_choices, add_layout, add_colour, add_levels, add_bump, add_environment, add_detections, add_running});
+    static const std::vector<TextureOption> table = detail::table_of<O>({add_choices, add_layout, add_colour, add_levels, add_bump, add_environment, add_highlights, add_detections, add_running});
     return table;
 }
 

@@ -2,6 +2,7 @@
 // Copyright the mipkit authors
 #include "mip/texture/pyramid.h"
 
+#include "mip/texture/highlights.h"
 #include "mip/texture/latlong.h"
 
 #include "mip/resample/axis_weights.h"
@@ -64,6 +65,13 @@ std::vector<std::pair<int64_t, int64_t>> level_sizes(int64_t width, int64_t heig
 Image detail::next_level(const ResampleSource& level, const PyramidOptions& options, const RowsDone& done,
                          const HelpWork& help)
 {
+    if (options.highlight_compensation && info(options.filter).negative_lobes) {
+        PyramidOptions linear = options;
+        linear.highlight_compensation = false;
+        Image out = next_level(range_compressed(level, options.alpha_channel), linear, done, help);
+        range_expand_and_clamp(out.view(), options.alpha_channel, options.threads);
+        return out;
+    }
     const AxisWeights wx = axis_plan(level.width, options.filter, options.wrap_s);
     if (options.latlong && next_level_size(level.height) != level.height)
         return next_latlong_level(level, wx, options, done, help);

@@ -60,6 +60,9 @@ struct MakeTextureOptions {
     // The input is a light probe (an angular map, as Debevec's and maketx's
     // --lightprobe take it) made into a lat-long map first; implies envlatl.
     bool lightprobe = false;
+    // Filters with negative lobes filter colour on a log scale (maketx
+    // --hicomp; mip/texture/highlights.h): no ringing around HDR highlights.
+    bool hicomp = false;
     bool constant_detect = false;
     bool opaque_detect = false;
     bool monochrome_detect = false;

@@ -30,6 +30,10 @@ struct PyramidOptions {
     // must be periodic; wrap_t is not used (rows beyond a pole are read across
     // it).
     bool latlong = false;
+    // Filters with negative lobes filter colour compressed to a log scale and
+    // expand it after (highlights.h); alpha_channel (-1: none) is left alone.
+    bool highlight_compensation = false;
+    int alpha_channel = -1;
     // Called on every level (level 0 first) once it is complete and before the
     // next is computed from it, e.g. to renormalise normal vectors.
     std::function<void(ImageView level, int index)> after_level;
