@@ -73,6 +73,7 @@ add_library(mip
   src/texture/bump_slopes.cpp
   src/texture/latlong.cpp
   src/texture/highlights.cpp
+  src/texture/udim.cpp
   src/texture/detect.cpp
   src/jobs/job_options.cpp
   src/jobs/level0_source.cpp
@@ -85,6 +86,7 @@ add_library(mip
   src/jobs/texture_options.cpp
   src/jobs/make_texture.cpp
   src/jobs/batch.cpp
+  src/jobs/udim_set.cpp
   src/jobs/resize.cpp
   src/jobs/compare.cpp
   src/strip/sampler.cpp

@@ -24,11 +24,13 @@ add_executable(mip_tests
   texture/test_bump_slopes.cpp
   texture/test_latlong.cpp
   texture/test_highlights.cpp
+  texture/test_udim.cpp
   texture/test_pyramid.cpp
   texture/test_texture_writer.cpp
   jobs/test_clamping.cpp
   jobs/test_batch.cpp
   jobs/test_make_texture.cpp
+  jobs/test_udim_set.cpp
   jobs/test_nan_policy.cpp
   jobs/test_resize.cpp
   jobs/test_streaming.cpp

@@ -229,6 +229,18 @@ check envlatl 0 '' -- "$good" -o "$dir/env.exr" --envlatl --filter lanczos3
 [ "$(iinfo -v "$dir/env.exr" | grep -c 'textureformat: "LatLong Environment"\|wrapmodes: "periodic,clamp"')" = 2 ] && ok || bad "envlatl: not a LatLong Environment wrapping periodic,clamp"
 check envlatl-wrap 2 '^mkmip: --envlatl wraps periodic,clamp \(longitude goes round, latitude ends at the poles\): t cannot wrap mirror$' -- "$good" -o "$dir/env.tx" --envlatl --twrap mirror
 check hicomp 0 '' -- "$good" -o "$dir/hicomp.tx" --hicomp --filter lanczos3
+mkdir -p "$dir/udim"
+oiiotool "$good" --resize 64x32 --cut 32x32+0+0 -o "$dir/udim/t.1001.png" && oiiotool "$good" --resize 64x32 --cut 32x32+32+0 -o "$dir/udim/t.1002.png"
+check udim-pattern 0 '' -- "$dir/udim/t.<UDIM>.png" -o "$dir/udim/out/" --filter lanczos3
+[ -f "$dir/udim/out/t.1001.tx" ] && [ -f "$dir/udim/out/t.1002.tx" ] && ok || bad "udim: not NAME.1001.tx and NAME.1002.tx"
+check udim-list 0 '' -- --udim "$dir/udim/t.1001.png" "$dir/udim/t.1002.png" -o "$dir/udim/o2/u.<UDIM>.exr" --filter lanczos3
+[ -f "$dir/udim/o2/u.1001.exr" ] && [ -f "$dir/udim/o2/u.1002.exr" ] && ok || bad "udim: -o u.<UDIM>.exr not substituted"
+check udim-no-number 2 '^mkmip: .*photo_500.png: no UDIM number \(1001..9999 between dots, dashes or underscores\) in its name$' -- --udim "$good" -o "$dir/udim/o3/"
+check udim-envlatl 2 '^mkmip: a UDIM set is filtered as one surface, its tiles alike: not with --envlatl$' -- "$dir/udim/t.<UDIM>.png" -o "$dir/udim/o3/" --envlatl
+check udim-none 1 '^mkmip: .*/none.<UDIM>.png: no file matches \(the tiles. names have 1001..9999 in place of <UDIM>\)$' -- "$dir/udim/none.<UDIM>.png" -o "$dir/udim/o3/"
+oiiotool "$good" --resize 16x32 -o "$dir/udim/t.1003.png"
+check udim-sizes 1 '^mkmip: .*t.1003.png: the tiles of a UDIM set must have one size and channel layout: 16x32x3, where .*t.1001.png is 32x32x3$' -- "$dir/udim/t.<UDIM>.png" -o "$dir/udim/o4/"
+[ ! -e "$dir/udim/o4/t.1001.tx" ] && ok || bad "udim: a failed set wrote a tile"
 check lightprobe-normals 2 '^mkmip: --lightprobe makes an environment of colour: not with --normal-map$' -- "$good" -o "$dir/env.tx" --lightprobe --normal-map
 
 # Names in any case: the same bytes as the canonical spelling.

@@ -136,11 +136,11 @@ def make_texture(input, output, *, options, depfile, progress, alpha, premultipl
     return entry
 
 
-@_takes_texture_options(["inputs", "output_dir"], before=[("format", "tx")],
+@_takes_texture_options(["inputs", "output_dir"], before=[("format", "tx"), ("udim", False)],
                         after=[("depfile", None), ("progress", None)])
-def make_textures(inputs, output_dir, *, options, format, depfile, progress):
+def make_textures(inputs, output_dir, *, options, format, udim, depfile, progress):
     inputs = [_path(p, "input") for p in inputs]
-    text = _core.make_textures(inputs, _path(output_dir, "output_dir"), format or "",
+    text = _core.make_textures(inputs, _path(output_dir, "output_dir"), format or "", bool(udim),
                                "" if depfile is None else _path(depfile, "depfile"), options, progress)
     return _json.loads(text)
 
@@ -238,7 +238,11 @@ The outputs are DIR/NAME.tx (format="exr": DIR/NAME.exr); DIR is created if it
 is missing. Every option is checked before any work (mipkit.UsageError); then up
 to ``threads`` jobs run at once (0: all cores). Returns one dict per input, in
 order: make_texture's dict, or {{"input", "output", "error"}} for an input that
-failed, which fails only its own entry. progress, if given, is called as
+failed, which fails only its own entry. With udim=True, or an input with
+<UDIM> in its name (tex.<UDIM>.png: every tex.1001.png ... beside it), the
+inputs are the tiles of one UDIM set, filtered as one surface: each tile's levels
+read its neighbours' texels across the shared edges (``mkmip --udim``; a set
+that cannot be read fails every entry). progress, if given, is called as
 progress(index, fraction, phase) for input `index`. The other keywords are
 make_texture's:
 filters:{_TABLES["filters"]}

@@ -33,7 +33,7 @@ def make_texture(input: ImageIn, output: PathLike, *, filter: Filter = "box", wr
                  depfile: Optional[PathLike] = None, threads: int = 0, max_memory: Optional[Size] = None,
                  progress: Optional[Callable[[float, str], object]] = None, alpha: Optional[bool] = None,
                  premultiplied: Optional[bool] = None) -> dict[str, Any]: ...
-def make_textures(inputs: Sequence[PathLike], output_dir: PathLike, *, format: Literal["tx", "exr"] = "tx",
+def make_textures(inputs: Sequence[PathLike], output_dir: PathLike, *, format: Literal["tx", "exr"] = "tx", udim: bool = False,
                   filter: Filter = "box", wrap: Wrap = "clamp", swrap: Optional[Wrap] = None,
                   twrap: Optional[Wrap] = None, tile: Tuple[int, int] = (64, 64),
                   data_type: Optional[DataType] = None, compression: str = "zip",

@@ -22,6 +22,7 @@
 #include "mip/jobs/batch.h"
 #include "mip/jobs/make_texture.h"
 #include "mip/jobs/texture_options.h"
+#include "mip/jobs/udim_set.h"
 #include "mip/jobs/resize.h"
 #include "mip/texture/memory.h"
 #include "mip/texture/pyramid.h"
@@ -92,18 +93,23 @@ std::string make_texture(const std::string& input, const std::string& output, co
 }
 
 // The batch: DIR/NAME.tx per input; failed jobs as {"input", "output", "error"}.
+// A UDIM set (udim, or an input with <UDIM>) is made as one surface.
 std::string make_textures(const std::vector<std::string>& inputs, const std::string& dir, const std::string& format,
-                          const std::string& depfile, const nb::dict& options, nb::handle progress)
+                          bool udim, const std::string& depfile, const nb::dict& options, nb::handle progress)
 {
     const mip::MakeTextureOptions base = mipkit::texture_options(options);
-    std::vector<mip::MakeTextureOptions> jobs = mip::batch_jobs(inputs, dir, format, base, "", mip::OptionSpelling::Python);
+    udim = udim || std::any_of(inputs.begin(), inputs.end(), [](const std::string& i) { return mip::names_udim_set(i); });
+    std::vector<mip::MakeTextureOptions> jobs =
+        udim ? mip::udim_set_jobs(inputs, dir, format, base, "", mip::OptionSpelling::Python)
+             : mip::batch_jobs(inputs, dir, format, base, "", mip::OptionSpelling::Python);
     mipkit::PythonProgress calls(progress);
     for (size_t i = 0; i < jobs.size(); ++i)
         jobs[i].progress = calls.for_job(i);
     mip::Json files = mip::Json::array();
     calls.run([&] {
         mip::make_output_directory(dir);
-        const mip::BatchResult batch = mip::make_textures(jobs, base.threads);
+        const mip::BatchResult batch =
+            udim ? mip::make_udim_set(jobs, base.threads) : mip::make_textures(jobs, base.threads);
         std::vector<std::pair<std::string, std::vector<std::string>>> rules;
         for (size_t i = 0; i < jobs.size(); ++i) {
             if (!batch.errors[i].empty()) {
@@ -209,7 +215,7 @@ NB_MODULE(_core, m)
     m.def("make_texture", &make_texture, nb::arg("input"), nb::arg("output"), nb::arg("depfile"),
           nb::arg("options"), nb::arg("progress").none());
     m.def("make_textures", &make_textures, nb::arg("inputs"), nb::arg("output_dir"), nb::arg("format"),
-          nb::arg("depfile"), nb::arg("options"), nb::arg("progress").none());
+          nb::arg("udim"), nb::arg("depfile"), nb::arg("options"), nb::arg("progress").none());
     m.def("batch_outputs", &batch_outputs);
     m.def("batch_entry", &batch_entry);
     m.def("lost_task_entry", &lost_task_entry);

@@ -115,6 +115,25 @@ def test_batch_is_mkmip_batch(tmp_path, images):
     assert sum("error" in e for e in entries) == 1 and "error" in entries[2]
 
 
+def test_a_udim_set_is_mkmips_set(tmp_path):
+    """tex.<UDIM>.tif through make_textures and through mkmip: the same tiles,
+    byte for byte, each depending on the tile beside it."""
+    from conftest import write_tiff
+    rng = np.random.default_rng(7)
+    for udim in (1001, 1002, 1011):
+        write_tiff(tmp_path / f"tex.{udim}.tif", rng.integers(0, 256, (32, 32, 3), dtype=np.uint8))
+    pattern = str(tmp_path / "tex.<UDIM>.tif")
+    entries = mipkit.make_textures([pattern], tmp_path / "ours", filter="lanczos3")
+    run_tool("mkmip", pattern, "-o", tmp_path / "theirs/", "--filter", "lanczos3")
+    assert [os.path.basename(e["output"]) for e in entries] == ["tex.1001.tx", "tex.1002.tx", "tex.1011.tx"]
+    for e in entries:
+        assert filecmp.cmp(e["output"], tmp_path / "theirs" / os.path.basename(e["output"]), shallow=False)
+        assert "udim=" in e["options"]
+    listed = mipkit.make_textures([tmp_path / "tex.1001.tif", tmp_path / "tex.1002.tif", tmp_path / "tex.1011.tif"],
+                                  tmp_path / "listed", udim=True, filter="lanczos3")
+    assert all(filecmp.cmp(a["output"], b["output"], shallow=False) for a, b in zip(entries, listed))
+
+
 def test_formats_through_openimageio(tmp_path, images):
     # A PPM is read through mipkit's OpenImageIO module, found beside the extension
     # (JPEG, Targa, BMP and HDR are read directly).

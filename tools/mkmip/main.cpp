@@ -6,6 +6,7 @@
 
 #include "mip/core/error.h"
 #include "mip/jobs/batch.h"
+#include "mip/jobs/udim_set.h"
 #include "mip/jobs/make_texture.h"
 #include "mip/jobs/texture_options.h"
 #include "mip/version.h"
@@ -17,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
@@ -31,6 +33,7 @@ struct Options {
     std::string output;
     std::string format;  // batch: tx or exr
     std::string relative_to;  // batch: mirror the tree below this directory
+    bool udim = false;        // the inputs are one UDIM set
     mip::MakeTextureOptions job;  // every option of mip/jobs/texture_options.h
     std::string depfile;
     bool json = false;
@@ -51,6 +54,10 @@ void add_options(CLI::App& app, Options& o)
                    "Batch outputs mirror the source tree below SRC: SRC/a/b/x.png becomes DIR/a/b/x.tx "
                    "(default: DIR/x.tx, by base name)")
         ->type_name("SRC");
+    app.add_flag("--udim", o.udim,
+                 "The inputs are the tiles of one UDIM set, each named by its number (tex.1001.png), filtered as "
+                 "one surface; an input with <UDIM> in its name (tex.<UDIM>.png) names every such file and implies "
+                 "it. Outputs: -o DIR/ (NAME.1001.tx ...) or -o with <UDIM> (out/tex.<UDIM>.exr)");
     mip::cli::add_table_options(app, o.job, mip::texture_option_table());
     app.add_option("--depfile", o.depfile,
                    "Write a make-syntax dependency file: the output and the files it depends on");
@@ -59,12 +66,19 @@ void add_options(CLI::App& app, Options& o)
     app.add_flag("-q,--quiet", o.quiet, "No progress line and no messages but errors");
 }
 
+bool is_set(const Options& o)
+{
+    return o.udim || std::any_of(o.inputs.begin(), o.inputs.end(), [](const std::string& i) { return mip::names_udim_set(i); });
+}
+
 // With several inputs, or -o DIR/ or an existing directory, the outputs are
-// DIR/NAME.tx.
+// DIR/NAME.tx (a set's too, unless -o has <UDIM>).
 bool is_batch(const Options& o)
 {
     std::error_code ec;
-    return o.inputs.size() > 1 || (!o.output.empty() && o.output.back() == '/') ||
+    if (is_set(o) && mip::names_udim_set(o.output))
+        return false;
+    return o.inputs.size() > 1 || is_set(o) || (!o.output.empty() && o.output.back() == '/') ||
            std::filesystem::is_directory(o.output, ec);
 }
 
@@ -72,6 +86,8 @@ bool is_batch(const Options& o)
 // directory need not exist yet: run() makes it once every job is valid.
 std::vector<mip::MakeTextureOptions> plan_jobs(const Options& o)
 {
+    if (is_set(o))
+        return mip::udim_set_jobs(o.inputs, o.output, o.format, o.job, o.relative_to);
     if (is_batch(o))
         return mip::batch_jobs(o.inputs, o.output, o.format, o.job, o.relative_to);
     if (!o.format.empty() || !o.relative_to.empty())
@@ -156,7 +172,7 @@ int run(const Options& o)
             progress.update(total / double(done.size()),
                             jobs.size() == 1 ? std::string(phase) : std::to_string(jobs.size()) + " files");
         };
-    const mip::BatchResult batch = jobs.size() == 1 ? [&] {
+    const mip::BatchResult batch = is_set(o) ? mip::make_udim_set(jobs, o.job.threads) : jobs.size() == 1 ? [&] {
         mip::BatchResult one;
         one.results.resize(1);
         one.errors.resize(1);
@@ -177,7 +193,9 @@ int run(const Options& o)
     for (size_t i = 0; i < jobs.size(); ++i) {
         if (!batch.errors[i].empty()) {
             ++failed;
-            std::fprintf(stderr, "mkmip: %s\n", batch.errors[i].c_str());
+            // A set that failed as a whole says so once.
+            if (i == 0 || batch.errors[i] != batch.errors[i - 1])
+                std::fprintf(stderr, "mkmip: %s\n", batch.errors[i].c_str());
             files.push_back(mip::describe_failure(jobs[i], batch.errors[i]));
             continue;
         }

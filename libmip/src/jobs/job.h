@@ -40,13 +40,26 @@ struct Job {
     bool premultiplied = false;  // colour multiplied by alpha in linear light
     MakeTextureResult result;
 
-    void set_key() { detail::set_key(result, options, colors, space, type, file.content); }
+    // A UDIM tile's levels read other tiles (udim_set.cpp): their numbers go
+    // into the recorded options and their contents into the key.
+    std::string set_tiles, set_contents;
+
+    void set_key() { detail::set_key(result, options, colors, space, type, file.content, set_tiles, set_contents); }
     TextureWriteOptions write_options(int alpha, const std::vector<std::string>& names) const
     {
         return detail::write_options(options, space, type, file.stored_type, alpha, premultiplied, names, result,
                                      file.content.hex());
     }
 };
+
+// The options as the job runs them (an environment's wraps).
+MakeTextureOptions resolved(const MakeTextureOptions& options);
+// Reads the input (make_texture.cpp): the file, its colour space, type and key.
+Job open_job(const MakeTextureOptions& options, const JobTuning& tuning);
+// Update mode: the output records the job's hash.
+bool up_to_date(const MakeTextureOptions& options, const Job& job);
+// The result of a job found up to date (its output's time brought level).
+MakeTextureResult skip_up_to_date(Job& job);
 
 // Detection, normal maps, alpha coverage and --nan fill need the whole image
 // as float.

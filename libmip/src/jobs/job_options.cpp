@@ -81,10 +81,13 @@ PyramidOptions pyramid_options(const MakeTextureOptions& options, int alpha_chan
 // The cache key (input pixels + everything that shapes the file + version)
 // and the options string recorded with it.
 void set_key(MakeTextureResult& result, const MakeTextureOptions& options, const ColorConfig& colors,
-             const ColorSpace& space, PixelType type, const Digest& content)
+             const ColorSpace& space, PixelType type, const Digest& content, const std::string& set_tiles,
+             const std::string& set_contents)
 {
-    result.options = recorded_options(options, space.name, type);
+    result.options = recorded_options(options, space.name, type) + set_tiles;
     std::string key_text = content.hex() + " " + result.options + " mipkit-" MIP_VERSION_STRING;
+    if (!set_contents.empty())
+        key_text += " tiles=" + set_contents;
     if (space.kind == TransferKind::OCIO)
         key_text += " ocio=" + colors.cache_id();
     result.hash = digest(key_text).hex();

@@ -22,8 +22,11 @@ namespace mip::detail {
 
 // The file's mipkit:options and mipkit:hash from the input's content digest
 // (the OCIO config's content too when an OCIO colour space is used).
+// set_tiles (",udim=..." or empty) is recorded with the options; set_contents
+// goes into the key only.
 void set_key(MakeTextureResult& result, const MakeTextureOptions& options, const ColorConfig& colors,
-             const ColorSpace& space, PixelType type, const Digest& content);
+             const ColorSpace& space, PixelType type, const Digest& content, const std::string& set_tiles = "",
+             const std::string& set_contents = "");
 
 // The writer's options, its metadata from result (hash, options) and the
 // input's digest.

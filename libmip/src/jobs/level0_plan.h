@@ -35,6 +35,9 @@ struct Level0Plan {
     // are filtered as vectors and stored encoded).
     std::function<void(ImageView)> before_write;
     PyramidOptions pyramid;                      // levels 2 and below from level 1
+    // Levels 1 and below made by the preparation (a UDIM set's, filtered with
+    // the other tiles): written as they are, filter_level1 false.
+    std::vector<Image> levels;
     std::function<void(ImageView)> after_build;  // each smaller level once built
     bool premultiplied = false;                  // MakeTextureResult::premultiplied
 };

@@ -37,6 +37,10 @@ namespace {
 
 using namespace detail;
 
+}  // namespace
+
+namespace detail {
+
 // Whether the job streams level 0 from its stored values: large inputs.
 bool streams(const Job& job)
 {
@@ -53,7 +57,7 @@ bool streams(const Job& job)
 Job open_job(const MakeTextureOptions& options, const JobTuning& tuning)
 {
     Job job{options, tuning, ColorConfig::load(options.colorconfig), Clock::now(), *format_for_path(options.output),
-            {}, {}, PixelType::UInt8, false, {}};
+            {}, {}, PixelType::UInt8, false, {}, {}, {}};
     MakeTextureResult& result = job.result;
     result.input = options.input;
     result.output = options.output;
@@ -117,7 +121,16 @@ bool up_to_date(const MakeTextureOptions& options, const Job& job)
            read_recorded(options.output, "mipkit:hash") == job.result.hash;
 }
 
-}  // namespace
+MakeTextureResult skip_up_to_date(Job& job)
+{
+    if (!job.options.keep_mtime)
+        bring_mtime_level(job.options.output, job.result.dependencies);
+    job.result.skipped = true;
+    job.result.seconds_read = seconds_since(job.start);
+    return job.result;
+}
+
+}  // namespace detail
 
 void validate(const MakeTextureOptions& options, OptionSpelling spelling)
 {
@@ -157,10 +170,8 @@ void validate(const MakeTextureOptions& options, OptionSpelling spelling)
     }
 }
 
-namespace {
-
 // What the options make of the job: an environment's wraps and kind.
-MakeTextureOptions resolved(const MakeTextureOptions& options)
+MakeTextureOptions detail::resolved(const MakeTextureOptions& options)
 {
     MakeTextureOptions o = options;
     if (o.lightprobe)
@@ -170,8 +181,6 @@ MakeTextureOptions resolved(const MakeTextureOptions& options)
     return o;
 }
 
-}  // namespace
-
 MakeTextureResult detail::make_texture(const MakeTextureOptions& given, const JobTuning& tuning)
 {
     validate(given);
@@ -179,13 +188,8 @@ MakeTextureResult detail::make_texture(const MakeTextureOptions& given, const Jo
     report(options, 0.0, "read");  // a caller that cancels by throwing can do so before any work
     prepare_output_directory(options.output);
     Job job = open_job(options, tuning);
-    if (up_to_date(options, job)) {
-        if (!options.keep_mtime)
-            bring_mtime_level(options.output, job.result.dependencies);
-        job.result.skipped = true;
-        job.result.seconds_read = seconds_since(job.start);
-        return job.result;
-    }
+    if (up_to_date(options, job))
+        return skip_up_to_date(job);
     Level0Plan plan = streams(job) ? prepare_stored(job) : prepare_whole(job);
     return write_texture_job(job, plan);
 }

@@ -62,7 +62,7 @@ MakeTextureResult write_texture_job(Job& job, Level0Plan& plan)
     plan.decoder.reset();
     job.file = LoadedImage();
     plan.linear = Image();
-    std::vector<Image> levels;
+    std::vector<Image> levels = std::move(plan.levels);
     if (!level1.empty())
         levels = build_pyramid(std::move(level1), plan.pyramid);
     if (plan.after_build)

@@ -42,10 +42,8 @@ Image next_latlong_level(const ResampleSource& level, const AxisWeights& wx, con
                 done(reported, real);
             reported = std::max(reported, real);
         };
-    Image out = Image::uninitialized(wx.out_size(), rows.plan.out_size(), level.channels);
-    detail::resample(across_the_poles(level, rows.pad_top, rows.pad_bottom), out.view(), wx, rows.plan,
-                     {options.threads, told, help});
-    return out;
+    return detail::filter_level(across_the_poles(level, rows.pad_top, rows.pad_bottom), wx, rows.plan, options,
+                                told, help);
 }
 
 }  // namespace
@@ -62,23 +60,28 @@ std::vector<std::pair<int64_t, int64_t>> level_sizes(int64_t width, int64_t heig
     return sizes;
 }
 
+Image detail::filter_level(const ResampleSource& source, const AxisWeights& wx, const AxisWeights& wy,
+                           const PyramidOptions& options, const RowsDone& done, const HelpWork& help)
+{
+    Image out = Image::uninitialized(wx.out_size(), wy.out_size(), source.channels);
+    if (options.highlight_compensation && info(options.filter).negative_lobes) {
+        detail::resample(range_compressed(source, options.alpha_channel), out.view(), wx, wy,
+                         {options.threads, done, help});
+        range_expand_and_clamp(out.view(), options.alpha_channel, options.threads);
+    } else {
+        detail::resample(source, out.view(), wx, wy, {options.threads, done, help});
+    }
+    return out;
+}
+
 Image detail::next_level(const ResampleSource& level, const PyramidOptions& options, const RowsDone& done,
                          const HelpWork& help)
 {
-    if (options.highlight_compensation && info(options.filter).negative_lobes) {
-        PyramidOptions linear = options;
-        linear.highlight_compensation = false;
-        Image out = next_level(range_compressed(level, options.alpha_channel), linear, done, help);
-        range_expand_and_clamp(out.view(), options.alpha_channel, options.threads);
-        return out;
-    }
     const AxisWeights wx = axis_plan(level.width, options.filter, options.wrap_s);
     if (options.latlong && next_level_size(level.height) != level.height)
         return next_latlong_level(level, wx, options, done, help);
     const AxisWeights wy = axis_plan(level.height, options.filter, options.wrap_t);
-    Image out = Image::uninitialized(wx.out_size(), wy.out_size(), level.channels);
-    detail::resample(level, out.view(), wx, wy, {options.threads, done, help});
-    return out;
+    return filter_level(level, wx, wy, options, done, help);
 }
 
 Image next_level(const ResampleSource& level, const PyramidOptions& options)
