@@ -74,6 +74,7 @@ add_library(mip
   src/texture/latlong.cpp
   src/texture/highlights.cpp
   src/texture/udim.cpp
+  src/texture/sharpen.cpp
   src/texture/detect.cpp
   src/jobs/job_options.cpp
   src/jobs/level0_source.cpp

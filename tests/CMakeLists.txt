@@ -31,6 +31,7 @@ add_executable(mip_tests
   jobs/test_batch.cpp
   jobs/test_make_texture.cpp
   jobs/test_udim_set.cpp
+  jobs/test_maketx_options.cpp
   jobs/test_nan_policy.cpp
   jobs/test_resize.cpp
   jobs/test_streaming.cpp

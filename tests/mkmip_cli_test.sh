@@ -35,7 +35,7 @@ check bad-tile-zero 2 "^mkmip: --tile: '0' is not a positive number" -- "$good" 
 check passwd-colorconfig 1 "^mkmip: /etc/passwd: not a usable OCIO config: not YAML with an ocio_profile_version$" -- "$good" -o "$out" --colorconfig /etc/passwd
 check unknown-colorspace 2 "^mkmip: unknown colour space 'zz' \(srgb, linear, raw, or one of the built-in OCIO config's: .*ACEScg" -- "$good" -o "$out" --colorspace zz
 check near-colorspace 2 "\(did you mean 'ACEScg'\?\)$" -- "$good" -o "$out" --colorspace ACEScgg
-check near-option 2 "^mkmip: .*--constant-color-detect \(did you mean --constant-detect\?\)" -- "$good" -o "$out" --constant-color-detect
+check near-option 2 "^mkmip: .*--normal-maps \(did you mean --normal-map\?\)" -- "$good" -o "$out" --normal-maps
 check near-filter 2 "unknown filter 'lanczoz3'.*\(did you mean 'lanczos3'\?\)" -- "$good" -o "$out" --filter lanczoz3
 check unknown-compression 2 "^mkmip: .*no compression 'piz'" -- "$good" -o "$out" --compression piz
 check unknown-extension 2 '^mkmip: .*out.jpg: unknown output format' -- "$good" -o "$dir/out.jpg"
@@ -241,6 +241,12 @@ check udim-none 1 '^mkmip: .*/none.<UDIM>.png: no file matches \(the tiles. name
 oiiotool "$good" --resize 16x32 -o "$dir/udim/t.1003.png"
 check udim-sizes 1 '^mkmip: .*t.1003.png: the tiles of a UDIM set must have one size and channel layout: 16x32x3, where .*t.1001.png is 32x32x3$' -- "$dir/udim/t.<UDIM>.png" -o "$dir/udim/o4/"
 [ ! -e "$dir/udim/o4/t.1001.tx" ] && ok || bad "udim: a failed set wrote a tile"
+check maketx-spellings 0 '' -- "$good" -o "$dir/mx.tx" --constant-color-detect --checknan --fixnan box3 --oiio --noresize --uvslopes_scale 0
+check maketx-not-taken 2 '^mkmip: --separate: mkmip writes contiguous tiles only \(every reader takes them\) \(see mkmip --help\)$' -- "$good" -o "$dir/mx.tx" --separate
+check maketx-not-taken-values 2 '^mkmip: --fovcot: mkmip writes no fovcot' -- "$good" -o "$dir/mx.tx" --fovcot 1.5
+check attrib-tiff 2 'TIFF has no place for .studio' -- "$good" -o "$dir/mx.tx" --attrib studio x
+check sharpen-resize 0 '' -- "$good" -o "$dir/sr.exr" --sharpen 0.5 --resize --nchannels 2 --chnames a,b --attrib Artist me --sattrib note "two words"
+iinfo -v "$dir/sr.exr" | grep -q 'note: "two words"' && iinfo "$dir/sr.exr" | grep -q '512 x  512, 2 channel' && ok || bad "sharpen-resize: not 512x512 with 2 channels and the note"
 check lightprobe-normals 2 '^mkmip: --lightprobe makes an environment of colour: not with --normal-map$' -- "$good" -o "$dir/env.tx" --lightprobe --normal-map
 
 # Names in any case: the same bytes as the canonical spelling.

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # Copyright the mipkit authors
 import os
-from typing import Any, Callable, Literal, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Literal, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -28,7 +28,8 @@ def make_texture(input: ImageIn, output: PathLike, *, filter: Filter = "box", wr
                  data_type: Optional[DataType] = None, compression: str = "zip", colorspace: Optional[str] = None,
                  colorconfig: Optional[PathLike] = None, mipmap: bool = True, nan: NanPolicy = "error",
                  alpha_coverage: Optional[float] = None, normal_map: bool = False, bumpslopes: bool = False, bumpformat: BumpFormat = "auto",
-                 uvslopes_scale: Optional[float] = None, envlatl: bool = False, lightprobe: bool = False, hicomp: bool = False, constant_detect: bool = False,
+                 uvslopes_scale: Optional[float] = None, envlatl: bool = False, lightprobe: bool = False, hicomp: bool = False, sharpen: Optional[float] = None, resize: bool = False,
+                 nchannels: Optional[int] = None, chnames: Optional[str] = None, shadow: bool = False, attributes: Optional[Mapping[str, str]] = None, constant_detect: bool = False,
                  opaque_detect: bool = False, monochrome_detect: bool = False, update: bool = False, keep_mtime: bool = False,
                  depfile: Optional[PathLike] = None, threads: int = 0, max_memory: Optional[Size] = None,
                  progress: Optional[Callable[[float, str], object]] = None, alpha: Optional[bool] = None,
@@ -39,7 +40,8 @@ def make_textures(inputs: Sequence[PathLike], output_dir: PathLike, *, format: L
                   data_type: Optional[DataType] = None, compression: str = "zip",
                   colorspace: Optional[str] = None, colorconfig: Optional[PathLike] = None, mipmap: bool = True,
                   nan: NanPolicy = "error", alpha_coverage: Optional[float] = None, normal_map: bool = False, bumpslopes: bool = False, bumpformat: BumpFormat = "auto",
-                 uvslopes_scale: Optional[float] = None, envlatl: bool = False, lightprobe: bool = False, hicomp: bool = False,
+                 uvslopes_scale: Optional[float] = None, envlatl: bool = False, lightprobe: bool = False, hicomp: bool = False, sharpen: Optional[float] = None, resize: bool = False,
+                 nchannels: Optional[int] = None, chnames: Optional[str] = None, shadow: bool = False, attributes: Optional[Mapping[str, str]] = None,
                   constant_detect: bool = False, opaque_detect: bool = False, monochrome_detect: bool = False,
                   update: bool = False, keep_mtime: bool = False, depfile: Optional[PathLike] = None, threads: int = 0,
                   max_memory: Optional[Size] = None,

@@ -53,6 +53,15 @@ mip::OptionValue option_value(const mip::OptionRow<Job>& row, const nb::handle& 
         return cast<int64_t>(v, key, "a whole number");
     case mip::OptionKind::Pair:
         return cast<std::pair<int64_t, int64_t>>(v, key, "(width, height)");
+    case mip::OptionKind::Named: {
+        if (!nb::isinstance<nb::dict>(v))
+            throw mip::UsageError(key + ": expected a dict of strings, not " +
+                                  nb::cast<std::string>(nb::str(v.type().attr("__name__"))));
+        mip::NamedValues named;
+        for (auto [name, value] : nb::borrow<nb::dict>(v))
+            named.emplace_back(cast<std::string>(name, key, "string names"), cast<std::string>(value, key, "string values"));
+        return named;
+    }
     case mip::OptionKind::ByteSize:
         if (nb::isinstance<nb::str>(v))
             return nb::cast<std::string>(v);
@@ -100,8 +109,15 @@ nb::list rows_of(const std::vector<mip::OptionRow<Job>>& table)
         {
             return nb::make_tuple(p.first, p.second);
         }
+        nb::object operator()(const mip::NamedValues& named) const
+        {
+            nb::dict d;
+            for (const auto& [name, value] : named)
+                d[name.c_str()] = value;
+            return d;
+        }
     };
-    static const char* kinds[] = {"flag", "choice", "text", "number", "count", "pair", "size"};
+    static const char* kinds[] = {"flag", "choice", "text", "number", "count", "pair", "size", "named"};
     const Job fresh;
     nb::list rows;
     for (const mip::OptionRow<Job>& row : table) {

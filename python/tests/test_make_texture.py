@@ -34,6 +34,10 @@ CASES = [
     ("rgb8", {"lightprobe": True}, ["--lightprobe"], ".tx"),
     ("rgb16", {"hicomp": True, "filter": "lanczos3", "data_type": "half"},
      ["--hicomp", "--filter", "lanczos3", "-d", "half"], ".exr"),
+    ("rgb16", {"sharpen": 0.5, "resize": True, "nchannels": 2, "chnames": "a,b", "data_type": "half"},
+     ["--sharpen", "0.5", "--resize", "--nchannels", "2", "--chnames", "a,b", "-d", "half"], ".exr"),
+    ("gray", {"shadow": True, "attributes": {"Artist": "a b", "Copyright": "c"}},
+     ["--shadow", "--attrib", "Artist", "a b", "--sattrib", "Copyright", "c"], ".tx"),
     # --swrap overrides --wrap on its axis wherever it stands on the line.
     ("rgb8", {"swrap": "periodic", "wrap": "mirror", "update": True, "keep_mtime": True},
      ["--swrap", "periodic", "--wrap", "mirror", "-u", "--keep-mtime"], ".tx"),

@@ -120,14 +120,14 @@ TEST(UdimSet, TextureSystemResolvesTheSet)
         opt.mipmode = OIIO::TextureOpt::MipModeNoMIP;
         for (auto [x, y] : std::vector<std::pair<int, int>>{{0, 0}, {31, 31}, {7, 20}}) {
             float value = -1;
-            ASSERT_TRUE(ts->texture(pattern, opt, u + (x + 0.5f) / t, (y + 0.5f) / t, 0, 0, 0, 0, 1, &value))
+            ASSERT_TRUE(ts->texture(pattern, opt, float(u) + (float(x) + 0.5f) / float(t), (float(y) + 0.5f) / float(t), 0, 0, 0, 0, 1, &value))
                 << ts->geterror();
             EXPECT_EQ(value, levels[0].at(x, y, 0)) << "tile " << 1001 + u;
         }
         OIIO::TextureOpt wide;
         wide.mipmode = OIIO::TextureOpt::MipModeOneLevel;
         float coarse = -1;
-        ASSERT_TRUE(ts->texture(pattern, wide, u + 0.5f, 0.5f, 4.0f, 0, 0, 4.0f, 1, &coarse));
+        ASSERT_TRUE(ts->texture(pattern, wide, float(u) + 0.5f, 0.5f, 4.0f, 0, 0, 4.0f, 1, &coarse));
         EXPECT_NEAR(coarse, levels.back().at(0, 0, 0), 1e-6) << "tile " << 1001 + u;
     }
     OIIO::TextureSystem::destroy(ts);

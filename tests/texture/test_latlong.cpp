@@ -43,12 +43,6 @@ double longitude(double x, int w) { return 2 * pi * x / w; }
 // low-order spherical harmonics and a polar cap whose edge cuts rows.
 constexpr double cap_latitude = 62.3 * pi / 180;
 
-double f_at(double lat, double lon)
-{
-    return 1 + 0.5 * std::sin(lat) + 0.3 * std::cos(lat) * std::cos(lon) + 0.2 * std::sin(lat) * std::sin(lat) +
-           0.25 * std::sin(lat) * std::cos(lat) * std::sin(lon) + (lat > cap_latitude ? 1.0 : 0.0);
-}
-
 // The exact mean of f over latitudes [a, b] (a < b) and longitudes [p, q],
 // weighted by solid angle (cos(lat) dlat dlon).
 double exact_mean(double a, double b, double p, double q)

@@ -46,6 +46,20 @@ void add_table_options(CLI::App& app, Job& job, const std::vector<OptionRow<Job>
         case OptionKind::Count:
             option = app.add_option_function<int64_t>(name, store, help);
             break;
+        case OptionKind::Named:
+            // NAME VALUE, again for more: every pair at once, in order.
+            option = app.add_option_function<std::vector<std::string>>(
+                             name,
+                             [store](const std::vector<std::string>& v) {
+                                 NamedValues named;
+                                 for (size_t i = 0; i + 1 < v.size(); i += 2)
+                                     named.emplace_back(v[i], v[i + 1]);
+                                 store(named);
+                             },
+                             help)
+                         ->expected(2)
+                         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+            break;
         case OptionKind::Pair:
             option = app.add_option_function<std::vector<int64_t>>(
                              name, [store](const std::vector<int64_t>& v) { store(std::pair(v[0], v[1])); }, help)

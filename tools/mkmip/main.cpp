@@ -13,6 +13,7 @@
 #include "mip/core/json.h"
 
 #include "common/cli.h"
+#include "maketx_spellings.h"
 #include "common/option_cli.h"
 
 #include <CLI/CLI.hpp>
@@ -59,6 +60,7 @@ void add_options(CLI::App& app, Options& o)
                  "one surface; an input with <UDIM> in its name (tex.<UDIM>.png) names every such file and implies "
                  "it. Outputs: -o DIR/ (NAME.1001.tx ...) or -o with <UDIM> (out/tex.<UDIM>.exr)");
     mip::cli::add_table_options(app, o.job, mip::texture_option_table());
+    mkmip::add_maketx_spellings(app, o.job);
     app.add_option("--depfile", o.depfile,
                    "Write a make-syntax dependency file: the output and the files it depends on");
     app.add_flag("--json", o.json, "Describe every file as one JSON document on stdout");

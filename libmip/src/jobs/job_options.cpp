@@ -3,6 +3,7 @@
 #include "jobs/job_options.h"
 
 #include "mip/jobs/texture_options.h"
+#include "mip/texture/sharpen.h"
 #include "mip/version.h"
 
 #include <cstdio>
@@ -34,10 +35,13 @@ TextureWriteOptions write_options(const MakeTextureOptions& options, const Color
     write.wrap_t = options.wrap_t;
     if (options.envlatl)
         write.texture_format = "LatLong Environment";
+    if (options.shadow)
+        write.texture_format = "Shadow";
     write.colorspace = space;
     write.alpha_channel = alpha;
     write.alpha_associated = premultiplied;
     write.channel_names = names;
+    write.attributes = options.attributes;
     write.threads = options.threads;
     // Integer inputs filtered without negative lobes stay inside [0, 1] (colour
     // premultiplied by alpha <= 1): nothing to clamp, and no pass to pay for it.
@@ -74,6 +78,11 @@ PyramidOptions pyramid_options(const MakeTextureOptions& options, int alpha_chan
     pyramid.latlong = options.envlatl;
     pyramid.highlight_compensation = options.hicomp;
     pyramid.alpha_channel = alpha_channel;
+    if (options.sharpen > 0)
+        pyramid.after_level = [amount = options.sharpen, s = options.wrap_s, t = options.wrap_t, alpha_channel,
+                               threads = options.threads](ImageView level, int) {
+            sharpen_level(level, amount, s, t, alpha_channel, threads);
+        };
     pyramid.threads = options.threads;
     return pyramid;
 }

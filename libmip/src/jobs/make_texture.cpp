@@ -27,7 +27,7 @@ namespace detail {
 // as float: such a job holds it in memory (prepare_whole).
 bool needs_whole_image(const MakeTextureOptions& o)
 {
-    return o.normal_map || o.bump_slopes || o.lightprobe || o.constant_detect || o.opaque_detect || o.monochrome_detect || o.alpha_coverage ||
+    return o.normal_map || o.bump_slopes || o.lightprobe || o.resize || o.nchannels || !o.chnames.empty() || o.shadow || o.constant_detect || o.opaque_detect || o.monochrome_detect || o.alpha_coverage ||
            o.nan == NanPolicy::Fill;
 }
 
@@ -74,9 +74,9 @@ Job open_job(const MakeTextureOptions& options, const JobTuning& tuning)
     if (options.normal_map && job.file.channels < 3)
         throw Error(options.input + ": a normal map needs three channels (x, y, z), this image has " +
                     std::to_string(job.file.channels));
-    const bool data = options.normal_map || options.bump_slopes;  // vectors or slopes, not colour
+    const bool data = options.normal_map || options.bump_slopes || options.shadow;  // vectors, slopes, depth
     job.space = data ? job.colors.resolve("raw") : choose_colorspace(job.file, job.colors, options.colorspace);
-    job.type = options.data_type.value_or(options.bump_slopes ? PixelType::Float
+    job.type = options.data_type.value_or(options.bump_slopes || options.shadow ? PixelType::Float
                                                               : storable_type(job.format, job.file.stored_type));
     job.premultiplied = job.file.alpha_channel >= 0 && job.space.kind != TransferKind::Raw;
     result.colorspace = options.normal_map ? "normal" : job.space.name;
@@ -145,6 +145,9 @@ void validate(const MakeTextureOptions& options, OptionSpelling spelling)
     if (options.data_type && storable_type(format, *options.data_type) != *options.data_type)
         throw UsageError(options.output + ": " + std::string(info(format).name) + " cannot store " +
                          std::string(to_string(*options.data_type)) + " (use half or float)");
+    for (const auto& [attribute, value] : options.attributes)
+        if (std::string problem = attribute_problem(format, attribute); !problem.empty())
+            throw UsageError(options.output + ": " + problem);
     if (options.normal_map && !options.colorspace.empty() && options.colorspace != "raw")
         throw UsageError(name("normal_map") + " stores vectors, not colour: no " + name("colorspace") + " but raw");
     if (options.bump_slopes) {
@@ -156,6 +159,17 @@ void validate(const MakeTextureOptions& options, OptionSpelling spelling)
         conflict(options.alpha_coverage.has_value(), "alpha_coverage");
         conflict(!options.colorspace.empty() && options.colorspace != "raw", "colorspace");
         conflict(options.data_type && info(*options.data_type).is_integer, "data_type");
+    }
+    if (options.shadow) {
+        const auto conflict = [&](bool given, std::string_view other) {
+            if (given)
+                throw UsageError(name("shadow") + " stores one channel of depth: not with " + name(other));
+        };
+        conflict(options.normal_map, "normal_map");
+        conflict(options.bump_slopes, "bumpslopes");
+        conflict(options.envlatl || options.lightprobe, options.envlatl ? "envlatl" : "lightprobe");
+        conflict(options.alpha_coverage.has_value(), "alpha_coverage");
+        conflict(!options.colorspace.empty() && options.colorspace != "raw", "colorspace");
     }
     if (options.envlatl || options.lightprobe) {
         const std::string kind = name(options.lightprobe ? "lightprobe" : "envlatl");
@@ -178,6 +192,8 @@ MakeTextureOptions detail::resolved(const MakeTextureOptions& options)
         o.envlatl = true;
     if (o.envlatl)
         o.wrap_s = WrapMode::Periodic, o.wrap_t = WrapMode::Clamp;
+    if (o.shadow)
+        o.mipmap = false;
     return o;
 }
 

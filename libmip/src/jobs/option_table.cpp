@@ -29,6 +29,13 @@ std::string option_value_text(const OptionValue& value)
         {
             return std::to_string(p.first) + " " + std::to_string(p.second);
         }
+        std::string operator()(const NamedValues& named) const
+        {
+            std::string text;
+            for (const auto& [name, value] : named)
+                text += (text.empty() ? "" : " ") + name + "=" + value;
+            return text;
+        }
     };
     return std::visit(Text{}, value);
 }
@@ -45,6 +52,7 @@ const char* expected_value(OptionKind kind)
     case OptionKind::Count: return "a whole number";
     case OptionKind::Pair: return "(width, height)";
     case OptionKind::ByteSize: return "a size such as \"8G\" or a number of bytes";
+    case OptionKind::Named: return "a dict of strings";
     }
     return "";
 }

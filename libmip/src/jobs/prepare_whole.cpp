@@ -103,6 +103,61 @@ void to_bump_slopes(const MakeTextureOptions& options, Decoded& d)
     d.names.assign(bump_slope_channels.begin(), bump_slope_channels.end());
 }
 
+// The channels asked for (--nchannels, --chnames) and level 0 at a power of
+// two (--resize); a shadow map's one channel of depth.
+void reshape(const MakeTextureOptions& options, Decoded& d)
+{
+    Image& pixels = d.image.pixels;
+    if (options.nchannels && options.nchannels != pixels.channels()) {
+        Image kept(pixels.width(), pixels.height(), options.nchannels);
+        const int common = std::min(options.nchannels, pixels.channels());
+        for (int64_t y = 0; y < pixels.height(); ++y)
+            for (int64_t x = 0; x < pixels.width(); ++x)
+                std::copy_n(pixels.view().pixel(x, y), common, kept.view().pixel(x, y));
+        pixels = std::move(kept);
+        d.names.resize(size_t(options.nchannels));
+        if (std::find(d.names.begin(), d.names.end(), "") != d.names.end())
+            d.names.clear();  // the writer's names for the count
+        if (d.alpha >= options.nchannels)
+            d.alpha = -1;
+    }
+    if (options.shadow) {
+        if (pixels.channels() != 1)
+            throw Error(options.input + ": a shadow map is one channel of depth, this image has " +
+                        std::to_string(pixels.channels()) + " (--nchannels 1 keeps the first)");
+        d.names = {"z"};
+    }
+    if (!options.chnames.empty()) {
+        std::vector<std::string> names;
+        for (size_t at = 0, comma; at <= options.chnames.size(); at = comma + 1) {
+            comma = std::min(options.chnames.find(',', at), options.chnames.size());
+            names.push_back(options.chnames.substr(at, comma - at));
+        }
+        if (names.size() != size_t(pixels.channels()))
+            throw Error(options.input + ": " + std::to_string(names.size()) + " channel names for " +
+                        std::to_string(pixels.channels()) + " channels");
+        d.names = names;
+    }
+    if (options.resize) {
+        const auto up = [](int64_t n) {
+            int64_t p = 1;
+            while (p < n)
+                p *= 2;
+            return p;
+        };
+        const int64_t w = up(pixels.width()), h = up(pixels.height());
+        if (w != pixels.width() || h != pixels.height()) {
+            check_memory_cap(options.input, w, h + pixels.height(), pixels.channels(), memory_cap(options.max_memory));
+            ResampleOptions r;
+            r.filter = options.filter;
+            r.wrap_x = options.wrap_s;
+            r.wrap_y = options.wrap_t;
+            r.threads = options.threads;
+            pixels = resample(pixels.view(), w, h, r);
+        }
+    }
+}
+
 // A light probe replaced by the lat-long map made of it.
 void to_latlong(const MakeTextureOptions& options, Decoded& d)
 {
@@ -165,6 +220,7 @@ Level0Plan prepare_whole(Job& job)
         to_bump_slopes(options, d);
     if (options.lightprobe)
         to_latlong(options, d);
+    reshape(options, d);
     detect(options, d, result);
     Image& level0 = d.image.pixels;
     if (options.normal_map) {
@@ -192,7 +248,11 @@ Level0Plan prepare_whole(Job& job)
     plan.pyramid = pyramid_options(options, d.alpha);
     const int threads = options.threads;
     if (options.normal_map)
-        plan.pyramid.after_level = [threads](ImageView level, int) { renormalize(level, threads); };
+        plan.pyramid.after_level = [threads, sharpen = plan.pyramid.after_level](ImageView level, int index) {
+            if (sharpen)
+                sharpen(level, index);
+            renormalize(level, threads);
+        };
     const int alpha = d.alpha;
     const std::optional<float> threshold = alpha >= 0 ? options.alpha_coverage : std::nullopt;
     const double coverage = threshold ? alpha_coverage(level0.view(), alpha, *threshold) : 0.0;

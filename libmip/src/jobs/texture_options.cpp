@@ -255,10 +255,78 @@ void add_highlights(std::vector<TextureOption>& t)
                         }));
 }
 
+// More of maketx's options; each records a field only when set.
+void add_maketx(std::vector<TextureOption>& t)
+{
+    t.push_back({"sharpen", "--sharpen", OptionKind::Number, false, "S",
+                 "Sharpen every smaller level by S: level + S (level - its 3x3 gaussian blur), colour only, "
+                 "as maketx's --sharpen (unsharp mask)",
+                 nullptr, [](O& o, const V& v) { o.sharpen = detail::option_as<double>(v, OptionKind::Number); },
+                 [](const O& o) { return o.sharpen != 0 ? Got(o.sharpen) : Got(); },
+                 [](const O& o) {
+                     return !(o.sharpen >= 0 && o.sharpen <= 1e6) ? quoted_number(o.sharpen) + " is not 0 (none) or a positive amount"
+                                                                  : std::string();
+                 },
+                 [](const O& o, std::string_view, PixelType, std::string& out) {
+                     if (o.sharpen > 0)
+                         out += ",sharpen=" + option_value_text(o.sharpen);
+                 }});
+    t.push_back(boolean("resize", "--resize",
+                        "Resample level 0 up to the next power of two on each axis first, with {filter} and the "
+                        "wrap modes, in linear light (maketx's --resize)",
+                        [](O& o, const V& v) { o.resize = option_flag(v); }, [](const O& o) { return Got(o.resize); },
+                        [](const O& o, std::string_view, PixelType, std::string& out) {
+                            if (o.resize)
+                                out += ",resize=1";
+                        }));
+    t.push_back({"nchannels", "--nchannels", OptionKind::Count, false, "N",
+                 "Write the first N channels, zeros added past the input's (an alpha beyond N is dropped)", nullptr,
+                 [](O& o, const V& v) { o.nchannels = narrow_count(detail::option_as<int64_t>(v, OptionKind::Count)); },
+                 [](const O& o) { return o.nchannels ? Got(int64_t(o.nchannels)) : Got(); },
+                 [](const O& o) {
+                     return o.nchannels < 0 || o.nchannels > 1024 ? quoted_number(o.nchannels) + " is not a channel count"
+                                                                  : std::string();
+                 },
+                 [](const O& o, std::string_view, PixelType, std::string& out) {
+                     if (o.nchannels)
+                         out += ",nchannels=" + std::to_string(o.nchannels);
+                 }});
+    t.push_back(detail::text_row<O, &O::chnames>(
+        "chnames", "--chnames", "The channels' names, comma-separated, one per channel written (OpenEXR stores them)",
+        [](const O& o, std::string_view, PixelType, std::string& out) {
+            if (!o.chnames.empty())
+                out += ",chnames=" + o.chnames;
+        }));
+    t.push_back({"attributes", "--attrib,--sattrib,--attributes", OptionKind::Named, false, "NAME VALUE",
+                 "Store the string attribute NAME = VALUE in the file, again for more (maketx's --attrib and "
+                 "--sattrib; every value is a string): OpenEXR stores any name, TIFF Artist, Copyright, "
+                 "DocumentName, HostComputer, Make and Model, in their tags",
+                 nullptr, [](O& o, const V& v) { o.attributes = detail::option_as<NamedValues>(v, OptionKind::Named); },
+                 [](const O& o) { return o.attributes.empty() ? Got() : Got(o.attributes); },
+                 [](const O& o) {
+                     for (const auto& [name, value] : o.attributes)
+                         if (std::string p = attribute_problem(FileFormat::OpenEXR, name); !p.empty())
+                             return p;
+                     return std::string();
+                 },
+                 [](const O& o, std::string_view, PixelType, std::string& out) {
+                     for (const auto& [name, value] : o.attributes)
+                         out += ",attrib:" + name + "=" + value;
+                 }});
+    t.push_back(boolean("shadow", "--shadow",
+                        "A shadow map: one channel of depth, stored as float, one level, textureformat \"Shadow\" "
+                        "(maketx's --shadow)",
+                        [](O& o, const V& v) { o.shadow = option_flag(v); }, [](const O& o) { return Got(o.shadow); },
+                        [](const O& o, std::string_view, PixelType, std::string& out) {
+                            if (o.shadow)
+                                out += ",shadow=1";
+                        }));
+}
+
 // The three detections record as one field, detect=com (each letter when on).
 void add_detections(std::vector<TextureOption>& t)
 {
-    t.push_back(boolean("constant_detect", "--constant-detect",
+    t.push_back(boolean("constant_detect", "--constant-color-detect,--constant-detect",
                         "A constant image becomes one small level with oiio:ConstantColor",
                         [](O& o, const V& v) { o.constant_detect = option_flag(v); },
                         [](const O& o) { return Got(o.constant_detect); },
@@ -301,7 +369,7 @@ void add_running(std::vector<TextureOption>& t)
 
 const std::vector<TextureOption>& texture_option_table()
 {
-    static const std::vector<TextureOption> table = detail::table_of<O>({add_choices, add_layout, add_colour, add_levels, add_bump, add_environment, add_highlights, add_detections, add_running});
+    static const std::vector<TextureOption> table = detail::table_of<O>({add_choices, add_layout, add_colour, add_levels, add_bump, add_environment, add_highlights, add_maketx, add_detections, add_running});
     return table;
 }
 

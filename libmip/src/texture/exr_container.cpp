@@ -176,6 +176,8 @@ private:
             set_string("capDate", options.date_time);
         for (const auto& [key, value] : options.attributes)
             set_string(key, value);
+        for (const auto& [key, value] : options.user_attributes)
+            set_string(key, value);
         set_string("Software", options.software);
         check(exr_write_header(m_ctx), "cannot write the header");
         // Chunks hold the channels in the header's order (sorted by name).

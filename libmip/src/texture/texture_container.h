@@ -41,6 +41,7 @@ struct ContainerOptions {
     std::string software;
     std::string colorspace_tag;  // oiio:ColorSpace; TIFF also marks sRGB in Exif
     Attributes attributes;       // oiio:AverageColor, oiio:ColorSpace, mipkit:*, ...
+    Attributes user_attributes;  // the caller's (TextureWriteOptions::attributes)
 };
 
 class TextureContainer {

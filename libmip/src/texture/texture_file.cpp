@@ -139,6 +139,7 @@ struct TextureFile::Impl {
         c.compression = options.compression;
         c.mipmapped = mipmapped;
         c.texture_format = options.texture_format;
+        c.user_attributes = options.attributes;
         c.wrap_modes = std::string(to_string(options.wrap_s)) + "," + std::string(to_string(options.wrap_t));
         c.date_time = date_time();
         c.software = software;

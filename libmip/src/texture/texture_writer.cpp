@@ -65,6 +65,25 @@ PixelType storable_type(FileFormat format, PixelType wanted)
     return info(wanted).is_integer && !info(format).integer_types ? PixelType::Half : wanted;
 }
 
+std::string attribute_problem(FileFormat format, std::string_view name)
+{
+    // What mkmip writes itself, and what OpenEXR's header requires.
+    static const std::string_view own[] = {"textureformat", "wrapmodes", "Software", "capDate", "DateTime",
+                                           "channels", "compression", "dataWindow", "displayWindow", "lineOrder",
+                                           "pixelAspectRatio", "screenWindowCenter", "screenWindowWidth", "tiles",
+                                           "type", "name", "version", "chunkCount", "envmap", "ImageDescription"};
+    if (name.empty() || name.find_first_of(" \t\n=") != std::string_view::npos)
+        return "'" + std::string(name) + "' is not an attribute name";
+    if (std::find(std::begin(own), std::end(own), name) != std::end(own) || name.rfind("oiio:", 0) == 0 ||
+        name.rfind("mipkit:", 0) == 0)
+        return "'" + std::string(name) + "' is mkmip's to write";
+    if (format == FileFormat::Tiff &&
+        std::find(tiff_attribute_tags.begin(), tiff_attribute_tags.end(), name) == tiff_attribute_tags.end())
+        return "TIFF has no place for '" + std::string(name) + "' (OpenEXR stores any name; TIFF " +
+               "Artist, Copyright, DocumentName, HostComputer, Make, Model)";
+    return "";
+}
+
 FileFormat check_output(const std::string& path, const std::string& compression, int tile_width,
                         int tile_height)
 {

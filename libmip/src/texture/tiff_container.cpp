@@ -25,6 +25,18 @@ namespace mip::detail {
 
 namespace {
 
+// The tag of one of tiff_attribute_tags.
+uint32_t attribute_tag(const std::string& name)
+{
+    static const std::pair<std::string_view, uint32_t> tags[] = {
+        {"Artist", TIFFTAG_ARTIST},       {"Copyright", TIFFTAG_COPYRIGHT}, {"DocumentName", TIFFTAG_DOCUMENTNAME},
+        {"HostComputer", TIFFTAG_HOSTCOMPUTER}, {"Make", TIFFTAG_MAKE},    {"Model", TIFFTAG_MODEL}};
+    for (const auto& [tag_name, tag] : tags)
+        if (tag_name == name)
+            return tag;
+    MIP_UNREACHABLE("not a TIFF attribute tag");
+}
+
 std::string description(const Attributes& attributes)
 {
     std::string text;
@@ -102,6 +114,9 @@ public:
             TIFFSetField(tif, TIFFTAG_DATETIME, o.date_time.c_str());
         if (!o.software.empty())
             TIFFSetField(tif, TIFFTAG_SOFTWARE, o.software.c_str());
+        if (level == 0)
+            for (const auto& [name, value] : o.user_attributes)
+                TIFFSetField(tif, attribute_tag(name), value.c_str());
         TIFFSetField(tif, TIFFTAG_PIXAR_TEXTUREFORMAT, o.texture_format.c_str());
         TIFFSetField(tif, TIFFTAG_PIXAR_WRAPMODES, o.wrap_modes.c_str());
     }

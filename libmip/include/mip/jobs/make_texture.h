@@ -63,6 +63,22 @@ struct MakeTextureOptions {
     // Filters with negative lobes filter colour on a log scale (maketx
     // --hicomp; mip/texture/highlights.h): no ringing around HDR highlights.
     bool hicomp = false;
+    // Every smaller level sharpened by this amount (maketx --sharpen;
+    // mip/texture/sharpen.h); 0: none.
+    double sharpen = 0;
+    // Level 0 resampled up to the next power of two on each axis, with the
+    // filter and the wrap modes (maketx --resize).
+    bool resize = false;
+    // The first nchannels channels, zeros added past the input's (0: all),
+    // and the channels' names (comma-separated; empty: the input's).
+    int nchannels = 0;
+    std::string chnames;
+    // A shadow map: one channel of depth, float, one level, textureformat
+    // "Shadow" (maketx --shadow).
+    bool shadow = false;
+    // String attributes for the file (maketx --attrib/--sattrib): OpenEXR
+    // stores any name, TIFF those of texture_writer.h's tiff_attribute_tags.
+    NamedValues attributes;
     bool constant_detect = false;
     bool opaque_detect = false;
     bool monochrome_detect = false;

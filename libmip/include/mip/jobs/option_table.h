@@ -37,9 +37,11 @@ enum class OptionKind {
     Count,     // a whole number (int64_t)
     Pair,      // two whole numbers (W H; a tuple in Python)
     ByteSize,  // "8G", "512M" (string) or a number of bytes (int64_t)
+    Named,     // NAME VALUE pairs, given again for more (a dict in Python)
 };
 
-using OptionValue = std::variant<bool, int64_t, double, std::string, std::pair<int64_t, int64_t>>;
+using NamedValues = std::vector<std::pair<std::string, std::string>>;
+using OptionValue = std::variant<bool, int64_t, double, std::string, std::pair<int64_t, int64_t>, NamedValues>;
 
 template <class Job>
 struct OptionRow {

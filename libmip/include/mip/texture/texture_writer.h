@@ -88,7 +88,17 @@ struct TextureWriteOptions {
     // ImageDescription as space-separated key=value words (values must not
     // contain spaces), where OIIO also looks for its oiio:* hints.
     std::vector<std::pair<std::string, std::string>> metadata;
+    // The caller's own string attributes: OpenEXR header attributes, or in
+    // TIFF the tags of tiff_attribute_tags.
+    std::vector<std::pair<std::string, std::string>> attributes;
 };
+
+// The attributes a TIFF texture stores, each in its tag (as OpenImageIO
+// reads them back by these names).
+inline constexpr std::array<std::string_view, 6> tiff_attribute_tags{"Artist",       "Copyright", "DocumentName",
+                                                                      "HostComputer", "Make",      "Model"};
+// "" when an attribute of this name can go into a file of this format, else why not.
+std::string attribute_problem(FileFormat format, std::string_view name);
 
 struct TextureWriteStats {
     uint64_t clamped = 0;  // stored values clamped: colour < 0, alpha outside [0, 1], |half| > 65504
