@@ -62,7 +62,11 @@ case "${1:-}" in
     ;;
   test)
     build
-    ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+    # Every other fuzz-corpus file through the tools' command lines (half of
+    # this run's time otherwise: each run loads OpenImageIO); every one is
+    # still replayed in-process by the fuzz_replay tests, and ctest run by
+    # hand takes them all.
+    CORPUS_CLI_STRIDE=${CORPUS_CLI_STRIDE:-2} ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
     python_test
     ;;
   sanitize)

@@ -51,6 +51,28 @@ stdout_has file-total '^total +333214 +999642 +175 +1075200$'
 check file-json 0 '' -- "$dir/t.tx" "$dir/t.tx" --json
 if [ "$(json_get "[1]['total_tiles']")" = 175 ] && [ "$(json_get "[0]['file_bytes']")" = "$(stat -c %s "$dir/t.tx")" ]; then ok; else bad "file json"; fi
 
+# The kinds mkmip makes beside plain textures. Bump slopes: six float channels,
+# (4^7-1)/3 = 5461 texels of 24 bytes for 64x64.
+oiiotool --pattern noise 64x64 1 -d float -o "$dir/height.exr"
+"$mkmip" "$dir/height.exr" -o "$dir/bump.exr" --bumpslopes
+check bump 0 '' -- "$dir/bump.exr"
+stdout_has bump-header "^$dir/bump.exr: openexr, 6 channels float, 7 levels, 64x64 tiles"
+stdout_has bump-total '^total +5461 +131064 '
+# A lat-long environment is a pyramid like any other: 64x32 RGB half, 2731 texels of 6 bytes.
+oiiotool --pattern noise 64x32 3 -d half -o "$dir/sky.exr"
+"$mkmip" "$dir/sky.exr" -o "$dir/sky.tx" --envlatl
+check envlatl 0 '' -- "$dir/sky.tx"
+stdout_has envlatl-total '^total +2731 +16386 '
+# A UDIM set's tiles by their pattern, and their totals: two 32x32 RGB tiles of
+# 1365 texels, 4095 bytes each.
+oiiotool --pattern noise 32x32 3 -d uint8 -o "$dir/skin.1001.png"
+oiiotool --pattern noise 32x32 3 -d uint8 -o "$dir/skin.1002.png"
+"$mkmip" "$dir/skin.<UDIM>.png" -o "$dir/udim/"
+check udim 0 '' -- "$dir/udim/skin.<UDIM>.tx"
+stdout_has udim-tiles "^$dir/udim/skin.1002.tx: tiff, 3 channels uint8, 6 levels"
+stdout_has udim-sum '^all 2 files: 8190 bytes, '
+check udim-none 1 "^mipmem: $dir/udim/none.<UDIM>.tx: no file matches" -- "$dir/udim/none.<UDIM>.tx"
+
 # --touched: a texstrip report (fixture in the documented shape).
 sed "s|@TEXTURE@|$dir/t.tx|" "$fixtures/strip_report.json" >"$dir/strip.json"
 check touched 0 '' -- --touched "$dir/strip.json"

@@ -96,6 +96,16 @@ check texture-2 0 '' -- "$dir/photo.tx" --size 256x48 --methods trilinear,aniso4
   -o "$dir/t2.png" --threads 1 --cache-mb 1 -q
 cmp -s "$dir/t.png" "$dir/t2.png" && ok || bad "texture: threads or cache bound changed pixels"
 
+# A lat-long environment (mkmip --envlatl) is read like any texture through
+# footprints: its levels and tiles, its wrap modes periodic,clamp.
+oiiotool --pattern noise 128x64 3 -d half -o "$dir/sky.exr"
+"$mkmip" "$dir/sky.exr" -o "$dir/sky.tx" --envlatl --filter lanczos3
+check envlatl-write 0 '' -- "$dir/sky.tx" --size 64x16 --methods point,trilinear --reference-spp 4 \
+  --write-footprints "$dir/skyfp.exr" --time-budget 0 -q
+check envlatl-footprints 0 '' -- "$dir/sky.tx" --footprints "$dir/skyfp.exr" --methods point,trilinear \
+  --reference-spp 4 --json "$dir/sky.json" --time-budget 0
+stdout_has envlatl-table 'footprints .*skyfp.exr'
+
 # Footprints: the plane's written and fed back cost the same and read the same
 # levels (errors: tests/strip/test_footprints.cpp, against the exact
 # reference); the texture file's tiles per level, read back by mipmem --touched.

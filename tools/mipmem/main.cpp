@@ -7,6 +7,7 @@
 
 #include "mip/core/error.h"
 #include "mip/io/image_io.h"
+#include "mip/jobs/udim_set.h"
 #include "mip/core/json.h"
 #include "mip/texture/memory.h"
 #include "mip/texture/touched_report.h"
@@ -137,10 +138,27 @@ int run_size(const Options& o)
     return 0;
 }
 
+// The files named, a UDIM pattern's tiles (tex.<UDIM>.tx) in their place.
+std::vector<std::string> expanded(const std::vector<std::string>& files)
+{
+    std::vector<std::string> out;
+    for (const std::string& file : files) {
+        if (!mip::names_udim_set(file)) {
+            out.push_back(file);
+            continue;
+        }
+        for (std::string& tile : mip::expand_udim_pattern(file))
+            out.push_back(std::move(tile));
+    }
+    return out;
+}
+
 int run_files(const Options& o)
 {
     mip::Json all = mip::Json::array();
-    for (const std::string& file : o.files) {
+    uint64_t set_bytes = 0, set_padded = 0, set_disk = 0;
+    const std::vector<std::string> files = expanded(o.files);
+    for (const std::string& file : files) {
         const mip::TextureHeader h = mip::read_texture_header(file);
         std::vector<mip::LevelShape> shapes = shapes_of(h);
         if (o.levels > 0 && shapes.size() > size_t(o.levels))
@@ -174,7 +192,15 @@ int run_files(const Options& o)
                         (unsigned long long)h.file_bytes);
             std::printf("%s\n", mip::format_table(r, false).c_str());
         }
+        if (set_padded + r.total_padded_bytes < set_padded || set_disk + h.file_bytes < set_disk)
+            throw mip::Error("the files' total overflows 64 bits");
+        set_bytes += r.total_bytes;
+        set_padded += r.total_padded_bytes;
+        set_disk += h.file_bytes;
     }
+    if (!o.json && files.size() > 1)
+        std::printf("all %zu files: %llu bytes, %llu padded; %llu bytes on disk\n", files.size(),
+                    (unsigned long long)set_bytes, (unsigned long long)set_padded, (unsigned long long)set_disk);
     if (o.json)
         std::printf("%s\n", all.dump(2).c_str());
     return 0;
