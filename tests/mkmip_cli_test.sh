@@ -247,6 +247,9 @@ check maketx-not-taken-values 2 '^mkmip: --fovcot: mkmip writes no fovcot' -- "$
 check attrib-tiff 2 'TIFF has no place for .studio' -- "$good" -o "$dir/mx.tx" --attrib studio x
 check sharpen-resize 0 '' -- "$good" -o "$dir/sr.exr" --sharpen 0.5 --resize --nchannels 2 --chnames a,b --attrib Artist me --sattrib note "two words"
 iinfo -v "$dir/sr.exr" | grep -q 'note: "two words"' && iinfo "$dir/sr.exr" | grep -q '512 x  512, 2 channel' && ok || bad "sharpen-resize: not 512x512 with 2 channels and the note"
+oiiotool "$good" --resize 250x250 -o "$dir/level1.png"
+check mipimage 0 '' -- "$good" -o "$dir/mi.tx" --mipimage "$dir/level1.png"
+check mipimage-size 1 "^mkmip: $dir/level1.png: level 2 must be 125x125 with 3 channels, it is 250x250 with 3$" -- "$good" -o "$dir/mi2.tx" --mipimage "$dir/level1.png" --mipimage "$dir/level1.png"
 check lightprobe-normals 2 '^mkmip: --lightprobe makes an environment of colour: not with --normal-map$' -- "$good" -o "$dir/env.tx" --lightprobe --normal-map
 
 # Names in any case: the same bytes as the canonical spelling.

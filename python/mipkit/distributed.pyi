@@ -12,6 +12,7 @@ def make_textures(client: Any, inputs: Sequence[PathLike], output_dir: PathLike,
                   nan: NanPolicy = "error", alpha_coverage: Optional[float] = None, normal_map: bool = False, bumpslopes: bool = False, bumpformat: BumpFormat = "auto",
                  uvslopes_scale: Optional[float] = None, envlatl: bool = False, lightprobe: bool = False, hicomp: bool = False, sharpen: Optional[float] = None, resize: bool = False,
                  nchannels: Optional[int] = None, chnames: Optional[str] = None, shadow: bool = False, attributes: Optional[Mapping[str, str]] = None,
+                 mipimages: Optional[Sequence[PathLike]] = None,
                   constant_detect: bool = False, opaque_detect: bool = False, monochrome_detect: bool = False,
                   update: bool = False, keep_mtime: bool = False, threads: int = 0,
                   max_memory: Optional[Size] = None) -> list[dict[str, Any]]: ...

@@ -62,6 +62,16 @@ mip::OptionValue option_value(const mip::OptionRow<Job>& row, const nb::handle& 
             named.emplace_back(cast<std::string>(name, key, "string names"), cast<std::string>(value, key, "string values"));
         return named;
     }
+    case mip::OptionKind::List: {
+        if (nb::isinstance<nb::str>(v) || !nb::isinstance<nb::sequence>(v))
+            throw mip::UsageError(key + ": expected a list of strings, not " +
+                                  nb::cast<std::string>(nb::str(v.type().attr("__name__"))));
+        std::vector<std::string> list;
+        for (nb::handle item : nb::borrow<nb::sequence>(v))
+            list.push_back(nb::isinstance<nb::str>(item) ? nb::cast<std::string>(item)
+                                                         : nb::cast<std::string>(nb::str(item)));
+        return list;
+    }
     case mip::OptionKind::ByteSize:
         if (nb::isinstance<nb::str>(v))
             return nb::cast<std::string>(v);
@@ -109,6 +119,7 @@ nb::list rows_of(const std::vector<mip::OptionRow<Job>>& table)
         {
             return nb::make_tuple(p.first, p.second);
         }
+        nb::object operator()(const std::vector<std::string>& list) const { return nb::cast(list); }
         nb::object operator()(const mip::NamedValues& named) const
         {
             nb::dict d;
@@ -117,7 +128,7 @@ nb::list rows_of(const std::vector<mip::OptionRow<Job>>& table)
             return d;
         }
     };
-    static const char* kinds[] = {"flag", "choice", "text", "number", "count", "pair", "size", "named"};
+    static const char* kinds[] = {"flag", "choice", "text", "number", "count", "pair", "size", "named", "list"};
     const Job fresh;
     nb::list rows;
     for (const mip::OptionRow<Job>& row : table) {

@@ -138,6 +138,18 @@ def test_a_udim_set_is_mkmips_set(tmp_path):
     assert all(filecmp.cmp(a["output"], b["output"], shallow=False) for a, b in zip(entries, listed))
 
 
+def test_mipimages_are_mkmips(tmp_path, images):
+    """The caller's own level 1 (maketx --mipimage) through Python and mkmip:
+    the same bytes."""
+    from conftest import write_tiff
+    level1 = write_tiff(tmp_path / "l1.tif", np.full((18, 26, 3), 200, dtype=np.uint8))
+    mipkit.make_texture(images["rgb8"], tmp_path / "ours.tx", mipimages=[level1])
+    run_tool("mkmip", images["rgb8"], "-o", tmp_path / "theirs.tx", "--mipimage", level1)
+    assert filecmp.cmp(tmp_path / "ours.tx", tmp_path / "theirs.tx", shallow=False)
+    with pytest.raises(mipkit.UsageError, match="mipimages: expected a list of strings"):
+        mipkit.make_texture(images["rgb8"], tmp_path / "x.tx", mipimages=level1)
+
+
 def test_formats_through_openimageio(tmp_path, images):
     # A PPM is read through mipkit's OpenImageIO module, found beside the extension
     # (JPEG, Targa, BMP and HDR are read directly).

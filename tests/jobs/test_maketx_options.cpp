@@ -162,3 +162,44 @@ TEST(MaketxOptions, AttributesGoWhereEachContainerKeepsThem)
     job.attributes = {{"wrapmodes", "black,black"}};
     EXPECT_THROW(make(job, input, "attrib3.exr"), UsageError);  // mkmip's own
 }
+
+TEST(MaketxOptions, MipimagesAreTheCallersLevels)
+{
+    // Level 1 from the caller's file, as it is; level 2 from it, as mkmip
+    // makes level 1 of that file alone; a wrong size refused; the key covers
+    // the caller's level, so update mode re-makes the texture when it changes.
+    const std::string input = float_input("mip_in.exr", 64, 32, 3, 12);
+    const std::string own = float_input("mip_l1.exr", 32, 16, 3, 13);
+    MakeTextureOptions job;
+    job.colorspace = "raw";
+    job.filter = FilterKind::Lanczos3;
+    job.mipimages = {own};
+    const std::vector<Level> levels = make(job, input, "mip_out.exr");
+    ASSERT_EQ(levels.size(), 7u);
+    EXPECT_EQ(levels[1].px, read_levels(own)[0].px);
+    MakeTextureOptions alone = job;
+    alone.mipimages.clear();
+    const std::vector<Level> from_own = make(alone, own, "mip_alone.exr");
+    for (size_t k = 2; k < levels.size(); ++k)
+        EXPECT_EQ(levels[k].px, from_own[k - 1].px) << "level " << k;
+    // Two levels given.
+    const std::string own2 = float_input("mip_l2.exr", 16, 8, 3, 14);
+    job.mipimages = {own, own2};
+    EXPECT_EQ(make(job, input, "mip_two.exr")[2].px, read_levels(own2)[0].px);
+    // The wrong size: nothing written.
+    job.mipimages = {own2};
+    EXPECT_THROW(make(job, input, "mip_bad.exr"), Error);
+    EXPECT_FALSE(fs::exists(scratch("mip_bad.exr")));
+    // Update mode: up to date while nothing changes; the caller's level changed, made again.
+    job.mipimages = {own};
+    job.update = true;
+    job.input = input;
+    job.output = scratch("mip_out.exr");
+    job.data_type = PixelType::Float;
+    EXPECT_TRUE(make_texture(job).skipped);
+    float_input("mip_l1.exr", 32, 16, 3, 99);
+    EXPECT_FALSE(make_texture(job).skipped);
+    job.mipimages = {own};
+    job.nchannels = 2;
+    EXPECT_THROW(validate(job), UsageError);
+}

@@ -60,6 +60,13 @@ void add_table_options(CLI::App& app, Job& job, const std::vector<OptionRow<Job>
                          ->expected(2)
                          ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
             break;
+        case OptionKind::List:
+            // One value each time, every one at once, in order.
+            option = app.add_option_function<std::vector<std::string>>(
+                             name, [store](const std::vector<std::string>& v) { store(v); }, help)
+                         ->expected(1)
+                         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+            break;
         case OptionKind::Pair:
             option = app.add_option_function<std::vector<int64_t>>(
                              name, [store](const std::vector<int64_t>& v) { store(std::pair(v[0], v[1])); }, help)

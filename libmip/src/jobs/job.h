@@ -43,6 +43,8 @@ struct Job {
     // A UDIM tile's levels read other tiles (udim_set.cpp): their numbers go
     // into the recorded options and their contents into the key.
     std::string set_tiles, set_contents;
+    // The caller's own levels (--mipimage), read with the input.
+    std::vector<LoadedImage> mipimages;
 
     void set_key() { detail::set_key(result, options, colors, space, type, file.content, set_tiles, set_contents); }
     TextureWriteOptions write_options(int alpha, const std::vector<std::string>& names) const

@@ -27,7 +27,8 @@ namespace detail {
 // as float: such a job holds it in memory (prepare_whole).
 bool needs_whole_image(const MakeTextureOptions& o)
 {
-    return o.normal_map || o.bump_slopes || o.lightprobe || o.resize || o.nchannels || !o.chnames.empty() || o.shadow || o.constant_detect || o.opaque_detect || o.monochrome_detect || o.alpha_coverage ||
+    return o.normal_map || o.bump_slopes || o.lightprobe || o.resize || o.nchannels || !o.chnames.empty() || o.shadow ||
+           !o.mipimages.empty() || o.constant_detect || o.opaque_detect || o.monochrome_detect || o.alpha_coverage ||
            o.nan == NanPolicy::Fill;
 }
 
@@ -57,7 +58,7 @@ bool streams(const Job& job)
 Job open_job(const MakeTextureOptions& options, const JobTuning& tuning)
 {
     Job job{options, tuning, ColorConfig::load(options.colorconfig), Clock::now(), *format_for_path(options.output),
-            {}, {}, PixelType::UInt8, false, {}, {}, {}};
+            {}, {}, PixelType::UInt8, false, {}, {}, {}, {}};
     MakeTextureResult& result = job.result;
     result.input = options.input;
     result.output = options.output;
@@ -84,6 +85,16 @@ Job open_job(const MakeTextureOptions& options, const JobTuning& tuning)
     result.dependencies.push_back(options.input);
     if (job.space.kind == TransferKind::OCIO && !job.colors.source().empty())
         result.dependencies.push_back(job.colors.source());
+    // The caller's levels: their contents in the key, the files among the dependencies.
+    for (size_t i = 0; i < options.mipimages.size(); ++i) {
+        LoadOptions level = read;
+        level.background = level.lazy = false;
+        job.mipimages.push_back(load_stored(options.mipimages[i], level, true));
+        job.set_contents += std::to_string(i + 1) + ":" + job.mipimages.back().content.hex() + " ";
+        result.dependencies.push_back(options.mipimages[i]);
+    }
+    if (!options.mipimages.empty())
+        job.set_tiles = ",mipimages=" + std::to_string(options.mipimages.size());
     if ((job.file.arrival || job.file.lazy) && !(streams(job) && learns_on_the_way(job)))
         finish_loading(job.file, options.threads);
     if (!job.file.arrival && !job.file.lazy) {
@@ -159,6 +170,20 @@ void validate(const MakeTextureOptions& options, OptionSpelling spelling)
         conflict(options.alpha_coverage.has_value(), "alpha_coverage");
         conflict(!options.colorspace.empty() && options.colorspace != "raw", "colorspace");
         conflict(options.data_type && info(*options.data_type).is_integer, "data_type");
+    }
+    if (!options.mipimages.empty()) {
+        const auto conflict = [&](bool given, std::string_view other) {
+            if (given)
+                throw UsageError(name("mipimages") + " gives the levels as they are: not with " + name(other));
+        };
+        conflict(!options.mipmap, "mipmap");
+        conflict(options.bump_slopes, "bumpslopes");
+        conflict(options.lightprobe, "lightprobe");
+        conflict(options.shadow, "shadow");
+        conflict(options.nchannels != 0, "nchannels");
+        conflict(options.constant_detect, "constant_detect");
+        conflict(options.opaque_detect, "opaque_detect");
+        conflict(options.monochrome_detect, "monochrome_detect");
     }
     if (options.shadow) {
         const auto conflict = [&](bool given, std::string_view other) {

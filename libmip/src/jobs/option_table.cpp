@@ -29,6 +29,13 @@ std::string option_value_text(const OptionValue& value)
         {
             return std::to_string(p.first) + " " + std::to_string(p.second);
         }
+        std::string operator()(const std::vector<std::string>& list) const
+        {
+            std::string text;
+            for (const std::string& item : list)
+                text += (text.empty() ? "" : " ") + item;
+            return text;
+        }
         std::string operator()(const NamedValues& named) const
         {
             std::string text;
@@ -53,6 +60,7 @@ const char* expected_value(OptionKind kind)
     case OptionKind::Pair: return "(width, height)";
     case OptionKind::ByteSize: return "a size such as \"8G\" or a number of bytes";
     case OptionKind::Named: return "a dict of strings";
+    case OptionKind::List: return "a list of strings";
     }
     return "";
 }

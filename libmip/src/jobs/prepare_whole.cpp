@@ -167,6 +167,50 @@ void to_latlong(const MakeTextureOptions& options, Decoded& d)
     d.image.pixels = lightprobe_to_latlong(probe.view(), options.threads);
 }
 
+// The caller's own levels (--mipimage), decoded as level 0 was and checked
+// against the sizes the levels have, then the rest filtered from the last.
+std::vector<Image> given_levels(Job& job, const Image& level0, int alpha, const PyramidOptions& pyramid)
+{
+    const MakeTextureOptions& options = job.options;
+    const auto sizes = level_sizes(level0.width(), level0.height());
+    if (job.mipimages.size() >= sizes.size())
+        throw Error(options.input + ": " + std::to_string(job.mipimages.size()) + " --mipimage levels, for a texture of " +
+                    std::to_string(sizes.size() - 1) + " levels below level 0");
+    std::vector<Image> levels;
+    for (size_t i = 0; i < job.mipimages.size(); ++i) {
+        const std::string& path = options.mipimages[i];
+        LoadedImage& file = job.mipimages[i];
+        const auto [w, h] = sizes[i + 1];
+        if (file.width != w || file.height != h || file.channels != level0.channels())
+            throw Error(path + ": level " + std::to_string(i + 1) + " must be " + std::to_string(w) + "x" +
+                        std::to_string(h) + " with " + std::to_string(level0.channels()) + " channels, it is " +
+                        std::to_string(file.width) + "x" + std::to_string(file.height) + " with " +
+                        std::to_string(file.channels));
+        LinearImage level = decode_linear(std::move(file), job.colors, job.space, options.threads);
+        if (level.alpha_channel != alpha)
+            throw Error(path + ": its alpha channel is not level 0's");
+        if (!info(level.stored_type).is_integer) {
+            const NonFiniteScan scan = scan_nonfinite(level.pixels.view(), options.threads);
+            if (scan.count && options.nan == NanPolicy::Error)
+                throw nonfinite_error(path, scan);
+            if (scan.count)
+                replace_nonfinite(level.pixels.view(), options.nan, options.threads);
+        }
+        if (options.normal_map) {
+            decode_normals(level.pixels.view(), info(level.stored_type).is_integer, options.threads);
+            renormalize(level.pixels.view(), options.threads);
+        }
+        levels.push_back(std::move(level.pixels));
+    }
+    job.mipimages.clear();
+    while (levels.size() + 1 < sizes.size()) {
+        levels.push_back(next_level(levels.back().view(), pyramid));
+        if (pyramid.after_level)
+            pyramid.after_level(levels.back().view(), int(levels.size()));
+    }
+    return levels;
+}
+
 // The mean of level 0 as it is stored: after before_write (normal maps are
 // averaged encoded), band by band, the same totals as mean_linear's.
 std::vector<double> stored_mean(ConstImageView level0, const std::function<void(ImageView)>& before_write,
@@ -265,6 +309,10 @@ Level0Plan prepare_whole(Job& job)
                 encode_normals(level, info(type).is_integer, threads);
         };
     plan.premultiplied = d.image.premultiplied && !d.image.was_associated;
+    if (!job.mipimages.empty() && plan.mipmapped) {
+        plan.levels = given_levels(job, level0, d.alpha, plan.pyramid);
+        plan.filter_level1 = false;
+    }
     plan.linear = std::move(level0);
     return plan;
 }

@@ -313,6 +313,15 @@ void add_maketx(std::vector<TextureOption>& t)
                      for (const auto& [name, value] : o.attributes)
                          out += ",attrib:" + name + "=" + value;
                  }});
+    t.push_back({"mipimages", "--mipimage,--mipimages", OptionKind::List, false, "FILE",
+                 "The caller's own level 1, then 2, ... (again for each, maketx's --mipimage): each the size its "
+                 "level has, read in the input's colour space; the levels after the last are filtered from it",
+                 nullptr,
+                 [](O& o, const V& v) {
+                     o.mipimages = detail::option_as<std::vector<std::string>>(v, OptionKind::List);
+                 },
+                 [](const O& o) { return o.mipimages.empty() ? Got() : Got(o.mipimages); }, no_problem<O>,
+                 nullptr});
     t.push_back(boolean("shadow", "--shadow",
                         "A shadow map: one channel of depth, stored as float, one level, textureformat \"Shadow\" "
                         "(maketx's --shadow)",

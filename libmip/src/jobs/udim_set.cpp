@@ -195,7 +195,8 @@ void validate_udim_set(const std::vector<MakeTextureOptions>& tiles, OptionSpell
              {o.bump_slopes, "bumpslopes"},
              {o.constant_detect, "constant_detect"},
              {o.opaque_detect, "opaque_detect"},
-             {o.monochrome_detect, "monochrome_detect"}})
+             {o.monochrome_detect, "monochrome_detect"},
+             {!o.mipimages.empty(), "mipimages"}})
         if (given)
             throw UsageError("a UDIM set is filtered as one surface, its tiles alike: not with " +
                              option_flag_name(python, spelling));

@@ -79,6 +79,10 @@ struct MakeTextureOptions {
     // String attributes for the file (maketx --attrib/--sattrib): OpenEXR
     // stores any name, TIFF those of texture_writer.h's tiff_attribute_tags.
     NamedValues attributes;
+    // The caller's own levels 1, 2, ... (maketx --mipimage), each of the size
+    // the level has (next_level_size of the one above) and read in the input's
+    // colour space; the levels after them are filtered from the last.
+    std::vector<std::string> mipimages;
     bool constant_detect = false;
     bool opaque_detect = false;
     bool monochrome_detect = false;

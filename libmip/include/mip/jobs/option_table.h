@@ -38,10 +38,12 @@ enum class OptionKind {
     Pair,      // two whole numbers (W H; a tuple in Python)
     ByteSize,  // "8G", "512M" (string) or a number of bytes (int64_t)
     Named,     // NAME VALUE pairs, given again for more (a dict in Python)
+    List,      // one string each time it is given (a list in Python)
 };
 
 using NamedValues = std::vector<std::pair<std::string, std::string>>;
-using OptionValue = std::variant<bool, int64_t, double, std::string, std::pair<int64_t, int64_t>, NamedValues>;
+using OptionValue = std::variant<bool, int64_t, double, std::string, std::pair<int64_t, int64_t>, NamedValues,
+                                 std::vector<std::string>>;
 
 template <class Job>
 struct OptionRow {
