@@ -30,15 +30,16 @@ TEST(Timing, WarmUpThenWholeRoundsInTurn)
         EXPECT_EQ(calls[k], int(k % 3)) << k;
 }
 
-// Runs go on until the budget is spent (here 1 ms jobs, 60 ms of budget: about
-// 30 rounds of two), never past max_runs.
+// Runs go on until the budget is spent (here 1 ms jobs, 200 ms of budget: about
+// 100 rounds of two, and more than 5 even if a loaded machine's 1 ms sleeps
+// take 15), never past max_runs.
 TEST(Timing, BudgetAndCapsBoundTheRuns)
 {
     const auto sleep_1ms = [] { std::this_thread::sleep_for(std::chrono::milliseconds(1)); };
     const auto start = std::chrono::steady_clock::now();
-    const auto times = time_round_robin({sleep_1ms, sleep_1ms}, {0.06, 5, 1000});
+    const auto times = time_round_robin({sleep_1ms, sleep_1ms}, {0.2, 5, 1000});
     const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_GE(spent, 0.06);
+    EXPECT_GE(spent, 0.2);
     EXPECT_GT(times[0].runs, 5);
     EXPECT_EQ(times[0].runs, times[1].runs);
     EXPECT_GE(times[0].min_ms, 1.0);
@@ -62,10 +63,12 @@ TEST(Timing, SlowJobsGetFewerRunsWithinTheirShare)
     const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(times[0].runs, 1);
     EXPECT_GE(times[1].runs, 5);
-    EXPECT_LT(spent, 0.06 * 4);  // its warm-up and one run, far under 6 runs
-    // With a share that holds two runs of it: two.
-    o.least_share_seconds = 0.13;
-    EXPECT_EQ(time_round_robin({sleep(60)}, o)[0].runs, 2);
+    EXPECT_LT(spent, 0.06 * 5);  // its warm-up and one run, far under 6 runs
+    // With a share that holds two runs of it: two. A run measured anywhere in
+    // 100-150 ms gives two (share / run in [2, 3)): a loaded machine's sleep
+    // of 110 ms that takes up to 40 ms longer still does.
+    o.least_share_seconds = 0.3;
+    EXPECT_EQ(time_round_robin({sleep(110)}, o)[0].runs, 2);
 }
 
 TEST(Timing, MedianOfOddAndEvenCounts)
