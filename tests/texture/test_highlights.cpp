@@ -36,8 +36,9 @@ TEST(Highlights, TheCurveIsOpenImageIOsRangecompress)
         EXPECT_NEAR(range_compress(x), theirs, 1e-6 * std::max(1.0, std::abs(double(theirs)))) << x;
         // (Just above the knee the float coefficients' curve starts 3e-8
         // below it, where expanding is the identity.)
-        if (std::abs(x) < 0.18 || std::abs(x) > 0.1801)
+        if (std::abs(x) < 0.18 || std::abs(x) > 0.1801) {
             EXPECT_NEAR(range_expand(range_compress(x)), x, 1e-9 * std::max(1.0, std::abs(x))) << x;
+        }
         EXPECT_NEAR(range_expand(theirs), back, 1e-5 * std::max(1.0, std::abs(double(back)))) << x;
     }
     // Continuous at the knee, and monotone.
@@ -73,7 +74,8 @@ Ring ring_of(const Image& level, int n)
     const double scale = double(level.width()) / n, centre = n / 2.0 * scale;
     for (int64_t y = 0; y < level.height(); ++y)
         for (int64_t x = 0; x < level.width(); ++x) {
-            const double dx = std::abs(x + 0.5 - centre) - 2 * scale, dy = std::abs(y + 0.5 - centre) - 2 * scale;
+            const double dx = std::abs(double(x) + 0.5 - centre) - 2 * scale;
+            const double dy = std::abs(double(y) + 0.5 - centre) - 2 * scale;
             if (std::max(dx, dy) < 1)
                 continue;
             const double v = level.at(x, y, 0);

@@ -132,17 +132,20 @@ TEST(Udim, ATilesChangeReachesNoFurtherThanTheReach)
         keep[0].at(3, 5, 0) += 10.0f;
         const auto after = build();
         const UdimReach reach = udim_reach(t, t, options);
-        if (filter == FilterKind::Box)
+        if (filter == FilterKind::Box) {
             EXPECT_EQ(reach.columns, 0);
+        }
         for (size_t i = 0; i < keep.size(); ++i) {
             const int du = *udim_column(udims[i]), dv = *udim_row(udims[i]);
             bool same = true;
             for (size_t k = 0; k < before[i].size(); ++k)
                 same = same && largest_difference(before[i][k], after[i][k]) == 0;
-            if (du > reach.columns || dv > reach.rows)
+            if (du > reach.columns || dv > reach.rows) {
                 EXPECT_TRUE(same) << to_string(filter) << " tile " << udims[i] << " beyond the reach " << reach.columns;
-            if (i == 0 || (filter != FilterKind::Box && du <= 1 && dv <= 1))
+            }
+            if (i == 0 || (filter != FilterKind::Box && du <= 1 && dv <= 1)) {
                 EXPECT_FALSE(same) << to_string(filter) << " tile " << udims[i];
+            }
         }
     }
 }
