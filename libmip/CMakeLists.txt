@@ -91,6 +91,7 @@ add_library(mip
   src/jobs/resize.cpp
   src/jobs/compare.cpp
   src/strip/sampler.cpp
+  src/strip/sample_pattern.cpp
   src/strip/checker.cpp
   src/strip/checker_cells.cpp
   src/strip/plane_view.cpp
@@ -131,6 +132,8 @@ install(TARGETS mip_oiio LIBRARY DESTINATION ${MIP_OIIO_MODULE_INSTALL_DIR})
 add_library(mip_strip
   src/strip/tile_cache.cpp
   src/strip/sampler_tiles.cpp
+  src/strip/oiio_lookup.cpp
+  src/strip/convergence.cpp
   src/strip/strip.cpp
   src/strip/strip_bands.cpp
   src/strip/footprint_scene.cpp

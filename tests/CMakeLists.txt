@@ -39,7 +39,8 @@ add_executable(mip_tests
   jobs/test_update.cpp
   strip/test_sampler.cpp
   strip/test_footprints.cpp
-  strip/test_strip.cpp)
+  strip/test_strip.cpp
+  strip/test_sample_pattern.cpp)
 target_compile_definitions(mip_tests PRIVATE
   MIP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   MIP_TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
@@ -71,6 +72,10 @@ if(MIP_BUILD_TOOLS)
            ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/mipmem_cli)
   add_test(NAME texstrip_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/texstrip_cli_test.sh $<TARGET_FILE:texstrip>
            $<TARGET_FILE:mkmip> $<TARGET_FILE:mipmem> ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/texstrip_cli)
+  # texstrip's oiio-* rows against OpenImageIO's own Python TextureSystem
+  # (Debian's python3-openimageio, for /usr/bin/python3).
+  add_test(NAME texstrip_oiio COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oiio_texture_check.py $<TARGET_FILE:texstrip>
+           $<TARGET_FILE:mkmip> ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/texstrip_oiio)
   add_test(NAME resample_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resample_cli_test.sh $<TARGET_FILE:resample>
            ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/resample_cli)
   # Every committed fuzz input through every tool: the error contract on hostile files.

@@ -186,6 +186,38 @@ for o in 1000,-7 1000000,3; do
     && ok || bad "origin $o changed the table"
 done
 
+# Convergence: every pattern at every count, monotone counts, finite errors,
+# a slope each, in the table and the JSON, and a chart that parses as SVG.
+check convergence 0 '' -- --scene lines --size 240x60 --convergence --time-budget 0 --json "$dir/cv.json" \
+  --plot "$dir/cv.svg"
+stdout_has convergence-table '^  jitter: 1 [0-9.e+-]+, 4 .* slope -[0-9.]+ \(N\)'
+python3 - "$dir/cv.json" <<'PY' && ok || bad "convergence JSON"
+import json, math, sys
+c = json.load(open(sys.argv[1]))['convergence']
+assert [s['pattern'] for s in c] == ['ss', 'jitter', 'random'], c
+for s in c:
+    n = [p['samples'] for p in s['points']]
+    assert n == [1, 4, 9, 16, 64, 256], n
+    assert all(math.isfinite(p['rmse']) and p['rmse'] > 0 for p in s['points'])
+    assert s['slope'] < 0 and math.isfinite(s['time_slope'])
+PY
+python3 -c "import sys, xml.dom.minidom as m; d = m.parse(sys.argv[1]); sys.exit(len(d.getElementsByTagName('polyline')) < 4)" \
+  "$dir/cv.svg" && ok || bad "convergence chart is not SVG with its lines"
+check convergence-plane 0 '' -- --size 128x32 --methods trilinear,ss9,jitter9 --convergence --time-budget 0 \
+  --json "$dir/cvp.json" -q
+[ "$(json_get "$dir/cvp.json" "[m['name'] for m in d['methods']][:4], len(d['methods']), [len(s['points']) for s in d['convergence']]")" = \
+  "['trilinear', 'ss9', 'jitter9', 'ss1'] 19 [6, 6, 6]" ] && ok || bad "convergence after --methods"
+check pattern-count 2 "method 'ss5': ssN takes a square N" -- --methods ss5
+check pattern-big 2 "method 'random70000': randomN takes an N from 1 to 65536" -- --scene lines --methods random70000
+check oiio-no-texture 2 'oiio-trilinear: OpenImageIO.s methods read a texture file' -- --methods oiio-trilinear
+check oiio-bad 2 "method 'oiio-fast': unknown MIP mode 'fast'" -- "$dir/photo.tx" --methods oiio-fast
+check oiio-lines 2 "unknown method 'oiio-trilinear' for the lines scene" -- --scene lines --methods oiio-trilinear
+check oiio-texture 0 '' -- "$dir/photo.tx" --size 128x32 --methods trilinear,oiio-trilinear --time-budget 0 \
+  --json "$dir/oiio.json"
+stdout_has oiio-row '^oiio-trilinear +[0-9.e+-]+ .* - +[0-9]+ -$'
+[ "$(json_get "$dir/oiio.json" "[(m['engine'], m['texels_per_pixel'] is None) for m in d['methods']]")" = \
+  "[('mipkit', False), ('OpenImageIO TextureSystem', True)]" ] && ok || bad "oiio JSON row"
+
 # Errors: one line, the right status, no output left behind, nothing clobbered.
 echo keep >"$dir/keep.png"
 check missing-texture 1 'texstrip: .*nope.tx: no such file' -- "$dir/nope.tx" -o "$dir/keep.png"

@@ -218,7 +218,7 @@ TEST(FootprintScene, ConstantTextureOnASphereHasNoError)
     const StripResult r = render_strip(o, ColorConfig());
     EXPECT_EQ(r.scene, "footprints");
     EXPECT_EQ(r.measured_pixels, footprints);
-    ASSERT_EQ(r.bands.size(), sample_method_table.size());
+    ASSERT_EQ(r.bands.size(), default_strip_methods(StripScene::Plane).size());
     for (const StripBand& b : r.bands) {
         EXPECT_EQ(b.rmse, 0.0) << b.name;
         for (double part : b.part_rmse)

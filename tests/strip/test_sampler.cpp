@@ -30,7 +30,7 @@ TEST(Sampler, TableAndNames)
     for (const SampleMethodInfo& m : sample_method_table)
         EXPECT_EQ(parse_sample_method(m.name), m.method);
     EXPECT_EQ(sample_method_names(" "),
-              "point bilinear nearest-mip trilinear aniso2 aniso4 aniso8 aniso16 ewa ss4 ss16 ss64");
+              "point bilinear nearest-mip trilinear aniso2 aniso4 aniso8 aniso16 ewa");
     EXPECT_EQ(parse_lod_formula("length"), LodFormula::Length);
     EXPECT_FALSE(parse_lod_formula("min"));
 }
@@ -150,6 +150,17 @@ TEST(Sampler, EveryMethodIsFiniteForAnyFootprint)
                     sample(src, m.method, o, fp, &v);
                     ASSERT_TRUE(std::isfinite(v)) << m.name;
                 }
+    // Supersampling's points, every pattern, the same footprints.
+    std::vector<PixelPoint> points;
+    for (const PatternSamples p : {PatternSamples{SamplePattern::Grid, 4}, PatternSamples{SamplePattern::Jitter, 9},
+                                   PatternSamples{SamplePattern::Random, 5}})
+        for (WrapMode w : {WrapMode::Black, WrapMode::Clamp, WrapMode::Periodic, WrapMode::Mirror})
+            for (const Footprint& fp : nasty) {
+                pattern_points(p, 7, 3, 4, points);
+                float v = -1;
+                sample_points(src, points, {w, w, LodFormula::Max}, fp, &v);
+                ASSERT_TRUE(std::isfinite(v)) << p.name();
+            }
 }
 
 TEST(Sampler, HugeFootprintsReadTheTopLevel)

@@ -12,6 +12,7 @@
 #include "mip/core/pixel_type.h"
 #include "mip/io/memory_cap.h"
 #include "mip/strip/footprints.h"
+#include "mip/strip/sample_pattern.h"
 #include "mip/strip/sampler.h"
 #include "mip/strip/strip.h"
 #include "mip/strip/strip_report.h"
@@ -55,13 +56,19 @@ struct Options {
     std::string write_footprints;
     int64_t max_memory = 0;
     bool quiet = false;
+    bool convergence = false;
+    uint64_t seed = mip::default_pattern_seed;
 };
 
 std::string methods_help()
 {
-    return "Comma-separated methods, one band each, in this order (default: all of the scene's).\n"
+    return "Comma-separated methods, one band each, in this order (default: the scene's lookups and ss4, ss16, "
+           "ss64).\n"
            "  plane: " + mip::strip_method_names(mip::StripScene::Plane) + "\n"
-           "  lines: " + mip::strip_method_names(mip::StripScene::Lines);
+           "  lines: " + mip::strip_method_names(mip::StripScene::Lines) + "\n"
+           "ssN: a regular grid (N square), jitterN: one random point per grid cell (N square), randomN: N uniform "
+           "points; N up to " + std::to_string(mip::max_pattern_samples) + ". oiio-*: OpenImageIO's "
+           "TextureSystem::texture(), a texture file only";
 }
 
 void add_options(CLI::App& app, Options& o)
@@ -73,6 +80,12 @@ void add_options(CLI::App& app, Options& o)
     app.add_option("--scene", o.scene, "Scene: " + mip::strip_scene_names() + " (default plane)")
         ->check(mip::cli::table_check(mip::parse_strip_scene, mip::strip_scene_names(), "scene"));
     app.add_option("--methods", o.methods, methods_help());
+    app.add_flag("--convergence", o.convergence,
+                 "Also render each sampling pattern (ss, jitter, random) at 1, 4, 9, 16, 64 and 256 samples per "
+                 "pixel, and report how its error falls: the fitted slope of log rmse against log N and log time "
+                 "(in the table, the JSON, and a second chart in --plot)");
+    app.add_option("--seed", o.seed, "Seed of the jitterN and randomN points (default 1): the same seed, the same "
+                                     "points, for any thread count");
     app.add_option("--size", o.size, "Size of each band, WxH (default 1024x192)");
     app.add_option("--camera-height", o.camera_height, "Plane: camera height above the plane (default 1)");
     app.add_option("--pitch", o.pitch, "Plane: camera pitch below the horizontal, degrees (default 3)");
@@ -204,6 +217,8 @@ int run(const Options& o, bool reference_spp_given)
     s.reference_spp = o.reference_spp;
     s.reference_spp_fixed = reference_spp_given;
     s.methods = split_methods(o.methods);
+    s.convergence = o.convergence;
+    s.seed = o.seed;
     s.threads = o.threads;
     s.cache_bytes = uint64_t(o.cache_mb) << 20;
     s.timing.budget_seconds = o.time_budget;

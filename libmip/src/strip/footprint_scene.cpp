@@ -122,11 +122,13 @@ void over_checkerboard(const StripOptions& o, const FootprintMap& map, StripResu
     const MipLevels source(levels);
     const SamplerOptions sampler{WrapMode::Periodic, WrapMode::Periodic, o.lod};
     std::vector<std::function<StripBand()>> makers;
-    for (SampleMethod m : plane_methods(o.methods))
+    for (const PlaneMethod& m : plane_methods(o.methods))
         makers.push_back([&, m] {
-            return render_band(
-                std::string(info(m).name), map.width(), map.rows(), o.threads,
-                [&](int64_t py, float* out) { return footprint_row(map, source, sampler, m, py, out); }, {});
+            return render_band(m.name, map.width(), map.rows(), o.threads, [&](int64_t py, float* out) {
+                if (const PatternSamples* p = m.pattern())
+                    return pattern_footprint_row(map, source, sampler, *p, o.seed, py, out);
+                return footprint_row(map, source, sampler, std::get<SampleMethod>(m.kind), py, out);
+            }, {});
         });
     result.bands = timed_bands(makers, o.timing);
     std::atomic<uint64_t> capped{0};
@@ -139,11 +141,8 @@ void over_checkerboard(const StripOptions& o, const FootprintMap& map, StripResu
 void over_texture(const StripOptions& o, const ColorConfig& colors, const FootprintMap& map, StripResult& result)
 {
     std::vector<CachedBand> methods;
-    for (SampleMethod m : plane_methods(o.methods))
-        methods.push_back({std::string(info(m).name),
-                           [&map, m](const TileCache& cache, const SamplerOptions& sampler, int64_t py, float* out) {
-                               return footprint_row(map, cache, sampler, m, py, out);
-                           }});
+    for (const PlaneMethod& m : plane_methods(o.methods))
+        methods.push_back(footprint_band(map, m, o.seed));
     std::atomic<uint64_t> capped{0};
     const CachedBand reference{result.reference, [&](const TileCache& cache, const SamplerOptions& sampler,
                                                      int64_t py, float* out) {

@@ -12,7 +12,7 @@
 
 namespace mip {
 
-static_assert(sample_method_table.size() == 12, "one row per SampleMethod");
+static_assert(sample_method_table.size() == 9, "one row per SampleMethod");
 static_assert(lod_formula_table.size() == 2, "one row per LodFormula");
 
 const SampleMethodInfo& info(SampleMethod method)
@@ -52,6 +52,12 @@ void sample(const MipLevels& source, SampleMethod method, const SamplerOptions& 
             float* out, uint64_t* fetches)
 {
     detail::sample_any(source, method, options, fp, out, fetches);
+}
+
+void sample_points(const MipLevels& source, std::span<const PixelPoint> points, const SamplerOptions& options,
+                   const Footprint& fp, float* out, uint64_t* fetches)
+{
+    detail::sample_points_any(source, points, options, fp, out, fetches);
 }
 
 }  // namespace mip

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <vector>
 
 namespace mip::detail {
@@ -24,6 +25,15 @@ struct Sampler {
     const SamplerOptions& opt;
     int channels;
     uint64_t fetches = 0;
+
+    // The accumulated value out, non-finite as 0, and the texels counted.
+    void finish(const double* acc, float* out, uint64_t* counted) const
+    {
+        for (int c = 0; c < src.channels(); ++c)
+            out[c] = c < max_channels && std::isfinite(acc[c]) ? float(acc[c]) : 0.0f;
+        if (counted)
+            *counted += fetches;
+    }
 
     // Clamps a level of detail into the pyramid; non-finite and huge go to the top.
     double clamp_lod(double lod) const
@@ -235,16 +245,14 @@ struct Sampler {
             bilinear(l, fp.s, fp.t, 1.0, acc);
     }
 
-    void supersample(const Footprint& fp, int n, double* acc)
+    void supersample(const Footprint& fp, std::span<const PixelPoint> points, double* acc)
     {
-        const int side = int(std::lround(std::sqrt(double(n))));
-        const double w = 1.0 / (side * side);
+        const double w = 1.0 / double(points.size());
         const double dsdx = finite(fp.dsdx), dtdx = finite(fp.dtdx), dsdy = finite(fp.dsdy), dtdy = finite(fp.dtdy);
-        for (int b = 0; b < side; ++b)
-            for (int a = 0; a < side; ++a) {
-                const double ox = (a + 0.5) / side - 0.5, oy = (b + 0.5) / side - 0.5;
-                bilinear(0, fp.s + ox * dsdx + oy * dsdy, fp.t + ox * dtdx + oy * dtdy, w, acc);
-            }
+        for (const PixelPoint& p : points) {
+            const double ox = p.x - 0.5, oy = p.y - 0.5;
+            bilinear(0, fp.s + ox * dsdx + oy * dsdy, fp.t + ox * dtdx + oy * dtdy, w, acc);
+        }
     }
 };
 
@@ -279,14 +287,21 @@ void sample_any(const Source& source, SampleMethod method, const SamplerOptions&
     case SampleMethod::Aniso8:
     case SampleMethod::Aniso16: s.aniso(fp, info(method).anisotropy, acc); break;
     case SampleMethod::Ewa: s.ewa(fp, acc); break;
-    case SampleMethod::SS4:
-    case SampleMethod::SS16:
-    case SampleMethod::SS64: s.supersample(fp, info(method).supersamples, acc); break;
     }
-    for (int c = 0; c < source.channels(); ++c)
-        out[c] = c < max_channels && std::isfinite(acc[c]) ? float(acc[c]) : 0.0f;
-    if (fetches)
-        *fetches += s.fetches;
+    s.finish(acc, out, fetches);
+}
+
+template <class Source>
+void sample_points_any(const Source& source, std::span<const PixelPoint> points, const SamplerOptions& options,
+                       const Footprint& given, float* out, uint64_t* fetches)
+{
+    Sampler<Source> s{source, options, std::min(source.channels(), max_channels)};
+    Footprint fp = given;
+    fp.s = s.reduce_s(fp.s);
+    fp.t = s.reduce_t(fp.t);
+    double acc[max_channels] = {};
+    s.supersample(fp, points, acc);
+    s.finish(acc, out, fetches);
 }
 
 }  // namespace mip::detail

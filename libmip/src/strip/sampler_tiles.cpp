@@ -14,4 +14,10 @@ void sample(const TileCache& source, SampleMethod method, const SamplerOptions& 
     detail::sample_any(source, method, options, fp, out, fetches);
 }
 
+void sample_points(const TileCache& source, std::span<const PixelPoint> points, const SamplerOptions& options,
+                   const Footprint& fp, float* out, uint64_t* fetches)
+{
+    detail::sample_points_any(source, points, options, fp, out, fetches);
+}
+
 }  // namespace mip

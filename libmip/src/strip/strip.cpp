@@ -19,7 +19,7 @@
 namespace mip {
 
 static_assert(strip_scene_table.size() == 2, "one row per StripScene");
-static_assert(line_method_table.size() == 6, "one row per LineMethod");
+static_assert(line_method_table.size() == 3, "one row per LineMethod");
 
 std::optional<StripScene> parse_strip_scene(std::string_view name)
 {
@@ -47,19 +47,31 @@ const LineMethodInfo& info(LineMethod method)
 std::vector<std::string> default_strip_methods(StripScene scene)
 {
     std::vector<std::string> names;
-    if (scene == StripScene::Plane)
-        for (const SampleMethodInfo& m : sample_method_table)
-            names.emplace_back(m.name);
-    else
-        for (const LineMethodInfo& m : line_method_table)
-            if (m.method != LineMethod::Area)
-                names.emplace_back(m.name);
+    if (scene == StripScene::Lines)
+        return {"point", "ss4", "ss16", "ss64", "gupta-sproull"};
+    for (const SampleMethodInfo& m : sample_method_table)
+        names.emplace_back(m.name);
+    for (const char* ss : {"ss4", "ss16", "ss64"})
+        names.emplace_back(ss);
+    return names;
+}
+
+std::vector<std::string> convergence_methods()
+{
+    std::vector<std::string> names;
+    for (const SamplePatternInfo& p : sample_pattern_table)
+        for (int n : convergence_counts)
+            names.push_back(PatternSamples{p.pattern, n}.name());
     return names;
 }
 
 std::string strip_method_names(StripScene scene, std::string_view separator)
 {
-    return scene == StripScene::Plane ? sample_method_names(separator) : detail::join_names(line_method_table, separator);
+    const std::string patterns = pattern_names(separator);
+    if (scene == StripScene::Lines)
+        return detail::join_names(line_method_table, separator) + std::string(separator) + patterns;
+    return sample_method_names(separator) + std::string(separator) + patterns + std::string(separator) +
+           oiio_lookup_names();
 }
 
 namespace {
@@ -71,40 +83,39 @@ struct PlaneRender {
     const Source& source;
     SamplerOptions sampler;
 
-    // side x side samples per pixel, each projected exactly, bilinear in level 0.
-    uint64_t supersample_row(int side, int64_t py, float* out) const
+    // The pattern's samples of each pixel, each projected exactly, bilinear in level 0.
+    uint64_t pattern_row(const PatternSamples& pattern, uint64_t seed, int64_t py, float* out) const
     {
         uint64_t fetches = 0;
         float v[16];
-        const double w = 1.0 / (double(side) * side);
+        std::vector<PixelPoint> points;
+        const double w = 1.0 / double(pattern.count);
         for (int64_t px = 0; px < view.width(); ++px, out += 3) {
+            pattern_points(pattern, seed, px, py, points);
             double acc[3] = {};
-            for (int b = 0; b < side; ++b)
-                for (int a = 0; a < side; ++a) {
-                    Footprint fp;
-                    const double x = double(px) + (a + 0.5) / side, y = double(py) + (b + 0.5) / side;
-                    float rgb[3];
-                    if (view.texture_at(x, y, fp.s, fp.t)) {
-                        sample(source, SampleMethod::Bilinear, sampler, fp, v, &fetches);
-                        detail::set_rgb(rgb, v, source.channels());
-                    } else {
-                        detail::set_sky(rgb);
-                    }
-                    for (int c = 0; c < 3; ++c)
-                        acc[c] += w * rgb[c];
+            for (const PixelPoint& p : points) {
+                Footprint fp;
+                float rgb[3];
+                if (view.texture_at(double(px) + p.x, double(py) + p.y, fp.s, fp.t)) {
+                    sample(source, SampleMethod::Bilinear, sampler, fp, v, &fetches);
+                    detail::set_rgb(rgb, v, source.channels());
+                } else {
+                    detail::set_sky(rgb);
                 }
+                for (int c = 0; c < 3; ++c)
+                    acc[c] += w * rgb[c];
+            }
             for (int c = 0; c < 3; ++c)
                 out[c] = float(acc[c]);
         }
         return fetches;
     }
 
-    uint64_t row(SampleMethod method, int64_t py, float* out) const
+    uint64_t row(const detail::PlaneMethod& method, uint64_t seed, int64_t py, float* out) const
     {
-        const int n = info(method).supersamples;
-        if (n > 0)
-            return supersample_row(int(std::lround(std::sqrt(double(n)))), py, out);
-        return detail::footprint_row(view, source, sampler, method, py, out);
+        if (const PatternSamples* p = method.pattern())
+            return pattern_row(*p, seed, py, out);
+        return detail::footprint_row(view, source, sampler, std::get<SampleMethod>(method.kind), py, out);
     }
 };
 
@@ -150,10 +161,10 @@ void plane_over_checkerboard(const StripOptions& o, const PlaneView& view, Strip
     const MipLevels source(levels);
     const PlaneRender<MipLevels> render{view, source, {WrapMode::Periodic, WrapMode::Periodic, o.lod}};
     std::vector<std::function<StripBand()>> makers;
-    for (SampleMethod m : detail::plane_methods(o.methods))
+    for (const detail::PlaneMethod& m : detail::plane_methods(o.methods))
         makers.push_back([&, m] {
-            return detail::render_band(std::string(info(m).name), cam.width, cam.rows, o.threads,
-                                       [&](int64_t py, float* out) { return render.row(m, py, out); }, {});
+            return detail::render_band(m.name, cam.width, cam.rows, o.threads,
+                                       [&](int64_t py, float* out) { return render.row(m, o.seed, py, out); }, {});
         });
     result.bands = detail::timed_bands(makers, o.timing);
     std::atomic<uint64_t> capped{0};
@@ -176,7 +187,7 @@ int fitted_side(const StripOptions& o, const ColorConfig& colors, const PlaneVie
         TileCache cache(o.texture, colors, o.cache_bytes);
         const SamplerOptions sampler{o.wrap.value_or(cache.wrap_s()), o.wrap.value_or(cache.wrap_t()), o.lod};
         detail::render_band("probe", view.width(), view.rows(), o.threads, [&](int64_t py, float* out) {
-            return PlaneRender<TileCache>{view, cache, sampler}.supersample_row(2, py, out);
+            return PlaneRender<TileCache>{view, cache, sampler}.pattern_row({SamplePattern::Grid, 4}, 0, py, out);
         }, [&] { cache.collect(); });
     }
     const double per_sample = std::chrono::duration<double>(Clock::now() - start).count() / 4;
@@ -185,9 +196,9 @@ int fitted_side(const StripOptions& o, const ColorConfig& colors, const PlaneVie
     if (seconds(side) <= allowed)
         return side;
     int least = 2;
-    for (SampleMethod m : detail::plane_methods(o.methods))
-        if (info(m).supersamples)
-            least = std::max(least, 2 * int(std::lround(std::sqrt(double(info(m).supersamples)))));
+    for (const detail::PlaneMethod& m : detail::plane_methods(o.methods))
+        if (const PatternSamples* p = m.pattern())
+            least = std::max(least, 2 * int(std::ceil(std::sqrt(double(p->count)))));
     int fit = side;
     if (!o.reference_spp_fixed)
         while (fit > least && seconds(fit) > allowed)
@@ -213,14 +224,20 @@ void plane_over_texture(const StripOptions& o, const ColorConfig& colors, const 
     side = fitted_side(o, colors, view, side, result);
     result.reference = "ss" + std::to_string(side * side);
     std::vector<detail::CachedBand> methods;
-    for (SampleMethod m : detail::plane_methods(o.methods))
-        methods.push_back({std::string(info(m).name),
-                           [&view, m](const TileCache& cache, const SamplerOptions& sampler, int64_t py, float* out) {
-                               return PlaneRender<TileCache>{view, cache, sampler}.row(m, py, out);
+    for (const detail::PlaneMethod& m : detail::plane_methods(o.methods)) {
+        if (m.oiio()) {
+            methods.push_back(detail::footprint_band(view, m, o.seed));
+            continue;
+        }
+        methods.push_back({m.name, [&view, m, seed = o.seed](const TileCache& cache, const SamplerOptions& sampler,
+                                                             int64_t py, float* out) {
+                               return PlaneRender<TileCache>{view, cache, sampler}.row(m, seed, py, out);
                            }});
+    }
     const detail::CachedBand reference{
         result.reference, [&view, side](const TileCache& cache, const SamplerOptions& sampler, int64_t py, float* out) {
-            return PlaneRender<TileCache>{view, cache, sampler}.supersample_row(side, py, out);
+            return PlaneRender<TileCache>{view, cache, sampler}.pattern_row({SamplePattern::Grid, side * side}, 0, py,
+                                                                            out);
         }};
     detail::texture_bands(o, colors, view.width(), view.rows(), methods, reference, result);
 }
@@ -231,7 +248,7 @@ StripResult render_plane(const StripOptions& o, const ColorConfig& colors)
     result.part_names = {"near", "middle", "far"};
     result.cost_unit = "texels";
     const int side = reference_side(o.reference_spp);
-    detail::plane_methods(o.methods);  // unknown names fail before any work
+    detail::check_oiio_methods(detail::plane_methods(o.methods), o);  // bad names fail before any work
     if (!o.footprints.empty()) {
         detail::footprint_scene(o, colors, result);
         return result;
@@ -256,11 +273,35 @@ StripResult render_plane(const StripOptions& o, const ColorConfig& colors)
     return result;
 }
 
-// Coverage of pixel (px, py) by one line, by method; adds the evaluations made.
-double line_coverage(LineMethod method, const LineRect& rect, const LineSegment& line,
-                     const GuptaSproullTable& table, int64_t px, int64_t py, uint64_t& evaluations)
+// A method of the lines scene: its own (area, gupta-sproull) or a pattern's
+// point tests (point is ss1).
+struct LinesMethod {
+    std::string name;
+    LineMethod method = LineMethod::Point;
+    PatternSamples pattern;
+};
+
+std::vector<LinesMethod> lines_methods(const std::vector<std::string>& names)
 {
-    switch (method) {
+    std::vector<LinesMethod> out;
+    for (const std::string& n : names) {
+        if (const auto m = parse_line_method(n))
+            out.push_back({std::string(info(*m).name), *m, {SamplePattern::Grid, 1}});
+        else if (const auto p = parse_pattern(n))
+            out.push_back({p->name(), LineMethod::Point, *p});
+        else
+            throw UsageError("--methods: unknown method '" + n + "' for the lines scene (one of: " +
+                             strip_method_names(StripScene::Lines) + ")");
+    }
+    return out;
+}
+
+// Coverage of pixel (px, py) by one line, by method; adds the evaluations made.
+double line_coverage(const LinesMethod& method, uint64_t seed, const LineRect& rect, const LineSegment& line,
+                     const GuptaSproullTable& table, int64_t px, int64_t py, std::vector<PixelPoint>& points,
+                     uint64_t& evaluations)
+{
+    switch (method.method) {
     case LineMethod::Area: ++evaluations; return rect_coverage(rect, px, py);
     case LineMethod::GuptaSproull: {
         ++evaluations;
@@ -272,18 +313,13 @@ double line_coverage(LineMethod method, const LineRect& rect, const LineSegment&
             return 0;  // the method has no notion of the line's ends
         return table.lookup((cx * -dy + cy * dx) / len);
     }
-    case LineMethod::Point:
-    case LineMethod::SS4:
-    case LineMethod::SS16:
-    case LineMethod::SS64: {
-        const LineMethodInfo& m = info(method);
-        const int side = int(std::lround(std::sqrt(double(m.samples))));
+    case LineMethod::Point: {
+        pattern_points(method.pattern, seed, px, py, points);
         int inside = 0;
-        for (int b = 0; b < side; ++b)
-            for (int a = 0; a < side; ++a)
-                inside += rect_contains(rect, double(px) + (a + 0.5) / side, double(py) + (b + 0.5) / side);
-        evaluations += uint64_t(side * side);
-        return double(inside) / double(side * side);
+        for (const PixelPoint& p : points)
+            inside += rect_contains(rect, double(px) + p.x, double(py) + p.y);
+        evaluations += uint64_t(points.size());
+        return double(inside) / double(points.size());
     }
     }
     MIP_UNREACHABLE("unhandled LineMethod");
@@ -292,14 +328,7 @@ double line_coverage(LineMethod method, const LineRect& rect, const LineSegment&
 StripResult render_lines(const StripOptions& o)
 {
     const int64_t width = o.camera.width, rows = o.camera.rows;
-    std::vector<LineMethod> methods;
-    for (const std::string& n : o.methods) {
-        const auto m = parse_line_method(n);
-        if (!m)
-            throw UsageError("--methods: unknown method '" + n + "' for the lines scene (one of: " +
-                             strip_method_names(StripScene::Lines) + ")");
-        methods.push_back(*m);
-    }
+    const std::vector<LinesMethod> methods = lines_methods(o.methods);
     const std::vector<LineSegment> lines = lines_scene(width, rows);
     std::vector<LineRect> rects;
     std::vector<GuptaSproullTable> tables;
@@ -310,18 +339,19 @@ StripResult render_lines(const StripOptions& o)
         // Gupta-Sproull reaches the disc's radius beyond the rectangle.
         boxes.push_back(rect_bounds(rects.back(), 1.0));
     }
-    const auto band = [&](LineMethod method) {
-        return detail::render_band(std::string(info(method).name), width, rows, o.threads,
+    const auto band = [&](const LinesMethod& method) {
+        return detail::render_band(method.name, width, rows, o.threads,
                            [&](int64_t py, float* out) {
                                uint64_t evaluations = 0;
                                std::vector<double> covered(size_t(width), 0.0);
+                               std::vector<PixelPoint> points;
                                for (size_t i = 0; i < lines.size(); ++i) {
                                    const PixelBox& box = boxes[i];
                                    if (py < box.y0 || py >= box.y1)
                                        continue;
                                    for (int64_t px = std::max<int64_t>(0, box.x0); px < std::min(width, box.x1); ++px)
-                                       covered[size_t(px)] += line_coverage(method, rects[i], lines[i], tables[i], px,
-                                                                            py, evaluations);
+                                       covered[size_t(px)] += line_coverage(method, o.seed, rects[i], lines[i],
+                                                                            tables[i], px, py, points, evaluations);
                                }
                                for (int64_t px = 0; px < width; ++px)
                                    out[3 * px] = out[3 * px + 1] = out[3 * px + 2] =
@@ -337,10 +367,10 @@ StripResult render_lines(const StripOptions& o)
     result.cost_unit = "samples";
     result.part_names = {"0.5px", "1px", "2px"};
     std::vector<std::function<StripBand()>> makers;
-    for (LineMethod m : methods)
-        makers.push_back([&band, m] { return band(m); });
+    for (const LinesMethod& m : methods)
+        makers.push_back([&band, &m] { return band(m); });
     result.bands = detail::timed_bands(makers, o.timing);
-    result.reference_band = band(LineMethod::Area);
+    result.reference_band = band({"area", LineMethod::Area, {}});
     result.measured_rows = rows;
     detail::PixelParts parts(size_t(width * rows));
     for (int64_t y = 0; y < rows; ++y)
@@ -354,16 +384,24 @@ StripResult render_lines(const StripOptions& o)
 StripResult render_strip(const StripOptions& options, const ColorConfig& colors)
 {
     StripOptions o = options;
-    if (o.methods.empty())
+    if (o.methods.empty() && !o.convergence)
         o.methods = default_strip_methods(o.scene);
+    if (o.convergence)
+        for (const std::string& m : convergence_methods())
+            if (std::find(o.methods.begin(), o.methods.end(), m) == o.methods.end())
+                o.methods.push_back(m);
+    StripResult result;
     if (o.scene == StripScene::Lines) {
         if (!o.texture.empty())
             throw UsageError("the lines scene takes no texture");
         if (o.camera.width < 1 || o.camera.rows < 1)
             throw UsageError("--size: the band needs at least one pixel");
-        return render_lines(o);
+        result = render_lines(o);
+    } else {
+        result = render_plane(o, colors);
     }
-    return render_plane(o, colors);
+    result.convergence = convergence_series(result.bands);
+    return result;
 }
 
 }  // namespace mip

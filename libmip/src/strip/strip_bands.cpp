@@ -4,13 +4,16 @@
 
 #include "mip/core/choice.h"
 #include "mip/core/error.h"
+#include "mip/core/names.h"
 #include "mip/core/parallel.h"
 #include "mip/core/timing.h"
 #include "mip/texture/pyramid.h"
 
 #include <algorithm>
 #include <chrono>
+#include <cctype>
 #include <cmath>
+#include <optional>
 
 namespace mip::detail {
 
@@ -114,17 +117,44 @@ void set_sky(float* out)
     out[2] = strip_sky[2];
 }
 
-std::vector<SampleMethod> plane_methods(const std::vector<std::string>& names)
+namespace {
+
+// The name as typed, in lower case (names match case-insensitively).
+std::string oiio_method_name(std::string_view typed)
 {
-    std::vector<SampleMethod> out;
+    std::string name(typed);
+    for (char& c : name)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    return name;
+}
+
+}  // namespace
+
+std::vector<PlaneMethod> plane_methods(const std::vector<std::string>& names)
+{
+    std::vector<PlaneMethod> out;
     for (const std::string& n : names) {
-        const auto m = parse_sample_method(n);
-        if (!m)
+        if (const auto m = parse_sample_method(n))
+            out.push_back({std::string(info(*m).name), *m});
+        else if (const auto p = parse_pattern(n))
+            out.push_back({p->name(), *p});
+        else if (const auto o = parse_oiio_lookup(n))
+            out.push_back({oiio_method_name(n), *o});
+        else
             throw UsageError("--methods: unknown method '" + n + "' for the plane scene (one of: " +
-                             sample_method_names() + ")");
-        out.push_back(*m);
+                             strip_method_names(StripScene::Plane) + ")");
     }
     return out;
+}
+
+void check_oiio_methods(const std::vector<PlaneMethod>& methods, const StripOptions& o)
+{
+    if (!o.texture.empty())
+        return;
+    for (const PlaneMethod& m : methods)
+        if (m.oiio())
+            throw UsageError("--methods " + m.name +
+                             ": OpenImageIO's methods read a texture file; give one (mkmip makes them)");
 }
 
 std::vector<Image> checkerboard_pyramid()
@@ -192,7 +222,31 @@ void texture_bands(const StripOptions& o, const ColorConfig& colors, int64_t wid
     // seen[i]: the tiles band i read (the reference's last).
     std::vector<std::vector<bool>> seen(methods.size() + 1);
     uint64_t tile_bytes = 0, file_tile_bytes = 0;
+    // The file's headers, once, for OpenImageIO's bands: not timed.
+    std::optional<TileCache> headers;
+    StoredValues stored{&colors, {}, -1};
+    SamplerOptions header_wraps;
+    const auto oiio_band = [&](const CachedBand& b) {
+        OiioTextures ts(o.texture, o.cache_bytes);
+        StripBand band = render_band(b.name, width, rows, o.threads, [&](int64_t py, float* out) {
+            return b.oiio(ts, header_wraps, stored, py, out);
+        }, {});
+        band.openimageio = true;
+        band.cost_per_pixel = std::nan("");  // OpenImageIO counts no texels
+        band.tiles = ts.stats(headers->stats().tiles_in_file, headers->stored_tile_bytes());
+        band.resident_bytes = band.tiles->tiles_read * headers->stored_tile_bytes();
+        return band;
+    };
+    for (const CachedBand& b : methods)
+        if (b.oiio && !headers) {
+            headers.emplace(o.texture, colors, o.cache_bytes);
+            stored.space = headers->colorspace();
+            stored.alpha_channel = headers->alpha_channel();
+            header_wraps = {o.wrap.value_or(headers->wrap_s()), o.wrap.value_or(headers->wrap_t()), o.lod};
+        }
     const auto cached_band = [&](const CachedBand& b, std::vector<bool>& read) {
+        if (b.oiio)
+            return oiio_band(b);
         TileCache cache(o.texture, colors, o.cache_bytes);
         const SamplerOptions sampler{o.wrap.value_or(cache.wrap_s()), o.wrap.value_or(cache.wrap_t()), o.lod};
         if (&b == &reference)
@@ -218,6 +272,8 @@ void texture_bands(const StripOptions& o, const ColorConfig& colors, int64_t wid
     result.reference_band = cached_band(reference, seen.back());
     TileCacheStats total;
     const auto add = [&](const StripBand& band) {
+        if (band.openimageio)
+            return;
         total.tiles_in_file = band.tiles->tiles_in_file;
         total.bytes_read += band.tiles->bytes_read;
         total.peak_resident_bytes = std::max(total.peak_resident_bytes, band.tiles->peak_resident_bytes);

@@ -33,6 +33,101 @@ std::vector<size_t> pareto_front(const StripResult& r)
     return front;
 }
 
+namespace {
+
+// Each pattern's rmse against its samples per pixel, log-log, a polyline per
+// pattern, with dashed guides of slope -1/2 and -3/4 through the first
+// pattern's first point.
+std::string convergence_panel(const StripResult& r, double W, double H)
+{
+    constexpr double left = 80, right = 30, top = 40, bottom = 60;
+    const auto ly = [](double e) { return std::log10(std::max(e, 1e-9)); };
+    double nmax = 1, ymin = INFINITY, ymax = -INFINITY;
+    for (const ConvergenceSeries& c : r.convergence)
+        for (const ConvergencePoint& p : c.points) {
+            nmax = std::max(nmax, double(p.samples));
+            ymin = std::min(ymin, ly(p.rmse));
+            ymax = std::max(ymax, ly(p.rmse));
+        }
+    const double xmin = 0, xmax = std::max(1.0, std::ceil(std::log10(nmax)));
+    ymin = std::floor(ymin), ymax = std::max(std::ceil(ymax), ymin + 1);
+    const auto px = [&](double n) { return left + (std::log10(n) - xmin) / (xmax - xmin) * (W - left - right); };
+    const auto py = [&](double v) { return top + (ymax - v) / (ymax - ymin) * (H - top - bottom); };
+    std::string s;
+    char buf[512];
+    const std::string title = "texstrip " + r.scene + ": error against " + r.reference + " vs samples per pixel";
+    std::snprintf(buf, sizeof buf, "<text x=\"%g\" y=\"24\" font-size=\"14\">%s</text>\n", left, title.c_str());
+    s += buf;
+    for (double d = xmin; d <= xmax + 1e-9; d += 1) {
+        const double n = std::pow(10.0, d);
+        std::snprintf(buf, sizeof buf,
+                      "<line x1=\"%.1f\" y1=\"%g\" x2=\"%.1f\" y2=\"%g\" stroke=\"#ddd\"/>"
+                      "<text x=\"%.1f\" y=\"%g\" text-anchor=\"middle\">%g</text>\n",
+                      px(n), top, px(n), H - bottom, px(n), H - bottom + 16, n);
+        s += buf;
+    }
+    for (double d = ymin; d <= ymax + 1e-9; d += 1) {
+        std::snprintf(buf, sizeof buf,
+                      "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#ddd\"/>"
+                      "<text x=\"%g\" y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n",
+                      left, py(d), W - right, py(d), left - 6, py(d) + 4, int(d));
+        s += buf;
+    }
+    std::snprintf(buf, sizeof buf,
+                  "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"none\" stroke=\"black\"/>\n"
+                  "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">samples per pixel (log)</text>\n",
+                  left, top, W - left - right, H - top - bottom, (left + W - right) / 2, H - 18);
+    s += buf;
+    const ConvergencePoint& first = r.convergence.front().points.front();
+    for (const double slope : {-0.5, -0.75}) {
+        const double y0 = ly(first.rmse), y1 = y0 + slope * (std::log10(nmax) - std::log10(first.samples));
+        std::snprintf(buf, sizeof buf,
+                      "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#999\" "
+                      "stroke-dasharray=\"4 4\"/>\n",
+                      px(first.samples), py(y0), px(nmax), py(y1));
+        s += buf;
+    }
+    constexpr const char* colours[] = {"#236", "#c33", "#393"};
+    double legend = top + 16;
+    for (size_t i = 0; i < r.convergence.size(); ++i) {
+        const ConvergenceSeries& c = r.convergence[i];
+        const char* colour = colours[i % 3];
+        std::string points;
+        for (const ConvergencePoint& p : c.points) {
+            std::snprintf(buf, sizeof buf, "%.1f,%.1f ", px(p.samples), py(ly(p.rmse)));
+            points += buf;
+        }
+        s += "<polyline fill=\"none\" stroke=\"" + std::string(colour) + "\" stroke-width=\"2\" points=\"" +
+             points + "\"/>\n";
+        for (const ConvergencePoint& p : c.points) {
+            std::snprintf(buf, sizeof buf, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\" fill=\"%s\"/>\n",
+                          px(p.samples), py(ly(p.rmse)), colour);
+            s += buf;
+        }
+        const std::string slope = c.slope ? detail::format_number("%.2f", *c.slope) : std::string("-");
+        std::snprintf(buf, sizeof buf, "<text x=\"%g\" y=\"%.1f\" fill=\"%s\">%sN: slope %s</text>\n",
+                      W - right - 150, legend, colour, c.pattern.c_str(), slope.c_str());
+        s += buf;
+        legend += 16;
+    }
+    s += "<text x=\"" + detail::format_number("%g", W - right) + "\" y=\"" + detail::format_number("%g", H - 4) +
+         "\" text-anchor=\"end\" fill=\"#999\">dashed: slopes -1/2 and -3/4 (N^-1/2, N^-3/4)</text>\n";
+    return s;
+}
+
+// The document's start: its size and a white background.
+std::string svg_start(double width, double height)
+{
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" viewBox=\"0 0 %g %g\" "
+                  "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
+                  width, height, width, height);
+    return buf;
+}
+
+}  // namespace
+
 std::string strip_plot_svg(const StripResult& r)
 {
     constexpr double W = 720, H = 460, left = 80, right = 30, top = 40, bottom = 60;
@@ -51,13 +146,8 @@ std::string strip_plot_svg(const StripResult& r)
     ymin = std::floor(ymin), ymax = std::max(std::ceil(ymax), ymin + 1);
     const auto px = [&](double v) { return left + (v - xmin) / (xmax - xmin) * (W - left - right); };
     const auto py = [&](double v) { return top + (ymax - v) / (ymax - ymin) * (H - top - bottom); };
-    std::string s;
+    std::string s = svg_start(r.convergence.empty() ? W : 2 * W, H);
     char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" viewBox=\"0 0 %g %g\" "
-                  "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
-                  W, H, W, H);
-    s += buf;
     const std::string title = "texstrip " + r.scene + ": error against " + r.reference + " vs render time";
     std::snprintf(buf, sizeof buf, "<text x=\"%g\" y=\"24\" font-size=\"14\">%s</text>\n", left, title.c_str());
     s += buf;
@@ -109,6 +199,9 @@ std::string strip_plot_svg(const StripResult& r)
     s += "<text x=\"" + detail::format_number("%g", W - right) + "\" y=\"" + detail::format_number("%g", H - 4) +
          "\" text-anchor=\"end\" fill=\"#c33\">red: Pareto front of the median times (nothing else is both faster and "
          "more accurate); grey bars: fastest to slowest run</text>\n";
+    if (!r.convergence.empty())
+        s += "<g transform=\"translate(" + detail::format_number("%g", W) + ",0)\">\n" + convergence_panel(r, W, H) +
+             "</g>\n";
     s += "</svg>\n";
     return s;
 }

@@ -90,6 +90,8 @@ void draw_labels(Image& image, const std::vector<Label>& labels, int64_t band_ro
 // No times in the image: they vary from run to run, the pixels must not.
 std::string error_text(const StripBand& b)
 {
+    if (b.openimageio)
+        return "rmse " + detail::format_number("%.3g", b.rmse) + ", OpenImageIO";
     return "rmse " + detail::format_number("%.3g", b.rmse) + ", " + detail::format_number("%.3g", b.cost_per_pixel) + " per px";
 }
 
@@ -239,6 +241,26 @@ Json choice_report(const StripResult& r, const ErrorTarget& target)
     return choice;
 }
 
+std::string slope_text(const std::optional<double>& slope)
+{
+    return slope ? detail::format_number("%.3f", *slope) : std::string("-");
+}
+
+// Each pattern's error at each count, and the fitted slopes.
+std::string convergence_lines(const StripResult& r)
+{
+    if (r.convergence.empty())
+        return {};
+    std::string t = "convergence: rmse by samples per pixel; slope of log rmse against log N and against log ms\n";
+    for (const ConvergenceSeries& c : r.convergence) {
+        t += "  " + c.pattern + ":";
+        for (const ConvergencePoint& p : c.points)
+            t += " " + std::to_string(p.samples) + " " + detail::format_number("%.3e", p.rmse) + ",";
+        t += " slope " + slope_text(c.slope) + " (N), " + slope_text(c.time_slope) + " (ms)\n";
+    }
+    return t;
+}
+
 }  // namespace
 
 std::string strip_table(const StripResult& r, const ErrorTarget& target)
@@ -267,18 +289,23 @@ std::string strip_table(const StripResult& r, const ErrorTarget& target)
     const auto tiles = [](const StripBand& b) {
         return b.tiles ? std::to_string(b.tiles->tiles_read) + " " + levels_text(b.level_tiles) : std::string();
     };
-    std::snprintf(line, sizeof line, "%-14s %10s %8s %10s %10s %10s %10s %17s %5s %11s %s\n", "method", "rmse",
+    // The method column fits the longest name (14 for mipkit's own).
+    int name_width = 14;
+    for (const StripBand& b : r.bands)
+        name_width = std::max(name_width, int(b.name.size()));
+    std::snprintf(line, sizeof line, "%-*s %10s %8s %10s %10s %10s %10s %17s %5s %11s %s\n", name_width, "method", "rmse",
                   "psnr_db", r.part_names[0].c_str(), r.part_names[1].c_str(), r.part_names[2].c_str(), "ms",
                   "ms_min-ms_max", "runs", cost.c_str(), r.tiles ? "tiles levels" : "");
     t += line;
     for (const StripBand& b : r.bands) {
         const std::string spread = detail::format_number("%.2f", b.ms_min) + "-" + detail::format_number("%.2f", b.ms_max);
-        std::snprintf(line, sizeof line, "%-14s %10.3e %8.2f %10.3e %10.3e %10.3e %10.2f %17s %5d %11.2f %s\n",
-                      b.name.c_str(), b.rmse, b.psnr, b.part_rmse[0], b.part_rmse[1], b.part_rmse[2], b.ms,
-                      spread.c_str(), b.runs, b.cost_per_pixel, tiles(b).c_str());
+        const std::string per_pixel = std::isfinite(b.cost_per_pixel) ? detail::format_number("%.2f", b.cost_per_pixel) : "-";
+        std::snprintf(line, sizeof line, "%-*s %10.3e %8.2f %10.3e %10.3e %10.3e %10.2f %17s %5d %11s %s\n",
+                      name_width, b.name.c_str(), b.rmse, b.psnr, b.part_rmse[0], b.part_rmse[1], b.part_rmse[2], b.ms,
+                      spread.c_str(), b.runs, per_pixel.c_str(), tiles(b).c_str());
         t += line;
     }
-    std::snprintf(line, sizeof line, "%-14s %10s %8s %10s %10s %10s %10.2f %17s %5d %11.2f %s\n",
+    std::snprintf(line, sizeof line, "%-*s %10s %8s %10s %10s %10s %10.2f %17s %5d %11.2f %s\n", name_width,
                   ("(" + r.reference + ")").c_str(), "-", "-", "-", "-", "-", r.reference_band.ms, "-", 1,
                   r.reference_band.cost_per_pixel, tiles(r.reference_band).c_str());
     t += line;
@@ -300,6 +327,10 @@ std::string strip_table(const StripResult& r, const ErrorTarget& target)
         t += "note: " + std::to_string(r.capped_pixels) +
              " footprints needed more than --reference-spp samples at " +
              detail::format_number("%g", footprint_reference_density) + " per texel; their reference was sampled more sparsely\n";
+    t += convergence_lines(r);
+    if (std::any_of(r.bands.begin(), r.bands.end(), [](const StripBand& b) { return b.openimageio; }))
+        t += "oiio-*: OpenImageIO's TextureSystem; its tiles are the tiles it created and its bytes the pixel data "
+             "it read, uncompressed (its own counts), and it counts no texels\n";
     if (target.active())
         t += choice_line(r, target);
     return t;
@@ -322,7 +353,8 @@ Json method_json(const StripResult& r, const StripBand& b)
     m["ms_min"] = b.ms_min;
     m["ms_max"] = b.ms_max;
     m["runs"] = b.runs;
-    m[r.cost_unit + "_per_pixel"] = b.cost_per_pixel;
+    m[r.cost_unit + "_per_pixel"] = std::isfinite(b.cost_per_pixel) ? Json(b.cost_per_pixel) : Json();
+    m["engine"] = b.openimageio ? "OpenImageIO TextureSystem" : "mipkit";
     if (b.tiles) {
         m["tiles_read"] = b.tiles->tiles_read;
         m["bytes_read"] = b.tiles->bytes_read;
@@ -337,6 +369,29 @@ Json method_json(const StripResult& r, const StripBand& b)
         m["resident_bytes"] = b.resident_bytes;
     }
     return m;
+}
+
+Json convergence_json(const StripResult& r)
+{
+    Json out = Json::array();
+    for (const ConvergenceSeries& c : r.convergence) {
+        Json series = Json::object();
+        series["pattern"] = c.pattern;
+        Json points = Json::array();
+        for (const ConvergencePoint& p : c.points) {
+            Json point = Json::object();
+            point["samples"] = p.samples;
+            point["method"] = p.method;
+            point["rmse"] = p.rmse;
+            point["ms"] = p.ms;
+            points.push_back(std::move(point));
+        }
+        series["points"] = std::move(points);
+        series["slope"] = c.slope ? Json(*c.slope) : Json();
+        series["time_slope"] = c.time_slope ? Json(*c.time_slope) : Json();
+        out.push_back(std::move(series));
+    }
+    return out;
 }
 
 // The report's "tile_cache", which mipmem --touched reads.
@@ -409,6 +464,9 @@ Json strip_json(const StripResult& r, const StripOptions& o, const ErrorTarget& 
     }
     if (r.reference == "exact" || r.reference == "footprint")
         out["reference_capped_pixels"] = r.capped_pixels;
+    out["convergence"] = convergence_json(r);
+    if (o.seed != default_pattern_seed || !r.convergence.empty())
+        out["seed"] = o.seed;
     if (target.active())
         out["choice"] = choice_report(r, target);
     out["warnings"] = r.warnings;

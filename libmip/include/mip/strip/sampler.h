@@ -25,6 +25,7 @@
 
 #include "mip/core/image.h"
 #include "mip/core/wrap.h"
+#include "mip/strip/sample_pattern.h"
 
 #include <array>
 #include <cstdint>
@@ -47,32 +48,25 @@ enum class SampleMethod {
     Aniso8,
     Aniso16,
     Ewa,
-    SS4,
-    SS16,
-    SS64,
 };
 
 struct SampleMethodInfo {
     SampleMethod method;
     std::string_view name;
-    int anisotropy;   // max probes for anisoN, 0 otherwise
-    int supersamples; // N for ssN, 0 otherwise
+    int anisotropy;  // max probes for anisoN, 0 otherwise
     std::string_view description;
 };
 
-inline constexpr std::array<SampleMethodInfo, 12> sample_method_table{{
-    {SampleMethod::Point, "point", 0, 0, "nearest texel of level 0"},
-    {SampleMethod::Bilinear, "bilinear", 0, 0, "bilinear in level 0"},
-    {SampleMethod::NearestMip, "nearest-mip", 0, 0, "nearest texel of the nearest level"},
-    {SampleMethod::Trilinear, "trilinear", 0, 0, "bilinear in the two nearest levels, blended"},
-    {SampleMethod::Aniso2, "aniso2", 2, 0, "up to 2 trilinear probes along the major axis"},
-    {SampleMethod::Aniso4, "aniso4", 4, 0, "up to 4 trilinear probes along the major axis"},
-    {SampleMethod::Aniso8, "aniso8", 8, 0, "up to 8 trilinear probes along the major axis"},
-    {SampleMethod::Aniso16, "aniso16", 16, 0, "up to 16 trilinear probes along the major axis"},
-    {SampleMethod::Ewa, "ewa", 0, 0, "elliptical weighted average, Gaussian weights (Heckbert)"},
-    {SampleMethod::SS4, "ss4", 0, 4, "2x2 bilinear level-0 samples over the pixel"},
-    {SampleMethod::SS16, "ss16", 0, 16, "4x4 bilinear level-0 samples over the pixel"},
-    {SampleMethod::SS64, "ss64", 0, 64, "8x8 bilinear level-0 samples over the pixel"},
+inline constexpr std::array<SampleMethodInfo, 9> sample_method_table{{
+    {SampleMethod::Point, "point", 0, "nearest texel of level 0"},
+    {SampleMethod::Bilinear, "bilinear", 0, "bilinear in level 0"},
+    {SampleMethod::NearestMip, "nearest-mip", 0, "nearest texel of the nearest level"},
+    {SampleMethod::Trilinear, "trilinear", 0, "bilinear in the two nearest levels, blended"},
+    {SampleMethod::Aniso2, "aniso2", 2, "up to 2 trilinear probes along the major axis"},
+    {SampleMethod::Aniso4, "aniso4", 4, "up to 4 trilinear probes along the major axis"},
+    {SampleMethod::Aniso8, "aniso8", 8, "up to 8 trilinear probes along the major axis"},
+    {SampleMethod::Aniso16, "aniso16", 16, "up to 16 trilinear probes along the major axis"},
+    {SampleMethod::Ewa, "ewa", 0, "elliptical weighted average, Gaussian weights (Heckbert)"},
 }};
 
 const SampleMethodInfo& info(SampleMethod method);
@@ -133,5 +127,14 @@ void sample(const MipLevels& source, SampleMethod method, const SamplerOptions& 
 // The same over a file's tiles, read as lookups touch them (mip/tile_cache.h).
 void sample(const TileCache& source, SampleMethod method, const SamplerOptions& options, const Footprint& footprint,
             float* out, uint64_t* fetches = nullptr);
+
+// Supersampling: the mean of bilinear level-0 lookups at `points` of the
+// pixel (mip/strip/sample_pattern.h), each point (x, y) mapped through the
+// footprint's parallelogram to (s + (x - 1/2) dsdx + (y - 1/2) dsdy, t +
+// (x - 1/2) dtdx + (y - 1/2) dtdy). Non-finite derivatives read 0.
+void sample_points(const MipLevels& source, std::span<const PixelPoint> points, const SamplerOptions& options,
+                   const Footprint& footprint, float* out, uint64_t* fetches = nullptr);
+void sample_points(const TileCache& source, std::span<const PixelPoint> points, const SamplerOptions& options,
+                   const Footprint& footprint, float* out, uint64_t* fetches = nullptr);
 
 }  // namespace mip

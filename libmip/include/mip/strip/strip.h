@@ -32,7 +32,9 @@
 #include "mip/color/color.h"
 #include "mip/core/image.h"
 #include "mip/core/timing.h"
+#include "mip/strip/convergence.h"
 #include "mip/strip/plane_view.h"
+#include "mip/strip/sample_pattern.h"
 #include "mip/strip/sampler.h"
 #include "mip/strip/tile_cache.h"
 
@@ -62,29 +64,30 @@ inline constexpr std::array<StripSceneInfo, 2> strip_scene_table{{
 std::optional<StripScene> parse_strip_scene(std::string_view name);
 std::string strip_scene_names(std::string_view separator = ", ");
 
-enum class LineMethod { Area, Point, SS4, SS16, SS64, GuptaSproull };
+// The lines scene's own methods; its supersampling patterns (ssN, jitterN,
+// randomN) test N points of each pixel (mip/strip/sample_pattern.h).
+enum class LineMethod { Area, Point, GuptaSproull };
 
 struct LineMethodInfo {
     LineMethod method;
     std::string_view name;
-    int samples;  // point tests per pixel for point and ssN, 0 otherwise
     std::string_view description;
 };
 
-inline constexpr std::array<LineMethodInfo, 6> line_method_table{{
-    {LineMethod::Area, "area", 0, "exact area coverage (the reference)"},
-    {LineMethod::Point, "point", 1, "the pixel centre, inside or not"},
-    {LineMethod::SS4, "ss4", 4, "2x2 point tests per pixel"},
-    {LineMethod::SS16, "ss16", 16, "4x4 point tests per pixel"},
-    {LineMethod::SS64, "ss64", 64, "8x8 point tests per pixel"},
-    {LineMethod::GuptaSproull, "gupta-sproull", 0, "coverage looked up by distance to the centre line"},
+inline constexpr std::array<LineMethodInfo, 3> line_method_table{{
+    {LineMethod::Area, "area", "exact area coverage (the reference)"},
+    {LineMethod::Point, "point", "the pixel centre, inside or not (ss1)"},
+    {LineMethod::GuptaSproull, "gupta-sproull", "coverage looked up by distance to the centre line"},
 }};
 
 std::optional<LineMethod> parse_line_method(std::string_view name);
 const LineMethodInfo& info(LineMethod method);
 
-// The scene's methods, in table order, without its reference (for --methods).
+// The scene's methods without --methods: the plane's lookups in table order
+// and ss4, ss16, ss64; the lines' point, ss4, ss16, ss64, gupta-sproull.
 std::vector<std::string> default_strip_methods(StripScene scene);
+// What --convergence renders: each pattern at each of convergence_counts.
+std::vector<std::string> convergence_methods();
 // Every name --methods accepts for the scene.
 std::string strip_method_names(StripScene scene, std::string_view separator = ", ");
 
@@ -112,7 +115,11 @@ struct StripOptions {
     // Called with each warning as it is known, before the work it is about
     // (they are also in StripResult::warnings).
     std::function<void(const std::string&)> on_warning;
-    std::vector<std::string> methods;  // empty: default_strip_methods
+    std::vector<std::string> methods;  // empty: default_strip_methods (or, with convergence, none)
+    // Add convergence_methods() to the methods; StripResult::convergence
+    // says how each pattern's error falls with its samples.
+    bool convergence = false;
+    uint64_t seed = default_pattern_seed;  // jitterN and randomN
     int threads = 0;
     uint64_t cache_bytes = uint64_t(256) << 20;
     TimingOptions timing;  // the methods' bands, round-robin (the reference: one run)
@@ -128,7 +135,10 @@ struct StripBand {
     double rmse = 0;
     double psnr = 0;  // dB against a peak of 1; infinite when rmse is 0
     std::array<double, 3> part_rmse{};
-    double cost_per_pixel = 0;  // texel fetches (plane) or coverage evaluations (lines) per pixel
+    // Texel fetches (plane) or coverage evaluations (lines) per pixel; NaN for
+    // OpenImageIO's methods, which count none.
+    double cost_per_pixel = 0;
+    bool openimageio = false;  // a lookup through OpenImageIO's TextureSystem
     std::optional<TileCacheStats> tiles;  // a texture file: this band's own cache, started cold
     std::vector<LevelTiles> level_tiles;  // a texture file: the tiles it touched, level by level
     uint64_t resident_bytes = 0;          // those tiles as the file stores them: what a renderer holds
@@ -156,6 +166,9 @@ struct StripResult {
     // Pixels whose reference was cut short: the exact reference's footprints
     // deeper than the depth cap, or footprints needing more than reference_spp.
     uint64_t capped_pixels = 0;
+    // Each supersampling pattern measured at two counts or more, how its
+    // error falls with samples (mip/strip/convergence.h).
+    std::vector<ConvergenceSeries> convergence;
     // What a reader of the table should know before trusting it, one line each
     // (a plane that leaves a clamp or black texture's [0,1] square).
     std::vector<std::string> warnings;
