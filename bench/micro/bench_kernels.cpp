@@ -121,6 +121,6 @@ void BM_Sample(benchmark::State& state)
     state.counters["texels_per_lookup"] =
         double(fetches) / double(state.iterations() * prints.size());
 }
-BENCHMARK(BM_Sample)->DenseRange(0, 11, 1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Sample)->DenseRange(0, int(mip::sample_method_table.size()) - 1, 1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
