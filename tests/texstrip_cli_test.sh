@@ -217,6 +217,15 @@ check oiio-texture 0 '' -- "$dir/photo.tx" --size 128x32 --methods trilinear,oii
 stdout_has oiio-row '^oiio-trilinear +[0-9.e+-]+ .* - +[0-9]+ -$'
 [ "$(json_get "$dir/oiio.json" "[(m['engine'], m['texels_per_pixel'] is None) for m in d['methods']]")" = \
   "[('mipkit', False), ('OpenImageIO TextureSystem', True)]" ] && ok || bad "oiio JSON row"
+# OpenImageIO's bands too are the same for any thread count, and take part in
+# the choice for a target like mipkit's.
+for t in 1 2; do
+  check "oiio-threads-$t" 0 '' -- "$dir/photo.tx" --size 128x32 --methods oiio-aniso4,jitter4 --time-budget 0 --reference-spp 16 \
+    --threads $t -o "$dir/oiio-$t.png" -q
+done
+cmp -s "$dir/oiio-1.png" "$dir/oiio-2.png" && ok || bad "oiio bands differ between 1 and 2 threads"
+check oiio-target 0 '' -- "$dir/photo.tx" --size 128x32 --methods oiio-trilinear --time-budget 0 --target-rmse 1
+stdout_has oiio-choice '^choice \(rmse <= 1\): oiio-trilinear'
 
 # Errors: one line, the right status, no output left behind, nothing clobbered.
 echo keep >"$dir/keep.png"

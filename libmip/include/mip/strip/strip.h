@@ -21,8 +21,10 @@
 //  - lines: mip/line_coverage.h's lines, black (0) on white (1); the reference
 //    is exact area coverage. Errors are over the band, split by the three rows
 //    of line widths.
-// Texture methods are those of mip/sampler.h; ssN on the plane projects each of
-// its samples exactly (the sampler's own ssN uses the centre's derivatives).
+// Texture methods are the lookups of mip/sampler.h, the supersampling patterns
+// of mip/strip/sample_pattern.h (on the plane each point projected exactly; on
+// a footprints file mapped through its derivatives, as sample_points does) and
+// OpenImageIO's TextureSystem (mip/strip/oiio_lookup.h, a texture file only).
 // Values are linear RGB. Bands are rendered in passes of strip_pass_rows rows.
 // With a texture file every band has its own tile cache, started cold, so its
 // time includes its own reads and its tile counts are its own; the cache is
