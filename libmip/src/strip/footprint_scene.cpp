@@ -147,7 +147,8 @@ void over_texture(const StripOptions& o, const ColorConfig& colors, const Footpr
     const CachedBand reference{result.reference, [&](const TileCache& cache, const SamplerOptions& sampler,
                                                      int64_t py, float* out) {
                                    return reference_row(map, cache, sampler, o.reference_spp, py, out, capped);
-                               }};
+                               },
+                               {}};
     texture_bands(o, colors, map.width(), map.rows(), methods, reference, result);
     result.capped_pixels = capped.load();
 }

@@ -232,13 +232,15 @@ void plane_over_texture(const StripOptions& o, const ColorConfig& colors, const 
         methods.push_back({m.name, [&view, m, seed = o.seed](const TileCache& cache, const SamplerOptions& sampler,
                                                              int64_t py, float* out) {
                                return PlaneRender<TileCache>{view, cache, sampler}.row(m, seed, py, out);
-                           }});
+                           },
+                           {}});
     }
     const detail::CachedBand reference{
         result.reference, [&view, side](const TileCache& cache, const SamplerOptions& sampler, int64_t py, float* out) {
             return PlaneRender<TileCache>{view, cache, sampler}.pattern_row({SamplePattern::Grid, side * side}, 0, py,
                                                                             out);
-        }};
+        },
+        {}};
     detail::texture_bands(o, colors, view.width(), view.rows(), methods, reference, result);
 }
 

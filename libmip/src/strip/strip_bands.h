@@ -167,12 +167,14 @@ CachedBand footprint_band(const View& view, const PlaneMethod& method, uint64_t 
         return {method.name, [&view, p = *p, seed](const TileCache& cache, const SamplerOptions& sampler, int64_t py,
                                                    float* out) {
                     return pattern_footprint_row(view, cache, sampler, p, seed, py, out);
-                }};
+                },
+                {}};
     return {method.name, [&view, m = std::get<SampleMethod>(method.kind)](const TileCache& cache,
                                                                            const SamplerOptions& sampler, int64_t py,
                                                                            float* out) {
                 return footprint_row(view, cache, sampler, m, py, out);
-            }};
+            },
+            {}};
 }
 
 // The methods' bands and the reference's over o.texture, each band through its

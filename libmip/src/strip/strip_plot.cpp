@@ -2,7 +2,9 @@
 // Copyright the mipkit authors
 //
 // The Pareto chart of a strip: every method's error against its median time,
-// the front of methods no other beats on both, as SVG.
+// the front of methods no other beats on both, as SVG; beside it, when some
+// supersampling pattern was measured at several counts, its error against
+// samples per pixel.
 
 #include "mip/strip/strip_report.h"
 #include "strip/format_number.h"
@@ -35,49 +37,73 @@ std::vector<size_t> pareto_front(const StripResult& r)
 
 namespace {
 
+constexpr double panel_width = 720, panel_height = 460;
+
+// A log-log chart's frame: decades [xmin, xmax] x [ymin, ymax] (log10 units)
+// in a panel_width x panel_height panel, the title, a grid line and tick at
+// every power of ten, the box and the axis labels.
+struct LogPanel {
+    double xmin, xmax, ymin, ymax;
+    static constexpr double left = 80, right = 30, top = 40, bottom = 60;
+    static constexpr double W = panel_width, H = panel_height;
+
+    double px(double v) const { return left + (v - xmin) / (xmax - xmin) * (W - left - right); }
+    double py(double v) const { return top + (ymax - v) / (ymax - ymin) * (H - top - bottom); }
+
+    std::string frame(const std::string& title, const char* x_label) const
+    {
+        std::string s;
+        char buf[512];
+        std::snprintf(buf, sizeof buf, "<text x=\"%g\" y=\"24\" font-size=\"14\">%s</text>\n", left, title.c_str());
+        s += buf;
+        for (double d = xmin; d <= xmax + 1e-9; d += 1) {
+            std::snprintf(buf, sizeof buf,
+                          "<line x1=\"%.1f\" y1=\"%g\" x2=\"%.1f\" y2=\"%g\" stroke=\"#ddd\"/>"
+                          "<text x=\"%.1f\" y=\"%g\" text-anchor=\"middle\">%g</text>\n",
+                          px(d), top, px(d), H - bottom, px(d), H - bottom + 16, std::pow(10.0, d));
+            s += buf;
+        }
+        for (double d = ymin; d <= ymax + 1e-9; d += 1) {
+            std::snprintf(buf, sizeof buf,
+                          "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#ddd\"/>"
+                          "<text x=\"%g\" y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n",
+                          left, py(d), W - right, py(d), left - 6, py(d) + 4, int(d));
+            s += buf;
+        }
+        std::snprintf(buf, sizeof buf,
+                      "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"none\" stroke=\"black\"/>\n"
+                      "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">%s</text>\n"
+                      "<text x=\"18\" y=\"%g\" text-anchor=\"middle\" transform=\"rotate(-90 18 %g)\">rmse, linear "
+                      "light (log)</text>\n",
+                      left, top, W - left - right, H - top - bottom, (left + W - right) / 2, H - 18, x_label,
+                      (top + H - bottom) / 2, (top + H - bottom) / 2);
+        return s + buf;
+    }
+};
+
+double log_error(double e) { return std::log10(std::max(e, 1e-9)); }
+
 // Each pattern's rmse against its samples per pixel, log-log, a polyline per
 // pattern, with dashed guides of slope -1/2 and -3/4 through the first
 // pattern's first point.
-std::string convergence_panel(const StripResult& r, double W, double H)
+std::string convergence_panel(const StripResult& r)
 {
-    constexpr double left = 80, right = 30, top = 40, bottom = 60;
-    const auto ly = [](double e) { return std::log10(std::max(e, 1e-9)); };
     double nmax = 1, ymin = INFINITY, ymax = -INFINITY;
     for (const ConvergenceSeries& c : r.convergence)
         for (const ConvergencePoint& p : c.points) {
             nmax = std::max(nmax, double(p.samples));
-            ymin = std::min(ymin, ly(p.rmse));
-            ymax = std::max(ymax, ly(p.rmse));
+            ymin = std::min(ymin, log_error(p.rmse));
+            ymax = std::max(ymax, log_error(p.rmse));
         }
-    const double xmin = 0, xmax = std::max(1.0, std::ceil(std::log10(nmax)));
-    ymin = std::floor(ymin), ymax = std::max(std::ceil(ymax), ymin + 1);
-    const auto px = [&](double n) { return left + (std::log10(n) - xmin) / (xmax - xmin) * (W - left - right); };
-    const auto py = [&](double v) { return top + (ymax - v) / (ymax - ymin) * (H - top - bottom); };
-    std::string s;
+    ymin = std::floor(ymin);
+    const LogPanel panel{0, std::max(1.0, std::ceil(std::log10(nmax))), ymin, std::max(std::ceil(ymax), ymin + 1)};
+    const auto px = [&](double n) { return panel.px(std::log10(n)); };
+    const auto py = [&](double v) { return panel.py(v); };
+    const auto ly = log_error;
+    constexpr double W = LogPanel::W, H = LogPanel::H, right = LogPanel::right, top = LogPanel::top;
+    std::string s = panel.frame("texstrip " + r.scene + ": error against " + r.reference + " vs samples per pixel",
+                                "samples per pixel (log)");
     char buf[512];
-    const std::string title = "texstrip " + r.scene + ": error against " + r.reference + " vs samples per pixel";
-    std::snprintf(buf, sizeof buf, "<text x=\"%g\" y=\"24\" font-size=\"14\">%s</text>\n", left, title.c_str());
-    s += buf;
-    for (double d = xmin; d <= xmax + 1e-9; d += 1) {
-        const double n = std::pow(10.0, d);
-        std::snprintf(buf, sizeof buf,
-                      "<line x1=\"%.1f\" y1=\"%g\" x2=\"%.1f\" y2=\"%g\" stroke=\"#ddd\"/>"
-                      "<text x=\"%.1f\" y=\"%g\" text-anchor=\"middle\">%g</text>\n",
-                      px(n), top, px(n), H - bottom, px(n), H - bottom + 16, n);
-        s += buf;
-    }
-    for (double d = ymin; d <= ymax + 1e-9; d += 1) {
-        std::snprintf(buf, sizeof buf,
-                      "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#ddd\"/>"
-                      "<text x=\"%g\" y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n",
-                      left, py(d), W - right, py(d), left - 6, py(d) + 4, int(d));
-        s += buf;
-    }
-    std::snprintf(buf, sizeof buf,
-                  "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"none\" stroke=\"black\"/>\n"
-                  "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">samples per pixel (log)</text>\n",
-                  left, top, W - left - right, H - top - bottom, (left + W - right) / 2, H - 18);
-    s += buf;
     const ConvergencePoint& first = r.convergence.front().points.front();
     for (const double slope : {-0.5, -0.75}) {
         const double y0 = ly(first.rmse), y1 = y0 + slope * (std::log10(nmax) - std::log10(first.samples));
@@ -130,10 +156,9 @@ std::string svg_start(double width, double height)
 
 std::string strip_plot_svg(const StripResult& r)
 {
-    constexpr double W = 720, H = 460, left = 80, right = 30, top = 40, bottom = 60;
     double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
     const auto lx = [](double ms) { return std::log10(std::max(ms, 1e-3)); };
-    const auto ly = [](double e) { return std::log10(std::max(e, 1e-9)); };
+    const auto ly = log_error;
     for (const StripBand& b : r.bands) {
         xmin = std::min(xmin, lx(b.runs ? b.ms_min : b.ms));
         xmax = std::max(xmax, lx(b.runs ? b.ms_max : b.ms));
@@ -142,38 +167,15 @@ std::string strip_plot_svg(const StripResult& r)
     }
     if (r.bands.empty())
         xmin = ymin = 0, xmax = ymax = 1;
-    xmin = std::floor(xmin), xmax = std::max(std::ceil(xmax), xmin + 1);
-    ymin = std::floor(ymin), ymax = std::max(std::ceil(ymax), ymin + 1);
-    const auto px = [&](double v) { return left + (v - xmin) / (xmax - xmin) * (W - left - right); };
-    const auto py = [&](double v) { return top + (ymax - v) / (ymax - ymin) * (H - top - bottom); };
+    xmin = std::floor(xmin), ymin = std::floor(ymin);
+    const LogPanel panel{xmin, std::max(std::ceil(xmax), xmin + 1), ymin, std::max(std::ceil(ymax), ymin + 1)};
+    const auto px = [&](double v) { return panel.px(v); };
+    const auto py = [&](double v) { return panel.py(v); };
+    constexpr double W = LogPanel::W, H = LogPanel::H, right = LogPanel::right;
     std::string s = svg_start(r.convergence.empty() ? W : 2 * W, H);
+    s += panel.frame("texstrip " + r.scene + ": error against " + r.reference + " vs render time",
+                     "median render time of the band (ms, log)");
     char buf[512];
-    const std::string title = "texstrip " + r.scene + ": error against " + r.reference + " vs render time";
-    std::snprintf(buf, sizeof buf, "<text x=\"%g\" y=\"24\" font-size=\"14\">%s</text>\n", left, title.c_str());
-    s += buf;
-    // Axes, with a tick and grid line at every power of ten.
-    for (double d = xmin; d <= xmax + 1e-9; d += 1) {
-        std::snprintf(buf, sizeof buf,
-                      "<line x1=\"%.1f\" y1=\"%g\" x2=\"%.1f\" y2=\"%g\" stroke=\"#ddd\"/>"
-                      "<text x=\"%.1f\" y=\"%g\" text-anchor=\"middle\">%g</text>\n",
-                      px(d), top, px(d), H - bottom, px(d), H - bottom + 16, std::pow(10.0, d));
-        s += buf;
-    }
-    for (double d = ymin; d <= ymax + 1e-9; d += 1) {
-        std::snprintf(buf, sizeof buf,
-                      "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#ddd\"/>"
-                      "<text x=\"%g\" y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n",
-                      left, py(d), W - right, py(d), left - 6, py(d) + 4, int(d));
-        s += buf;
-    }
-    std::snprintf(buf, sizeof buf,
-                  "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"none\" stroke=\"black\"/>\n"
-                  "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">median render time of the band (ms, log)</text>\n"
-                  "<text x=\"18\" y=\"%g\" text-anchor=\"middle\" transform=\"rotate(-90 18 %g)\">rmse, linear light "
-                  "(log)</text>\n",
-                  left, top, W - left - right, H - top - bottom, (left + W - right) / 2, H - 18, (top + H - bottom) / 2,
-                  (top + H - bottom) / 2);
-    s += buf;
     std::string points;
     for (size_t i : pareto_front(r)) {
         std::snprintf(buf, sizeof buf, "%.1f,%.1f ", px(lx(r.bands[i].ms)), py(ly(r.bands[i].rmse)));
@@ -200,7 +202,7 @@ std::string strip_plot_svg(const StripResult& r)
          "\" text-anchor=\"end\" fill=\"#c33\">red: Pareto front of the median times (nothing else is both faster and "
          "more accurate); grey bars: fastest to slowest run</text>\n";
     if (!r.convergence.empty())
-        s += "<g transform=\"translate(" + detail::format_number("%g", W) + ",0)\">\n" + convergence_panel(r, W, H) +
+        s += "<g transform=\"translate(" + detail::format_number("%g", W) + ",0)\">\n" + convergence_panel(r) +
              "</g>\n";
     s += "</svg>\n";
     return s;
