@@ -190,7 +190,7 @@ done
 # a slope each, in the table and the JSON, and a chart that parses as SVG.
 check convergence 0 '' -- --scene lines --size 240x60 --convergence --time-budget 0 --json "$dir/cv.json" \
   --plot "$dir/cv.svg"
-stdout_has convergence-table '^  jitter: 1 [0-9.e+-]+, 4 .* slope -[0-9.]+ \(N\)'
+stdout_has convergence-table '^  jitter: 1 [0-9.e+-]+ \([0-9.]+ ms\), 4 .* slope -[0-9.]+ \(N\)'
 python3 - "$dir/cv.json" <<'PY' && ok || bad "convergence JSON"
 import json, math, sys
 c = json.load(open(sys.argv[1]))['convergence']

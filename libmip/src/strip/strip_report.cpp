@@ -251,11 +251,13 @@ std::string convergence_lines(const StripResult& r)
 {
     if (r.convergence.empty())
         return {};
-    std::string t = "convergence: rmse by samples per pixel; slope of log rmse against log N and against log ms\n";
+    std::string t = "convergence: rmse at N samples per pixel (median ms); slopes of log rmse against log N and "
+                    "against log ms\n";
     for (const ConvergenceSeries& c : r.convergence) {
         t += "  " + c.pattern + ":";
         for (const ConvergencePoint& p : c.points)
-            t += " " + std::to_string(p.samples) + " " + detail::format_number("%.3e", p.rmse) + ",";
+            t += " " + std::to_string(p.samples) + " " + detail::format_number("%.3e", p.rmse) + " (" +
+                 detail::format_number("%.2f", p.ms) + " ms),";
         t += " slope " + slope_text(c.slope) + " (N), " + slope_text(c.time_slope) + " (ms)\n";
     }
     return t;
