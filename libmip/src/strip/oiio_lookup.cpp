@@ -86,10 +86,10 @@ float derivative(double v)
 
 std::string OiioLookup::full_name() const
 {
-    std::string mip(mip_name(this->mip));
-    if (this->mip == OiioMip::Aniso && anisotropy != oiio_default_anisotropy)
-        mip += std::to_string(anisotropy);
-    return std::string(oiio_prefix) + mip + "-" + std::string(interp_name(interp));
+    std::string mode(mip_name(mip));
+    if (mip == OiioMip::Aniso && anisotropy != oiio_default_anisotropy)
+        mode += std::to_string(anisotropy);
+    return std::string(oiio_prefix) + mode + "-" + std::string(interp_name(interp));
 }
 
 std::optional<OiioLookup> parse_oiio_lookup(std::string_view name)
