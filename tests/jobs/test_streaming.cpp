@@ -154,23 +154,25 @@ TEST(Streaming, StreamingReleasesRowsWithoutChangingBytes)
         }
     // A lat-long map reads rows across its poles, each source row twice near
     // them: the rows are released only when both readings are done. Highlight
-    // compensation reads them compressed, alone and with a lat-long map.
-    for (const char* input : {"wide8.png", "wide16.exr", "wide8.tif"})
-        for (int kind = 0; kind < 3; ++kind) {
-            const FilterKind filter = kind == 1 ? FilterKind::Box : FilterKind::Lanczos3;
-            MakeTextureOptions job;
-            job.input = scratch(input);
-            job.filter = filter;
-            job.envlatl = kind < 2;
-            job.hicomp = kind != 1;
-            job.output = scratch("wide_mem.tx");
-            detail::make_texture(job, {-1});
-            job.output = scratch("wide_str.tx");
-            job.threads = int(1 + case_number++ % 3);
-            detail::make_texture(job, {0});
-            ASSERT_TRUE(testutil::read_file(scratch("wide_mem.tx")) == testutil::read_file(scratch("wide_str.tx")))
-                << input << " kind " << kind;
-        }
+    // compensation reads them compressed, alone and with a lat-long map. Each
+    // kind from another of the three inputs (the rows' release is the same for
+    // every input: the loop above covers the inputs).
+    for (int kind = 0; kind < 3; ++kind) {
+        const char* input = std::array<const char*, 3>{"wide8.png", "wide16.exr", "wide8.tif"}[size_t(kind)];
+        const FilterKind filter = kind == 1 ? FilterKind::Box : FilterKind::Lanczos3;
+        MakeTextureOptions job;
+        job.input = scratch(input);
+        job.filter = filter;
+        job.envlatl = kind < 2;
+        job.hicomp = kind != 1;
+        job.output = scratch("wide_mem.tx");
+        detail::make_texture(job, {-1});
+        job.output = scratch("wide_str.tx");
+        job.threads = int(1 + case_number++ % 3);
+        detail::make_texture(job, {0});
+        ASSERT_TRUE(testutil::read_file(scratch("wide_mem.tx")) == testutil::read_file(scratch("wide_str.tx")))
+            << input << " kind " << kind;
+    }
     // What the TIFF's lazy pass recorded is what an update finds up to date.
     MakeTextureOptions again;
     again.input = scratch("wide8.tif");
