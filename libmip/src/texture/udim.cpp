@@ -78,11 +78,28 @@ public:
         const int c = m_level[i].channels;
         const int64_t x0 = origin_x(i) - gx.before, y0 = origin_y(i) - gy.before;
         Image out(m_tw + gx.before + gx.after, m_th + gy.before + gy.after, c);
+        const ConstImageView& own = m_level[i];
+        const auto looked_up = [&](int64_t x, int64_t y) {
+            if (const float* p = texel(i, x0 + x, y0 + y))
+                std::memcpy(out.row(y) + size_t(x) * size_t(c), p, size_t(c) * sizeof(float));
+        };
         parallel_for(out.height(), m_options.threads, [&](int64_t r0, int64_t r1) {
-            for (int64_t y = r0; y < r1; ++y)
-                for (int64_t x = 0; x < out.width(); ++x)
-                    if (const float* p = texel(i, x0 + x, y0 + y))
-                        std::memcpy(out.row(y) + size_t(x) * size_t(c), p, size_t(c) * sizeof(float));
+            for (int64_t y = r0; y < r1; ++y) {
+                const int64_t ty = y - gy.before;
+                if (ty < 0 || ty >= m_th || own.pixel_stride != c) {
+                    for (int64_t x = 0; x < out.width(); ++x)
+                        looked_up(x, y);
+                    continue;
+                }
+                // Inside the tile's own rows: the margins looked up, the tile's
+                // own texels (what texel() finds there) copied as one run.
+                for (int64_t x = 0; x < gx.before; ++x)
+                    looked_up(x, y);
+                std::memcpy(out.row(y) + size_t(gx.before) * size_t(c), own.row(ty),
+                            size_t(m_tw) * size_t(c) * sizeof(float));
+                for (int64_t x = gx.before + m_tw; x < out.width(); ++x)
+                    looked_up(x, y);
+            }
         });
         return out;
     }
