@@ -185,7 +185,7 @@ ResampleSource across_the_poles(const ResampleSource& source, int64_t pad_top, i
                 std::memcpy(part.pixel(x, y), source.view.pixel(x, y0 + y), size_t(c) * sizeof(float));
     };
     const RowSource rows = [read, n, w, c, pad_top](int64_t y0, ImageView out) {
-        std::vector<float> row;
+        std::vector<float> row, turned;  // a row across a pole, before and after its half turn
         for (int64_t v = 0; v < out.height;) {
             const int64_t j = y0 + v - pad_top;
             if (j >= 0 && j < n) {
@@ -202,7 +202,7 @@ ResampleSource across_the_poles(const ResampleSource& source, int64_t pad_top, i
             row.resize(size_t(w) * size_t(c));
             ImageView one{row.data(), w, 1, c, c, w * c};
             read(across.row, 1, one, 0);
-            std::vector<float> turned(row.size());
+            turned.resize(row.size());
             rotate_half_turn(row.data(), w, c, turned.data());
             for (int64_t x = 0; x < w; ++x)
                 std::memcpy(out.pixel(x, v), turned.data() + size_t(x) * size_t(c), size_t(c) * sizeof(float));
