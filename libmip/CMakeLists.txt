@@ -90,6 +90,8 @@ add_library(mip
   src/jobs/udim_set.cpp
   src/jobs/resize.cpp
   src/jobs/compare.cpp
+  src/block/bc1.cpp
+  src/block/bc4.cpp
   src/strip/sampler.cpp
   src/strip/sample_pattern.cpp
   src/strip/checker.cpp

@@ -6,7 +6,7 @@
 # layer or one below it (libmip/README.md), and threads are made in one file.
 set -u
 cd "$1" || exit 1
-layers=(core color resample io texture jobs strip)
+layers=(core color resample io block texture jobs strip)
 rank() { local i; for i in "${!layers[@]}"; do [ "${layers[$i]}" = "$1" ] && { echo "$i"; return; }; done; echo -1; }
 fail=0 pass=0
 while IFS= read -r f; do
