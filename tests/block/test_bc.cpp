@@ -214,22 +214,20 @@ TEST(BlockBc1, ExactOnItsOwnPaletteAndBetterThanTheBoundingBox)
         const int b = ((lo[0] >> 3) << 11) | ((lo[1] >> 2) << 5) | (lo[2] >> 3);
         box[0] = uint8_t(a), box[1] = uint8_t(a >> 8), box[2] = uint8_t(b), box[3] = uint8_t(b >> 8);
         // The box's best indices, by brute force.
-        uint8_t pal[64];
+        // Entry k of the box's palette: texel 0 of the block whose indices are all k.
+        uint8_t pal[4][64];
         uint32_t bits = 0;
-        for (int k = 0; k < 4; ++k)
-            for (int bb = 4; bb < 8; ++bb)
-                box[bb] = uint8_t(k * 0x55);
         for (int k = 0; k < 4; ++k) {
             for (int bb = 4; bb < 8; ++bb)
                 box[bb] = uint8_t(k * 0x55);
-            decode_bc1(box, pal + 16 * k);
+            decode_bc1(box, pal[k]);
         }
         for (int i = 0; i < 16; ++i) {
             int best = 1 << 30, at = 0;
             for (int k = 0; k < (a > b ? 4 : 3); ++k) {
                 int dd = 0;
                 for (int c = 0; c < 3; ++c)
-                    dd += (int(rgba[4 * i + c]) - pal[16 * k + c]) * (int(rgba[4 * i + c]) - pal[16 * k + c]);
+                    dd += (int(rgba[4 * i + c]) - pal[k][c]) * (int(rgba[4 * i + c]) - pal[k][c]);
                 if (dd < best)
                     best = dd, at = k;
             }
