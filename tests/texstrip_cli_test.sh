@@ -233,6 +233,10 @@ check missing-texture 1 'texstrip: .*nope.tx: no such file' -- "$dir/nope.tx" -o
 [ "$(cat "$dir/keep.png")" = keep ] && ok || bad "existing output clobbered"
 check untiled 1 'photo_512.png: not tiled' -- "$data/photo_512.png" -o "$dir/x.png"
 check bad-method 2 "unknown method 'bicubic'" -- --methods trilinear,bicubic -o "$dir/x.png"
+# More channels than the sampler holds: refused in one line, not overrun.
+oiiotool --pattern black 64x64 20 --tile 32 32 -d half -o "$dir/many.exr" && ok || bad "oiiotool many.exr"
+check many-channels 1 'many.exr: 20 channels; texstrip samples at most 16' -- "$dir/many.exr" --size 64x16 \
+  --methods trilinear -o "$dir/x.png"
 check lines-method 2 "unknown method 'ewa' for the lines scene" -- --scene lines --methods ewa
 check bad-scene 2 "unknown scene" -- --scene sky
 check horizon 2 'pitch 10: puts the horizon outside the band' -- --pitch 10

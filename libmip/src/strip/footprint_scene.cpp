@@ -29,7 +29,7 @@ uint64_t reference_row(const FootprintMap& map, const Source& source, const Samp
 {
     uint64_t fetches = 0;
     shade_row(map, py, out, [&](const Footprint& fp, float* pixel) {
-        float v[16];
+        float v[sampler_max_channels];
         if (!finite_derivatives(fp)) {
             // Infinite: the sampler's top level, the texture's mean.
             sample(source, SampleMethod::Trilinear, sampler, fp, v, &fetches);

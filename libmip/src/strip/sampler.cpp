@@ -46,7 +46,10 @@ double level_of_detail(LodFormula formula, double dudx, double dvdx, double dudy
     return std::log2(size);
 }
 
-MipLevels::MipLevels(std::span<const Image> levels) : m_levels(levels) { MIP_ASSERT(!levels.empty()); }
+MipLevels::MipLevels(std::span<const Image> levels) : m_levels(levels)
+{
+    MIP_ASSERT(!levels.empty() && levels[0].channels() <= sampler_max_channels);
+}
 
 void sample(const MipLevels& source, SampleMethod method, const SamplerOptions& options, const Footprint& fp,
             float* out, uint64_t* fetches)

@@ -17,7 +17,7 @@
 
 namespace mip::detail {
 
-constexpr int max_channels = 16;
+constexpr int max_channels = sampler_max_channels;
 
 template <class Source>
 struct Sampler {

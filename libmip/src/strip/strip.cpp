@@ -87,7 +87,7 @@ struct PlaneRender {
     uint64_t pattern_row(const PatternSamples& pattern, uint64_t seed, int64_t py, float* out) const
     {
         uint64_t fetches = 0;
-        float v[16];
+        float v[sampler_max_channels];
         std::vector<PixelPoint> points;
         const double w = 1.0 / double(pattern.count);
         for (int64_t px = 0; px < view.width(); ++px, out += 3) {

@@ -69,7 +69,7 @@ uint64_t pattern_footprint_row(const View& view, const Source& source, const Sam
     std::vector<PixelPoint> points;
     shade_row(view, py, out, [&](const Footprint& fp, float* pixel) {
         pattern_points(pattern, seed, (pixel - out) / 3, py, points);
-        float v[16];
+        float v[sampler_max_channels];
         sample_points(source, points, sampler, fp, v, &fetches);
         set_rgb(pixel, v, source.channels());
     });
@@ -134,7 +134,7 @@ uint64_t footprint_row(const View& view, const Source& source, const SamplerOpti
 {
     uint64_t fetches = 0;
     shade_row(view, py, out, [&](const Footprint& fp, float* pixel) {
-        float v[16];
+        float v[sampler_max_channels];
         sample(source, method, sampler, fp, v, &fetches);
         set_rgb(pixel, v, source.channels());
     });

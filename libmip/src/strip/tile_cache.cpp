@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
 #include "mip/strip/tile_cache.h"
+
+#include "mip/strip/sampler.h"
 #include "mip/texture/pyramid.h"
 
 #include "mip/core/error.h"
@@ -74,6 +76,9 @@ TileCache::TileCache(const std::string& path, const ColorConfig& colors, uint64_
     if (spec0.tile_depth > 1 || spec0.depth > 1)
         throw Error(path + ": volume textures are not supported");
     m_channels = spec0.nchannels;
+    if (m_channels > sampler_max_channels)
+        throw Error(path + ": " + std::to_string(m_channels) + " channels; texstrip samples at most " +
+                    std::to_string(sampler_max_channels));
     m_alpha_channel = full.alpha_channel;
     m_tile_width = spec0.tile_width;
     m_tile_height = spec0.tile_height;

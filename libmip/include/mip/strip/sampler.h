@@ -20,6 +20,7 @@
 // same value.
 //
 // Texels come from MipLevels (levels in memory) or a TileCache (a file's tiles),
+// of at most sampler_max_channels channels (a TileCache refuses more),
 // whose shared interface (levels(), width(l), height(l), channels(),
 // texel(l, x, y)) is all the sampler uses.
 
@@ -37,6 +38,8 @@
 namespace mip {
 
 class TileCache;
+
+inline constexpr int sampler_max_channels = 16;
 
 enum class SampleMethod {
     Point,
