@@ -189,15 +189,10 @@ Fit best_order(const uint8_t* rgba, int a, int b, bool four_only)
     return best;
 }
 
-Fit encode_colour(const uint8_t* rgba, int effort, bool four_only)
+// The ends of the colours' extent along their principal axis (power
+// iteration from the covariance's largest diagonal), in 8-bit units.
+void principal_ends(const uint8_t* rgba, double e0[3], double e1[3])
 {
-    bool flat = true;
-    for (int i = 1; i < 16 && flat; ++i)
-        flat = std::memcmp(rgba, rgba + 4 * i, 3) == 0;
-    if (flat)
-        return one_colour(rgba, four_only);
-    // The principal axis of the colours (power iteration from the covariance's
-    // largest diagonal), and the extreme projections along it.
     double mean[3] = {}, cov[6] = {};
     for (int i = 0; i < 16; ++i)
         for (int c = 0; c < 3; ++c)
@@ -226,11 +221,47 @@ Fit encode_colour(const uint8_t* rgba, int effort, bool four_only)
         tmax = std::max(tmax, t);
     }
     const double len2 = axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2];
-    double e0[3], e1[3];
     for (int c = 0; c < 3; ++c) {
         e0[c] = mean[c] + (len2 > 0 ? tmax * axis[c] / len2 : 0);
         e1[c] = mean[c] + (len2 > 0 ? tmin * axis[c] / len2 : 0);
     }
+}
+
+// Up to `steps` rounds of single steps of either endpoint on the 565 grid,
+// the best of each round kept while it helps.
+Fit step_endpoints(const uint8_t* rgba, Fit best, int steps, bool four_only)
+{
+    for (int it = 0; it < steps; ++it) {
+        Fit improved = best;
+        for (int end = 0; end < 2; ++end)
+            for (int field = 0; field < 3; ++field)
+                for (int delta : {-1, 1}) {
+                    static constexpr int shift[3] = {11, 5, 0}, top[3] = {31, 63, 31};
+                    int c[2] = {best.c0, best.c1};
+                    const int q = ((c[end] >> shift[field]) & top[field]) + delta;
+                    if (q < 0 || q > top[field])
+                        continue;
+                    c[end] = (c[end] & ~(top[field] << shift[field])) | (q << shift[field]);
+                    const Fit trial = best_order(rgba, c[0], c[1], four_only);
+                    if (trial.error < improved.error)
+                        improved = trial;
+                }
+        if (improved.error >= best.error)
+            break;
+        best = improved;
+    }
+    return best;
+}
+
+Fit encode_colour(const uint8_t* rgba, int effort, bool four_only)
+{
+    bool flat = true;
+    for (int i = 1; i < 16 && flat; ++i)
+        flat = std::memcmp(rgba, rgba + 4 * i, 3) == 0;
+    if (flat)
+        return one_colour(rgba, four_only);
+    double e0[3], e1[3];
+    principal_ends(rgba, e0, e1);
     Fit best = best_order(rgba, to565(e0), to565(e1), four_only);
     // The bounding box's corners too, where the colours do not lie along one axis.
     double hi[3] = {0, 0, 0}, lo[3] = {255, 255, 255};
@@ -252,28 +283,7 @@ Fit encode_colour(const uint8_t* rgba, int effort, bool four_only)
             break;
         best = next;
     }
-    // Single steps of either endpoint on the 565 grid, while one helps.
-    const int steps = std::clamp(effort, 0, 100) / 10;
-    for (int it = 0; it < steps; ++it) {
-        Fit improved = best;
-        for (int end = 0; end < 2; ++end)
-            for (int field = 0; field < 3; ++field)
-                for (int delta : {-1, 1}) {
-                    static constexpr int shift[3] = {11, 5, 0}, top[3] = {31, 63, 31};
-                    int c[2] = {best.c0, best.c1};
-                    const int q = ((c[end] >> shift[field]) & top[field]) + delta;
-                    if (q < 0 || q > top[field])
-                        continue;
-                    c[end] = (c[end] & ~(top[field] << shift[field])) | (q << shift[field]);
-                    const Fit trial = best_order(rgba, c[0], c[1], four_only);
-                    if (trial.error < improved.error)
-                        improved = trial;
-                }
-        if (improved.error >= best.error)
-            break;
-        best = improved;
-    }
-    return best;
+    return step_endpoints(rgba, best, std::clamp(effort, 0, 100) / 10, four_only);
 }
 
 }  // namespace
