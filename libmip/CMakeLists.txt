@@ -64,6 +64,10 @@ add_library(mip
   src/texture/encoded_texture.cpp
   src/texture/texture_file.cpp
   src/texture/texture_container.cpp
+  src/texture/block_levels.cpp
+  src/texture/dds_container.cpp
+  src/texture/ktx2_container.cpp
+  src/texture/block_texture.cpp
   src/texture/tiff_container.cpp
   src/texture/exr_container.cpp
   src/texture/memory.cpp
@@ -92,6 +96,7 @@ add_library(mip
   src/jobs/compare.cpp
   src/block/bc1.cpp
   src/block/bc4.cpp
+  src/block/block_format.cpp
   src/strip/sampler.cpp
   src/strip/sample_pattern.cpp
   src/strip/checker.cpp
@@ -108,7 +113,7 @@ target_include_directories(mip PUBLIC
 target_include_directories(mip PRIVATE src)
 # Not even OpenImageIO_Util: its static initialisers cost a process 20 ms and
 # 6,000 page faults (content digests are xxHash's XXH3).
-target_link_libraries(mip PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::XXHASH PkgConfig::NETTLE PkgConfig::TURBOJPEG PkgConfig::STB OpenColorIO::OpenColorIO
+target_link_libraries(mip PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::XXHASH PkgConfig::NETTLE PkgConfig::TURBOJPEG PkgConfig::STB PkgConfig::ZSTD OpenColorIO::OpenColorIO
                       TIFF::TIFF PNG::PNG PkgConfig::DEFLATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore Threads::Threads ${CMAKE_DL_LIBS}
                       $<BUILD_INTERFACE:mip_warnings>)
 # Its headers are C++20: so must be every user's compilation.

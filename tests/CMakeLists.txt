@@ -27,6 +27,7 @@ add_executable(mip_tests
   texture/test_udim.cpp
   texture/test_pyramid.cpp
   texture/test_texture_writer.cpp
+  texture/test_block_containers.cpp
   jobs/test_clamping.cpp
   jobs/test_batch.cpp
   jobs/test_make_texture.cpp

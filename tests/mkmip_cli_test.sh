@@ -40,6 +40,18 @@ check near-filter 2 "unknown filter 'lanczoz3'.*\(did you mean 'lanczos3'\?\)" -
 check unknown-compression 2 "^mkmip: .*no compression 'piz'" -- "$good" -o "$out" --compression piz
 check unknown-extension 2 '^mkmip: .*out.jpg: unknown output format' -- "$good" -o "$dir/out.jpg"
 check exr-uint8 2 '^mkmip: .*cannot store uint8' -- "$good" -o "$dir/t.exr" -d uint8
+# GPU blocks: options that do not apply are usage errors; a texture a format
+# cannot hold fails the job, in one line, with nothing written.
+check block-format-tx 2 "^mkmip: --block-format is for block-compressed outputs \(.dds, .ktx2\), not $dir/t.tx$" -- "$good" -o "$dir/t.tx" --block-format bc1
+check block-format-unknown 2 "^mkmip: --block-format: unknown block format 'bc9'" -- "$good" -o "$dir/t.dds" --block-format bc9
+check block-format-not-encoded 2 "^mkmip: --block-format: 'bc7' is not one mipkit encodes \(bc1, bc3, bc4, bc5\)" -- "$good" -o "$dir/t.dds" --block-format bc7
+check block-quality-bad 2 "^mkmip: --block-quality: '101' is neither 0 to 100 nor fastest, fast, normal or best" -- "$good" -o "$dir/t.dds" --block-quality 101
+check dds-half 2 '^mkmip: .*dds cannot store half \(its blocks hold 8-bit values: uint8\)$' -- "$good" -o "$dir/t.dds" -d half
+check dds-zstd 2 "^mkmip: .*dds has no compression 'zstd' \(none\)$" -- "$good" -o "$dir/t.dds" --compression zstd
+check dds-update 2 '^mkmip: --update: .*t.dds: DDS has no place to record the hash' -- "$good" -o "$dir/t.dds" -u
+check bc4-of-rgb 1 "^mkmip: $dir/t.dds: bc4 stores one channel; this texture has 3$" -- "$good" -o "$dir/t.dds" --block-format bc4
+[ -e "$dir/t.dds" ] && bad "a refused block texture left a file" || ok
+check ktx2-default 0 '' -- "$good" -o "$dir/t.ktx2" --compression zstd
 absent usage-errors "$out"
 
 # Failed jobs: exit 1, "mkmip: FILE: what went wrong".

@@ -24,7 +24,7 @@ from . import _core
 from ._core import Error, UsageError, __version__
 
 __all__ = ["Error", "UsageError", "make_texture", "make_textures", "resample", "pyramid", "memory", "encode",
-           "write_image", "__version__"]
+           "write_image", "read_blocks", "__version__"]
 
 _TABLES = _core.tables()
 
@@ -185,6 +185,18 @@ def write_image(image, path, *, colorspace="srgb", data_type=None, colorconfig=N
                       threads)
 
 
+def read_blocks(path):
+    """A DDS or KTX2 file of GPU blocks read back (mkmip's, or another tool's).
+
+    Returns a dict: container ("dds" or "ktx2"), format ("bc1", ...), srgb,
+    premultiplied (the file says so), metadata (KTX2's key/value data), blocks
+    (each level's bytes, level 0 first) and levels (each decoded by mipkit's
+    decoder: uint8 arrays of height x width x 4 for bc1 and bc3, 2 for bc5, 1
+    for bc4, codes as stored). Raises mipkit.Error for a file it cannot read.
+    """
+    return _core.read_blocks(_path(path, "path"))
+
+
 def memory(width, height, *, channels=4, data_type="uint8", tile=None, block=None, ripmap=False, levels=None):
     return _json.loads(_core.memory(width, height, channels, data_type, None if tile is None else tuple(tile),
                                     block or "none", ripmap, levels or 0))
@@ -206,7 +218,9 @@ input: the image, any format OpenImageIO reads; or a NumPy array (height, width)
     srgb for integers, linear for floats); alpha (default: the 2nd of 2 or 4th
     of 4 channels) and premultiplied (default: straight in integer arrays,
     premultiplied in float ones) describe its alpha.
-output: .tx, .tif or .tiff (tiled TIFF) or .exr (tiled OpenEXR).
+output: .tx, .tif or .tiff (tiled TIFF), .exr (tiled OpenEXR), or .dds or .ktx2
+    (GPU blocks: the dict then has block_format and block_levels, each level's
+    size, rmse_linear, psnr and encode_seconds).
 {_option_docs()}
 depfile: write a make-syntax dependency file for the output.
 progress: called as progress(fraction, phase) while the job runs (phase "read",
@@ -234,7 +248,7 @@ else half. The file is written under a temporary name and renamed into place.
 
 make_textures.__doc__ = f"""Make one texture per input in output_dir: ``mkmip A B C -o DIR/``.
 
-The outputs are DIR/NAME.tx (format="exr": DIR/NAME.exr); DIR is created if it
+The outputs are DIR/NAME.tx (format="exr", "dds", "ktx2": DIR/NAME.exr, ...); DIR is created if it
 is missing. Every option is checked before any work (mipkit.UsageError); then up
 to ``threads`` jobs run at once (0: all cores). Returns one dict per input, in
 order: make_texture's dict, or {{"input", "output", "error"}} for an input that

@@ -15,6 +15,7 @@ Wrap = Literal["black", "clamp", "periodic", "mirror"]
 DataType = Literal["uint8", "uint16", "half", "float"]
 NanPolicy = Literal["error", "black", "fill"]
 BumpFormat = Literal["height", "normal", "auto"]
+BlockFormat = Literal["bc1", "bc3", "bc4", "bc5"]
 Size = Union[str, int]
 ImageIn = Union[PathLike, npt.NDArray[np.uint8], npt.NDArray[np.uint16], npt.NDArray[np.float16],
                 npt.NDArray[np.float32], npt.NDArray[np.float64]]
@@ -25,7 +26,8 @@ class UsageError(Error, ValueError): ...
 
 def make_texture(input: ImageIn, output: PathLike, *, filter: Filter = "box", wrap: Wrap = "clamp",
                  swrap: Optional[Wrap] = None, twrap: Optional[Wrap] = None, tile: Tuple[int, int] = (64, 64),
-                 data_type: Optional[DataType] = None, compression: str = "zip", colorspace: Optional[str] = None,
+                 data_type: Optional[DataType] = None, compression: Optional[str] = None, block_format: Optional[BlockFormat] = None,
+                  block_quality: Optional[str] = None, colorspace: Optional[str] = None,
                  colorconfig: Optional[PathLike] = None, mipmap: bool = True, nan: NanPolicy = "error",
                  alpha_coverage: Optional[float] = None, normal_map: bool = False, bumpslopes: bool = False, bumpformat: BumpFormat = "auto",
                  uvslopes_scale: Optional[float] = None, envlatl: bool = False, lightprobe: bool = False, hicomp: bool = False, sharpen: Optional[float] = None, resize: bool = False,
@@ -35,10 +37,11 @@ def make_texture(input: ImageIn, output: PathLike, *, filter: Filter = "box", wr
                  depfile: Optional[PathLike] = None, threads: int = 0, max_memory: Optional[Size] = None,
                  progress: Optional[Callable[[float, str], object]] = None, alpha: Optional[bool] = None,
                  premultiplied: Optional[bool] = None) -> dict[str, Any]: ...
-def make_textures(inputs: Sequence[PathLike], output_dir: PathLike, *, format: Literal["tx", "exr"] = "tx", udim: bool = False,
+def make_textures(inputs: Sequence[PathLike], output_dir: PathLike, *, format: Literal["tx", "exr", "dds", "ktx2"] = "tx", udim: bool = False,
                   filter: Filter = "box", wrap: Wrap = "clamp", swrap: Optional[Wrap] = None,
                   twrap: Optional[Wrap] = None, tile: Tuple[int, int] = (64, 64),
-                  data_type: Optional[DataType] = None, compression: str = "zip",
+                  data_type: Optional[DataType] = None, compression: Optional[str] = None, block_format: Optional[BlockFormat] = None,
+                  block_quality: Optional[str] = None,
                   colorspace: Optional[str] = None, colorconfig: Optional[PathLike] = None, mipmap: bool = True,
                   nan: NanPolicy = "error", alpha_coverage: Optional[float] = None, normal_map: bool = False, bumpslopes: bool = False, bumpformat: BumpFormat = "auto",
                  uvslopes_scale: Optional[float] = None, envlatl: bool = False, lightprobe: bool = False, hicomp: bool = False, sharpen: Optional[float] = None, resize: bool = False,
@@ -61,6 +64,7 @@ def encode(image: FloatIn, *, colorspace: str = "srgb", data_type: DataType = "u
            colorconfig: Optional[PathLike] = None, threads: int = 0) -> npt.NDArray[Any]: ...
 def write_image(image: FloatIn, path: PathLike, *, colorspace: str = "srgb", data_type: Optional[DataType] = None,
                 colorconfig: Optional[PathLike] = None, threads: int = 0) -> None: ...
+def read_blocks(path: PathLike) -> dict[str, Any]: ...
 def memory(width: int, height: int, *, channels: int = 4, data_type: DataType = "uint8",
            tile: Optional[Tuple[int, int]] = None, block: Optional[str] = None, ripmap: bool = False,
            levels: Optional[int] = None) -> dict[str, Any]: ...

@@ -13,6 +13,7 @@
 #include "mip/io/image_io.h"
 #include "mip/io/memory_cap.h"
 #include "mip/jobs/resize.h"
+#include "mip/texture/block_texture.h"
 #include "mip/texture/pyramid.h"
 
 #include <nanobind/ndarray.h>
@@ -243,10 +244,45 @@ void write_image(const nb::handle& image, const std::string& path, const std::st
     mip::write_image(path, view, colors, o);
 }
 
+// A DDS or KTX2 file read back: its format and metadata, each level's blocks
+// as bytes and decoded by mipkit's decoder (uint8, height x width x the
+// format's channels).
+nb::dict read_blocks(const std::string& path)
+{
+    mip::BlockTexture t;
+    {
+        nb::gil_scoped_release release;
+        t = mip::read_block_texture(path);
+    }
+    nb::dict out;
+    out["container"] = std::string(mip::info(t.container).name);
+    out["format"] = std::string(mip::to_string(t.format));
+    out["srgb"] = t.srgb;
+    out["premultiplied"] = t.premultiplied;
+    nb::dict metadata;
+    for (const auto& [key, value] : t.metadata)
+        metadata[key.c_str()] = value;
+    out["metadata"] = metadata;
+    nb::list blocks, levels;
+    const int channels = mip::info(t.format).channels;
+    for (size_t l = 0; l < t.levels.size(); ++l) {
+        const mip::StoredBlockLevel& level = t.levels[l];
+        blocks.append(nb::bytes(reinterpret_cast<const char*>(level.blocks.data()), level.blocks.size()));
+        auto* texels = new std::vector<uint8_t>(mip::decode_level(t, l));
+        nb::capsule owner(texels, [](void* q) noexcept { delete static_cast<std::vector<uint8_t>*>(q); });
+        const size_t shape[3] = {size_t(level.height), size_t(level.width), size_t(channels)};
+        levels.append(nb::ndarray<nb::numpy, uint8_t>(texels->data(), 3, shape, owner));
+    }
+    out["blocks"] = blocks;
+    out["levels"] = levels;
+    return out;
+}
+
 }  // namespace
 
 void bind_arrays(nb::module_& m)
 {
+    m.def("read_blocks", &read_blocks);
     m.def("resample", &resample);
     m.def("pyramid", &pyramid);
     m.def("write_array", &write_array, nb::arg("image"), nb::arg("path"), nb::arg("alpha").none(),

@@ -32,7 +32,7 @@ namespace {
 struct Options {
     std::vector<std::string> inputs;
     std::string output;
-    std::string format;  // batch: tx or exr
+    std::string format;  // batch: tx, exr, dds or ktx2
     std::string relative_to;  // batch: mirror the tree below this directory
     bool udim = false;        // the inputs are one UDIM set
     mip::MakeTextureOptions job;  // every option of mip/jobs/texture_options.h
@@ -46,11 +46,11 @@ void add_options(CLI::App& app, Options& o)
 {
     app.add_option("inputs", o.inputs, "Input image(s), any format OpenImageIO reads")->required();
     app.add_option("-o,--output", o.output,
-                   "Output texture: .tx/.tif/.tiff (tiled TIFF) or .exr (tiled OpenEXR); with several inputs, "
-                   "or ending in /, a directory that gets one NAME.tx (or NAME.exr) per input")
+                   "Output texture: .tx/.tif/.tiff (tiled TIFF), .exr (tiled OpenEXR), .dds or .ktx2 (GPU blocks); with several inputs, "
+                   "or ending in /, a directory that gets one NAME.tx (or NAME.exr, .dds, .ktx2: --format) per input")
         ->required();
-    app.add_option("--format", o.format, "Batch outputs: tx or exr (default tx)")
-        ->check(CLI::IsMember({"tx", "exr"}));
+    app.add_option("--format", o.format, "Batch outputs: tx, exr, dds or ktx2 (default tx)")
+        ->check(CLI::IsMember({"tx", "exr", "dds", "ktx2"}));
     app.add_option("--relative-to", o.relative_to,
                    "Batch outputs mirror the source tree below SRC: SRC/a/b/x.png becomes DIR/a/b/x.tx "
                    "(default: DIR/x.tx, by base name)")

@@ -12,6 +12,7 @@
 #include "mip/core/buffer.h"
 #include "mip/core/parallel.h"
 
+#include <array>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -40,6 +41,9 @@ struct TileJob {
     int level = 0;
     int64_t x0 = 0, y0 = 0, cols = 0, rows = 0;  // the tile's part of the level
     uint64_t counted = 0;                        // what source returned
+    // What the codec measured of the tile, for its write to add up (the
+    // block containers' squared errors and encoding time); zero otherwise.
+    std::array<double, 3> measured{};
     bool done = false;                           // guarded by the queue's mutex
     std::exception_ptr error;                    // what making or compressing the tile threw
 };

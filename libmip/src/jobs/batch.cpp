@@ -6,6 +6,7 @@
 #include "mip/core/error.h"
 #include "mip/core/pixel_type.h"
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <sys/resource.h>
@@ -38,8 +39,8 @@ std::vector<MakeTextureOptions> batch_jobs(const std::vector<std::string>& input
                                            const std::string& relative_to, OptionSpelling spelling)
 {
     namespace fs = std::filesystem;
-    if (!format.empty() && format != "tx" && format != "exr")
-        throw UsageError("unknown batch format '" + format + "' (one of: tx, exr)");
+    if (!format.empty() && format != "tx" && format != "exr" && format != "dds" && format != "ktx2")
+        throw UsageError("unknown batch format '" + format + "' (one of: tx, exr, dds, ktx2)");
     if (dir.empty())
         throw UsageError("no output directory");
     std::error_code ec;
@@ -51,7 +52,7 @@ std::vector<MakeTextureOptions> batch_jobs(const std::vector<std::string>& input
         MakeTextureOptions job = base;
         job.input = input;
         fs::path out = fs::path(dir) / output_stem(input, relative_to);
-        out += format == "exr" ? ".exr" : ".tx";
+        out += "." + (format.empty() ? std::string("tx") : format);
         job.output = out.string();
         if (!outputs.insert(job.output).second)
             throw UsageError(job.output + ": two inputs would write the same output");
@@ -93,6 +94,19 @@ Json describe(const MakeTextureResult& r)
     j["clamped"] = r.clamped;
     j["nonfinite"] = r.nonfinite;
     j["replaced"] = r.replaced;
+    if (!r.block_format.empty()) {
+        j["block_format"] = r.block_format;
+        Json blocks = Json::array();
+        for (const BlockLevelStats& s : r.block_levels) {
+            Json l = Json::object();
+            l["size"] = Json::array({s.width, s.height});
+            l["rmse_linear"] = s.rmse_linear;
+            l["psnr"] = std::isfinite(s.psnr) ? Json(s.psnr) : Json(nullptr);
+            l["encode_seconds"] = s.encode_seconds;
+            blocks.push_back(std::move(l));
+        }
+        j["block_levels"] = std::move(blocks);
+    }
     Json detected = Json::array();
     for (const std::string& d : r.detected)
         detected.push_back(d);

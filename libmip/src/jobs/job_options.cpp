@@ -30,7 +30,10 @@ TextureWriteOptions write_options(const MakeTextureOptions& options, const Color
     write.data_type = type;
     write.tile_width = options.tile_width;
     write.tile_height = options.tile_height;
-    write.compression = options.compression;
+    write.compression = output_compression(options);
+    write.block_format = options.block_format;
+    write.block_effort = options.block_quality.value_or(bc_default_effort);
+    write.normal_map = options.normal_map;
     write.wrap_s = options.wrap_s;
     write.wrap_t = options.wrap_t;
     if (options.envlatl)

@@ -143,6 +143,17 @@ MakeTextureResult skip_up_to_date(Job& job)
 
 }  // namespace detail
 
+std::string output_compression(const MakeTextureOptions& options)
+{
+    if (!options.compression.empty())
+        return options.compression;
+    const std::optional<FileFormat> format = format_for_path(options.output);
+    if (!format)
+        return "zip";
+    const std::string_view list = info(*format).compressions;
+    return std::string(list.substr(0, list.find(' ')));
+}
+
 void validate(const MakeTextureOptions& options, OptionSpelling spelling)
 {
     const auto name = [&](std::string_view python) { return option_name(*find_texture_option(python), spelling); };
@@ -152,10 +163,20 @@ void validate(const MakeTextureOptions& options, OptionSpelling spelling)
         throw UsageError(std::string("no output file (") + (spelling == OptionSpelling::Cli ? "-o" : "output") + ")");
     check_options(options, texture_option_table(), spelling);
     const FileFormat format =
-        check_output(options.output, options.compression, options.tile_width, options.tile_height);
+        check_output(options.output, output_compression(options), options.tile_width, options.tile_height);
     if (options.data_type && storable_type(format, *options.data_type) != *options.data_type)
         throw UsageError(options.output + ": " + std::string(info(format).name) + " cannot store " +
-                         std::string(to_string(*options.data_type)) + " (use half or float)");
+                         std::string(to_string(*options.data_type)) +
+                         (info(format).blocks ? " (its blocks hold 8-bit values: uint8)" : " (use half or float)"));
+    if (!info(format).blocks && (options.block_format || options.block_quality))
+        throw UsageError(name(options.block_format ? "block_format" : "block_quality") +
+                         " is for block-compressed outputs (.dds, .ktx2), not " + options.output);
+    if (format == FileFormat::Dds && options.update)
+        throw UsageError(name("update") + ": " + options.output +
+                         ": DDS has no place to record the hash that --update compares (.ktx2 has)");
+    if (info(format).blocks && (options.bump_slopes || options.shadow))
+        throw UsageError(name(options.shadow ? "shadow" : "bumpslopes") +
+                         " stores float values: not in " + std::string(info(format).name) + " blocks");
     for (const auto& [attribute, value] : options.attributes)
         if (std::string problem = attribute_problem(format, attribute); !problem.empty())
             throw UsageError(options.output + ": " + problem);

@@ -45,7 +45,8 @@ MakeTextureResult write_texture_job(Job& job, Level0Plan& plan)
         Level0Source source = plan.linear.empty() ? Level0Source(job.file, *plan.decoder, options.tile_height)
                                                   : Level0Source(plan.linear.view(), options.tile_height);
         const bool late = plan.mean.empty();
-        Level0Pass pass(source, texture, plan.same_codes, late,
+        const bool same_codes = plan.same_codes && texture.colorspace().name == plan.write.colorspace.name;
+        Level0Pass pass(source, texture, same_codes, late,
                         [&](double f) { report(options, 0.25 + 0.6 * f, "filter"); }, plan.before_write);
         level1 = pass.run(plan.filter_level1 ? std::optional(pyramid_options(options, plan.write.alpha_channel)) : std::nullopt,
                           options.threads);
@@ -70,7 +71,11 @@ MakeTextureResult write_texture_job(Job& job, Level0Plan& plan)
             plan.after_build(level.view());
     result.seconds_filter = seconds_since(start);
     write_levels(texture, std::move(levels), result);
-    result.clamped = texture.finish().clamped;
+    const TextureWriteStats written = texture.finish();
+    result.clamped = written.clamped;
+    if (written.block_format)
+        result.block_format = std::string(to_string(*written.block_format));
+    result.block_levels = written.block_levels;
     result.channels = plan.channels;
     result.premultiplied = plan.premultiplied;
     report(options, 1.0, "write");

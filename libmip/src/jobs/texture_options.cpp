@@ -29,7 +29,7 @@ std::string filter_help() { return "Downsampling filter (default box):" + filter
 
 std::string compression_help()
 {
-    std::string text = "Tile compression (default zip):";
+    std::string text = "Tile compression (default: the first of the format's):";
     for (const FileFormatInfo& f : file_format_table)
         text += "\n  " + std::string(f.name) + ": " + std::string(f.compressions);
     return text;
@@ -131,8 +131,77 @@ void add_layout(std::vector<TextureOption>& t)
                        }));
     t.push_back({"compression", "--compression", OptionKind::Text, false, "", compression_help(), nullptr,
                  [](O& o, const V& v) { o.compression = option_text(v); },
-                 [](const O& o) { return Got(o.compression); }, no_problem<O>,
-                 [](const O& o, std::string_view, PixelType, std::string& out) { out += ",compression=" + o.compression; }});
+                 [](const O& o) { return o.compression.empty() ? Got() : Got(o.compression); }, no_problem<O>,
+                 [](const O& o, std::string_view, PixelType, std::string& out) {
+                     out += ",compression=" + output_compression(o);
+                 }});
+}
+
+std::string block_format_help()
+{
+    std::string text = "DDS and KTX2: the block format (default: bc4 for one channel, bc5 for two or a normal map, "
+                       "bc3 with alpha, else bc1):";
+    for (const BlockFormatInfo& f : block_format_table)
+        if (f.encoded)
+            text += "\n  " + std::string(f.name) + ": " + std::string(f.description);
+    return text;
+}
+
+std::string block_format_list() { return encoded_block_format_names(); }
+
+std::string block_quality_help()
+{
+    std::string text = "DDS and KTX2: the encoders' effort, 0 (fastest) to 100, or a name:";
+    for (const BlockQualityPreset& p : block_quality_presets)
+        text += " " + std::string(p.name) + " (" + std::to_string(p.effort) + ")";
+    return text + " (default normal)";
+}
+
+// Whether the job's output holds blocks (the options below apply).
+bool block_output(const O& o)
+{
+    const std::optional<FileFormat> f = format_for_path(o.output);
+    return f && info(*f).blocks;
+}
+
+void add_blocks(std::vector<TextureOption>& t)
+{
+    t.push_back(choice("block_format", "--block-format", block_format_help(), block_format_list,
+                       [](O& o, const V& v) {
+                           const BlockFormat f =
+                               option_named(parse_block_format, v, encoded_block_format_names(), "block format");
+                           if (!info(f).encoded)
+                               throw UsageError("'" + std::string(info(f).name) + "' is not one mipkit encodes (" +
+                                                encoded_block_format_names() + ")");
+                           o.block_format = f;
+                       },
+                       [](const O& o) {
+                           return o.block_format ? Got(std::string(to_string(*o.block_format))) : Got();
+                       },
+                       [](const O& o, std::string_view, PixelType, std::string& out) {
+                           if (o.block_format)
+                               out += ",block=" + std::string(to_string(*o.block_format));
+                       }));
+    t.push_back({"block_quality", "--block-quality", OptionKind::Text, false, "Q", block_quality_help(), nullptr,
+                 [](O& o, const V& v) {
+                     const std::string text = option_text(v);
+                     for (const BlockQualityPreset& p : block_quality_presets)
+                         if (text == p.name) {
+                             o.block_quality = p.effort;
+                             return;
+                         }
+                     char* end = nullptr;
+                     const long n = std::strtol(text.c_str(), &end, 10);
+                     if (text.empty() || *end != '\0' || n < 0 || n > 100)
+                         throw UsageError("'" + text + "' is neither 0 to 100 nor fastest, fast, normal or best");
+                     o.block_quality = int(n);
+                 },
+                 [](const O& o) { return o.block_quality ? Got(std::to_string(*o.block_quality)) : Got(); },
+                 no_problem<O>,
+                 [](const O& o, std::string_view, PixelType, std::string& out) {
+                     if (block_output(o))
+                         out += ",block_quality=" + std::to_string(o.block_quality.value_or(bc_default_effort));
+                 }});
 }
 
 void add_colour(std::vector<TextureOption>& t)
@@ -378,7 +447,7 @@ void add_running(std::vector<TextureOption>& t)
 
 const std::vector<TextureOption>& texture_option_table()
 {
-    static const std::vector<TextureOption> table = detail::table_of<O>({add_choices, add_layout, add_colour, add_levels, add_bump, add_environment, add_highlights, add_maketx, add_detections, add_running});
+    static const std::vector<TextureOption> table = detail::table_of<O>({add_choices, add_layout, add_blocks, add_colour, add_levels, add_bump, add_environment, add_highlights, add_maketx, add_detections, add_running});
     return table;
 }
 

@@ -10,8 +10,6 @@
 
 namespace mip {
 
-static_assert(block_format_table.size() == 8, "one row per BlockFormat");
-
 uint64_t checked_add(uint64_t a, uint64_t b)
 {
     uint64_t r;
@@ -26,20 +24,6 @@ uint64_t checked_mul(uint64_t a, uint64_t b)
     if (__builtin_mul_overflow(a, b, &r))
         throw Error("product " + std::to_string(a) + " x " + std::to_string(b) + " overflows 64 bits");
     return r;
-}
-
-const BlockFormatInfo& info(BlockFormat format)
-{
-    if (const auto* row = detail::find_row(block_format_table, &BlockFormatInfo::format, format))
-        return *row;
-    MIP_UNREACHABLE("BlockFormat missing from block_format_table");
-}
-
-std::optional<BlockFormat> parse_block_format(std::string_view name)
-{
-    if (const auto* row = detail::find_by_name(block_format_table, name))
-        return row->format;
-    return std::nullopt;
 }
 
 namespace {

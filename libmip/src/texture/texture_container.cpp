@@ -14,6 +14,8 @@ std::unique_ptr<TextureContainer> open_container(FileFormat format, const std::s
     switch (format) {
     case FileFormat::Tiff: return open_tiff_container(path, shown_path, options, width, height);
     case FileFormat::OpenEXR: return open_exr_container(path, shown_path, options, width, height);
+    case FileFormat::Dds: return open_dds_container(path, shown_path, options, width, height);
+    case FileFormat::Ktx2: return open_ktx2_container(path, shown_path, options, width, height);
     }
     MIP_UNREACHABLE("FileFormat without a container");
 }

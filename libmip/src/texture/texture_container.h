@@ -2,8 +2,8 @@
 // Copyright the mipkit authors
 #pragma once
 
-// The protocol every texture container implements (TIFF and OpenEXR now; KTX2
-// and DDS to follow): created with the texture's shape and level 0's size,
+// The protocol every texture container implements (TIFF, OpenEXR, DDS and
+// KTX2): created with the texture's shape and level 0's size,
 // then for each level, begin, its tiles compressed (on any thread) and
 // written (in order, on the caller's), end; then close. The tiles move
 // through a TileQueue that TextureFile owns, so a container says only how a
@@ -15,7 +15,9 @@
 #include "mip/core/pixel_type.h"
 #include "mip/texture/texture_writer.h"
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -42,6 +44,14 @@ struct ContainerOptions {
     std::string colorspace_tag;  // oiio:ColorSpace; TIFF also marks sRGB in Exif
     Attributes attributes;       // oiio:AverageColor, oiio:ColorSpace, mipkit:*, ...
     Attributes user_attributes;  // the caller's (TextureWriteOptions::attributes)
+    // Block containers (DDS, KTX2): as TextureWriteOptions has them, with
+    // whether the stored colour is sRGB and each colour code's linear value
+    // (for the error of the blocks in linear light).
+    std::optional<BlockFormat> block_format;
+    int block_effort = 50;
+    bool normal_map = false;
+    bool srgb = false;
+    std::array<float, 256> code_to_linear{};
 };
 
 class TextureContainer {
@@ -57,6 +67,8 @@ public:
     virtual void set_attributes(const Attributes& attributes) = 0;
     // Completes the file; throws mip::Error naming the shown path.
     virtual void close() = 0;
+    // Block containers: each level's error and encoding time, once closed.
+    virtual std::vector<BlockLevelStats> block_stats() const { return {}; }
 };
 
 // Creates `path` (a temporary; errors name `shown_path`) for a level 0 of
@@ -71,5 +83,11 @@ std::unique_ptr<TextureContainer> open_tiff_container(const std::string& path, c
 std::unique_ptr<TextureContainer> open_exr_container(const std::string& path, const std::string& shown_path,
                                                      const ContainerOptions& options, int64_t width,
                                                      int64_t height);
+std::unique_ptr<TextureContainer> open_dds_container(const std::string& path, const std::string& shown_path,
+                                                     const ContainerOptions& options, int64_t width,
+                                                     int64_t height);
+std::unique_ptr<TextureContainer> open_ktx2_container(const std::string& path, const std::string& shown_path,
+                                                      const ContainerOptions& options, int64_t width,
+                                                      int64_t height);
 
 }  // namespace mip::detail

@@ -145,6 +145,19 @@ struct TextureFile::Impl {
         c.software = software;
         c.colorspace_tag = options.colorspace.tag();
         c.attributes = attributes();
+        c.block_format = options.block_format;
+        c.block_effort = options.block_effort;
+        c.normal_map = options.normal_map;
+        c.srgb = options.colorspace.kind == TransferKind::SRGB;
+        if (info(format).blocks) {
+            uint8_t codes[256 * 3];
+            for (int k = 0; k < 256 * 3; ++k)
+                codes[k] = uint8_t(k / 3);
+            Image linear(256, 1, 3);
+            colors.decode_codes(codes, 8, linear.view(), -1, options.colorspace, 1);
+            for (int k = 0; k < 256; ++k)
+                c.code_to_linear[size_t(k)] = linear.at(k, 0, 0);
+        }
         container = open_container(format, temp, path, c, width, height);
         tiles = std::make_unique<TileQueue>(options.tile_width, options.tile_height,
                                             size_t(channels) * info(options.data_type).bytes, options.threads,
@@ -161,11 +174,22 @@ TextureFile::TextureFile(const std::string& path, const ColorConfig& colors, con
     if (info(options.data_type).is_integer && !fmt.integer_types)
         throw UsageError(path + ": " + std::string(fmt.name) + " cannot store " +
                          std::string(to_string(options.data_type)) + " (use half or float)");
+    if (fmt.blocks && options.data_type != PixelType::UInt8)
+        throw UsageError(path + ": " + std::string(fmt.name) + " stores 8-bit blocks, not " +
+                         std::string(to_string(options.data_type)));
     m->channels = channels;
     m->mipmapped = mipmapped;
+
     m->names = options.channel_names.size() == size_t(channels)
                    ? options.channel_names
                    : default_channel_names(channels, options.alpha_channel);
+    if (fmt.blocks && !m->options.block_format)
+        m->options.block_format = default_block_format(channels, options.alpha_channel, options.normal_map);
+    // A block format without an sRGB variant (bc4, bc5) is read as linear by
+    // every GPU: sRGB colour goes into it linear.
+    if (fmt.blocks && !info(*m->options.block_format).dxgi_srgb &&
+        m->options.colorspace.kind == TransferKind::SRGB)
+        m->options.colorspace = colors.resolve("linear");
     MIP_ASSERT(!level0_mean.empty() || fmt.late_metadata);
     if (!level0_mean.empty())
         m->set_average(level0_mean);
@@ -180,6 +204,8 @@ TextureFile::~TextureFile()
         remove_quietly(m->temp);
     }
 }
+
+const ColorSpace& TextureFile::colorspace() const { return m->options.colorspace; }
 
 bool TextureFile::late_metadata() const { return info(m->format).late_metadata; }
 
@@ -254,6 +280,8 @@ TextureWriteStats TextureFile::finish()
     try {
         m->tiles.reset();
         m->container->close();
+        m->stats.block_levels = m->container->block_stats();
+        m->stats.block_format = m->options.block_format;
         m->container.reset();
     } catch (const Error&) {
         m->container.reset();

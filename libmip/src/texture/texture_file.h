@@ -50,6 +50,9 @@ public:
     // calling one (any thread, while another writes bands): false when there
     // is none. A HelpWork for resample's workers (resample/resample_run.h).
     bool help_compress();
+    // The colour space the file stores values in: the options', but linear
+    // for sRGB colour in a block format that has no sRGB variant (bc4, bc5).
+    const ColorSpace& colorspace() const;
     // Whether the metadata may still be given until level 0 ends.
     bool late_metadata() const;
     // The mean of level 0 when the constructor was given none, and the metadata

@@ -9,6 +9,7 @@
 #include "io/oiio_backend.h"
 #include "io/tiff_reader.h"
 #include "mip/core/error.h"
+#include "mip/texture/block_texture.h"
 
 #include <algorithm>
 #include <cctype>
@@ -17,7 +18,7 @@
 
 namespace mip {
 
-static_assert(file_format_table.size() == 2, "one row per FileFormat");
+static_assert(file_format_table.size() == 4, "one row per FileFormat");
 
 const FileFormatInfo& info(FileFormat format)
 {
@@ -62,6 +63,8 @@ bool supports_compression(FileFormat format, std::string_view compression)
 
 PixelType storable_type(FileFormat format, PixelType wanted)
 {
+    if (info(format).blocks)
+        return PixelType::UInt8;
     return info(wanted).is_integer && !info(format).integer_types ? PixelType::Half : wanted;
 }
 
@@ -89,7 +92,7 @@ FileFormat check_output(const std::string& path, const std::string& compression,
 {
     const std::optional<FileFormat> format = format_for_path(path);
     if (!format)
-        throw UsageError(path + ": unknown output format (use .tx, .tif, .tiff or .exr)");
+        throw UsageError(path + ": unknown output format (use .tx, .tif, .tiff, .exr, .dds or .ktx2)");
     const FileFormatInfo& fmt = info(*format);
     if (!supports_compression(*format, compression))
         throw UsageError(path + ": " + std::string(fmt.name) + " has no compression '" +
@@ -103,10 +106,28 @@ FileFormat check_output(const std::string& path, const std::string& compression,
     return *format;
 }
 
+BlockFormat default_block_format(int channels, int alpha_channel, bool normal_map)
+{
+    if (normal_map || channels == 2)
+        return BlockFormat::BC5;
+    if (channels == 1)
+        return BlockFormat::BC4;
+    return alpha_channel >= 0 ? BlockFormat::BC3 : BlockFormat::BC1;
+}
+
 std::string read_recorded(const std::string& path, const std::string& key)
 {
     // mipkit's own files are read without OIIO; others (maketx's, say) through it.
     std::optional<std::string> value;
+    if (format_for_path(path) == FileFormat::Ktx2) {
+        try {
+            for (const auto& [name, text] : read_block_texture(path).metadata)
+                if (name == key)
+                    return text;
+        } catch (const Error&) {
+        }
+        return "";
+    }
     switch (detail::sniff_format(path)) {
     case detail::Magic::Tiff:
         if (const std::optional<std::string> text = detail::read_tiff_description(path))

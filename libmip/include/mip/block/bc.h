@@ -22,12 +22,14 @@
 // BC1 blocks are opaque: its three-colour mode is used, but never its
 // transparent black.
 
+#include "mip/block/block_format.h"
+
 #include <array>
 #include <cstdint>
 
 namespace mip {
 
-inline constexpr int bc_default_effort = 50;
+
 
 // 16 values -> 8 bytes, and back.
 void encode_bc4(const uint8_t values[16], uint8_t block[8], int effort = bc_default_effort);

@@ -40,7 +40,7 @@ struct MakeTextureOptions {
     int tile_width = 64;
     int tile_height = 64;
     std::optional<PixelType> data_type;  // default: the input's (half for .exr from integers)
-    std::string compression = "zip";
+    std::string compression;  // empty: the format's first (zip; none for DDS and KTX2)
     std::string colorspace;   // of the input; empty: its tag, else by data type
     std::string colorconfig;  // OCIO config file; empty: $OCIO, else built-in
     bool mipmap = true;
@@ -83,6 +83,10 @@ struct MakeTextureOptions {
     // the level has (next_level_size of the one above) and read in the input's
     // colour space; the levels after them are filtered from the last.
     std::vector<std::string> mipimages;
+    // DDS and KTX2: the block format (default: default_block_format, by the
+    // texture's channels) and the encoders' effort, 0 to 100 (default 50).
+    std::optional<BlockFormat> block_format;
+    std::optional<int> block_quality;
     bool constant_detect = false;
     bool opaque_detect = false;
     bool monochrome_detect = false;
@@ -119,6 +123,8 @@ struct MakeTextureResult {
     uint64_t replaced = 0;       // of those, replaced (--nan black/fill)
     uint64_t clamped = 0;        // stored values clamped into range
     std::vector<std::string> detected;       // "constant", "opaque", "monochrome"
+    std::string block_format;                // DDS and KTX2: the one written
+    std::vector<BlockLevelStats> block_levels;  // and each level's error and encoding time
     std::vector<std::string> dependencies;   // files the output depends on
     double seconds_read = 0, seconds_filter = 0, seconds_write = 0;
 };
@@ -126,6 +132,10 @@ struct MakeTextureResult {
 // Checks every option that does not need the input (format, compression, tile
 // size, data type, filter), throwing mip::UsageError, before any work is done.
 void validate(const MakeTextureOptions& options, OptionSpelling spelling = OptionSpelling::Cli);
+
+// The compression the output gets: options.compression, or the first its
+// format takes (zip; none for DDS and KTX2); "zip" when the path names none.
+std::string output_compression(const MakeTextureOptions& options);
 
 // Throws mip::UsageError for bad options, mip::Error for bad files.
 MakeTextureResult make_texture(const MakeTextureOptions& options);

@@ -10,6 +10,7 @@
 // every pair (max(1, w >> i), max(1, h >> j)). Overhead is total bytes / level-0
 // bytes - 1 (1/3 for a square power-of-two pyramid in the limit, untiled).
 
+#include "mip/block/block_format.h"
 #include "mip/core/error.h"
 #include "mip/core/json.h"
 #include "mip/core/pixel_type.h"
@@ -27,27 +28,6 @@ namespace mip {
 uint64_t checked_add(uint64_t a, uint64_t b);
 uint64_t checked_mul(uint64_t a, uint64_t b);
 
-enum class BlockFormat { None, BC1, BC2, BC3, BC4, BC5, BC6H, BC7 };
-
-struct BlockFormatInfo {
-    BlockFormat format;
-    std::string_view name;
-    int block_bytes;  // per 4x4 block; 0 for None
-};
-
-inline constexpr std::array<BlockFormatInfo, 8> block_format_table{{
-    {BlockFormat::None, "none", 0},
-    {BlockFormat::BC1, "bc1", 8},
-    {BlockFormat::BC2, "bc2", 16},
-    {BlockFormat::BC3, "bc3", 16},
-    {BlockFormat::BC4, "bc4", 8},
-    {BlockFormat::BC5, "bc5", 16},
-    {BlockFormat::BC6H, "bc6h", 16},
-    {BlockFormat::BC7, "bc7", 16},
-}};
-
-const BlockFormatInfo& info(BlockFormat format);
-std::optional<BlockFormat> parse_block_format(std::string_view name);
 
 struct LevelShape {
     uint64_t width = 0;

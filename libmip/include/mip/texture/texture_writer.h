@@ -11,6 +11,7 @@
 // renamed into place only when complete, so a failure never leaves a partial
 // file and never touches an existing one.
 
+#include "mip/block/block_format.h"
 #include "mip/color/color.h"
 #include "mip/core/image.h"
 #include "mip/core/pixel_type.h"
@@ -27,7 +28,7 @@
 
 namespace mip {
 
-enum class FileFormat { Tiff, OpenEXR };
+enum class FileFormat { Tiff, OpenEXR, Dds, Ktx2 };
 
 struct FileFormatInfo {
     FileFormat format;
@@ -39,12 +40,17 @@ struct FileFormatInfo {
     // Takes the average colour and the metadata until level 0 ends (TIFF
     // writes them with level 0's directory; OpenEXR's header comes first).
     bool late_metadata;
+    // Stores GPU blocks (mip/block/block_format.h) of 8-bit texels, not
+    // tiles: the tile size is only how the work is cut.
+    bool blocks;
 };
 
-inline constexpr std::array<FileFormatInfo, 2> file_format_table{{
-    {FileFormat::Tiff, "tiff", ".tx .tif .tiff", "zip none lzw packbits", 16, true, true},
+inline constexpr std::array<FileFormatInfo, 4> file_format_table{{
+    {FileFormat::Tiff, "tiff", ".tx .tif .tiff", "zip none lzw packbits", 16, true, true, false},
     {FileFormat::OpenEXR, "exr", ".exr",
-     "zip none zips rle piz pxr24 b44 b44a dwaa dwab", 1, false, false},
+     "zip none zips rle piz pxr24 b44 b44a dwaa dwab", 1, false, false, false},
+    {FileFormat::Dds, "dds", ".dds", "none", 4, true, true, true},
+    {FileFormat::Ktx2, "ktx2", ".ktx2", "none zstd", 4, true, true, true},
 }};
 
 const FileFormatInfo& info(FileFormat format);
@@ -52,7 +58,8 @@ const FileFormatInfo& info(FileFormat format);
 std::optional<FileFormat> format_for_path(const std::string& path);
 bool supports_compression(FileFormat format, std::string_view compression);
 // The type a file of this format gets when the caller asked for none: `wanted`
-// if the format stores it, else half (OpenEXR has no 8/16-bit integers).
+// if the format stores it, else half (OpenEXR has no 8/16-bit integers), and
+// uint8 for block formats.
 PixelType storable_type(FileFormat format, PixelType wanted);
 
 // The format of path, after checking that it can take the compression and tile
@@ -91,7 +98,17 @@ struct TextureWriteOptions {
     // The caller's own string attributes: OpenEXR header attributes, or in
     // TIFF the tags of tiff_attribute_tags.
     std::vector<std::pair<std::string, std::string>> attributes;
+    // For DDS and KTX2: the block format (required there), the encoders'
+    // effort (0 to 100), and whether three channels are a normal map's x, y
+    // and z (bc5 then keeps x and y).
+    std::optional<BlockFormat> block_format;
+    int block_effort = 50;
+    bool normal_map = false;
 };
+
+// The block format a texture gets when the caller names none: bc4 for one
+// channel, bc5 for two or a normal map, bc3 with alpha, bc1 for the rest.
+BlockFormat default_block_format(int channels, int alpha_channel, bool normal_map);
 
 // The attributes a TIFF texture stores, each in its tag (as OpenImageIO
 // reads them back by these names).
@@ -100,8 +117,23 @@ inline constexpr std::array<std::string_view, 6> tiff_attribute_tags{"Artist",  
 // "" when an attribute of this name can go into a file of this format, else why not.
 std::string attribute_problem(FileFormat format, std::string_view name);
 
+// One level of a block-compressed texture: its blocks decoded again and
+// compared with the 8-bit texels they encode, over the channels the texture
+// has (alpha not counted when the format adds an opaque one).
+struct BlockLevelStats {
+    int64_t width = 0, height = 0;
+    double values = 0;          // texels x channels compared
+    double squared_codes = 0;   // sum of squared code differences
+    double squared_linear = 0;  // the same in linear light (colour decoded, alpha / 255)
+    double rmse_linear = 0;
+    double psnr = 0;            // 10 log10(255^2 / mean squared code difference); inf when exact
+    double encode_seconds = 0;  // encoding time summed over the threads
+};
+
 struct TextureWriteStats {
     uint64_t clamped = 0;  // stored values clamped: colour < 0, alpha outside [0, 1], |half| > 65504
+    std::vector<BlockLevelStats> block_levels;  // DDS and KTX2: one per level
+    std::optional<BlockFormat> block_format;   // DDS and KTX2: the one written
 };
 
 // One level a caller made, already encoded as the file stores it:

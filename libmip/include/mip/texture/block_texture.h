@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// A DDS or KTX2 file of block-compressed levels read back: its block format,
+// whether the format is sRGB, each level's blocks (KTX2's zstd levels
+// decompressed) and, for KTX2, its key/value data. What mkmip writes and what
+// other tools write in the same formats (DDS: the legacy FourCCs DXT1, DXT3,
+// DXT5, ATI1/BC4U, ATI2/BC5U and DX10's DXGI formats; KTX2: the VkFormats of
+// block_format_table) read alike; anything else is refused in one line.
+
+#include "mip/block/block_format.h"
+#include "mip/texture/texture_writer.h"
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mip {
+
+struct StoredBlockLevel {
+    int64_t width = 0, height = 0;
+    std::vector<uint8_t> blocks;  // block_level_bytes(format, width, height)
+};
+
+struct BlockTexture {
+    FileFormat container = FileFormat::Dds;
+    BlockFormat format = BlockFormat::BC1;
+    bool srgb = false;
+    bool premultiplied = false;  // the file says its colour is premultiplied by alpha
+    std::vector<StoredBlockLevel> levels;
+    std::vector<std::pair<std::string, std::string>> metadata;  // KTX2's key/value data
+};
+
+// Throws mip::Error "PATH: what is wrong".
+BlockTexture read_block_texture(const std::string& path);
+
+// A level's texels, 8-bit, info(texture.format).channels each, row by row.
+std::vector<uint8_t> decode_level(const BlockTexture& texture, size_t level);
+
+}  // namespace mip

@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+//
+// mkmip's DDS files read by OpenImageIO, every level, as mipkit decodes
+// them; what a block format cannot hold refused with nothing written; the
+// reader's refusals of broken files. (The KTX2 rules and the independent
+// decoders are python/tests/test_blocks.py's.)
+
+#include "job_util.h"
+#include "mip/core/error.h"
+#include "mip/jobs/make_texture.h"
+#include "mip/texture/block_texture.h"
+#include "test_util.h"
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using namespace mip;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string photo() { return testutil::data_dir() + "/photo_512.png"; }
+std::string cutout() { return testutil::data_dir() + "/cutout_301x203.png"; }
+
+MakeTextureOptions job(const std::string& in, const std::string& out, BlockFormat format)
+{
+    MakeTextureOptions o;
+    o.input = in;
+    o.output = out;
+    o.block_format = format;
+    o.colorspace = "linear";  // the UNORM formats, in the legacy FourCCs OpenImageIO reads
+    o.threads = 2;
+    return o;
+}
+
+// Every level of a DDS as OpenImageIO decodes it, the format's channels.
+std::vector<std::vector<uint8_t>> oiio_levels(const std::string& path, int channels)
+{
+    std::vector<std::vector<uint8_t>> levels;
+    auto in = OIIO::ImageInput::open(path);
+    EXPECT_TRUE(in) << OIIO::geterror();
+    if (!in)
+        return levels;
+    for (int m = 0; in->seek_subimage(0, m); ++m) {
+        const OIIO::ImageSpec& s = in->spec();
+        std::vector<uint8_t> px(size_t(s.image_pixels()) * size_t(s.nchannels));
+        EXPECT_TRUE(in->read_image(0, m, 0, s.nchannels, OIIO::TypeDesc::UINT8, px.data()));
+        std::vector<uint8_t>& out = levels.emplace_back();
+        for (size_t i = 0; i < px.size(); i += size_t(s.nchannels))
+            out.insert(out.end(), px.begin() + int64_t(i), px.begin() + int64_t(i) + channels);
+    }
+    return levels;
+}
+
+}  // namespace
+
+TEST(BlockContainers, OpenImageIOReadsEveryLevelOfEveryDdsAsMipkitDecodesIt)
+{
+    struct Case {
+        BlockFormat format;
+        std::string input;
+        int nchannels;
+    };
+    for (const Case& c : {Case{BlockFormat::BC1, photo(), 0}, Case{BlockFormat::BC3, cutout(), 0},
+                          Case{BlockFormat::BC4, photo(), 1}, Case{BlockFormat::BC5, cutout(), 2}}) {
+        const std::string name(to_string(c.format));
+        SCOPED_TRACE(name);
+        const std::string out = jobtest::scratch("oiio_" + name + ".dds");
+        MakeTextureOptions o = job(c.input, out, c.format);
+        o.nchannels = c.nchannels;
+        const MakeTextureResult r = make_texture(o);
+        EXPECT_EQ(r.block_format, name);
+        const BlockTexture t = read_block_texture(out);
+        ASSERT_EQ(t.levels.size(), r.level_sizes.size());
+        EXPECT_FALSE(t.srgb);
+        const int n = info(c.format).channels;
+        const auto theirs = oiio_levels(out, n);
+        ASSERT_EQ(theirs.size(), t.levels.size());
+        for (size_t l = 0; l < t.levels.size(); ++l) {
+            const std::vector<uint8_t> ours = decode_level(t, l);
+            ASSERT_EQ(ours.size(), theirs[l].size()) << "level " << l;
+            int worst = 0;
+            for (size_t i = 0; i < ours.size(); ++i)
+                worst = std::max(worst, std::abs(int(ours[i]) - int(theirs[l][i])));
+            // OpenImageIO rounds BC1's interpolated colours its own way.
+            EXPECT_LE(worst, c.format == BlockFormat::BC1 || c.format == BlockFormat::BC3 ? 1 : 0) << "level " << l;
+        }
+    }
+}
+
+TEST(BlockContainers, WhatTheFormatCannotHoldIsRefusedAndNothingIsWritten)
+{
+    const std::string out = jobtest::scratch("refused.dds");
+    fs::remove(out);
+    const auto refused = [&](BlockFormat format, const std::string& input, const char* says) {
+        try {
+            make_texture(job(input, out, format));
+            ADD_FAILURE() << "no error for " << to_string(format);
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+        }
+    };
+    refused(BlockFormat::BC1, cutout(), "bc1 keeps no alpha");
+    refused(BlockFormat::BC4, photo(), "bc4 stores one channel; this texture has 3");
+    refused(BlockFormat::BC5, photo(), "bc5 stores two channels");
+    EXPECT_FALSE(fs::exists(out));
+    for (const auto& entry : fs::directory_iterator(fs::path(out).parent_path()))
+        EXPECT_EQ(entry.path().filename().string().find(".refused.dds"), std::string::npos) << entry.path();
+    // An existing file is left as it was.
+    { std::ofstream(out) << "keep"; }
+    refused(BlockFormat::BC4, photo(), "one channel");
+    std::ifstream in(out);
+    std::string kept;
+    in >> kept;
+    EXPECT_EQ(kept, "keep");
+    fs::remove(out);
+}
+
+TEST(BlockContainers, OptionsThatDoNotApplyAreUsageErrors)
+{
+    MakeTextureOptions o = job(photo(), jobtest::scratch("x.tx"), BlockFormat::BC1);
+    EXPECT_THROW(validate(o), UsageError);  // a block format for a TIFF
+    o = job(photo(), jobtest::scratch("x.dds"), BlockFormat::BC1);
+    o.data_type = PixelType::Half;
+    EXPECT_THROW(validate(o), UsageError);
+    o.data_type.reset();
+    o.update = true;
+    EXPECT_THROW(validate(o), UsageError);  // DDS keeps no hash
+    o.update = false;
+    o.compression = "zstd";
+    EXPECT_THROW(validate(o), UsageError);  // KTX2's, not DDS's
+    o.output = jobtest::scratch("x.ktx2");
+    EXPECT_NO_THROW(validate(o));
+    o.tile_width = 30;
+    EXPECT_THROW(validate(o), UsageError);  // whole blocks
+}
+
+TEST(BlockContainers, UpdateSkipsAKtx2ThatRecordsTheSameHash)
+{
+    const std::string out = jobtest::scratch("update.ktx2");
+    fs::remove(out);
+    MakeTextureOptions o = job(photo(), out, BlockFormat::BC1);
+    o.update = true;
+    EXPECT_FALSE(make_texture(o).skipped);
+    EXPECT_TRUE(make_texture(o).skipped);
+    o.block_quality = 10;  // the effort is in the hash
+    EXPECT_FALSE(make_texture(o).skipped);
+}
+
+TEST(BlockContainers, BrokenFilesAreRefusedInOneLine)
+{
+    const std::string good = jobtest::scratch("good.ktx2");
+    MakeTextureOptions o = job(photo(), good, BlockFormat::BC4);
+    o.nchannels = 1;
+    make_texture(o);
+    std::ifstream in(good, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto message = [](const std::string& path) {
+        try {
+            read_block_texture(path);
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    const std::string cut = jobtest::scratch("cut.ktx2");
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() - 100);
+    EXPECT_EQ(message(cut), cut + ": truncated (" + std::to_string(bytes.size() - 100) + " bytes)");
+    std::string other = bytes;
+    other[12] = char(37);  // VK_FORMAT_R8G8B8A8_UNORM
+    const std::string unknown = jobtest::scratch("rgba8.ktx2");
+    std::ofstream(unknown, std::ios::binary) << other;
+    EXPECT_EQ(message(unknown), unknown + ": VkFormat 37 is not a block format mipkit reads");
+    EXPECT_EQ(message(photo()), photo() + ": neither DDS nor KTX2");
+}
