@@ -29,8 +29,10 @@ CASES = [
     ("bc3", CUTOUT, {}),
     ("bc4", PHOTO, {"nchannels": 1}),
     ("bc5", PHOTO, {"nchannels": 2}),
+    ("bc7", PHOTO, {"block_quality": "fast"}),
+    ("bc7", CUTOUT, {"block_quality": "fast"}),
 ]
-CHANNELS = {"bc1": 4, "bc3": 4, "bc4": 1, "bc5": 2}
+CHANNELS = {"bc1": 4, "bc3": 4, "bc4": 1, "bc5": 2, "bc7": 4}
 
 
 def make(tmp_path, fmt, src, extra, container, **more):
@@ -65,7 +67,8 @@ def test_independent_decoders_agree_with_mipkits_levels(tmp_path, container, fmt
     t = mipkit.read_blocks(out)
     assert t["container"] == container and t["format"] == fmt
     assert [list(l.shape[:2])[::-1] for l in t["levels"]] == entry["levels"]
-    # Decoders round the interpolated entries their own way: mipkit as
+    # BC7's decoding is integer arithmetic the format fixes: bit-exact. The
+    # others' interpolated entries round the decoder's own way: mipkit as
     # OpenImageIO does ((w0 a + w1 b + 1) / 7 for BC4), imagecodecs and
     # texture2ddecoder by truncating ((w0 a + w1 b) / 7), so BC4 and BC5 agree
     # with both within a code, and the two exactly with each other; BC1's
@@ -73,7 +76,8 @@ def test_independent_decoders_agree_with_mipkits_levels(tmp_path, container, fmt
     for level, blocks in zip(t["levels"], t["blocks"]):
         h, w = level.shape[:2]
         ic, t2d = ic_decode(fmt, blocks, w, h), t2d_decode(fmt, blocks, w, h)
-        assert within(ic, level, 1) and within(t2d, level, 1), (fmt, w, h)
+        codes = 0 if fmt == "bc7" else 1
+        assert within(ic, level, codes) and within(t2d, level, codes), (fmt, w, h)
         if fmt in ("bc4", "bc5"):
             assert np.array_equal(ic, t2d), (fmt, w, h)
 
@@ -89,7 +93,7 @@ def rgba_image(tmp_path):
     return path
 
 
-@pytest.mark.parametrize("fmt,src,extra", CASES)
+@pytest.mark.parametrize("fmt,src,extra", [c for c in CASES if c[0] != "bc7"])
 def test_imagecodecs_reads_the_legacy_dds_files_whole(tmp_path, fmt, src, extra):
     # Linear colour: the legacy FourCCs (sRGB formats need DX10, which
     # imagecodecs' DDS reader does not take for BC1/BC3). Sizes in whole
@@ -115,6 +119,9 @@ def test_srgb_colour_gets_the_dx10_header_and_srgb_formats(tmp_path):
     out, _ = make(tmp_path, "bc3", CUTOUT, {}, "dds")
     dxgi, _, _, _, alpha_mode = struct.unpack("<5I", out.read_bytes()[128:148])
     assert (dxgi, alpha_mode) == (78, 2)  # BC3_UNORM_SRGB, premultiplied
+    out, _ = make(tmp_path, "bc7", PHOTO, {"block_quality": "fastest"}, "dds", colorspace="linear")
+    data = out.read_bytes()
+    assert data[84:88] == b"DX10" and struct.unpack("<I", data[128:132])[0] == 98  # BC7_UNORM: DX10 only
     out, _ = make(tmp_path, "bc3", CUTOUT, {}, "ktx2")
     assert struct.unpack("<I", out.read_bytes()[12:16])[0] == 138  # VK_FORMAT_BC3_SRGB_BLOCK
 
@@ -123,8 +130,8 @@ def test_srgb_colour_gets_the_dx10_header_and_srgb_formats(tmp_path):
 
 KTX2_ID = b"\xabKTX 20\xbb\r\n\x1a\n"
 VK = {131: ("bc1", 8, False), 132: ("bc1", 8, True), 137: ("bc3", 16, False), 138: ("bc3", 16, True),
-      139: ("bc4", 8, False), 141: ("bc5", 16, False)}
-DF_MODEL = {"bc1": 128, "bc3": 130, "bc4": 131, "bc5": 132}
+      139: ("bc4", 8, False), 141: ("bc5", 16, False), 145: ("bc7", 16, False), 146: ("bc7", 16, True)}
+DF_MODEL = {"bc1": 128, "bc3": 130, "bc4": 131, "bc5": 132, "bc7": 134}
 
 
 def check_ktx2(data):
@@ -165,7 +172,7 @@ def check_ktx2(data):
         assert offset == i * bits and length == bits, "each sample covers its half of the block"
         assert position == 0 and lower == 0 and upper == 0xFFFFFFFF, "UNORM range"
         channel_id = channel & 0xF
-        assert channel_id == {"bc1": [0], "bc3": [15, 0], "bc4": [0], "bc5": [0, 1]}[fmt][i], "channel ids"
+        assert channel_id == {"bc1": [0], "bc3": [15, 0], "bc4": [0], "bc5": [0, 1], "bc7": [0]}[fmt][i], "channel ids"
         assert (channel & 0x10 != 0) == (srgb and channel_id == 15), "alpha is linear in sRGB formats"
     # Key/value data: right after the DFD, sorted, NUL-terminated, padded.
     assert kvd_off == dfd_off + dfd_len, "the key/value data follows the DFD"
@@ -239,7 +246,7 @@ def srgb_code(linear_code):
 
 
 @pytest.mark.parametrize("container", ["dds", "ktx2"])
-@pytest.mark.parametrize("fmt,channels", [("bc1", 3), ("bc3", 4), ("bc4", 1), ("bc5", 2)])
+@pytest.mark.parametrize("fmt,channels", [("bc1", 3), ("bc3", 4), ("bc4", 1), ("bc5", 2), ("bc7", 3), ("bc7", 4)])
 def test_checkerboard_level1_is_188_in_every_format(tmp_path, container, fmt, channels):
     image = checkerboard(channels)
     if channels == 4:
@@ -255,7 +262,7 @@ def test_checkerboard_level1_is_188_in_every_format(tmp_path, container, fmt, ch
     # sRGB formats store sRGB codes; bc4 and bc5 have no sRGB variant, so
     # mkmip stores linear values there, whose sRGB code is the same 188.
     codes = colour if t["srgb"] else srgb_code(colour)
-    assert t["srgb"] == (fmt in ("bc1", "bc3"))
+    assert t["srgb"] == (fmt in ("bc1", "bc3", "bc7"))
     assert np.all(np.abs(codes - 188) <= 2), (fmt, codes.min(), codes.max())
 
 
@@ -290,6 +297,18 @@ def test_the_same_bytes_for_1_2_and_3_threads(tmp_path, container):
         mipkit.make_texture(CUTOUT, out, block_format="bc3", threads=threads, tile=(16, 16), **more)
         outs.append(out.read_bytes())
     assert outs[0] == outs[1] == outs[2]
+
+
+def test_bc7_keeps_an_opaque_texture_opaque(tmp_path):
+    # ispc-texcomp and bc7enc leave alpha 254 in opaque textures (mode 6's
+    # p-bit); mipkit's BC7 decodes 255 everywhere, at every effort.
+    for quality in ("fastest", "normal"):
+        out = tmp_path / f"opaque_{quality}.ktx2"
+        mipkit.make_texture(PHOTO, out, block_format="bc7", block_quality=quality)
+        for level, blocks in zip(mipkit.read_blocks(out)["levels"], mipkit.read_blocks(out)["blocks"]):
+            h, w = level.shape[:2]
+            assert level[..., 3].min() == 255
+            assert ic_decode("bc7", blocks, w, h)[..., 3].min() == 255
 
 
 def test_more_effort_is_never_worse_overall(tmp_path):

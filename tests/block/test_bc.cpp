@@ -365,3 +365,123 @@ TEST(BlockDds, OpenImageIOReadsTheBlocksAsMipkitDecodesThem)
         EXPECT_LE(worst, f.channels >= 3 ? 1 : 0) << f.fourcc;
     }
 }
+
+// --- BC7 --------------------------------------------------------------------
+
+namespace {
+
+constexpr uint8_t weights4[16] = {0, 4, 9, 13, 17, 21, 26, 30, 34, 38, 43, 47, 51, 55, 60, 64};
+
+// An RGB(A) image as 8-bit RGBA (opaque where it has no alpha).
+std::vector<uint8_t> read_rgba8(const std::string& path)
+{
+    auto in = OIIO::ImageInput::open(path);
+    if (!in)
+        return {};
+    const OIIO::ImageSpec& spec = in->spec();
+    std::vector<uint8_t> px(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
+    in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, px.data());
+    std::vector<uint8_t> out(size_t(spec.width) * size_t(spec.height) * 4, 255);
+    for (size_t i = 0; i < size_t(spec.width) * size_t(spec.height); ++i)
+        for (int c = 0; c < std::min(spec.nchannels, 4); ++c)
+            out[4 * i + size_t(c)] = px[i * size_t(spec.nchannels) + size_t(c)];
+    return out;
+}
+
+int64_t bc7_error(const uint8_t rgba[64], int effort, uint8_t decoded[64])
+{
+    uint8_t block[16];
+    encode_bc7(rgba, block, effort);
+    decode_bc7(block, decoded);
+    int64_t e = 0;
+    for (int i = 0; i < 64; ++i)
+        e += (int(decoded[i]) - int(rgba[i])) * (int(decoded[i]) - int(rgba[i]));
+    return e;
+}
+
+}  // namespace
+
+// A block that mode 6 holds exactly (odd endpoints, so alpha 255 with p-bits
+// 1; both ends of the palette used) comes back exactly: the principal axis,
+// quantisation and index search recover it.
+TEST(BlockBc7, AnExactlyRepresentableBlockIsFoundExactly)
+{
+    std::mt19937 rng(7);
+    for (int n = 0; n < 500; ++n) {
+        int a[3], b[3];
+        for (int c = 0; c < 3; ++c) {
+            a[c] = int(rng() % 128) * 2 + 1;
+            b[c] = int(rng() % 128) * 2 + 1;
+        }
+        uint8_t rgba[64], decoded[64];
+        for (int t = 0; t < 16; ++t) {
+            const int k = t == 0 ? 0 : t == 1 ? 15 : int(rng() % 16);
+            for (int c = 0; c < 3; ++c)
+                rgba[4 * t + c] = uint8_t(((64 - weights4[k]) * a[c] + weights4[k] * b[c] + 32) >> 6);
+            rgba[4 * t + 3] = 255;
+        }
+        ASSERT_EQ(bc7_error(rgba, 0, decoded), 0) << "block " << n;
+    }
+}
+
+// An opaque block decodes opaque at every effort (mode 6's p-bits are both
+// 1; the partitioned modes have no alpha), and an alpha ramp under a flat
+// colour comes back within a few codes (mode 6's sixteen steps hold it).
+TEST(BlockBc7, OpaqueStaysOpaqueAndAlphaIsKept)
+{
+    std::mt19937 rng(8);
+    for (int effort : {0, 50, 100})
+        for (int n = 0; n < 200; ++n) {
+            uint8_t rgba[64], decoded[64];
+            for (int i = 0; i < 64; ++i)
+                rgba[i] = i % 4 == 3 ? 255 : uint8_t(rng());
+            bc7_error(rgba, effort, decoded);
+            for (int t = 0; t < 16; ++t)
+                ASSERT_EQ(decoded[4 * t + 3], 255) << "effort " << effort << " block " << n;
+            for (int t = 0; t < 16; ++t) {
+                std::memcpy(rgba + 4 * t, rgba, 3);  // texel 0's colour
+                rgba[4 * t + 3] = uint8_t(t * 17);   // a ramp 0..255
+            }
+            bc7_error(rgba, effort, decoded);
+            for (int t = 0; t < 16; ++t)
+                ASSERT_LE(std::abs(int(decoded[4 * t + 3]) - t * 17), 4) << "effort " << effort << " block " << n;
+        }
+}
+
+// Two flat regions split by one of the partitions: a 2-subset mode holds
+// each colour within a code (one line through both would not).
+TEST(BlockBc7, TwoRegionsGoToTwoSubsets)
+{
+    const uint16_t halves = 0xcccc;  // partition 0: the right two columns
+    uint8_t rgba[64], decoded[64];
+    for (int t = 0; t < 16; ++t) {
+        const bool second = (halves >> t) & 1;
+        const uint8_t c[4] = {uint8_t(second ? 200 : 30), uint8_t(second ? 40 : 190), uint8_t(second ? 90 : 60), 255};
+        std::memcpy(rgba + 4 * t, c, 4);
+    }
+    for (int effort : {0, 50}) {
+        EXPECT_LE(bc7_error(rgba, effort, decoded), 16 * 3) << "effort " << effort;
+        for (int t = 0; t < 16; ++t)
+            EXPECT_EQ(decoded[4 * t + 3], 255);
+    }
+}
+
+// More effort searches more: over many blocks of a photo, never worse in sum.
+TEST(BlockBc7, MoreEffortIsNoWorseOverAPhoto)
+{
+    const std::vector<uint8_t> img = read_rgba8(testutil::data_dir() + "/photo_512.png");
+    ASSERT_EQ(img.size(), size_t(512 * 512 * 4));
+    int64_t previous = INT64_MAX;
+    for (int effort : {0, 25, 50}) {
+        int64_t total = 0;
+        for (int by = 0; by < 512; by += 32)
+            for (int bx = 0; bx < 512; bx += 32) {
+                uint8_t rgba[64], decoded[64];
+                for (int t = 0; t < 16; ++t)
+                    std::memcpy(rgba + 4 * t, &img[size_t(((by + t / 4) * 512 + bx + t % 4) * 4)], 4);
+                total += bc7_error(rgba, effort, decoded);
+            }
+        EXPECT_LE(total, previous) << "effort " << effort;
+        previous = total;
+    }
+}

@@ -2,7 +2,7 @@
 // Copyright the mipkit authors
 //
 // mkmip's DDS files read by OpenImageIO, every level, as mipkit decodes
-// them; what a block format cannot hold refused with nothing written; the
+// them (BC7 in DX10's header); what a block format cannot hold refused with nothing written; the
 // reader's refusals of broken files. (The KTX2 rules and the independent
 // decoders are python/tests/test_blocks.py's.)
 
@@ -67,12 +67,14 @@ TEST(BlockContainers, OpenImageIOReadsEveryLevelOfEveryDdsAsMipkitDecodesIt)
         int nchannels;
     };
     for (const Case& c : {Case{BlockFormat::BC1, photo(), 0}, Case{BlockFormat::BC3, cutout(), 0},
-                          Case{BlockFormat::BC4, photo(), 1}, Case{BlockFormat::BC5, cutout(), 2}}) {
+                          Case{BlockFormat::BC4, photo(), 1}, Case{BlockFormat::BC5, cutout(), 2},
+                          Case{BlockFormat::BC7, cutout(), 0}}) {
         const std::string name(to_string(c.format));
         SCOPED_TRACE(name);
         const std::string out = jobtest::scratch("oiio_" + name + ".dds");
         MakeTextureOptions o = job(c.input, out, c.format);
         o.nchannels = c.nchannels;
+        o.block_quality = 10;
         const MakeTextureResult r = make_texture(o);
         EXPECT_EQ(r.block_format, name);
         const BlockTexture t = read_block_texture(out);

@@ -51,10 +51,10 @@ void encode_one(BlockFormat format, const uint8_t* texels, int effort, uint8_t* 
     case BlockFormat::BC3: encode_bc3(texels, out, effort); return;
     case BlockFormat::BC4: encode_bc4(texels, out, effort); return;
     case BlockFormat::BC5: encode_bc5(texels, out, effort); return;
+    case BlockFormat::BC7: encode_bc7(texels, out, effort); return;
     case BlockFormat::None:
     case BlockFormat::BC2:
-    case BlockFormat::BC6H:
-    case BlockFormat::BC7: break;
+    case BlockFormat::BC6H: break;
     }
     MIP_UNREACHABLE("BlockFormat without an encoder");
 }
@@ -66,10 +66,10 @@ void decode_one(BlockFormat format, const uint8_t* block, uint8_t* texels)
     case BlockFormat::BC3: decode_bc3(block, texels); return;
     case BlockFormat::BC4: decode_bc4(block, texels); return;
     case BlockFormat::BC5: decode_bc5(block, texels); return;
+    case BlockFormat::BC7: decode_bc7(block, texels); return;
     case BlockFormat::None:
     case BlockFormat::BC2:
-    case BlockFormat::BC6H:
-    case BlockFormat::BC7: break;
+    case BlockFormat::BC6H: break;
     }
     MIP_UNREACHABLE("BlockFormat without a decoder");
 }

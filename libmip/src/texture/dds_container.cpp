@@ -5,8 +5,9 @@
 // 124-byte DDS_HEADER (its pixel format a FourCC), then DX10's 20-byte
 // DDS_HEADER_DXT10 when the format needs it, then every level's blocks,
 // level 0 first. The legacy FourCCs (DXT1, DXT5, ATI1, ATI2) name the UNORM
-// formats, which every reader takes; sRGB formats exist only as DXGI formats,
-// so they get the DX10 header, whose alpha mode also says premultiplied.
+// formats, which every reader takes; sRGB formats and BC7 exist only as DXGI
+// formats, so they get the DX10 header, whose alpha mode also says
+// premultiplied.
 // DDS has no place for metadata.
 
 #include "mip/core/error.h"
@@ -49,7 +50,8 @@ public:
     {
         const BlockFormatInfo& f = info(m_levels.format());
         const std::vector<BlockLevel>& levels = m_levels.levels();
-        const bool dx10 = m_options.srgb && f.colour;
+        const bool srgb = m_options.srgb && f.colour;
+        const bool dx10 = srgb || f.fourcc.empty();
         std::vector<uint8_t> h;
         put32(h, fourcc("DDS "));
         put32(h, 124);
@@ -71,7 +73,7 @@ public:
         for (int i = 0; i < 4; ++i)
             put32(h, 0);  // caps2, caps3, caps4, reserved2
         if (dx10) {
-            put32(h, f.dxgi_srgb);
+            put32(h, srgb ? f.dxgi_srgb : f.dxgi_unorm);
             put32(h, dimension_texture2d);
             put32(h, 0);  // miscFlag
             put32(h, 1);  // arraySize

@@ -50,10 +50,10 @@ std::vector<uint8_t> descriptor(const BlockFormatInfo& f, bool srgb, bool colour
     case BlockFormat::BC3: samples = {{0, channel_alpha}, {64, 0}}; break;
     case BlockFormat::BC4: samples = {{0, 0}}; break;
     case BlockFormat::BC5: samples = {{0, 0}, {64, 1}}; break;
+    case BlockFormat::BC7: samples = {{0, 0}}; break;
     case BlockFormat::None:
     case BlockFormat::BC2:
-    case BlockFormat::BC6H:
-    case BlockFormat::BC7: MIP_UNREACHABLE("a block format mipkit does not encode");
+    case BlockFormat::BC6H: MIP_UNREACHABLE("a block format mipkit does not encode");
     }
     const uint32_t bits = uint32_t(f.block_bytes * 8 / int(samples.size()));
     const uint32_t block_size = 24 + 16 * uint32_t(samples.size());

@@ -49,4 +49,11 @@ void decode_bc1(const uint8_t block[8], uint8_t rgba[64]);
 void encode_bc3(const uint8_t rgba[64], uint8_t block[16], int effort = bc_default_effort);
 void decode_bc3(const uint8_t block[16], uint8_t rgba[64]);
 
+// 16 RGBA texels -> 16 bytes of BC7 (any of its eight modes), and back.
+// Decoding is exact integer arithmetic, the same in every conforming decoder;
+// the reserved mode decodes to transparent black. An opaque block decodes
+// opaque.
+void encode_bc7(const uint8_t rgba[64], uint8_t block[16], int effort = bc_default_effort);
+void decode_bc7(const uint8_t block[16], uint8_t rgba[64]);
+
 }  // namespace mip

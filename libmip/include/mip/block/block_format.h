@@ -27,7 +27,7 @@ struct BlockFormatInfo {
     int channels;      // per texel given to encode_blocks: 4 (RGBA), 2 or 1
     bool colour;       // stores colour (an sRGB variant exists), not data
     std::string_view description;
-    std::string_view fourcc;          // DDS's legacy FourCC (UNORM only)
+    std::string_view fourcc;          // DDS's legacy FourCC (UNORM only); empty: DX10 only
     uint32_t dxgi_unorm, dxgi_srgb;   // DXGI_FORMAT; 0: none
     uint32_t vk_unorm, vk_srgb;       // VkFormat; 0: none
     uint8_t df_model;                 // KHR_DF_MODEL_*
@@ -44,7 +44,8 @@ inline constexpr std::array<BlockFormatInfo, 8> block_format_table{{
     {BlockFormat::BC5, "bc5", 16, true, 2, false, "two channels, 8 bits a texel (ATI2): normal maps' x and y",
      "ATI2", 83, 0, 141, 0, 132},
     {BlockFormat::BC6H, "bc6h", 16, false, 3, true, "HDR RGB, 8 bits a texel", "", 95, 0, 143, 0, 133},
-    {BlockFormat::BC7, "bc7", 16, false, 4, true, "RGBA, 8 bits a texel", "", 98, 99, 145, 146, 134},
+    {BlockFormat::BC7, "bc7", 16, true, 4, true,
+     "RGB or RGBA, 8 bits a texel: eight modes, up to three subsets a block", "", 98, 99, 145, 146, 134},
 }};
 
 const BlockFormatInfo& info(BlockFormat format);
