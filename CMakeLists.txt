@@ -51,6 +51,7 @@ pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET GLOBAL nettle)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET GLOBAL libturbojpeg)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET GLOBAL libzstd)
+find_package(astcenc REQUIRED)
 # mip/json.h: machine-readable outputs (ordered_json keeps key order).
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 # OpenEXR textures are written with OpenEXR directly, a band of tiles per call,

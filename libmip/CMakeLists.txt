@@ -99,6 +99,7 @@ add_library(mip
   src/block/block_format.cpp
   src/block/bc7.cpp
   src/block/bc7_bits.cpp
+  src/block/astc.cpp
   src/strip/sampler.cpp
   src/strip/sample_pattern.cpp
   src/strip/checker.cpp
@@ -115,7 +116,7 @@ target_include_directories(mip PUBLIC
 target_include_directories(mip PRIVATE src)
 # Not even OpenImageIO_Util: its static initialisers cost a process 20 ms and
 # 6,000 page faults (content digests are xxHash's XXH3).
-target_link_libraries(mip PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::XXHASH PkgConfig::NETTLE PkgConfig::TURBOJPEG PkgConfig::STB PkgConfig::ZSTD OpenColorIO::OpenColorIO
+target_link_libraries(mip PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::XXHASH PkgConfig::NETTLE PkgConfig::TURBOJPEG PkgConfig::STB PkgConfig::ZSTD astcenc::astcenc OpenColorIO::OpenColorIO
                       TIFF::TIFF PNG::PNG PkgConfig::DEFLATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore Threads::Threads ${CMAKE_DL_LIBS}
                       $<BUILD_INTERFACE:mip_warnings>)
 # Its headers are C++20: so must be every user's compilation.

@@ -130,8 +130,11 @@ def test_srgb_colour_gets_the_dx10_header_and_srgb_formats(tmp_path):
 
 KTX2_ID = b"\xabKTX 20\xbb\r\n\x1a\n"
 VK = {131: ("bc1", 8, False), 132: ("bc1", 8, True), 137: ("bc3", 16, False), 138: ("bc3", 16, True),
-      139: ("bc4", 8, False), 141: ("bc5", 16, False), 145: ("bc7", 16, False), 146: ("bc7", 16, True)}
-DF_MODEL = {"bc1": 128, "bc3": 130, "bc4": 131, "bc5": 132, "bc7": 134}
+      139: ("bc4", 8, False), 141: ("bc5", 16, False), 145: ("bc7", 16, False), 146: ("bc7", 16, True),
+      157: ("astc4x4", 16, False), 158: ("astc4x4", 16, True), 171: ("astc8x8", 16, False),
+      172: ("astc8x8", 16, True)}
+DF_MODEL = {"bc1": 128, "bc3": 130, "bc4": 131, "bc5": 132, "bc7": 134, "astc4x4": 162, "astc8x8": 162}
+BLOCK_SIZE = {"astc8x8": 8}
 
 
 def check_ktx2(data):
@@ -162,7 +165,8 @@ def check_ktx2(data):
     assert model == DF_MODEL[fmt], "colour model of the vkFormat"
     assert transfer == (2 if srgb else 1), "sRGB transfer exactly for the _SRGB formats"
     assert primaries in (0, 1) and flags in (0, 1)
-    assert words[3] == 0x0303, "4x4x1x1 texel blocks"
+    side = BLOCK_SIZE.get(fmt, 4)
+    assert words[3] == (side - 1) * 0x0101, "the texel block's width and height"
     assert words[4] == block_bytes and words[5] == 0, "bytesPlane0 is the block size"
     samples = [words[6 + 4 * i:10 + 4 * i] for i in range((block_size - 24) // 16)]
     assert len(samples) == (2 if fmt in ("bc3", "bc5") else 1), "samples"
@@ -172,7 +176,7 @@ def check_ktx2(data):
         assert offset == i * bits and length == bits, "each sample covers its half of the block"
         assert position == 0 and lower == 0 and upper == 0xFFFFFFFF, "UNORM range"
         channel_id = channel & 0xF
-        assert channel_id == {"bc1": [0], "bc3": [15, 0], "bc4": [0], "bc5": [0, 1], "bc7": [0]}[fmt][i], "channel ids"
+        assert channel_id == {"bc3": [15, 0], "bc5": [0, 1]}.get(fmt, [0])[i], "channel ids"
         assert (channel & 0x10 != 0) == (srgb and channel_id == 15), "alpha is linear in sRGB formats"
     # Key/value data: right after the DFD, sorted, NUL-terminated, padded.
     assert kvd_off == dfd_off + dfd_len, "the key/value data follows the DFD"
@@ -195,7 +199,7 @@ def check_ktx2(data):
     for i in reversed(range(levels)):
         offset, length, raw = entries[i]
         lw, lh = max(1, width >> i), max(1, height >> i)
-        assert raw == ((lw + 3) // 4) * ((lh + 3) // 4) * block_bytes, f"level {i}'s uncompressedByteLength"
+        assert raw == ((lw + side - 1) // side) * ((lh + side - 1) // side) * block_bytes, f"level {i}'s size"
         assert scheme or length == raw, "byteLength is the level's size when not supercompressed"
         assert offset % align == 0 and offset >= end and offset - end < max(align, 1), f"level {i} aligned, packed"
         assert all(b == 0 for b in data[end:offset]), "padding is zeros"
@@ -309,6 +313,32 @@ def test_bc7_keeps_an_opaque_texture_opaque(tmp_path):
             h, w = level.shape[:2]
             assert level[..., 3].min() == 255
             assert ic_decode("bc7", blocks, w, h)[..., 3].min() == 255
+
+
+@pytest.mark.parametrize("fmt,size", [("astc4x4", 4), ("astc8x8", 8)])
+@pytest.mark.parametrize("colorspace", ["linear", "srgb"])
+def test_astc_levels_decode_alike_in_texture2ddecoder(tmp_path, fmt, size, colorspace):
+    # libastcenc encodes and decodes mipkit's ASTC; texture2ddecoder (its own
+    # decoder) reads the same levels. ASTC's sRGB profile interpolates the
+    # top 8 bits, its linear one 16-bit values, so the two agree within a code.
+    out = tmp_path / f"{fmt}.ktx2"
+    entry = mipkit.make_texture(CUTOUT, out, block_format=fmt, block_quality="fast", colorspace=colorspace)
+    data = out.read_bytes()
+    fmt_read, _ = check_ktx2(data)
+    assert fmt_read == fmt
+    t = mipkit.read_blocks(out)
+    assert t["srgb"] == (colorspace == "srgb") and len(t["levels"]) == len(entry["levels"])
+    for level, blocks in zip(t["levels"], t["blocks"]):
+        h, w = level.shape[:2]
+        assert len(blocks) == ((w + size - 1) // size) * ((h + size - 1) // size) * 16
+        bgra = np.frombuffer(texture2ddecoder.decode_astc(blocks, w, h, size, size), np.uint8).reshape(h, w, 4)
+        assert within(bgra[..., [2, 1, 0, 3]], level, 1), (fmt, w, h)
+
+
+def test_astc_is_ktx2_only(tmp_path):
+    with pytest.raises(mipkit.UsageError, match="DDS has no standard ASTC format"):
+        mipkit.make_texture(PHOTO, tmp_path / "a.dds", block_format="astc4x4")
+    assert not (tmp_path / "a.dds").exists()
 
 
 def test_more_effort_is_never_worse_overall(tmp_path):

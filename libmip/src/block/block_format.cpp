@@ -3,6 +3,7 @@
 #include "mip/block/block_format.h"
 
 #include "core/enum_table.h"
+#include "block/astc.h"
 #include "mip/block/bc.h"
 #include "mip/core/error.h"
 
@@ -10,7 +11,7 @@
 
 namespace mip {
 
-static_assert(block_format_table.size() == 8, "one row per BlockFormat");
+static_assert(block_format_table.size() == 10, "one row per BlockFormat");
 
 const BlockFormatInfo& info(BlockFormat format)
 {
@@ -39,7 +40,7 @@ std::string encoded_block_format_names()
 
 int64_t block_level_bytes(BlockFormat format, int64_t width, int64_t height)
 {
-    return blocks_across(width) * blocks_across(height) * info(format).block_bytes;
+    return blocks_across(format, width) * blocks_down(format, height) * info(format).block_bytes;
 }
 
 namespace {
@@ -54,7 +55,9 @@ void encode_one(BlockFormat format, const uint8_t* texels, int effort, uint8_t* 
     case BlockFormat::BC7: encode_bc7(texels, out, effort); return;
     case BlockFormat::None:
     case BlockFormat::BC2:
-    case BlockFormat::BC6H: break;
+    case BlockFormat::BC6H:
+    case BlockFormat::ASTC4x4:
+    case BlockFormat::ASTC8x8: break;
     }
     MIP_UNREACHABLE("BlockFormat without an encoder");
 }
@@ -69,7 +72,9 @@ void decode_one(BlockFormat format, const uint8_t* block, uint8_t* texels)
     case BlockFormat::BC7: decode_bc7(block, texels); return;
     case BlockFormat::None:
     case BlockFormat::BC2:
-    case BlockFormat::BC6H: break;
+    case BlockFormat::BC6H:
+    case BlockFormat::ASTC4x4:
+    case BlockFormat::ASTC8x8: break;
     }
     MIP_UNREACHABLE("BlockFormat without a decoder");
 }
@@ -77,8 +82,10 @@ void decode_one(BlockFormat format, const uint8_t* block, uint8_t* texels)
 }  // namespace
 
 void encode_blocks(BlockFormat format, const uint8_t* texels, int64_t cols, int64_t rows, int64_t row_stride,
-                   int effort, uint8_t* out)
+                   int effort, uint8_t* out, bool srgb)
 {
+    if (is_astc(format))
+        return detail::encode_astc(format, texels, cols, rows, row_stride, effort, out, srgb);
     const BlockFormatInfo& f = info(format);
     const int n = f.channels;
     uint8_t block[16 * 4];
@@ -95,8 +102,10 @@ void encode_blocks(BlockFormat format, const uint8_t* texels, int64_t cols, int6
 }
 
 void decode_blocks(BlockFormat format, const uint8_t* blocks, int64_t cols, int64_t rows, int64_t row_stride,
-                   uint8_t* texels)
+                   uint8_t* texels, bool srgb)
 {
+    if (is_astc(format))
+        return detail::decode_astc(format, blocks, cols, rows, row_stride, texels, srgb);
     const BlockFormatInfo& f = info(format);
     const int n = f.channels;
     uint8_t block[16 * 4];

@@ -171,6 +171,15 @@ void validate(const MakeTextureOptions& options, OptionSpelling spelling)
     if (!info(format).blocks && (options.block_format || options.block_quality))
         throw UsageError(name(options.block_format ? "block_format" : "block_quality") +
                          " is for block-compressed outputs (.dds, .ktx2), not " + options.output);
+    if (options.block_format && info(format).blocks) {
+        const BlockFormatInfo& b = info(*options.block_format);
+        if (format == FileFormat::Dds && is_astc(b.format))
+            throw UsageError(options.output + ": DDS has no standard ASTC format (write .ktx2)");
+        if (options.tile_width % b.block_width || options.tile_height % b.block_height)
+            throw UsageError(options.output + ": " + std::string(b.name) + " needs tiles in whole " +
+                             std::to_string(b.block_width) + "x" + std::to_string(b.block_height) + " blocks, not " +
+                             std::to_string(options.tile_width) + "x" + std::to_string(options.tile_height));
+    }
     if (format == FileFormat::Dds && options.update)
         throw UsageError(name("update") + ": " + options.output +
                          ": DDS has no place to record the hash that --update compares (.ktx2 has)");

@@ -54,8 +54,13 @@ std::string block_channels_problem(BlockFormat format, int channels, int alpha, 
 
 BlockLevels::BlockLevels(const ContainerOptions& o, const std::string& shown_path)
     : m_format(*o.block_format), m_effort(o.block_effort), m_channels(o.channels), m_alpha(o.alpha_channel),
-      m_tile_width(o.tile_width), m_linear(o.code_to_linear)
+      m_tile_width(o.tile_width), m_srgb(o.srgb && info(*o.block_format).colour), m_linear(o.code_to_linear)
 {
+    const BlockFormatInfo& f = info(m_format);
+    if (o.tile_width % f.block_width || o.tile_height % f.block_height)
+        throw UsageError(shown_path + ": " + std::string(f.name) + " needs tiles in whole " +
+                         std::to_string(f.block_width) + "x" + std::to_string(f.block_height) + " blocks, not " +
+                         std::to_string(o.tile_width) + "x" + std::to_string(o.tile_height));
     if (std::string problem = block_channels_problem(m_format, o.channels, o.alpha_channel, o.normal_map);
         !problem.empty())
         throw Error(shown_path + ": " + problem);
@@ -83,7 +88,7 @@ void BlockLevels::measure(TileJob& job, const uint8_t* texels, const uint8_t* bl
     const size_t count = size_t(job.cols * job.rows) * size_t(n);
     thread_local std::vector<uint8_t> decoded;
     decoded.resize(count);
-    decode_blocks(m_format, blocks, job.cols, job.rows, job.cols * n, decoded.data());
+    decode_blocks(m_format, blocks, job.cols, job.rows, job.cols * n, decoded.data(), m_srgb);
     double codes = 0, linear = 0;
     for (size_t i = 0; i < count; ++i) {
         const int c = int(i % size_t(n));
@@ -109,17 +114,19 @@ TileCodec BlockLevels::codec()
         texels.resize(size_t(job.cols * job.rows) * size_t(n));
         to_block_texels(job, texels.data());
         job.compressed.resize(size_t(block_level_bytes(m_format, job.cols, job.rows)));
-        encode_blocks(m_format, texels.data(), job.cols, job.rows, job.cols * n, m_effort, job.compressed.data());
+        encode_blocks(m_format, texels.data(), job.cols, job.rows, job.cols * n, m_effort, job.compressed.data(),
+                      m_srgb);
         job.measured[2] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         measure(job, texels.data(), job.compressed.data());
     };
     c.write = [this](const TileJob& job) {
         BlockLevel& level = m_levels.back();
-        const int bytes = info(m_format).block_bytes;
-        const size_t tile_row = size_t(blocks_across(job.cols)) * size_t(bytes);
-        const size_t level_row = size_t(blocks_across(level.width)) * size_t(bytes);
-        for (int64_t by = 0; by < blocks_across(job.rows); ++by)
-            std::memcpy(level.blocks.data() + size_t(job.y0 / 4 + by) * level_row + size_t(job.x0 / 4 * bytes),
+        const BlockFormatInfo& f = info(m_format);
+        const size_t tile_row = size_t(blocks_across(m_format, job.cols)) * size_t(f.block_bytes);
+        const size_t level_row = size_t(blocks_across(m_format, level.width)) * size_t(f.block_bytes);
+        for (int64_t by = 0; by < blocks_down(m_format, job.rows); ++by)
+            std::memcpy(level.blocks.data() + size_t(job.y0 / f.block_height + by) * level_row +
+                            size_t(job.x0 / f.block_width * f.block_bytes),
                         job.compressed.data() + size_t(by) * tile_row, tile_row);
         BlockLevelStats& s = m_stats.back();
         s.squared_codes += job.measured[0];

@@ -47,6 +47,7 @@ private:
     int m_channels;     // the texture's
     int m_alpha;        // the texture's alpha channel, or -1
     int64_t m_tile_width;
+    bool m_srgb;        // sRGB colour (ASTC's profile)
     std::array<float, 256> m_linear;  // a colour code's linear value
     std::vector<BlockLevel> m_levels;
     std::vector<BlockLevelStats> m_stats;

@@ -91,7 +91,7 @@ BlockTexture read_dds(const Bytes& b)
         const uint32_t dxgi = b.u32(128);
         data = 148;
         for (const BlockFormatInfo& f : block_format_table)
-            if (f.block_bytes && (dxgi == f.dxgi_unorm || (f.dxgi_srgb && dxgi == f.dxgi_srgb))) {
+            if (f.dxgi_unorm && (dxgi == f.dxgi_unorm || (f.dxgi_srgb && dxgi == f.dxgi_srgb))) {
                 t.format = f.format;
                 t.srgb = dxgi == f.dxgi_srgb;
                 found = true;
@@ -210,7 +210,8 @@ std::vector<uint8_t> decode_level(const BlockTexture& texture, size_t level)
     if (!f.encoded)
         throw Error(std::string(f.name) + " blocks: mipkit has no decoder for them yet");
     std::vector<uint8_t> texels(size_t(l.width * l.height) * size_t(f.channels));
-    decode_blocks(texture.format, l.blocks.data(), l.width, l.height, l.width * f.channels, texels.data());
+    decode_blocks(texture.format, l.blocks.data(), l.width, l.height, l.width * f.channels, texels.data(),
+                  texture.srgb);
     return texels;
 }
 

@@ -37,6 +37,11 @@ public:
         : m_path(path), m_shown(shown), m_options(o), m_levels(o, shown)
     {
     }
+    static void check(const std::string& shown, const ContainerOptions& o)
+    {
+        if (o.block_format && is_astc(*o.block_format))
+            throw UsageError(shown + ": DDS has no standard ASTC format (write .ktx2)");
+    }
     TileCodec codec() override { return m_levels.codec(); }
     void begin_level(int level, int64_t width, int64_t height) override
     {
@@ -101,6 +106,7 @@ std::unique_ptr<TextureContainer> open_dds_container(const std::string& path, co
 {
     if (width > UINT32_MAX || height > UINT32_MAX)
         throw Error(shown_path + ": DDS cannot store " + std::to_string(width) + "x" + std::to_string(height));
+    DdsContainer::check(shown_path, options);
     return std::make_unique<DdsContainer>(path, shown_path, options);
 }
 

@@ -50,7 +50,9 @@ std::vector<uint8_t> descriptor(const BlockFormatInfo& f, bool srgb, bool colour
     case BlockFormat::BC3: samples = {{0, channel_alpha}, {64, 0}}; break;
     case BlockFormat::BC4: samples = {{0, 0}}; break;
     case BlockFormat::BC5: samples = {{0, 0}, {64, 1}}; break;
-    case BlockFormat::BC7: samples = {{0, 0}}; break;
+    case BlockFormat::BC7:
+    case BlockFormat::ASTC4x4:
+    case BlockFormat::ASTC8x8: samples = {{0, 0}}; break;
     case BlockFormat::None:
     case BlockFormat::BC2:
     case BlockFormat::BC6H: MIP_UNREACHABLE("a block format mipkit does not encode");
@@ -63,7 +65,7 @@ std::vector<uint8_t> descriptor(const BlockFormatInfo& f, bool srgb, bool colour
     put32(d, df_version | block_size << 16);
     put32(d, uint32_t(f.df_model) | (colour ? primaries_bt709 : primaries_unspecified) << 8 |
                  (srgb ? transfer_srgb : transfer_linear) << 16 | (premultiplied ? flag_premultiplied : 0u) << 24);
-    put32(d, 3 | 3 << 8);  // texelBlockDimension: 4x4x1x1, each minus one
+    put32(d, uint32_t(f.block_width - 1) | uint32_t(f.block_height - 1) << 8);  // texelBlockDimension, minus one
     put32(d, uint32_t(f.block_bytes));
     put32(d, 0);
     for (const Sample& s : samples) {

@@ -187,7 +187,7 @@ TextureFile::TextureFile(const std::string& path, const ColorConfig& colors, con
         m->options.block_format = default_block_format(channels, options.alpha_channel, options.normal_map);
     // A block format without an sRGB variant (bc4, bc5) is read as linear by
     // every GPU: sRGB colour goes into it linear.
-    if (fmt.blocks && !info(*m->options.block_format).dxgi_srgb &&
+    if (fmt.blocks && !info(*m->options.block_format).vk_srgb &&
         m->options.colorspace.kind == TransferKind::SRGB)
         m->options.colorspace = colors.resolve("linear");
     MIP_ASSERT(!level0_mean.empty() || fmt.late_metadata);
