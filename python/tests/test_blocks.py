@@ -341,6 +341,21 @@ def test_astc_is_ktx2_only(tmp_path):
     assert not (tmp_path / "a.dds").exists()
 
 
+def test_target_psnr_is_met_wherever_the_format_can(tmp_path):
+    # Each level reaches the target, unless a tile needed the highest effort
+    # and still fell short; the recorded effort is the highest a tile took.
+    for target in (40.0, 48.0):
+        out = tmp_path / f"t{target}.ktx2"
+        entry = mipkit.make_texture(PHOTO, out, block_format="bc1", target_psnr=target)
+        assert f"target_psnr={target:g}" in entry["options"]
+        for level in entry["block_levels"]:
+            assert level["psnr"] is None or level["psnr"] >= target or level["effort"] == 100, level
+        if target == 40.0:
+            assert all(level["effort"] == 0 for level in entry["block_levels"][:3])  # bc1 at 0 is 45 dB here
+    with pytest.raises(mipkit.UsageError, match="not with block_quality"):
+        mipkit.make_texture(PHOTO, tmp_path / "x.ktx2", target_psnr=40, block_quality="fast")
+
+
 def test_more_effort_is_never_worse_overall(tmp_path):
     errors = []
     for quality in ("fastest", "normal", "best"):

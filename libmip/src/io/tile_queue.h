@@ -42,8 +42,9 @@ struct TileJob {
     int64_t x0 = 0, y0 = 0, cols = 0, rows = 0;  // the tile's part of the level
     uint64_t counted = 0;                        // what source returned
     // What the codec measured of the tile, for its write to add up (the
-    // block containers' squared errors and encoding time); zero otherwise.
-    std::array<double, 3> measured{};
+    // block containers' squared errors, encoding time and effort); zero
+    // otherwise.
+    std::array<double, 4> measured{};
     bool done = false;                           // guarded by the queue's mutex
     std::exception_ptr error;                    // what making or compressing the tile threw
 };

@@ -103,6 +103,7 @@ Json describe(const MakeTextureResult& r)
             l["rmse_linear"] = s.rmse_linear;
             l["psnr"] = std::isfinite(s.psnr) ? Json(s.psnr) : Json(nullptr);
             l["encode_seconds"] = s.encode_seconds;
+            l["effort"] = s.effort;
             blocks.push_back(std::move(l));
         }
         j["block_levels"] = std::move(blocks);

@@ -168,8 +168,10 @@ void validate(const MakeTextureOptions& options, OptionSpelling spelling)
         throw UsageError(options.output + ": " + std::string(info(format).name) + " cannot store " +
                          std::string(to_string(*options.data_type)) +
                          (info(format).blocks ? " (its blocks hold 8-bit values: uint8)" : " (use half or float)"));
-    if (!info(format).blocks && (options.block_format || options.block_quality))
-        throw UsageError(name(options.block_format ? "block_format" : "block_quality") +
+    if (options.block_quality && options.target_psnr)
+        throw UsageError(name("target_psnr") + " chooses the quality: not with " + name("block_quality"));
+    if (!info(format).blocks && (options.block_format || options.block_quality || options.target_psnr))
+        throw UsageError(name(options.block_format ? "block_format" : options.block_quality ? "block_quality" : "target_psnr") +
                          " is for block-compressed outputs (.dds, .ktx2), not " + options.output);
     if (options.block_format && info(format).blocks) {
         const BlockFormatInfo& b = info(*options.block_format);

@@ -199,8 +199,26 @@ void add_blocks(std::vector<TextureOption>& t)
                  [](const O& o) { return o.block_quality ? Got(std::to_string(*o.block_quality)) : Got(); },
                  no_problem<O>,
                  [](const O& o, std::string_view, PixelType, std::string& out) {
-                     if (block_output(o))
+                     if (block_output(o) && !o.target_psnr)
                          out += ",block_quality=" + std::to_string(o.block_quality.value_or(bc_default_effort));
+                 }});
+    t.push_back({"target_psnr", "--target-psnr", OptionKind::Number, false, "DB",
+                 "DDS and KTX2: instead of one {block_quality}, each tile the lowest of efforts 0, 10, 25, 50, 75 "
+                 "and 100 whose blocks reach DB of PSNR (so every level does), else 100",
+                 nullptr,
+                 [](O& o, const V& v) {
+                     const double db = option_as<double>(v, OptionKind::Number);
+                     if (!(db > 0 && db < 200))
+                         throw UsageError("'" + std::to_string(db) + "' is not a PSNR in dB (above 0)");
+                     o.target_psnr = db;
+                 },
+                 [](const O& o) { return o.target_psnr ? Got(*o.target_psnr) : Got(); }, no_problem<O>,
+                 [](const O& o, std::string_view, PixelType, std::string& out) {
+                     if (o.target_psnr) {
+                         char buf[32];
+                         std::snprintf(buf, sizeof buf, ",target_psnr=%.9g", *o.target_psnr);
+                         out += buf;
+                     }
                  }});
 }
 

@@ -54,7 +54,8 @@ std::string block_channels_problem(BlockFormat format, int channels, int alpha, 
 
 BlockLevels::BlockLevels(const ContainerOptions& o, const std::string& shown_path)
     : m_format(*o.block_format), m_effort(o.block_effort), m_channels(o.channels), m_alpha(o.alpha_channel),
-      m_tile_width(o.tile_width), m_srgb(o.srgb && info(*o.block_format).colour), m_linear(o.code_to_linear)
+      m_tile_width(o.tile_width), m_srgb(o.srgb && info(*o.block_format).colour), m_target(o.block_target_psnr),
+      m_linear(o.code_to_linear)
 {
     const BlockFormatInfo& f = info(m_format);
     if (o.tile_width % f.block_width || o.tile_height % f.block_height)
@@ -104,6 +105,15 @@ void BlockLevels::measure(TileJob& job, const uint8_t* texels, const uint8_t* bl
     job.measured[1] = linear;
 }
 
+int BlockLevels::counted_channels() const
+{
+    const std::array<int, 4> from = channel_sources(m_format, m_channels, m_alpha);
+    int counted = 0;
+    for (int c = 0; c < info(m_format).channels; ++c)
+        counted += from[size_t(c)] >= 0;
+    return counted;
+}
+
 TileCodec BlockLevels::codec()
 {
     TileCodec c;
@@ -114,10 +124,18 @@ TileCodec BlockLevels::codec()
         texels.resize(size_t(job.cols * job.rows) * size_t(n));
         to_block_texels(job, texels.data());
         job.compressed.resize(size_t(block_level_bytes(m_format, job.cols, job.rows)));
-        encode_blocks(m_format, texels.data(), job.cols, job.rows, job.cols * n, m_effort, job.compressed.data(),
-                      m_srgb);
+        // With a target, the ladder's efforts in turn until the tile's blocks
+        // reach it (every tile does, so its level does), else the last.
+        const double values = double(job.cols * job.rows) * counted_channels();
+        for (const int effort : m_target > 0 ? target_ladder : std::vector<int>{m_effort}) {
+            encode_blocks(m_format, texels.data(), job.cols, job.rows, job.cols * n, effort,
+                          job.compressed.data(), m_srgb);
+            measure(job, texels.data(), job.compressed.data());
+            job.measured[3] = effort;
+            if (job.measured[0] == 0 || 10 * std::log10(255.0 * 255.0 * values / job.measured[0]) >= m_target)
+                break;
+        }
         job.measured[2] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        measure(job, texels.data(), job.compressed.data());
     };
     c.write = [this](const TileJob& job) {
         BlockLevel& level = m_levels.back();
@@ -132,6 +150,7 @@ TileCodec BlockLevels::codec()
         s.squared_codes += job.measured[0];
         s.squared_linear += job.measured[1];
         s.encode_seconds += job.measured[2];
+        s.effort = std::max(s.effort, int(job.measured[3]));
     };
     return c;
 }
@@ -153,11 +172,7 @@ void BlockLevels::end_level(int)
     // The texels the errors were summed over: the format's channels that come
     // from the texture.
     BlockLevelStats& s = m_stats.back();
-    const std::array<int, 4> from = channel_sources(m_format, m_channels, m_alpha);
-    int counted = 0;
-    for (int c = 0; c < info(m_format).channels; ++c)
-        counted += from[size_t(c)] >= 0;
-    s.values = double(s.width * s.height) * counted;
+    s.values = double(s.width * s.height) * counted_channels();
     s.rmse_linear = std::sqrt(s.squared_linear / s.values);
     const double mse = s.squared_codes / s.values;
     s.psnr = mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : INFINITY;

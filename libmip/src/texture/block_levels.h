@@ -21,6 +21,9 @@
 
 namespace mip::detail {
 
+// The efforts --target-psnr tries, in order.
+inline const std::vector<int> target_ladder{0, 10, 25, 50, 75, 100};
+
 struct BlockLevel {
     int64_t width = 0, height = 0;
     ByteBuffer blocks;  // block_level_bytes(format, width, height)
@@ -40,6 +43,7 @@ public:
 
 private:
     void to_block_texels(const TileJob& job, uint8_t* out) const;
+    int counted_channels() const;  // the format's channels that come from the texture
     void measure(TileJob& job, const uint8_t* texels, const uint8_t* blocks) const;
 
     BlockFormat m_format;
@@ -48,6 +52,7 @@ private:
     int m_alpha;        // the texture's alpha channel, or -1
     int64_t m_tile_width;
     bool m_srgb;        // sRGB colour (ASTC's profile)
+    double m_target;    // PSNR each tile must reach (the ladder's efforts in turn); 0: none
     std::array<float, 256> m_linear;  // a colour code's linear value
     std::vector<BlockLevel> m_levels;
     std::vector<BlockLevelStats> m_stats;

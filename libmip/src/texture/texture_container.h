@@ -49,6 +49,7 @@ struct ContainerOptions {
     // (for the error of the blocks in linear light).
     std::optional<BlockFormat> block_format;
     int block_effort = 50;
+    double block_target_psnr = 0;
     bool normal_map = false;
     bool srgb = false;
     std::array<float, 256> code_to_linear{};

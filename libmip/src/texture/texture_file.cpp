@@ -147,6 +147,7 @@ struct TextureFile::Impl {
         c.attributes = attributes();
         c.block_format = options.block_format;
         c.block_effort = options.block_effort;
+        c.block_target_psnr = options.block_target_psnr;
         c.normal_map = options.normal_map;
         c.srgb = options.colorspace.kind == TransferKind::SRGB;
         if (info(format).blocks) {

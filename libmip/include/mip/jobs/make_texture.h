@@ -87,6 +87,9 @@ struct MakeTextureOptions {
     // texture's channels) and the encoders' effort, 0 to 100 (default 50).
     std::optional<BlockFormat> block_format;
     std::optional<int> block_quality;
+    // Instead of one quality: each tile the lowest of efforts 0, 10, 25, 50,
+    // 75, 100 whose blocks reach this PSNR (dB), so every level does.
+    std::optional<double> target_psnr;
     bool constant_detect = false;
     bool opaque_detect = false;
     bool monochrome_detect = false;

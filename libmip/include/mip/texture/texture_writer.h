@@ -103,6 +103,9 @@ struct TextureWriteOptions {
     // and z (bc5 then keeps x and y).
     std::optional<BlockFormat> block_format;
     int block_effort = 50;
+    // When positive, each tile takes the lowest effort of 0, 10, 25, 50, 75,
+    // 100 whose blocks reach this PSNR (so every level does), or 100.
+    double block_target_psnr = 0;
     bool normal_map = false;
 };
 
@@ -128,6 +131,7 @@ struct BlockLevelStats {
     double rmse_linear = 0;
     double psnr = 0;            // 10 log10(255^2 / mean squared code difference); inf when exact
     double encode_seconds = 0;  // encoding time summed over the threads
+    int effort = 0;             // the highest effort a tile of the level was encoded at
 };
 
 struct TextureWriteStats {
