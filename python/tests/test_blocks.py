@@ -18,7 +18,7 @@ import tifffile
 
 import mipkit
 
-from conftest import REPO
+from conftest import REPO, tool_json
 
 PHOTO = os.path.join(REPO, "data", "photo_512.png")
 CUTOUT = os.path.join(REPO, "data", "cutout_301x203.png")
@@ -219,6 +219,17 @@ def test_every_ktx2_keeps_the_specifications_rules(tmp_path, fmt, src, extra, co
         assert check_ktx2(out.read_bytes()) == (fmt, 2 if compression else 0)
     nomip, _ = make(tmp_path, fmt, src, extra, "ktx2", mipmap=False)
     check_ktx2(nomip.read_bytes())
+
+
+@pytest.mark.parametrize("fmt,container", [("bc3", "dds"), ("bc7", "ktx2"), ("astc8x8", "ktx2")])
+def test_mipmem_accounts_for_every_block_in_the_file(tmp_path, fmt, container):
+    out = tmp_path / f"m.{container}"
+    mipkit.make_texture(CUTOUT, out, block_format=fmt, block_quality="fastest")
+    entry, = tool_json("mipmem", out, "--json")
+    blocks = mipkit.read_blocks(out)["blocks"]
+    assert entry["data_type"] == fmt and len(entry["levels"]) == len(blocks)
+    assert [l["padded_bytes"] for l in entry["levels"]] == [len(b) for b in blocks]
+    assert entry["file_bytes"] == out.stat().st_size > entry["total_padded_bytes"]
 
 
 def test_zstd_levels_hold_the_same_blocks(tmp_path):

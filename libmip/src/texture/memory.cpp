@@ -65,20 +65,23 @@ std::vector<LevelShape> pyramid_shapes(uint64_t width, uint64_t height, bool rip
 MemoryReport account(const std::vector<LevelShape>& levels, const StorageOptions& storage)
 {
     const bool tiled = storage.tile_width > 0 && storage.tile_height > 0;
-    const uint64_t block_bytes = uint64_t(info(storage.block).block_bytes);
-    if (block_bytes && tiled && (storage.tile_width % 4 || storage.tile_height % 4))
+    const BlockFormatInfo& f = info(storage.block);
+    const uint64_t block_bytes = uint64_t(f.block_bytes), bw = uint64_t(f.block_width),
+                   bh = uint64_t(f.block_height);
+    if (block_bytes && tiled && (storage.tile_width % bw || storage.tile_height % bh))
         throw UsageError("tiles of " + std::to_string(storage.tile_width) + "x" +
-                         std::to_string(storage.tile_height) + " do not hold whole 4x4 blocks");
+                         std::to_string(storage.tile_height) + " do not hold whole " + std::to_string(bw) + "x" +
+                         std::to_string(bh) + " blocks");
     MemoryReport r;
     for (const LevelShape& s : levels) {
         LevelCost c;
         c.shape = s;
         c.texels = checked_mul(s.width, s.height);
         if (block_bytes) {
-            // Nominal bytes at the format's rate (block_bytes per 16 texels), rounded
-            // up to a whole byte; the real cost is whole blocks.
-            c.bytes = ceil_div(checked_mul(c.texels, block_bytes), 16);
-            const uint64_t blocks = checked_mul(ceil_div(s.width, 4), ceil_div(s.height, 4));
+            // Nominal bytes at the format's rate (block_bytes per block of
+            // texels), rounded up to a whole byte; the real cost is whole blocks.
+            c.bytes = ceil_div(checked_mul(c.texels, block_bytes), bw * bh);
+            const uint64_t blocks = checked_mul(ceil_div(s.width, bw), ceil_div(s.height, bh));
             c.padded_bytes = checked_mul(blocks, block_bytes);
         } else {
             c.bytes = checked_mul(c.texels, storage.pixel_bytes);
@@ -87,7 +90,7 @@ MemoryReport account(const std::vector<LevelShape>& levels, const StorageOptions
         if (tiled) {
             c.tiles = checked_mul(ceil_div(s.width, storage.tile_width), ceil_div(s.height, storage.tile_height));
             const uint64_t tile_texels = checked_mul(storage.tile_width, storage.tile_height);
-            const uint64_t tile_bytes = block_bytes ? tile_texels / 16 * block_bytes
+            const uint64_t tile_bytes = block_bytes ? tile_texels / (bw * bh) * block_bytes
                                                     : checked_mul(tile_texels, storage.pixel_bytes);
             c.padded_bytes = checked_mul(c.tiles, tile_bytes);
         }
