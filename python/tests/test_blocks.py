@@ -7,6 +7,7 @@ file passes the KTX 2.0 specification's rules as this file states them. A
 1-pixel black/white checkerboard's level 1 decodes to sRGB 188 in every
 format, and the files are the same bytes for 1, 2 and 3 threads."""
 
+import json
 import os
 import struct
 
@@ -18,7 +19,7 @@ import tifffile
 
 import mipkit
 
-from conftest import REPO, tool_json
+from conftest import REPO, run_tool, tool_json
 
 PHOTO = os.path.join(REPO, "data", "photo_512.png")
 CUTOUT = os.path.join(REPO, "data", "cutout_301x203.png")
@@ -230,6 +231,22 @@ def test_mipmem_accounts_for_every_block_in_the_file(tmp_path, fmt, container):
     assert entry["data_type"] == fmt and len(entry["levels"]) == len(blocks)
     assert [l["padded_bytes"] for l in entry["levels"]] == [len(b) for b in blocks]
     assert entry["file_bytes"] == out.stat().st_size > entry["total_padded_bytes"]
+
+
+def test_texstrip_samples_the_decoded_levels(tmp_path):
+    # The same pyramid as a .tx and as BC7 blocks: texstrip reads both, and
+    # the point lookups (level 0 only) differ by the blocks' error alone.
+    rows = {}
+    for name, more in (("t.tx", {}), ("t.ktx2", {"block_format": "bc7", "block_quality": "fast"}),
+                       ("t.dds", {"block_format": "bc1"})):
+        out = tmp_path / name
+        mipkit.make_texture(PHOTO, out, wrap="periodic", **more)
+        report = tmp_path / (name + ".json")
+        run_tool("texstrip", out, "--methods", "point,trilinear", "--reference-spp", "16", "--json", report)
+        rows[name] = {m["name"]: m["rmse"] for m in json.loads(report.read_text())["methods"]}
+    for name in ("t.ktx2", "t.dds"):
+        assert rows[name]["point"] == pytest.approx(rows["t.tx"]["point"], rel=0.02), name
+        assert rows["t.tx"]["trilinear"] <= rows[name]["trilinear"] < 1.3 * rows["t.tx"]["trilinear"], name
 
 
 def test_zstd_levels_hold_the_same_blocks(tmp_path):

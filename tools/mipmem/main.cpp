@@ -156,35 +156,16 @@ std::vector<std::string> expanded(const std::vector<std::string>& files)
     return out;
 }
 
-// A DDS or KTX2 file of blocks: its levels, and the block format that
-// stores them (what --block would say).
-std::optional<mip::BlockFormat> block_file(const std::string& file, mip::TextureHeader& h)
-{
-    const std::optional<mip::FileFormat> f = mip::format_for_path(file);
-    if (!f || !mip::info(*f).blocks)
-        return std::nullopt;
-    const mip::BlockTexture t = mip::read_block_texture(file);
-    const mip::BlockFormatInfo& b = mip::info(t.format);
-    h.format_name = std::string(mip::info(t.container).name) + " " + std::string(b.name) + (t.srgb ? " srgb" : "");
-    h.channels = b.channels;
-    h.data_type = std::string(b.name);
-    for (const mip::StoredBlockLevel& level : t.levels)
-        h.level_sizes.emplace_back(uint64_t(level.width), uint64_t(level.height));
-    std::error_code ec;
-    h.file_bytes = std::filesystem::file_size(file, ec);
-    return t.format;
-}
-
 int run_files(const Options& o)
 {
     mip::Json all = mip::Json::array();
     uint64_t set_bytes = 0, set_padded = 0, set_disk = 0;
     const std::vector<std::string> files = expanded(o.files);
     for (const std::string& file : files) {
-        mip::TextureHeader h;
-        const std::optional<mip::BlockFormat> blocks = block_file(file, h);
-        if (!blocks)
-            h = mip::read_texture_header(file);
+        mip::BlockFormat format = mip::BlockFormat::None;
+        const std::optional<mip::TextureHeader> block_header = mip::block_texture_header(file, &format);
+        const bool blocks = block_header.has_value();
+        const mip::TextureHeader h = blocks ? *block_header : mip::read_texture_header(file);
         std::vector<mip::LevelShape> shapes = shapes_of(h);
         if (o.levels > 0 && shapes.size() > size_t(o.levels))
             shapes.resize(size_t(o.levels));
@@ -192,7 +173,7 @@ int run_files(const Options& o)
         try {
             mip::StorageOptions storage = storage_for(o, h.pixel_bytes, h.tile_width, h.tile_height);
             if (blocks && o.block == "none")
-                storage.block = *blocks;
+                storage.block = format;
             r = mip::account(shapes, storage);
         } catch (const mip::UsageError& e) {
             throw mip::UsageError(file + ": " + e.what());

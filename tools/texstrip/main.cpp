@@ -9,6 +9,7 @@
 #include "mip/color/color.h"
 #include "mip/core/error.h"
 #include "mip/io/image_io.h"
+#include "mip/texture/block_texture.h"
 #include "mip/core/pixel_type.h"
 #include "mip/io/memory_cap.h"
 #include "mip/strip/footprints.h"
@@ -74,8 +75,8 @@ std::string methods_help()
 void add_options(CLI::App& app, Options& o)
 {
     app.add_option("texture", o.texture,
-                   "A tiled MIP-mapped texture (made by mkmip) for the plane; without one, a procedural "
-                   "checkerboard with an exact reference");
+                   "A tiled MIP-mapped texture (made by mkmip: .tx, .exr, or .dds/.ktx2 blocks, decoded as a GPU "
+                   "does) for the plane; without one, a procedural checkerboard with an exact reference");
     app.add_option("-o,--output", o.output, "The strip image (PNG, TIFF, EXR...); without it, only the measures");
     app.add_option("--scene", o.scene, "Scene: " + mip::strip_scene_names() + " (default plane)")
         ->check(mip::cli::table_check(mip::parse_strip_scene, mip::strip_scene_names(), "scene"));
@@ -232,7 +233,7 @@ int run(const Options& o, bool reference_spp_given)
 
     // The texture's header first, with codec messages silenced: a file that is
     // no image fails in one line (the tile cache opens it through OIIO unsilenced).
-    if (!o.texture.empty())
+    if (!o.texture.empty() && !mip::block_texture_header(o.texture))
         mip::read_texture_header(o.texture);
     if (!o.write_footprints.empty())
         mip::write_footprints(o.write_footprints, mip::FootprintMap::of_plane(mip::PlaneView(s.camera)));

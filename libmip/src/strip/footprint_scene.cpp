@@ -4,6 +4,7 @@
 
 #include "mip/core/error.h"
 #include "mip/io/image_io.h"
+#include "mip/texture/block_texture.h"
 #include "mip/strip/checker.h"
 #include "mip/strip/footprints.h"
 #include "strip/strip_bands.h"
@@ -163,7 +164,8 @@ void footprint_scene(const StripOptions& o, const ColorConfig& colors, StripResu
     result.reference = "footprint";
     int64_t width0 = checkerboard_size, height0 = checkerboard_size;
     if (!o.texture.empty()) {
-        const TextureHeader h = read_texture_header(o.texture);
+        const std::optional<TextureHeader> blocks = block_texture_header(o.texture);
+        const TextureHeader h = blocks ? *blocks : read_texture_header(o.texture);
         if (h.level_sizes.empty())
             throw Error(o.texture + ": has no image");
         width0 = int64_t(h.level_sizes[0].first);

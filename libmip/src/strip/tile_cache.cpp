@@ -3,6 +3,7 @@
 #include "mip/strip/tile_cache.h"
 
 #include "mip/strip/sampler.h"
+#include "mip/texture/block_texture.h"
 #include "mip/texture/pyramid.h"
 
 #include "mip/core/error.h"
@@ -16,6 +17,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <tuple>
 
 namespace mip {
@@ -53,7 +55,81 @@ struct TileCache::Reader {
     std::unique_ptr<OIIO::ImageInput> input;
     OIIO::TypeDesc stored;
     std::vector<unsigned char> buffer;
+    // A DDS or KTX2 file: its blocks, decoded a tile at a time.
+    std::optional<BlockTexture> blocks;
+    uint64_t block_bytes_read = 0;
 };
+
+// Blocks are decoded in tiles of this size (whole blocks of every format).
+constexpr int64_t block_tile = 64;
+
+void TileCache::open_blocks(const std::string& path)
+{
+    m_reader->blocks = read_block_texture(path);
+    const BlockTexture& t = *m_reader->blocks;
+    const BlockFormatInfo& f = info(t.format);
+    m_channels = f.channels;
+    m_alpha_channel = f.channels == 4 ? 3 : -1;
+    m_tile_width = m_tile_height = block_tile;
+    m_reader->stored = OIIO::TypeDesc::UINT8;
+    std::string tag = t.srgb ? "srgb" : "linear", wraps;
+    for (const auto& [key, value] : t.metadata) {
+        if (key == "wrapmodes")
+            wraps = value;
+        if (key == "oiio:ColorSpace" && t.srgb == (value == "sRGB"))
+            tag = value;
+    }
+    if (auto space = m_colors.from_tag(tag))
+        m_space = *space;
+    else
+        m_space = m_colors.resolve(tag);
+    if (!wraps.empty())
+        set_wraps(path, wraps);
+    for (const StoredBlockLevel& s : t.levels) {
+        Level lv;
+        lv.width = s.width;
+        lv.height = s.height;
+        lv.tiles_x = (lv.width + m_tile_width - 1) / m_tile_width;
+        lv.tiles_y = (lv.height + m_tile_height - 1) / m_tile_height;
+        const size_t n = size_t(lv.tiles_x * lv.tiles_y);
+        lv.slots = std::make_unique<Slot[]>(n);
+        lv.owned.resize(n);
+        lv.ever_read.resize(n);
+        m_levels.push_back(std::move(lv));
+    }
+}
+
+void TileCache::set_wraps(const std::string& path, const std::string& wraps)
+{
+    const size_t comma = wraps.find(',');
+    const auto ws = parse_wrap(wraps.substr(0, comma));
+    const auto wt = parse_wrap(comma == std::string::npos ? wraps : wraps.substr(comma + 1));
+    if (!ws || !wt)
+        throw Error(path + ": unknown wrapmodes '" + detail::printable(wraps) + "'");
+    m_wrap_s = *ws;
+    m_wrap_t = *wt;
+}
+
+// A tile of blocks decoded: the blocks under it copied out of the level's
+// rows, decoded as the format's 8-bit codes (the edge tile's blocks past the
+// level are not read).
+bool TileCache::decode_block_tile(int l, int x, int xend, int y, int yend) const
+{
+    const BlockTexture& t = *m_reader->blocks;
+    const StoredBlockLevel& level = t.levels[size_t(l)];
+    const BlockFormatInfo& f = info(t.format);
+    const int64_t cols = xend - x, rows = yend - y;
+    const int64_t across = blocks_across(t.format, cols), down = blocks_down(t.format, rows);
+    const int64_t level_row = blocks_across(t.format, level.width) * f.block_bytes;
+    std::vector<uint8_t> tile_blocks(size_t(across * down * f.block_bytes));
+    for (int64_t by = 0; by < down; ++by)
+        std::copy_n(level.blocks.data() + (y / f.block_height + by) * level_row + x / f.block_width * f.block_bytes,
+                    size_t(across * f.block_bytes), tile_blocks.data() + by * across * f.block_bytes);
+    m_reader->buffer.resize(size_t(m_tile_width * m_tile_height * m_channels));
+    decode_blocks(t.format, tile_blocks.data(), cols, rows, m_tile_width * m_channels, m_reader->buffer.data(), t.srgb);
+    m_reader->block_bytes_read += tile_blocks.size();
+    return true;
+}
 
 TileCache::TileCache(const std::string& path, const ColorConfig& colors, uint64_t max_bytes)
     : m_path(path), m_colors(colors), m_max_bytes(max_bytes), m_reader(std::make_unique<Reader>())
@@ -61,6 +137,10 @@ TileCache::TileCache(const std::string& path, const ColorConfig& colors, uint64_
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         throw Error(path + ": no such file");
+    if (const auto format = format_for_path(path); format && info(*format).blocks) {
+        open_blocks(path);
+        return;
+    }
     detail::check_exr_headers(path);
     m_reader->file = std::make_unique<CountingFile>(path);
     if (!m_reader->file->opened())
@@ -85,15 +165,8 @@ TileCache::TileCache(const std::string& path, const ColorConfig& colors, uint64_
     m_reader->stored = spec0.format;
 
     const std::string wraps = full.get_string_attribute("wrapmodes");
-    if (!wraps.empty()) {
-        const size_t comma = wraps.find(',');
-        const auto ws = parse_wrap(wraps.substr(0, comma));
-        const auto wt = parse_wrap(comma == std::string::npos ? wraps : wraps.substr(comma + 1));
-        if (!ws || !wt)
-            throw Error(path + ": unknown wrapmodes '" + detail::printable(wraps) + "'");
-        m_wrap_s = *ws;
-        m_wrap_t = *wt;
-    }
+    if (!wraps.empty())
+        set_wraps(path, wraps);
     const PixelType type = detail::nearest_pixel_type(spec0.format);
     const std::string tag = full.get_string_attribute("oiio:ColorSpace");
     if (tag.empty())
@@ -156,6 +229,8 @@ const float* TileCache::load(int l, int64_t tx, int64_t ty) const
     const int yend = int(std::min(lv.height, int64_t(y) + m_tile_height));
     // Edge tiles land in the top-left of a whole tile; the rest is never read.
     const auto read = [&](OIIO::TypeDesc want, void* data) {
+        if (r.blocks)
+            return decode_block_tile(l, x, xend, y, yend);
         const OIIO::stride_t xstride = OIIO::stride_t(want.size()) * m_channels;
         return r.input->read_tiles(0, l, x, xend, y, yend, 0, 1, 0, m_channels, want, data, xstride,
                                    xstride * m_tile_width);
@@ -176,7 +251,7 @@ const float* TileCache::load(int l, int64_t tx, int64_t ty) const
     }
     if (!ok)
         throw Error(m_path + ": cannot read tile (" + std::to_string(x) + ", " + std::to_string(y) + ") of level " +
-                    std::to_string(l) + ": " + first_line(r.input->geterror()));
+                    std::to_string(l) + ": " + (r.input ? first_line(r.input->geterror()) : std::string()));
     const float* data = tile.get();
     lv.owned[index] = std::move(tile);
     lv.ever_read[index] = true;
@@ -220,7 +295,7 @@ TileCacheStats TileCache::stats() const
     s.tiles_read = m_tiles_read;
     for (const Level& lv : m_levels)
         s.tiles_in_file += uint64_t(lv.tiles_x * lv.tiles_y);
-    s.bytes_read = m_reader->file->bytes();
+    s.bytes_read = m_reader->blocks ? m_reader->block_bytes_read : m_reader->file->bytes();
     s.peak_resident_bytes = m_peak;
     s.evictions = m_evictions;
     return s;
@@ -242,6 +317,10 @@ void TileCache::mark_read(std::vector<bool>& seen) const
 
 uint64_t TileCache::stored_tile_bytes() const
 {
+    if (m_reader->blocks) {
+        const BlockFormatInfo& f = info(m_reader->blocks->format);
+        return uint64_t(m_tile_width / f.block_width * (m_tile_height / f.block_height) * f.block_bytes);
+    }
     return uint64_t(m_tile_width * m_tile_height * m_channels) * uint64_t(m_reader->stored.size());
 }
 

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -201,6 +202,26 @@ BlockTexture read_block_texture(const std::string& path)
     if (b.size() >= 4 && std::memcmp(b.at(0, 4), "DDS ", 4) == 0)
         return read_dds(b);
     b.fail("neither DDS nor KTX2");
+}
+
+std::optional<TextureHeader> block_texture_header(const std::string& path, BlockFormat* format)
+{
+    const std::optional<FileFormat> f = format_for_path(path);
+    if (!f || !info(*f).blocks)
+        return std::nullopt;
+    const BlockTexture t = read_block_texture(path);
+    const BlockFormatInfo& b = info(t.format);
+    TextureHeader h;
+    h.format_name = std::string(info(t.container).name) + " " + std::string(b.name) + (t.srgb ? " srgb" : "");
+    h.channels = b.channels;
+    h.data_type = std::string(b.name);
+    for (const StoredBlockLevel& level : t.levels)
+        h.level_sizes.emplace_back(uint64_t(level.width), uint64_t(level.height));
+    std::error_code ec;
+    h.file_bytes = std::filesystem::file_size(path, ec);
+    if (format)
+        *format = t.format;
+    return h;
 }
 
 std::vector<uint8_t> decode_level(const BlockTexture& texture, size_t level)

@@ -124,7 +124,9 @@ public:
 private:
     std::map<std::string, std::string> entries() const
     {
-        std::map<std::string, std::string> kv{{"KTXwriter", m_options.software}, {"KTXorientation", "rd"}};
+        std::map<std::string, std::string> kv{{"KTXwriter", m_options.software},
+                                              {"KTXorientation", "rd"},
+                                              {"wrapmodes", m_options.wrap_modes}};
         for (const auto& [key, value] : m_options.attributes)
             kv[key] = value;
         for (const auto& [key, value] : m_options.user_attributes)

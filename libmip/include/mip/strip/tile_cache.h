@@ -2,8 +2,9 @@
 // Copyright the mipkit authors
 #pragma once
 
-// A tile cache over one tiled, MIP-mapped texture file (a mkmip .tx or .exr):
-// tiles are read through OpenImageIO only when a lookup first touches them,
+// A tile cache over one tiled, MIP-mapped texture file (a mkmip .tx or .exr,
+// or a .dds or .ktx2 of blocks, decoded 64x64 texels at a time as a GPU
+// would decode them): tiles are read through OpenImageIO only when a lookup first touches them,
 // decoded once to linear float (the file's colour space, through the exact
 // tables for 8- and 16-bit codes), and kept until the memory bound says
 // otherwise.
@@ -114,6 +115,9 @@ private:
     struct Reader;
 
     const float* load(int l, int64_t tx, int64_t ty) const;
+    void open_blocks(const std::string& path);
+    void set_wraps(const std::string& path, const std::string& wraps);
+    bool decode_block_tile(int l, int x, int xend, int y, int yend) const;
 
     std::string m_path;
     const ColorConfig& m_colors;

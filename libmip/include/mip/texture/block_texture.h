@@ -10,9 +10,11 @@
 // block_format_table) read alike; anything else is refused in one line.
 
 #include "mip/block/block_format.h"
+#include "mip/io/image_io.h"
 #include "mip/texture/texture_writer.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,6 +37,12 @@ struct BlockTexture {
 
 // Throws mip::Error "PATH: what is wrong".
 BlockTexture read_block_texture(const std::string& path);
+
+// What read_texture_header says of other files, for a path whose extension
+// names DDS or KTX2 (format_name "ktx2 bc7 srgb", data_type the block
+// format, untiled); nullopt for any other path. Throws mip::Error as
+// read_block_texture does.
+std::optional<TextureHeader> block_texture_header(const std::string& path, BlockFormat* format = nullptr);
 
 // A level's texels, 8-bit, info(texture.format).channels each, row by row.
 std::vector<uint8_t> decode_level(const BlockTexture& texture, size_t level);
