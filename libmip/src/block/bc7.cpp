@@ -473,11 +473,21 @@ std::array<float, 64> spread(const float texels[16][4], int subsets, int availab
         for (int i = 0; i < 5; ++i)
             all[i] += v[t][i];
     }
+    // Each partition's texels of subsets 1 and 2, one bit each.
+    static const auto masks = [] {
+        std::array<std::array<uint16_t, 3>, 128> m{};  // [subsets == 3][partition][subset]
+        for (int three = 0; three < 2; ++three)
+            for (int p = 0; p < 64; ++p)
+                for (int t = 0; t < 16; ++t)
+                    m[size_t(three * 64 + p)][size_t(detail::bc7_subset(three ? 3 : 2, p, t))] |= uint16_t(1u << t);
+        return m;
+    }();
     std::array<float, 64> out{};
     for (int p = 0; p < available; ++p) {
         float sum[3][5] = {}, n[3] = {};
-        for (int t = 0; t < 16; ++t)
-            if (const int k = detail::bc7_subset(subsets, p, t)) {
+        for (int k = 1; k < subsets; ++k)
+            for (unsigned bits = masks[size_t((subsets == 3) * 64 + p)][size_t(k)]; bits; bits &= bits - 1) {
+                const int t = __builtin_ctz(bits);
                 n[k] += 1;
                 for (int i = 0; i < 5; ++i)
                     sum[k][i] += v[t][i];
