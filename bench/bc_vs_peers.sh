@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 . bench/lib.sh
 bench_setup python3-venv
 g++ -O2 -std=c++20 -Ilibmip/include -Ibuild/libmip/include bench/block/encode_image.cpp -o "$work/encode_image" \
-  build/libmip/libmip.a -lpthread
+  build/libmip/libmip.a -lastcenc -lzstd -lpthread
 venv=$work/peers-venv
 [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
 "$venv/bin/python" -m pip install -q numpy imagecodecs ispc-texcomp bc7enc-py

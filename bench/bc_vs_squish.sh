@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 . bench/lib.sh
 bench_setup libsquish-dev
 g++ -O2 -std=c++20 -Ilibmip/include bench/block/bc_vs_squish.cpp -o "$work/bc_vs_squish" build/libmip/libmip.a \
-  $(pkg-config --cflags --libs OpenImageIO) -lsquish -lpthread
+  $(pkg-config --cflags --libs OpenImageIO) -lsquish -lastcenc -lzstd -lpthread
 [ -f "$work/crop1k.png" ] || oiiotool "$work/photo5k.png" --cut 1024x1024+2000+1000 -o "$work/crop1k.png"
 for image in data/photo_500.png "$work/crop1k.png"; do
   echo "$image"

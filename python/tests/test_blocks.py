@@ -384,6 +384,22 @@ def test_target_psnr_is_met_wherever_the_format_can(tmp_path):
         mipkit.make_texture(PHOTO, tmp_path / "x.ktx2", target_psnr=40, block_quality="fast")
 
 
+@pytest.mark.parametrize("fmt", ["bc3", "bc7"])
+def test_alpha_coverage_is_measured_after_the_blocks(tmp_path, fmt):
+    # --alpha-coverage scales each level's alpha before encoding; --json
+    # counts the texels passing the threshold in the 8-bit level and in its
+    # decoded blocks, which the test counts again from the file.
+    out = tmp_path / f"c.{'ktx2' if fmt == 'bc7' else 'dds'}"
+    entry = mipkit.make_texture(CUTOUT, out, block_format=fmt, alpha_coverage=0.5)
+    levels = mipkit.read_blocks(out)["levels"]
+    for level, measured in zip(levels, entry["block_levels"]):
+        after = float(np.mean(level[..., 3] >= 128))
+        assert measured["coverage"]["after"] == pytest.approx(after, abs=1e-12)
+        if level.size >= 64 * 4:
+            assert abs(measured["coverage"]["before"] - 0.4988) < 0.01
+            assert abs(after - measured["coverage"]["before"]) < 0.02, (level.shape, measured["coverage"])
+
+
 def test_more_effort_is_never_worse_overall(tmp_path):
     errors = []
     for quality in ("fastest", "normal", "best"):

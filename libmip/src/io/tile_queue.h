@@ -44,7 +44,7 @@ struct TileJob {
     // What the codec measured of the tile, for its write to add up (the
     // block containers' squared errors, encoding time and effort); zero
     // otherwise.
-    std::array<double, 4> measured{};
+    std::array<double, 6> measured{};
     bool done = false;                           // guarded by the queue's mutex
     std::exception_ptr error;                    // what making or compressing the tile threw
 };

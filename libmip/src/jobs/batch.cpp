@@ -104,6 +104,8 @@ Json describe(const MakeTextureResult& r)
             l["psnr"] = std::isfinite(s.psnr) ? Json(s.psnr) : Json(nullptr);
             l["encode_seconds"] = s.encode_seconds;
             l["effort"] = s.effort;
+            if (s.coverage_measured)
+                l["coverage"] = Json::object({{"before", s.coverage_before}, {"after", s.coverage_after}});
             blocks.push_back(std::move(l));
         }
         j["block_levels"] = std::move(blocks);

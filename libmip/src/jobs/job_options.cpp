@@ -34,6 +34,7 @@ TextureWriteOptions write_options(const MakeTextureOptions& options, const Color
     write.block_format = options.block_format;
     write.block_effort = options.block_quality.value_or(bc_default_effort);
     write.block_target_psnr = options.target_psnr.value_or(0);
+    write.coverage_threshold = alpha >= 0 ? options.alpha_coverage.value_or(0.0f) : 0.0f;
     write.normal_map = options.normal_map;
     write.wrap_s = options.wrap_s;
     write.wrap_t = options.wrap_t;

@@ -55,6 +55,7 @@ std::string block_channels_problem(BlockFormat format, int channels, int alpha, 
 BlockLevels::BlockLevels(const ContainerOptions& o, const std::string& shown_path)
     : m_format(*o.block_format), m_effort(o.block_effort), m_channels(o.channels), m_alpha(o.alpha_channel),
       m_tile_width(o.tile_width), m_srgb(o.srgb && info(*o.block_format).colour), m_target(o.block_target_psnr),
+      m_coverage(o.coverage_threshold),
       m_linear(o.code_to_linear)
 {
     const BlockFormatInfo& f = info(m_format);
@@ -103,6 +104,18 @@ void BlockLevels::measure(TileJob& job, const uint8_t* texels, const uint8_t* bl
     }
     job.measured[0] = codes;
     job.measured[1] = linear;
+    // Alpha-tested coverage: texels whose alpha passes the threshold, before
+    // the blocks and after them.
+    if (m_coverage > 0 && n == 4 && from[3] >= 0) {
+        const int threshold = int(std::ceil(m_coverage * 255.0f - 1e-4f));
+        double before = 0, after = 0;
+        for (size_t i = 3; i < count; i += 4) {
+            before += texels[i] >= threshold;
+            after += decoded[i] >= threshold;
+        }
+        job.measured[4] = before;
+        job.measured[5] = after;
+    }
 }
 
 int BlockLevels::counted_channels() const
@@ -151,6 +164,8 @@ TileCodec BlockLevels::codec()
         s.squared_linear += job.measured[1];
         s.encode_seconds += job.measured[2];
         s.effort = std::max(s.effort, int(job.measured[3]));
+        s.covered_before += job.measured[4];
+        s.covered_after += job.measured[5];
     };
     return c;
 }
@@ -173,6 +188,11 @@ void BlockLevels::end_level(int)
     // from the texture.
     BlockLevelStats& s = m_stats.back();
     s.values = double(s.width * s.height) * counted_channels();
+    if (m_coverage > 0 && info(m_format).channels == 4 && m_alpha >= 0) {
+        s.coverage_measured = true;
+        s.coverage_before = s.covered_before / double(s.width * s.height);
+        s.coverage_after = s.covered_after / double(s.width * s.height);
+    }
     s.rmse_linear = std::sqrt(s.squared_linear / s.values);
     const double mse = s.squared_codes / s.values;
     s.psnr = mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : INFINITY;

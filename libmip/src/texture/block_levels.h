@@ -53,6 +53,7 @@ private:
     int64_t m_tile_width;
     bool m_srgb;        // sRGB colour (ASTC's profile)
     double m_target;    // PSNR each tile must reach (the ladder's efforts in turn); 0: none
+    float m_coverage;   // alpha-test threshold whose coverage is measured; 0: none
     std::array<float, 256> m_linear;  // a colour code's linear value
     std::vector<BlockLevel> m_levels;
     std::vector<BlockLevelStats> m_stats;

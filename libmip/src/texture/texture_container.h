@@ -50,6 +50,7 @@ struct ContainerOptions {
     std::optional<BlockFormat> block_format;
     int block_effort = 50;
     double block_target_psnr = 0;
+    float coverage_threshold = 0;  // --alpha-coverage's, measured after the blocks; 0: none
     bool normal_map = false;
     bool srgb = false;
     std::array<float, 256> code_to_linear{};

@@ -148,6 +148,7 @@ struct TextureFile::Impl {
         c.block_format = options.block_format;
         c.block_effort = options.block_effort;
         c.block_target_psnr = options.block_target_psnr;
+        c.coverage_threshold = options.coverage_threshold;
         c.normal_map = options.normal_map;
         c.srgb = options.colorspace.kind == TransferKind::SRGB;
         if (info(format).blocks) {

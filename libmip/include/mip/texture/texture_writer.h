@@ -106,6 +106,9 @@ struct TextureWriteOptions {
     // When positive, each tile takes the lowest effort of 0, 10, 25, 50, 75,
     // 100 whose blocks reach this PSNR (so every level does), or 100.
     double block_target_psnr = 0;
+    // The alpha-test threshold (--alpha-coverage) whose coverage each level's
+    // blocks are measured for; 0: none.
+    float coverage_threshold = 0;
     bool normal_map = false;
 };
 
@@ -132,6 +135,11 @@ struct BlockLevelStats {
     double psnr = 0;            // 10 log10(255^2 / mean squared code difference); inf when exact
     double encode_seconds = 0;  // encoding time summed over the threads
     int effort = 0;             // the highest effort a tile of the level was encoded at
+    // With a coverage threshold: texels whose alpha passes it, and their
+    // fraction of the level, in the 8-bit level and in its decoded blocks.
+    bool coverage_measured = false;
+    double covered_before = 0, covered_after = 0;
+    double coverage_before = 0, coverage_after = 0;
 };
 
 struct TextureWriteStats {
