@@ -43,6 +43,16 @@ int64_t block_level_bytes(BlockFormat format, int64_t width, int64_t height)
     return blocks_across(format, width) * blocks_down(format, height) * info(format).block_bytes;
 }
 
+std::string block_tile_problem(BlockFormat format, int64_t tile_width, int64_t tile_height)
+{
+    const BlockFormatInfo& f = info(format);
+    if (tile_width % f.block_width == 0 && tile_height % f.block_height == 0)
+        return "";
+    return std::string(f.name) + " needs tiles in whole " + std::to_string(f.block_width) + "x" +
+           std::to_string(f.block_height) + " blocks, not " + std::to_string(tile_width) + "x" +
+           std::to_string(tile_height);
+}
+
 namespace {
 
 void encode_one(BlockFormat format, const uint8_t* texels, int effort, uint8_t* out)

@@ -154,6 +154,36 @@ std::string output_compression(const MakeTextureOptions& options)
     return std::string(list.substr(0, list.find(' ')));
 }
 
+namespace {
+
+// The options of block-compressed outputs (DDS, KTX2), and what those cannot take.
+void check_block_options(const MakeTextureOptions& options, FileFormat format, OptionSpelling spelling)
+{
+    const auto name = [&](std::string_view python) { return option_name(*find_texture_option(python), spelling); };
+    if (options.block_quality && options.target_psnr)
+        throw UsageError(name("target_psnr") + " chooses the quality: not with " + name("block_quality"));
+    if (!info(format).blocks && (options.block_format || options.block_quality || options.target_psnr))
+        throw UsageError(name(options.block_format    ? "block_format"
+                              : options.block_quality ? "block_quality"
+                                                      : "target_psnr") +
+                         " is for block-compressed outputs (.dds, .ktx2), not " + options.output);
+    if (options.block_format && info(format).blocks) {
+        if (format == FileFormat::Dds && is_astc(*options.block_format))
+            throw UsageError(options.output + ": DDS has no standard ASTC format (write .ktx2)");
+        if (std::string problem = block_tile_problem(*options.block_format, options.tile_width, options.tile_height);
+            !problem.empty())
+            throw UsageError(options.output + ": " + problem);
+    }
+    if (format == FileFormat::Dds && options.update)
+        throw UsageError(name("update") + ": " + options.output +
+                         ": DDS has no place to record the hash that --update compares (.ktx2 has)");
+    if (info(format).blocks && (options.bump_slopes || options.shadow))
+        throw UsageError(name(options.shadow ? "shadow" : "bumpslopes") + " stores float values: not in " +
+                         std::string(info(format).name) + " blocks");
+}
+
+}  // namespace
+
 void validate(const MakeTextureOptions& options, OptionSpelling spelling)
 {
     const auto name = [&](std::string_view python) { return option_name(*find_texture_option(python), spelling); };
@@ -168,26 +198,7 @@ void validate(const MakeTextureOptions& options, OptionSpelling spelling)
         throw UsageError(options.output + ": " + std::string(info(format).name) + " cannot store " +
                          std::string(to_string(*options.data_type)) +
                          (info(format).blocks ? " (its blocks hold 8-bit values: uint8)" : " (use half or float)"));
-    if (options.block_quality && options.target_psnr)
-        throw UsageError(name("target_psnr") + " chooses the quality: not with " + name("block_quality"));
-    if (!info(format).blocks && (options.block_format || options.block_quality || options.target_psnr))
-        throw UsageError(name(options.block_format ? "block_format" : options.block_quality ? "block_quality" : "target_psnr") +
-                         " is for block-compressed outputs (.dds, .ktx2), not " + options.output);
-    if (options.block_format && info(format).blocks) {
-        const BlockFormatInfo& b = info(*options.block_format);
-        if (format == FileFormat::Dds && is_astc(b.format))
-            throw UsageError(options.output + ": DDS has no standard ASTC format (write .ktx2)");
-        if (options.tile_width % b.block_width || options.tile_height % b.block_height)
-            throw UsageError(options.output + ": " + std::string(b.name) + " needs tiles in whole " +
-                             std::to_string(b.block_width) + "x" + std::to_string(b.block_height) + " blocks, not " +
-                             std::to_string(options.tile_width) + "x" + std::to_string(options.tile_height));
-    }
-    if (format == FileFormat::Dds && options.update)
-        throw UsageError(name("update") + ": " + options.output +
-                         ": DDS has no place to record the hash that --update compares (.ktx2 has)");
-    if (info(format).blocks && (options.bump_slopes || options.shadow))
-        throw UsageError(name(options.shadow ? "shadow" : "bumpslopes") +
-                         " stores float values: not in " + std::string(info(format).name) + " blocks");
+    check_block_options(options, format, spelling);
     for (const auto& [attribute, value] : options.attributes)
         if (std::string problem = attribute_problem(format, attribute); !problem.empty())
             throw UsageError(options.output + ": " + problem);

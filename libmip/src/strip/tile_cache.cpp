@@ -85,18 +85,23 @@ void TileCache::open_blocks(const std::string& path)
         m_space = m_colors.resolve(tag);
     if (!wraps.empty())
         set_wraps(path, wraps);
-    for (const StoredBlockLevel& s : t.levels) {
-        Level lv;
-        lv.width = s.width;
-        lv.height = s.height;
-        lv.tiles_x = (lv.width + m_tile_width - 1) / m_tile_width;
-        lv.tiles_y = (lv.height + m_tile_height - 1) / m_tile_height;
-        const size_t n = size_t(lv.tiles_x * lv.tiles_y);
-        lv.slots = std::make_unique<Slot[]>(n);
-        lv.owned.resize(n);
-        lv.ever_read.resize(n);
-        m_levels.push_back(std::move(lv));
-    }
+    for (const StoredBlockLevel& s : t.levels)
+        add_level(s.width, s.height);
+}
+
+// A level of width x height, no tile of it read yet.
+void TileCache::add_level(int64_t width, int64_t height)
+{
+    Level lv;
+    lv.width = width;
+    lv.height = height;
+    lv.tiles_x = (width + m_tile_width - 1) / m_tile_width;
+    lv.tiles_y = (height + m_tile_height - 1) / m_tile_height;
+    const size_t n = size_t(lv.tiles_x * lv.tiles_y);
+    lv.slots = std::make_unique<Slot[]>(n);
+    lv.owned.resize(n);
+    lv.ever_read.resize(n);
+    m_levels.push_back(std::move(lv));
 }
 
 void TileCache::set_wraps(const std::string& path, const std::string& wraps)
@@ -196,16 +201,7 @@ TileCache::TileCache(const std::string& path, const ColorConfig& colors, uint64_
         }
         if (s.tile_width != m_tile_width || s.tile_height != m_tile_height || s.nchannels != m_channels)
             throw Error(path + ": level " + std::to_string(l) + " has a different tile size or channel count");
-        Level lv;
-        lv.width = s.width;
-        lv.height = s.height;
-        lv.tiles_x = (lv.width + m_tile_width - 1) / m_tile_width;
-        lv.tiles_y = (lv.height + m_tile_height - 1) / m_tile_height;
-        const size_t n = size_t(lv.tiles_x * lv.tiles_y);
-        lv.slots = std::make_unique<Slot[]>(n);
-        lv.owned.resize(n);
-        lv.ever_read.resize(n);
-        m_levels.push_back(std::move(lv));
+        add_level(s.width, s.height);
     }
     if (m_levels.empty())
         throw Error(path + ": has no image");

@@ -58,11 +58,8 @@ BlockLevels::BlockLevels(const ContainerOptions& o, const std::string& shown_pat
       m_coverage(o.coverage_threshold),
       m_linear(o.code_to_linear)
 {
-    const BlockFormatInfo& f = info(m_format);
-    if (o.tile_width % f.block_width || o.tile_height % f.block_height)
-        throw UsageError(shown_path + ": " + std::string(f.name) + " needs tiles in whole " +
-                         std::to_string(f.block_width) + "x" + std::to_string(f.block_height) + " blocks, not " +
-                         std::to_string(o.tile_width) + "x" + std::to_string(o.tile_height));
+    if (std::string problem = block_tile_problem(m_format, o.tile_width, o.tile_height); !problem.empty())
+        throw UsageError(shown_path + ": " + problem);
     if (std::string problem = block_channels_problem(m_format, o.channels, o.alpha_channel, o.normal_map);
         !problem.empty())
         throw Error(shown_path + ": " + problem);

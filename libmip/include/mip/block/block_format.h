@@ -82,6 +82,9 @@ inline int64_t blocks_down(BlockFormat format, int64_t height)
     return (height + info(format).block_height - 1) / info(format).block_height;
 }
 int64_t block_level_bytes(BlockFormat format, int64_t width, int64_t height);
+// "" when tiles of tile_width x tile_height hold whole blocks of the format,
+// else what is wrong ("astc8x8 needs tiles in whole 8x8 blocks, not 60x60").
+std::string block_tile_problem(BlockFormat format, int64_t tile_width, int64_t tile_height);
 
 // cols x rows texels of info(format).channels 8-bit values, row_stride values
 // apart, to blocks in row order (blocks_across(format, cols) a row) in out. A

@@ -116,6 +116,7 @@ private:
 
     const float* load(int l, int64_t tx, int64_t ty) const;
     void open_blocks(const std::string& path);
+    void add_level(int64_t width, int64_t height);
     void set_wraps(const std::string& path, const std::string& wraps);
     bool decode_block_tile(int l, int x, int xend, int y, int yend) const;
 
