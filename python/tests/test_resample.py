@@ -150,9 +150,13 @@ def peak_growth(setup, call):
     """How much a fresh process's peak resident memory grows during `call`, in MiB."""
     import subprocess
     import sys
+    # The setup's pages are locked (MCL_CURRENT) where allowed: the machine's
+    # proactive reclaim (DAMON) otherwise pages out the cold input while the
+    # call runs, and the peak no longer shows the call's own allocation.
     code = f"""
-import resource, numpy as np, mipkit
+import ctypes, resource, numpy as np, mipkit
 {setup}
+ctypes.CDLL(None).mlockall(1)
 mipkit.resample(np.ones((8, 8, 4), np.float32), scale=0.5)  # libraries loaded, pools started
 before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 {call}
