@@ -147,16 +147,25 @@ def test_memory_of_a_square_pyramid_is_a_third_more():
 
 
 def peak_growth(setup, call):
-    """How much a fresh process's peak resident memory grows during `call`, in MiB."""
+    """How much a fresh process's peak resident memory grows during `call`, in MiB.
+
+    The peak is /proc/self/status's VmHWM, the process's own: getrusage's
+    ru_maxrss keeps the high-water mark of the image exec replaced, that is
+    of the pytest process that forked it, which hides the call's growth once
+    pytest itself has grown past it (late in a full run)."""
     import subprocess
     import sys
     code = f"""
-import resource, numpy as np, mipkit
+import numpy as np, mipkit
+def hwm():
+    for line in open("/proc/self/status"):
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1])
 {setup}
 mipkit.resample(np.ones((8, 8, 4), np.float32), scale=0.5)  # libraries loaded, pools started
-before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+before = hwm()
 {call}
-print((resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before) / 1024)
+print((hwm() - before) / 1024)
 """
     return float(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                                 check=True).stdout)
@@ -167,10 +176,6 @@ def test_linear_float_arrays_are_read_in_place():
     setup = "a = np.full((4096, 4096, 4), 0.5, np.float32)"
     in_place = peak_growth(setup, "mipkit.resample(a, size=(16, 16), filter='box', threads=1)")
     assert in_place < 48, in_place
-    # Values that need decoding are copied once, to float: the same image as
-    # sRGB codes. Alone this measures the whole 256 MiB copy; late in a
-    # fresh clone's full run the peak has shown only 21 and 91 MiB of it
-    # (cause not found: no swap here), so the check is only that the measure
-    # sees the copy at all, well above the in-place read.
+    # Values that need decoding are copied once, to float: the same image as sRGB codes.
     decoded = peak_growth(setup, "mipkit.resample(a, size=(16, 16), filter='box', threads=1, colorspace='srgb')")
-    assert decoded > in_place + 16, (decoded, in_place)
+    assert decoded > 200, decoded
