@@ -56,12 +56,12 @@ int expand(const SubsetSpec& s, int c, int code, int p)
 }
 
 // The nearest code to each 8-bit value, for every width and p-bit: one
-// table of 256 per (bits 1..8, p-bit kind), built once.
+// table of 256 per (bits 4..8, p-bit kind), built once.
 struct QuantiseTables {
     uint8_t code[9][3][256];  // [bits][0: no p-bit, 1: p = 0, 2: p = 1][value]
     QuantiseTables()
     {
-        for (int bits = 1; bits <= 8; ++bits)
+        for (int bits = 4; bits <= 8; ++bits)  // BC7's widths: 4 (mode 0) to 8
             for (int kind = 0; kind < 3; ++kind)
                 for (int v = 0; v < 256; ++v) {
                     int best = 0, err = 1 << 30;
