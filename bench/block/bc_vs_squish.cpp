@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
             printf("%-28s %6.2f dB  (decoded by OpenImageIO)\n", "", 10 * std::log10(255.0 * 255.0 / (s2 / n2)));
         }
     };
-    for (int e : {0, 10, 25, 50, 100}) { char nm[64]; snprintf(nm, 64, "mipkit bc1 effort %d", e); run(nm, [e](const uint8_t* t, uint8_t* o) { mip::encode_bc1(t, o, e); }, false); }
+    for (int e : {0, 5, 10, 25, 50, 100}) { char nm[64]; snprintf(nm, 64, "mipkit bc1 effort %d", e); run(nm, [e](const uint8_t* t, uint8_t* o) { mip::encode_bc1(t, o, e); }, false); }
     run("squish range fit", [](const uint8_t* t, uint8_t* o) { squish::Compress(t, o, squish::kDxt1 | squish::kColourRangeFit, uniform); }, false);
     run("squish cluster fit", [](const uint8_t* t, uint8_t* o) { squish::Compress(t, o, squish::kDxt1 | squish::kColourClusterFit, uniform); }, false);
     run("squish iterative cluster", [](const uint8_t* t, uint8_t* o) { squish::Compress(t, o, squish::kDxt1 | squish::kColourIterativeClusterFit, uniform); }, false);

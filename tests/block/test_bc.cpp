@@ -424,6 +424,32 @@ TEST(BlockBc7, AnExactlyRepresentableBlockIsFoundExactly)
     }
 }
 
+// Efforts 0, 5 and 10 start from the same fit and each keeps only the steps
+// that help, over a superset of the one before: never worse on any block of
+// a photo, and the steps are worth something over all of them.
+TEST(BlockBc1, EffortsUpToTenAreNoWorseOnEveryBlock)
+{
+    const std::vector<uint8_t> img = read_rgba8(testutil::data_dir() + "/photo_512.png");
+    ASSERT_EQ(img.size(), size_t(512 * 512 * 4));
+    double total[3] = {};
+    for (int by = 0; by < 512; by += 16)
+        for (int bx = 0; bx < 512; bx += 16) {
+            uint8_t rgba[64], block[8];
+            for (int t = 0; t < 16; ++t)
+                std::memcpy(rgba + 4 * t, &img[size_t(((by + t / 4) * 512 + bx + t % 4) * 4)], 4);
+            double previous = 1e30;
+            for (int k = 0; k < 3; ++k) {
+                encode_bc1(rgba, block, 5 * k);
+                const double e = bc1_exact_error(rgba, block);
+                ASSERT_LE(e, previous) << "effort " << 5 * k << " block " << bx << "," << by;
+                previous = e;
+                total[k] += e;
+            }
+        }
+    EXPECT_LT(total[1], 0.8 * total[0]);
+    EXPECT_LT(total[2], total[1]);
+}
+
 // An opaque block decodes opaque at every effort (mode 6's p-bits are both
 // 1; the partitioned modes have no alpha), and an alpha ramp under a flat
 // colour comes back within a few codes (mode 6's sixteen steps hold it).

@@ -228,8 +228,10 @@ void principal_ends(const uint8_t* rgba, double e0[3], double e1[3])
 }
 
 // Up to `steps` rounds of single steps of either endpoint on the 565 grid,
-// the best of each round kept while it helps.
-Fit step_endpoints(const uint8_t* rgba, Fit best, int steps, bool four_only)
+// the best of each round kept while it helps; each step tried in both
+// endpoint orders unless `same_order` (half the work: the order of the fit
+// being stepped).
+Fit step_endpoints(const uint8_t* rgba, Fit best, int steps, bool four_only, bool same_order)
 {
     for (int it = 0; it < steps; ++it) {
         Fit improved = best;
@@ -242,7 +244,10 @@ Fit step_endpoints(const uint8_t* rgba, Fit best, int steps, bool four_only)
                     if (q < 0 || q > top[field])
                         continue;
                     c[end] = (c[end] & ~(top[field] << shift[field])) | (q << shift[field]);
-                    const Fit trial = best_order(rgba, c[0], c[1], four_only);
+                    const bool three = !four_only && best.c0 <= best.c1;
+                    const Fit trial = !same_order ? best_order(rgba, c[0], c[1], four_only)
+                                      : three     ? fit(rgba, std::min(c[0], c[1]), std::max(c[0], c[1]), false)
+                                                  : fit(rgba, std::max(c[0], c[1]), std::min(c[0], c[1]), four_only);
                     if (trial.error < improved.error)
                         improved = trial;
                 }
@@ -283,7 +288,9 @@ Fit encode_colour(const uint8_t* rgba, int effort, bool four_only)
             break;
         best = next;
     }
-    return step_endpoints(rgba, best, std::clamp(effort, 0, 100) / 10, four_only);
+    // Efforts 1 to 9 take one round of steps in the fit's own order.
+    const int e = std::clamp(effort, 0, 100);
+    return step_endpoints(rgba, best, e < 10 ? (e > 0) : e / 10, four_only, e < 10);
 }
 
 }  // namespace
