@@ -97,6 +97,7 @@ add_library(mip
   src/block/bc1.cpp
   src/block/bc4.cpp
   src/block/block_format.cpp
+  src/block/bc6h.cpp
   src/block/bc7.cpp
   src/block/bc7_bits.cpp
   src/block/astc.cpp

@@ -44,9 +44,12 @@ check exr-uint8 2 '^mkmip: .*cannot store uint8' -- "$good" -o "$dir/t.exr" -d u
 # cannot hold fails the job, in one line, with nothing written.
 check block-format-tx 2 "^mkmip: --block-format is for block-compressed outputs \(.dds, .ktx2\), not $dir/t.tx$" -- "$good" -o "$dir/t.tx" --block-format bc1
 check block-format-unknown 2 "^mkmip: --block-format: unknown block format 'bc9'" -- "$good" -o "$dir/t.dds" --block-format bc9
-check block-format-not-encoded 2 "^mkmip: --block-format: 'bc6h' is not one mipkit encodes \(bc1, bc3, bc4, bc5, bc7, astc4x4, astc8x8\)" -- "$good" -o "$dir/t.dds" --block-format bc6h
+check block-format-not-encoded 2 "^mkmip: --block-format: 'bc2' is not one mipkit encodes \(bc1, bc3, bc4, bc5, bc6h, bc7, astc4x4, astc8x8\)" -- "$good" -o "$dir/t.dds" --block-format bc2
 check block-quality-bad 2 "^mkmip: --block-quality: '101' is neither 0 to 100 nor fastest, fast, normal or best" -- "$good" -o "$dir/t.dds" --block-quality 101
-check dds-half 2 '^mkmip: .*dds cannot store half \(its blocks hold 8-bit values: uint8\)$' -- "$good" -o "$dir/t.dds" -d half
+check dds-half 2 '^mkmip: .*t.dds: bc1 blocks cannot hold half values \(uint8; half for bc6h\)$' -- "$good" -o "$dir/t.dds" -d half --block-format bc1
+check dds-float 2 "^mkmip: .*t.dds: dds's blocks cannot hold float values \(uint8; half for bc6h\)$" -- "$good" -o "$dir/t.dds" -d float
+check bc6h-uint8 2 '^mkmip: .*t.dds: bc6h blocks cannot hold uint8 values \(uint8; half for bc6h\)$' -- "$good" -o "$dir/t.dds" -d uint8 --block-format bc6h
+check bc6h-of-rgba 1 "^mkmip: $dir/t.dds: bc6h keeps no alpha, and this texture has one \(--opaque-detect drops an opaque one\)$" -- "$data/cutout_301x203.png" -o "$dir/t.dds" --block-format bc6h
 check dds-zstd 2 "^mkmip: .*dds has no compression 'zstd' \(none\)$" -- "$good" -o "$dir/t.dds" --compression zstd
 check dds-update 2 '^mkmip: --update: .*t.dds: DDS has no place to record the hash' -- "$good" -o "$dir/t.dds" -u
 check bc4-of-rgb 1 "^mkmip: $dir/t.dds: bc4 stores one channel; this texture has 3$" -- "$good" -o "$dir/t.dds" --block-format bc4

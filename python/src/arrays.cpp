@@ -271,7 +271,11 @@ nb::dict read_blocks(const std::string& path)
         auto* texels = new std::vector<uint8_t>(mip::decode_level(t, l));
         nb::capsule owner(texels, [](void* q) noexcept { delete static_cast<std::vector<uint8_t>*>(q); });
         const size_t shape[3] = {size_t(level.height), size_t(level.width), size_t(channels)};
-        levels.append(nb::ndarray<nb::numpy, uint8_t>(texels->data(), 3, shape, owner));
+        // uint8 codes, or float16 for bc6h (its values' bits).
+        const nb::dlpack::dtype type = mip::info(t.format).value_bytes == 2
+                                           ? nb::dlpack::dtype{uint8_t(nb::dlpack::dtype_code::Float), 16, 1}
+                                           : nb::dtype<uint8_t>();
+        levels.append(nb::ndarray<nb::numpy>(texels->data(), 3, shape, owner, nullptr, type));
     }
     out["blocks"] = blocks;
     out["levels"] = levels;

@@ -180,3 +180,47 @@ TEST(BlockContainers, BrokenFilesAreRefusedInOneLine)
     EXPECT_EQ(message(unknown), unknown + ": VkFormat 37 is not a block format mipkit reads");
     EXPECT_EQ(message(photo()), photo() + ": neither DDS nor KTX2");
 }
+
+// An HDR input (half RGB, values from 2^-4 to 2^8 across it) goes to bc6h by
+// default, and OpenImageIO's DX10 reader decodes every level to the same
+// half values as mipkit, bit for bit (BC6H's decoding is exact).
+TEST(BlockContainers, HdrGoesToBc6hWhichOpenImageIOReadsBitForBit)
+{
+    const std::string in = jobtest::scratch("hdr_in.exr"), out = jobtest::scratch("hdr.dds");
+    {
+        const int w = 96, h = 72;
+        std::vector<float> px(size_t(w * h * 3));
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                for (int c = 0; c < 3; ++c)
+                    px[size_t((y * w + x) * 3 + c)] =
+                        std::exp2(-4.0f + 12.0f * float(x) / w) * (0.2f + 0.8f * float((x * 7 + y * 3 * (c + 1)) % 17) / 16);
+        auto o = OIIO::ImageOutput::create(in);
+        ASSERT_TRUE(o);
+        ASSERT_TRUE(o->open(in, OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::HALF)));
+        ASSERT_TRUE(o->write_image(OIIO::TypeDesc::FLOAT, px.data()));
+        ASSERT_TRUE(o->close());
+    }
+    MakeTextureOptions o;
+    o.input = in;
+    o.output = out;
+    const MakeTextureResult r = make_texture(o);
+    EXPECT_EQ(r.block_format, "bc6h");
+    EXPECT_EQ(r.data_type, PixelType::Half);
+    const BlockTexture t = read_block_texture(out);
+    ASSERT_EQ(t.format, BlockFormat::BC6H);
+    auto reader = OIIO::ImageInput::open(out);
+    ASSERT_TRUE(reader) << OIIO::geterror();
+    size_t levels = 0;
+    for (int m = 0; reader->seek_subimage(0, m); ++m, ++levels) {
+        const OIIO::ImageSpec& s = reader->spec();
+        ASSERT_EQ(s.nchannels, 3);
+        std::vector<uint16_t> theirs(size_t(s.image_pixels()) * 3);
+        ASSERT_TRUE(reader->read_image(0, m, 0, 3, OIIO::TypeDesc::HALF, theirs.data()));
+        const std::vector<uint8_t> ours = decode_level(t, size_t(m));
+        ASSERT_EQ(ours.size(), theirs.size() * 2) << "level " << m;
+        EXPECT_EQ(std::memcmp(ours.data(), theirs.data(), ours.size()), 0) << "level " << m;
+    }
+    EXPECT_EQ(levels, t.levels.size());
+    EXPECT_EQ(levels, r.level_sizes.size());
+}

@@ -8,6 +8,7 @@
 #include "mip/core/error.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace mip {
 
@@ -57,15 +58,19 @@ namespace {
 
 void encode_one(BlockFormat format, const uint8_t* texels, int effort, uint8_t* out)
 {
+    uint16_t halves[48];
     switch (format) {
     case BlockFormat::BC1: encode_bc1(texels, out, effort); return;
     case BlockFormat::BC3: encode_bc3(texels, out, effort); return;
     case BlockFormat::BC4: encode_bc4(texels, out, effort); return;
     case BlockFormat::BC5: encode_bc5(texels, out, effort); return;
+    case BlockFormat::BC6H:
+        std::memcpy(halves, texels, sizeof halves);
+        encode_bc6h(halves, out, effort);
+        return;
     case BlockFormat::BC7: encode_bc7(texels, out, effort); return;
     case BlockFormat::None:
     case BlockFormat::BC2:
-    case BlockFormat::BC6H:
     case BlockFormat::ASTC4x4:
     case BlockFormat::ASTC8x8: break;
     }
@@ -74,15 +79,19 @@ void encode_one(BlockFormat format, const uint8_t* texels, int effort, uint8_t* 
 
 void decode_one(BlockFormat format, const uint8_t* block, uint8_t* texels)
 {
+    uint16_t halves[48];
     switch (format) {
     case BlockFormat::BC1: decode_bc1(block, texels); return;
     case BlockFormat::BC3: decode_bc3(block, texels); return;
     case BlockFormat::BC4: decode_bc4(block, texels); return;
     case BlockFormat::BC5: decode_bc5(block, texels); return;
+    case BlockFormat::BC6H:
+        decode_bc6h(block, halves);
+        std::memcpy(texels, halves, sizeof halves);
+        return;
     case BlockFormat::BC7: decode_bc7(block, texels); return;
     case BlockFormat::None:
     case BlockFormat::BC2:
-    case BlockFormat::BC6H:
     case BlockFormat::ASTC4x4:
     case BlockFormat::ASTC8x8: break;
     }
@@ -97,12 +106,12 @@ void encode_blocks(BlockFormat format, const uint8_t* texels, int64_t cols, int6
     if (is_astc(format))
         return detail::encode_astc(format, texels, cols, rows, row_stride, effort, out, srgb);
     const BlockFormatInfo& f = info(format);
-    const int n = f.channels;
-    uint8_t block[16 * 4];
+    const int n = f.channels * f.value_bytes;  // bytes a texel
+    uint8_t block[16 * 6];
     for (int64_t by = 0; by < rows; by += 4)
         for (int64_t bx = 0; bx < cols; bx += 4) {
             for (int y = 0; y < 4; ++y) {
-                const uint8_t* row = texels + std::min<int64_t>(by + y, rows - 1) * row_stride;
+                const uint8_t* row = texels + std::min<int64_t>(by + y, rows - 1) * row_stride * f.value_bytes;
                 for (int x = 0; x < 4; ++x)
                     std::copy_n(row + std::min<int64_t>(bx + x, cols - 1) * n, n, block + (y * 4 + x) * n);
             }
@@ -117,15 +126,16 @@ void decode_blocks(BlockFormat format, const uint8_t* blocks, int64_t cols, int6
     if (is_astc(format))
         return detail::decode_astc(format, blocks, cols, rows, row_stride, texels, srgb);
     const BlockFormatInfo& f = info(format);
-    const int n = f.channels;
-    uint8_t block[16 * 4];
+    const int n = f.channels * f.value_bytes;  // bytes a texel
+    uint8_t block[16 * 6];
     for (int64_t by = 0; by < rows; by += 4)
         for (int64_t bx = 0; bx < cols; bx += 4) {
             decode_one(format, blocks, block);
             blocks += f.block_bytes;
             for (int64_t y = by; y < std::min<int64_t>(by + 4, rows); ++y)
                 for (int64_t x = bx; x < std::min<int64_t>(bx + 4, cols); ++x)
-                    std::copy_n(block + ((y - by) * 4 + (x - bx)) * n, n, texels + y * row_stride + x * n);
+                    std::copy_n(block + ((y - by) * 4 + (x - bx)) * n, n,
+                                texels + y * row_stride * f.value_bytes + x * n);
         }
 }
 

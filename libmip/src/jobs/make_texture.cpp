@@ -77,8 +77,12 @@ Job open_job(const MakeTextureOptions& options, const JobTuning& tuning)
                     std::to_string(job.file.channels));
     const bool data = options.normal_map || options.bump_slopes || options.shadow;  // vectors, slopes, depth
     job.space = data ? job.colors.resolve("raw") : choose_colorspace(job.file, job.colors, options.colorspace);
-    job.type = options.data_type.value_or(options.bump_slopes || options.shadow ? PixelType::Float
-                                                              : storable_type(job.format, job.file.stored_type));
+    job.type = options.data_type.value_or(
+        options.bump_slopes || options.shadow ? PixelType::Float
+        : info(job.format).blocks
+            ? block_value_type(options.block_format.value_or(default_block_format(
+                  job.file.channels, job.file.alpha_channel, options.normal_map, job.file.stored_type)))
+            : storable_type(job.format, job.file.stored_type));
     job.premultiplied = job.file.alpha_channel >= 0 && job.space.kind != TransferKind::Raw;
     result.colorspace = options.normal_map ? "normal" : job.space.name;
     result.data_type = job.type;
@@ -194,10 +198,18 @@ void validate(const MakeTextureOptions& options, OptionSpelling spelling)
     check_options(options, texture_option_table(), spelling);
     const FileFormat format =
         check_output(options.output, output_compression(options), options.tile_width, options.tile_height);
-    if (options.data_type && storable_type(format, *options.data_type) != *options.data_type)
+    if (options.data_type && info(format).blocks) {
+        const PixelType wanted = *options.data_type;
+        if (options.block_format ? wanted != block_value_type(*options.block_format)
+                                 : wanted != PixelType::UInt8 && wanted != PixelType::Half)
+            throw UsageError(options.output + ": " +
+                             (options.block_format ? std::string(to_string(*options.block_format)) + " blocks"
+                                                   : std::string(info(format).name) + "'s blocks") +
+                             " cannot hold " + std::string(to_string(wanted)) +
+                             " values (uint8; half for bc6h)");
+    } else if (options.data_type && storable_type(format, *options.data_type) != *options.data_type)
         throw UsageError(options.output + ": " + std::string(info(format).name) + " cannot store " +
-                         std::string(to_string(*options.data_type)) +
-                         (info(format).blocks ? " (its blocks hold 8-bit values: uint8)" : " (use half or float)"));
+                         std::string(to_string(*options.data_type)) + " (use half or float)");
     check_block_options(options, format, spelling);
     for (const auto& [attribute, value] : options.attributes)
         if (std::string problem = attribute_problem(format, attribute); !problem.empty())

@@ -12,6 +12,7 @@
 #include "io/oiio_type.h"
 #include "mip/core/pixel_type.h"
 
+#include <Imath/half.h>
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
@@ -71,7 +72,7 @@ void TileCache::open_blocks(const std::string& path)
     m_channels = f.channels;
     m_alpha_channel = f.channels == 4 ? 3 : -1;
     m_tile_width = m_tile_height = block_tile;
-    m_reader->stored = OIIO::TypeDesc::UINT8;
+    m_reader->stored = f.value_bytes == 2 ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8;
     std::string tag = t.srgb ? "srgb" : "linear", wraps;
     for (const auto& [key, value] : t.metadata) {
         if (key == "wrapmodes")
@@ -115,10 +116,10 @@ void TileCache::set_wraps(const std::string& path, const std::string& wraps)
     m_wrap_t = *wt;
 }
 
-// A tile of blocks decoded: the blocks under it copied out of the level's
-// rows, decoded as the format's 8-bit codes (the edge tile's blocks past the
-// level are not read).
-bool TileCache::decode_block_tile(int l, int x, int xend, int y, int yend) const
+// A tile of blocks decoded into `out`: the blocks under it copied out of
+// the level's rows, decoded as the format's 8-bit codes, or for half formats
+// (bc6h) as floats (the edge tile's blocks past the level are not read).
+bool TileCache::decode_block_tile(int l, int x, int xend, int y, int yend, void* out) const
 {
     const BlockTexture& t = *m_reader->blocks;
     const StoredBlockLevel& level = t.levels[size_t(l)];
@@ -130,9 +131,21 @@ bool TileCache::decode_block_tile(int l, int x, int xend, int y, int yend) const
     for (int64_t by = 0; by < down; ++by)
         std::copy_n(level.blocks.data() + (y / f.block_height + by) * level_row + x / f.block_width * f.block_bytes,
                     size_t(across * f.block_bytes), tile_blocks.data() + by * across * f.block_bytes);
-    m_reader->buffer.resize(size_t(m_tile_width * m_tile_height * m_channels));
-    decode_blocks(t.format, tile_blocks.data(), cols, rows, m_tile_width * m_channels, m_reader->buffer.data(), t.srgb);
     m_reader->block_bytes_read += tile_blocks.size();
+    if (f.value_bytes == 1) {
+        decode_blocks(t.format, tile_blocks.data(), cols, rows, m_tile_width * m_channels, static_cast<uint8_t*>(out),
+                      t.srgb);
+        return true;
+    }
+    std::vector<uint16_t> halves(size_t(m_tile_width * m_tile_height * m_channels));
+    decode_blocks(t.format, tile_blocks.data(), cols, rows, m_tile_width * m_channels,
+                  reinterpret_cast<uint8_t*>(halves.data()), t.srgb);
+    float* values = static_cast<float*>(out);
+    for (size_t i = 0; i < halves.size(); ++i) {
+        half h;
+        h.setBits(halves[i]);
+        values[i] = float(h);
+    }
     return true;
 }
 
@@ -226,7 +239,7 @@ const float* TileCache::load(int l, int64_t tx, int64_t ty) const
     // Edge tiles land in the top-left of a whole tile; the rest is never read.
     const auto read = [&](OIIO::TypeDesc want, void* data) {
         if (r.blocks)
-            return decode_block_tile(l, x, xend, y, yend);
+            return decode_block_tile(l, x, xend, y, yend, data);
         const OIIO::stride_t xstride = OIIO::stride_t(want.size()) * m_channels;
         return r.input->read_tiles(0, l, x, xend, y, yend, 0, 1, 0, m_channels, want, data, xstride,
                                    xstride * m_tile_width);

@@ -5,6 +5,8 @@
 #include "core/temp_file.h"
 #include "mip/core/error.h"
 
+#include <Imath/half.h>
+
 #include <chrono>
 #include <cerrno>
 #include <cmath>
@@ -48,6 +50,8 @@ std::string block_channels_problem(BlockFormat format, int channels, int alpha, 
             return name + ": the alpha channel must be the last";
         if (alpha >= 0 && format == BlockFormat::BC1)
             return "bc1 keeps no alpha, and this texture has one (bc3 keeps it; --opaque-detect drops an opaque one)";
+        if (alpha >= 0 && info(format).channels == 3)
+            return name + " keeps no alpha, and this texture has one (--opaque-detect drops an opaque one)";
         return "";
     }
 }
@@ -58,6 +62,7 @@ BlockLevels::BlockLevels(const ContainerOptions& o, const std::string& shown_pat
       m_coverage(o.coverage_threshold),
       m_linear(o.code_to_linear)
 {
+    MIP_ASSERT(int(info(o.data_type).bytes) == info(m_format).value_bytes);
     if (std::string problem = block_tile_problem(m_format, o.tile_width, o.tile_height); !problem.empty())
         throw UsageError(shown_path + ": " + problem);
     if (std::string problem = block_channels_problem(m_format, o.channels, o.alpha_channel, o.normal_map);
@@ -65,34 +70,60 @@ BlockLevels::BlockLevels(const ContainerOptions& o, const std::string& shown_pat
         throw Error(shown_path + ": " + problem);
 }
 
-// The tile's texels (job.cols x job.rows) in the format's channels.
+// The tile's texels (job.cols x job.rows) in the format's channels, each of
+// the format's value_bytes (the tile's values are the same size).
 void BlockLevels::to_block_texels(const TileJob& job, uint8_t* out) const
 {
     const std::array<int, 4> from = channel_sources(m_format, m_channels, m_alpha);
-    const int n = info(m_format).channels;
+    const int n = info(m_format).channels, vb = info(m_format).value_bytes;
     for (int64_t y = 0; y < job.rows; ++y) {
-        const uint8_t* row = job.pixels.data() + size_t(y * m_tile_width * m_channels);
-        for (int64_t x = 0; x < job.cols; ++x, out += n)
-            for (int c = 0; c < n; ++c)
-                out[c] = from[size_t(c)] < 0 ? 255 : row[x * m_channels + from[size_t(c)]];
+        const uint8_t* row = job.pixels.data() + size_t(y * m_tile_width * m_channels * vb);
+        for (int64_t x = 0; x < job.cols; ++x, out += n * vb)
+            for (int c = 0; c < n; ++c) {
+                if (from[size_t(c)] < 0)
+                    out[c] = 255;  // opaque alpha (8-bit formats only)
+                else
+                    std::memcpy(out + c * vb, row + (x * m_channels + from[size_t(c)]) * vb, size_t(vb));
+            }
     }
 }
 
+namespace {
+
+float half_value(const uint8_t* p)
+{
+    uint16_t bits;
+    std::memcpy(&bits, p, 2);
+    half h;
+    h.setBits(bits);
+    return float(h);
+}
+
+}  // namespace
+
 // The squared error of the decoded blocks, in codes and in linear light, over
-// the channels the texture gives (not an opaque alpha it lacks).
+// the channels the texture gives (not an opaque alpha it lacks). Half values
+// are linear already; their "codes" are 255 to 1.0, so that the PSNR of a
+// half format is against a peak of 1.0 in linear light.
 void BlockLevels::measure(TileJob& job, const uint8_t* texels, const uint8_t* blocks) const
 {
     const std::array<int, 4> from = channel_sources(m_format, m_channels, m_alpha);
-    const int n = info(m_format).channels;
+    const int n = info(m_format).channels, vb = info(m_format).value_bytes;
     const size_t count = size_t(job.cols * job.rows) * size_t(n);
     thread_local std::vector<uint8_t> decoded;
-    decoded.resize(count);
+    decoded.resize(count * size_t(vb));
     decode_blocks(m_format, blocks, job.cols, job.rows, job.cols * n, decoded.data(), m_srgb);
     double codes = 0, linear = 0;
     for (size_t i = 0; i < count; ++i) {
         const int c = int(i % size_t(n));
         if (from[size_t(c)] < 0)
             continue;
+        if (vb == 2) {
+            const double l = double(half_value(&decoded[2 * i])) - double(half_value(&texels[2 * i]));
+            codes += 255.0 * 255.0 * l * l;
+            linear += l * l;
+            continue;
+        }
         const bool alpha = from[size_t(c)] == m_alpha && n == 4 && c == 3;
         const double d = double(decoded[i]) - double(texels[i]);
         const double l = alpha ? d / 255.0 : double(m_linear[decoded[i]]) - double(m_linear[texels[i]]);
@@ -131,7 +162,7 @@ TileCodec BlockLevels::codec()
         const auto start = std::chrono::steady_clock::now();
         const int n = info(m_format).channels;
         thread_local std::vector<uint8_t> texels;
-        texels.resize(size_t(job.cols * job.rows) * size_t(n));
+        texels.resize(size_t(job.cols * job.rows) * size_t(n * info(m_format).value_bytes));
         to_block_texels(job, texels.data());
         job.compressed.resize(size_t(block_level_bytes(m_format, job.cols, job.rows)));
         // With a target, the ladder's efforts in turn until the tile's blocks

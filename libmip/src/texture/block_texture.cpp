@@ -230,7 +230,7 @@ std::vector<uint8_t> decode_level(const BlockTexture& texture, size_t level)
     const BlockFormatInfo& f = info(texture.format);
     if (!f.encoded)
         throw Error(std::string(f.name) + " blocks: mipkit has no decoder for them yet");
-    std::vector<uint8_t> texels(size_t(l.width * l.height) * size_t(f.channels));
+    std::vector<uint8_t> texels(size_t(l.width * l.height) * size_t(f.channels * f.value_bytes));
     decode_blocks(texture.format, l.blocks.data(), l.width, l.height, l.width * f.channels, texels.data(),
                   texture.srgb);
     return texels;

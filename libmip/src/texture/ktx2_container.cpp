@@ -35,7 +35,8 @@ constexpr int zstd_level = 9;
 
 // KHR_DF_* values (the Khronos Data Format Specification 1.3).
 constexpr uint32_t df_version = 2, primaries_unspecified = 0, primaries_bt709 = 1, transfer_linear = 1,
-                   transfer_srgb = 2, flag_premultiplied = 1, sample_linear = 0x10, channel_alpha = 15;
+                   transfer_srgb = 2, flag_premultiplied = 1, sample_linear = 0x10, sample_float = 0x80,
+                   channel_alpha = 15;
 
 // The basic data format descriptor of a block format: one 64- or 128-bit
 // sample per block half (BC3: alpha then colour; BC5: red then green).
@@ -50,13 +51,15 @@ std::vector<uint8_t> descriptor(const BlockFormatInfo& f, bool srgb, bool colour
     case BlockFormat::BC3: samples = {{0, channel_alpha}, {64, 0}}; break;
     case BlockFormat::BC4: samples = {{0, 0}}; break;
     case BlockFormat::BC5: samples = {{0, 0}, {64, 1}}; break;
+    case BlockFormat::BC6H:
     case BlockFormat::BC7:
     case BlockFormat::ASTC4x4:
     case BlockFormat::ASTC8x8: samples = {{0, 0}}; break;
     case BlockFormat::None:
-    case BlockFormat::BC2:
-    case BlockFormat::BC6H: MIP_UNREACHABLE("a block format mipkit does not encode");
+    case BlockFormat::BC2: MIP_UNREACHABLE("a block format mipkit does not encode");
     }
+    // Half floats (BC6H_UFLOAT): a float sample, from 0.0 to 1.0 as floats' bits.
+    const bool floats = f.value_bytes == 2;
     const uint32_t bits = uint32_t(f.block_bytes * 8 / int(samples.size()));
     const uint32_t block_size = 24 + 16 * uint32_t(samples.size());
     std::vector<uint8_t> d;
@@ -69,11 +72,12 @@ std::vector<uint8_t> descriptor(const BlockFormatInfo& f, bool srgb, bool colour
     put32(d, uint32_t(f.block_bytes));
     put32(d, 0);
     for (const Sample& s : samples) {
-        const uint32_t channel = s.channel | (srgb && s.channel == channel_alpha ? sample_linear : 0);
+        const uint32_t channel = s.channel | (srgb && s.channel == channel_alpha ? sample_linear : 0) |
+                                 (floats ? sample_float : 0);
         put32(d, s.offset | (bits - 1) << 16 | channel << 24);
-        put32(d, 0);           // sample positions
-        put32(d, 0);           // sampleLower
-        put32(d, 0xFFFFFFFF);  // sampleUpper
+        put32(d, 0);                                // sample positions
+        put32(d, 0);                                // sampleLower: 0, or 0.0f
+        put32(d, floats ? 0x3F800000 : 0xFFFFFFFF);  // sampleUpper: all ones, or 1.0f
     }
     return d;
 }

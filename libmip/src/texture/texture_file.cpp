@@ -176,8 +176,12 @@ TextureFile::TextureFile(const std::string& path, const ColorConfig& colors, con
     if (info(options.data_type).is_integer && !fmt.integer_types)
         throw UsageError(path + ": " + std::string(fmt.name) + " cannot store " +
                          std::string(to_string(options.data_type)) + " (use half or float)");
-    if (fmt.blocks && options.data_type != PixelType::UInt8)
-        throw UsageError(path + ": " + std::string(fmt.name) + " stores 8-bit blocks, not " +
+    if (fmt.blocks && !m->options.block_format)
+        m->options.block_format =
+            default_block_format(channels, options.alpha_channel, options.normal_map, options.data_type);
+    if (fmt.blocks && options.data_type != block_value_type(*m->options.block_format))
+        throw UsageError(path + ": " + std::string(to_string(*m->options.block_format)) + " blocks hold " +
+                         std::string(to_string(block_value_type(*m->options.block_format))) + " values, not " +
                          std::string(to_string(options.data_type)));
     m->channels = channels;
     m->mipmapped = mipmapped;
@@ -185,8 +189,6 @@ TextureFile::TextureFile(const std::string& path, const ColorConfig& colors, con
     m->names = options.channel_names.size() == size_t(channels)
                    ? options.channel_names
                    : default_channel_names(channels, options.alpha_channel);
-    if (fmt.blocks && !m->options.block_format)
-        m->options.block_format = default_block_format(channels, options.alpha_channel, options.normal_map);
     // A block format without an sRGB variant (bc4, bc5) is read as linear by
     // every GPU: sRGB colour goes into it linear.
     if (fmt.blocks && !info(*m->options.block_format).vk_srgb &&

@@ -61,6 +61,11 @@ bool supports_compression(FileFormat format, std::string_view compression)
     return word_in(info(format).compressions, compression);
 }
 
+PixelType block_value_type(BlockFormat format)
+{
+    return info(format).value_bytes == 2 ? PixelType::Half : PixelType::UInt8;
+}
+
 PixelType storable_type(FileFormat format, PixelType wanted)
 {
     if (info(format).blocks)
@@ -106,8 +111,10 @@ FileFormat check_output(const std::string& path, const std::string& compression,
     return *format;
 }
 
-BlockFormat default_block_format(int channels, int alpha_channel, bool normal_map)
+BlockFormat default_block_format(int channels, int alpha_channel, bool normal_map, PixelType type)
 {
+    if (!info(type).is_integer && !normal_map && alpha_channel < 0 && (channels == 1 || channels == 3))
+        return BlockFormat::BC6H;
     if (normal_map || channels == 2)
         return BlockFormat::BC5;
     if (channels == 1)

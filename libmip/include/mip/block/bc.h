@@ -56,4 +56,12 @@ void decode_bc3(const uint8_t block[16], uint8_t rgba[64]);
 void encode_bc7(const uint8_t rgba[64], uint8_t block[16], int effort = bc_default_effort);
 void decode_bc7(const uint8_t block[16], uint8_t rgba[64]);
 
+// 16 RGB texels of half floats' bits -> 16 bytes of BC6H_UF16 (unsigned: a
+// negative value or NaN goes in as 0, infinity as 65504), and back to half
+// bits. Decoding is exact integer arithmetic, as every conforming decoder
+// does it; a reserved mode decodes to zero. The encoder minimises the
+// squared difference of half bits (near a relative error in linear light).
+void encode_bc6h(const uint16_t rgb[48], uint8_t block[16], int effort = bc_default_effort);
+void decode_bc6h(const uint8_t block[16], uint16_t rgb[48]);
+
 }  // namespace mip

@@ -25,8 +25,9 @@ struct BlockFormatInfo {
     int block_bytes;   // per block; 0 for None
     int block_width, block_height;
     bool encoded;      // mipkit encodes it (encode_blocks takes it)
-    int channels;      // per texel given to encode_blocks: 4 (RGBA), 2 or 1
-    bool colour;       // stores colour (an sRGB variant exists), not data
+    int channels;      // per texel given to encode_blocks: 4 (RGBA), 3 (RGB), 2 or 1
+    int value_bytes;   // of each of those values: 1 (8-bit codes) or 2 (half floats)
+    bool colour;       // stores colour, not data (vk_srgb says whether an sRGB variant exists)
     std::string_view description;
     std::string_view fourcc;          // DDS's legacy FourCC (UNORM only); empty: DX10 only
     uint32_t dxgi_unorm, dxgi_srgb;   // DXGI_FORMAT; 0: none (ASTC: KTX2 only)
@@ -35,23 +36,24 @@ struct BlockFormatInfo {
 };
 
 inline constexpr std::array<BlockFormatInfo, 10> block_format_table{{
-    {BlockFormat::None, "none", 0, 1, 1, false, 0, false, "uncompressed", "", 0, 0, 0, 0, 0},
-    {BlockFormat::BC1, "bc1", 8, 4, 4, true, 4, true, "RGB, 4 bits a texel (DXT1); no alpha", "DXT1", 71, 72, 131, 132,
+    {BlockFormat::None, "none", 0, 1, 1, false, 0, 1, false, "uncompressed", "", 0, 0, 0, 0, 0},
+    {BlockFormat::BC1, "bc1", 8, 4, 4, true, 4, 1, true, "RGB, 4 bits a texel (DXT1); no alpha", "DXT1", 71, 72, 131, 132,
      128},
-    {BlockFormat::BC2, "bc2", 16, 4, 4, false, 4, true, "RGBA, 8 bits a texel (DXT3), 4-bit alpha", "DXT3", 74, 75,
+    {BlockFormat::BC2, "bc2", 16, 4, 4, false, 4, 1, true, "RGBA, 8 bits a texel (DXT3), 4-bit alpha", "DXT3", 74, 75,
      135, 136, 129},
-    {BlockFormat::BC3, "bc3", 16, 4, 4, true, 4, true, "RGBA, 8 bits a texel (DXT5): BC1's colour and BC4's alpha",
+    {BlockFormat::BC3, "bc3", 16, 4, 4, true, 4, 1, true, "RGBA, 8 bits a texel (DXT5): BC1's colour and BC4's alpha",
      "DXT5", 77, 78, 137, 138, 130},
-    {BlockFormat::BC4, "bc4", 8, 4, 4, true, 1, false, "one channel, 4 bits a texel (ATI1)", "ATI1", 80, 0, 139, 0,
+    {BlockFormat::BC4, "bc4", 8, 4, 4, true, 1, 1, false, "one channel, 4 bits a texel (ATI1)", "ATI1", 80, 0, 139, 0,
      131},
-    {BlockFormat::BC5, "bc5", 16, 4, 4, true, 2, false, "two channels, 8 bits a texel (ATI2): normal maps' x and y",
+    {BlockFormat::BC5, "bc5", 16, 4, 4, true, 2, 1, false, "two channels, 8 bits a texel (ATI2): normal maps' x and y",
      "ATI2", 83, 0, 141, 0, 132},
-    {BlockFormat::BC6H, "bc6h", 16, 4, 4, false, 3, true, "HDR RGB, 8 bits a texel", "", 95, 0, 143, 0, 133},
-    {BlockFormat::BC7, "bc7", 16, 4, 4, true, 4, true,
+    {BlockFormat::BC6H, "bc6h", 16, 4, 4, true, 3, 2, true,
+     "HDR RGB, 8 bits a texel: unsigned half floats (BC6H_UF16; DX10 only)", "", 95, 0, 143, 0, 133},
+    {BlockFormat::BC7, "bc7", 16, 4, 4, true, 4, 1, true,
      "RGB or RGBA, 8 bits a texel: eight modes, up to three subsets a block", "", 98, 99, 145, 146, 134},
-    {BlockFormat::ASTC4x4, "astc4x4", 16, 4, 4, true, 4, true, "ASTC, RGBA, 8 bits a texel (libastcenc; KTX2 only)",
+    {BlockFormat::ASTC4x4, "astc4x4", 16, 4, 4, true, 4, 1, true, "ASTC, RGBA, 8 bits a texel (libastcenc; KTX2 only)",
      "", 0, 0, 157, 158, 162},
-    {BlockFormat::ASTC8x8, "astc8x8", 16, 8, 8, true, 4, true, "ASTC, RGBA, 2 bits a texel (libastcenc; KTX2 only)",
+    {BlockFormat::ASTC8x8, "astc8x8", 16, 8, 8, true, 4, 1, true, "ASTC, RGBA, 2 bits a texel (libastcenc; KTX2 only)",
      "", 0, 0, 171, 172, 162},
 }};
 
@@ -86,8 +88,9 @@ int64_t block_level_bytes(BlockFormat format, int64_t width, int64_t height);
 // else what is wrong ("astc8x8 needs tiles in whole 8x8 blocks, not 60x60").
 std::string block_tile_problem(BlockFormat format, int64_t tile_width, int64_t tile_height);
 
-// cols x rows texels of info(format).channels 8-bit values, row_stride values
-// apart, to blocks in row order (blocks_across(format, cols) a row) in out. A
+// cols x rows texels of info(format).channels values (8-bit codes, or half
+// floats' bits in native order for bc6h: info(format).value_bytes each),
+// rows row_stride values apart, to blocks in row order (blocks_across(format, cols) a row) in out. A
 // block past the region's right or bottom edge repeats its last column or
 // row. `srgb` says the texels are sRGB-encoded colour: ASTC's sRGB profile
 // decodes differently (BCn blocks do not depend on it).

@@ -118,7 +118,7 @@ private:
     void open_blocks(const std::string& path);
     void add_level(int64_t width, int64_t height);
     void set_wraps(const std::string& path, const std::string& wraps);
-    bool decode_block_tile(int l, int x, int xend, int y, int yend) const;
+    bool decode_block_tile(int l, int x, int xend, int y, int yend, void* out) const;
 
     std::string m_path;
     const ColorConfig& m_colors;

@@ -44,7 +44,8 @@ BlockTexture read_block_texture(const std::string& path);
 // read_block_texture does.
 std::optional<TextureHeader> block_texture_header(const std::string& path, BlockFormat* format = nullptr);
 
-// A level's texels, 8-bit, info(texture.format).channels each, row by row.
+// A level's texels, info(texture.format).channels values each, row by row:
+// 8-bit codes, or for bc6h half floats' bits in native order (two bytes).
 std::vector<uint8_t> decode_level(const BlockTexture& texture, size_t level);
 
 }  // namespace mip

@@ -59,8 +59,11 @@ std::optional<FileFormat> format_for_path(const std::string& path);
 bool supports_compression(FileFormat format, std::string_view compression);
 // The type a file of this format gets when the caller asked for none: `wanted`
 // if the format stores it, else half (OpenEXR has no 8/16-bit integers), and
-// uint8 for block formats.
+// uint8 for block formats (whose type is their block format's:
+// block_value_type).
 PixelType storable_type(FileFormat format, PixelType wanted);
+// The values a block format's texels are encoded from: half for bc6h, else uint8.
+PixelType block_value_type(BlockFormat format);
 
 // The format of path, after checking that it can take the compression and tile
 // size; throws mip::UsageError otherwise.
@@ -112,9 +115,11 @@ struct TextureWriteOptions {
     bool normal_map = false;
 };
 
-// The block format a texture gets when the caller names none: bc4 for one
-// channel, bc5 for two or a normal map, bc3 with alpha, bc1 for the rest.
-BlockFormat default_block_format(int channels, int alpha_channel, bool normal_map);
+// The block format a texture gets when the caller names none: bc6h for HDR
+// (values of a float `type`: half or float) of one or three channels without
+// alpha; else bc4 for one channel, bc5 for two or a normal map, bc3 with
+// alpha, bc1 for the rest.
+BlockFormat default_block_format(int channels, int alpha_channel, bool normal_map, PixelType type);
 
 // The attributes a TIFF texture stores, each in its tag (as OpenImageIO
 // reads them back by these names).
