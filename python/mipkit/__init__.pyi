@@ -15,7 +15,7 @@ Wrap = Literal["black", "clamp", "periodic", "mirror"]
 DataType = Literal["uint8", "uint16", "half", "float"]
 NanPolicy = Literal["error", "black", "fill"]
 BumpFormat = Literal["height", "normal", "auto"]
-BlockFormat = Literal["bc1", "bc3", "bc4", "bc5", "bc7", "astc4x4", "astc8x8"]
+BlockFormat = Literal["bc1", "bc3", "bc4", "bc5", "bc6h", "bc7", "astc4x4", "astc8x8"]
 Size = Union[str, int]
 ImageIn = Union[PathLike, npt.NDArray[np.uint8], npt.NDArray[np.uint16], npt.NDArray[np.float16],
                 npt.NDArray[np.float32], npt.NDArray[np.float64]]

@@ -131,10 +131,12 @@ def test_srgb_colour_gets_the_dx10_header_and_srgb_formats(tmp_path):
 
 KTX2_ID = b"\xabKTX 20\xbb\r\n\x1a\n"
 VK = {131: ("bc1", 8, False), 132: ("bc1", 8, True), 137: ("bc3", 16, False), 138: ("bc3", 16, True),
-      139: ("bc4", 8, False), 141: ("bc5", 16, False), 145: ("bc7", 16, False), 146: ("bc7", 16, True),
+      139: ("bc4", 8, False), 141: ("bc5", 16, False), 143: ("bc6h", 16, False), 145: ("bc7", 16, False),
+      146: ("bc7", 16, True),
       157: ("astc4x4", 16, False), 158: ("astc4x4", 16, True), 171: ("astc8x8", 16, False),
       172: ("astc8x8", 16, True)}
-DF_MODEL = {"bc1": 128, "bc3": 130, "bc4": 131, "bc5": 132, "bc7": 134, "astc4x4": 162, "astc8x8": 162}
+DF_MODEL = {"bc1": 128, "bc3": 130, "bc4": 131, "bc5": 132, "bc6h": 133, "bc7": 134, "astc4x4": 162,
+            "astc8x8": 162}
 BLOCK_SIZE = {"astc8x8": 8}
 
 
@@ -175,7 +177,9 @@ def check_ktx2(data):
     for i, (s0, position, lower, upper) in enumerate(samples):
         offset, length, channel = s0 & 0xFFFF, (s0 >> 16 & 0xFF) + 1, s0 >> 24
         assert offset == i * bits and length == bits, "each sample covers its half of the block"
-        assert position == 0 and lower == 0 and upper == 0xFFFFFFFF, "UNORM range"
+        floats = fmt == "bc6h"  # BC6H_UFLOAT: a FLOAT sample from 0.0f to 1.0f
+        assert position == 0 and lower == 0 and upper == (0x3F800000 if floats else 0xFFFFFFFF), "sample range"
+        assert (channel & 0x80 != 0) == floats and channel & 0x40 == 0, "FLOAT exactly for float formats; unsigned"
         channel_id = channel & 0xF
         assert channel_id == {"bc3": [15, 0], "bc5": [0, 1]}.get(fmt, [0])[i], "channel ids"
         assert (channel & 0x10 != 0) == (srgb and channel_id == 15), "alpha is linear in sRGB formats"
@@ -407,3 +411,112 @@ def test_more_effort_is_never_worse_overall(tmp_path):
         entry = mipkit.make_texture(PHOTO, out, block_format="bc1", block_quality=quality)
         errors.append(entry["block_levels"][0]["psnr"])
     assert errors[0] < errors[1] <= errors[2]
+
+
+# --- BC6H: HDR --------------------------------------------------------------
+
+def hdr_exr(tmp_path, w=200, h=120):
+    """Half RGB from 2^-4 to 2^8 across, with texture in every channel."""
+    y, x = np.mgrid[0:h, 0:w]
+    x, y = x[..., None], y[..., None]
+    img = np.exp2(-4 + 12 * x / w) * (0.2 + 0.8 * ((x * 7 + y * 3 * np.arange(1, 4)) % 17) / 16)
+    path = tmp_path / "hdr.exr"
+    mipkit.write_image(img.astype(np.float32), path, colorspace="linear", data_type="half")
+    return path
+
+
+def dds_dx10(blocks, width, height, dxgi):
+    """A one-level DDS with DX10's header around `blocks`."""
+    header = struct.pack("<4s7I44x", b"DDS ", 124, 0x1 | 0x2 | 0x4 | 0x1000 | 0x80000, height, width, len(blocks),
+                         0, 1)
+    pixelformat = struct.pack("<2I4s5I", 32, 0x4, b"DX10", 0, 0, 0, 0, 0)
+    caps = struct.pack("<5I", 0x1000, 0, 0, 0, 0)
+    return header + pixelformat + caps + struct.pack("<5I", dxgi, 3, 0, 1, 0) + blocks
+
+
+def test_bc6h_decodes_random_blocks_of_every_mode_as_imagecodecs_does(tmp_path):
+    # Random bits under each of the fourteen modes' mode bits (and the four
+    # reserved ones): mipkit's decoder and bcdec's agree bit for bit.
+    rng = np.random.default_rng(6)
+    modes = [0, 1, 2, 6, 10, 14, 18, 22, 26, 30, 3, 7, 11, 15, 19, 23, 27, 31]
+    blocks = rng.integers(0, 256, size=(64 * 64 // 16, 16), dtype=np.uint8)
+    for i in range(len(blocks)):
+        m = modes[i % len(modes)]
+        bits = 2 if m < 2 else 5
+        blocks[i, 0] = (int(blocks[i, 0]) & ~((1 << bits) - 1) & 0xFF) | m
+    path = tmp_path / "random.dds"
+    path.write_bytes(dds_dx10(blocks.tobytes(), 64, 64, 95))
+    t = mipkit.read_blocks(path)
+    assert t["format"] == "bc6h" and t["levels"][0].dtype == np.float16
+    theirs = imagecodecs.bcn_decode(blocks.tobytes(), 6, shape=(64, 64, 3))
+    assert np.array_equal(theirs.view(np.uint16), t["levels"][0].view(np.uint16))
+
+
+@pytest.mark.parametrize("container", ["dds", "ktx2"])
+def test_hdr_goes_to_bc6h_and_independent_decoders_agree(tmp_path, container):
+    src = hdr_exr(tmp_path)
+    out = tmp_path / f"hdr.{container}"
+    entry = mipkit.make_texture(src, out)
+    assert entry["block_format"] == "bc6h" and entry["data_type"] == "half"
+    t = mipkit.read_blocks(out)
+    assert t["format"] == "bc6h" and not t["srgb"]
+    if container == "dds":
+        data = out.read_bytes()
+        assert data[84:88] == b"DX10" and struct.unpack("<I", data[128:132])[0] == 95  # BC6H_UF16
+    else:
+        check_ktx2(out.read_bytes())
+    for level, blocks in zip(t["levels"], t["blocks"]):
+        h, w = level.shape[:2]
+        bh, bw = (h + 3) // 4 * 4, (w + 3) // 4 * 4
+        ic = imagecodecs.bcn_decode(blocks, 6, shape=(bh, bw, 3))[:h, :w]
+        assert np.array_equal(ic.view(np.uint16), level.view(np.uint16)), (w, h)
+    # (OpenImageIO's DX10 reader is the second decoder: test_block_containers.cpp.
+    # texture2ddecoder's decode_bc6 gives 8-bit texels, some of them wrong
+    # near 1.0, so it is not one.)
+
+
+def test_the_bc6h_json_error_is_in_linear_light_against_the_half_levels(tmp_path):
+    # The same job to a .tx stores the half levels the blocks encode.
+    src = hdr_exr(tmp_path)
+    out, tx = tmp_path / "hdr.ktx2", tmp_path / "same.tx"
+    entry = mipkit.make_texture(src, out)
+    mipkit.make_texture(src, tx)
+    decoded = mipkit.read_blocks(out)["levels"]
+    with tifffile.TiffFile(tx) as f:
+        stored = [page.asarray() for page in f.pages]
+    assert stored[0].dtype == np.float16 and len(stored) == len(decoded) == len(entry["block_levels"])
+    for level, (s, d, j) in enumerate(zip(stored, decoded, entry["block_levels"])):
+        mse = np.mean((d.astype(float) - s.astype(float)) ** 2)
+        assert j["rmse_linear"] == pytest.approx(np.sqrt(mse), rel=1e-4), level
+        if mse == 0:
+            assert j["psnr"] is None, level  # JSON has no infinity
+            continue
+        assert j["psnr"] == pytest.approx(10 * np.log10(1 / mse), abs=1e-6), level
+
+
+def test_bc6h_is_the_same_for_1_2_and_3_threads_and_mipmem_and_texstrip_read_it(tmp_path):
+    src = hdr_exr(tmp_path, 300, 200)
+    outs = []
+    for threads in (1, 2, 3):
+        out = tmp_path / f"t{threads}.ktx2"
+        mipkit.make_texture(src, out, threads=threads, tile=(16, 16), compression="zstd", block_quality="fastest")
+        outs.append(out.read_bytes())
+    assert outs[0] == outs[1] == outs[2]
+    entry, = tool_json("mipmem", tmp_path / "t1.ktx2", "--json")
+    assert entry["data_type"] == "bc6h"
+    assert [l["padded_bytes"] for l in entry["levels"]] == [len(b) for b in mipkit.read_blocks(tmp_path / "t1.ktx2")["blocks"]]
+    # texstrip samples the decoded half levels: its errors are the .exr's
+    # within 15% (BC6H's palettes smooth the 17-texel pattern, which point
+    # lookups alias).
+    rows = {}
+    for name in ("t1.ktx2", "same.exr"):
+        if name == "same.exr":
+            mipkit.make_texture(src, tmp_path / name, wrap="periodic")
+        else:
+            mipkit.make_texture(src, tmp_path / "p.ktx2", wrap="periodic")
+            name = "p.ktx2"
+        report = tmp_path / (name + ".json")
+        run_tool("texstrip", tmp_path / name, "--methods", "point,trilinear", "--reference-spp", "16", "--json", report)
+        rows[name] = {m["name"]: m["rmse"] for m in json.loads(report.read_text())["methods"]}
+    for method in ("point", "trilinear"):
+        assert rows["p.ktx2"][method] == pytest.approx(rows["same.exr"][method], rel=0.15), method

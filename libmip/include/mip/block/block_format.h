@@ -6,7 +6,8 @@
 // name, its block size, how many channels its texels take, and the codes the
 // containers store it under (DDS's legacy FourCC and DXGI format, Vulkan's
 // VkFormat for KTX2, the Khronos data format's colour model). A region of
-// 8-bit texels is encoded to blocks in row order here, whatever the format.
+// texels (8-bit codes, or half floats for bc6h) is encoded to blocks in row
+// order here, whatever the format.
 
 #include <array>
 #include <cstdint>
