@@ -6,10 +6,8 @@ under an exposure ramp of 2^-4 to 2^8), one thread each: the RMS error in
 half steps (the difference of the values' half-float bits, near a relative
 error), the linear RMSE, both of the blocks decoded by imagecodecs, and
 seconds per megapixel (median of RUNS). A table per image and one over all.
-Run by bench/bc6h_vs_ispc.sh."""
+Run by bench/bc_vs_peers.sh, after bc_vs_peers.py."""
 
-import os
-import subprocess
 import sys
 import time
 
@@ -17,41 +15,16 @@ import imagecodecs
 import ispc_texcomp
 import numpy as np
 
-RUNS = int(os.environ.get("RUNS", "3"))
+from peers import centre_crop, image_name, median_time, mipkit
+
 WORK = sys.argv[1]
-ENCODER = os.path.join(WORK, "encode_image")
 
 
 def load(path):
-    a = imagecodecs.imread(path)[..., :3]
-    h, w = a.shape[:2]
-    side = min(1024, h // 4 * 4, w // 4 * 4)
-    y, x = (h - side) // 2, (w - side) // 2
-    s = a[y:y + side, x:x + side].astype(np.float64) / 255
+    s = centre_crop(path).astype(np.float64) / 255
     linear = np.where(s <= 0.04045, s / 12.92, ((s + 0.055) / 1.055) ** 2.4)
-    ramp = np.exp2(-4 + 12 * np.arange(side) / side)[None, :, None]
+    ramp = np.exp2(-4 + 12 * np.arange(s.shape[1]) / s.shape[1])[None, :, None]
     return (linear * ramp).astype(np.float16)
-
-
-def median_time(run):
-    times, out = [], None
-    for _ in range(RUNS):
-        seconds, out = run()
-        times.append(seconds)
-    return sorted(times)[len(times) // 2], out
-
-
-def mipkit(effort, img):
-    h, w = img.shape[:2]
-    raw, out = os.path.join(WORK, "bench.half"), os.path.join(WORK, "bench.blocks")
-    img.tofile(raw)
-
-    def run():
-        seconds = float(subprocess.run([ENCODER, "bc6h", str(effort), raw, str(w), str(h), out], check=True,
-                                       capture_output=True, text=True).stdout)
-        with open(out, "rb") as f:
-            return seconds, f.read()
-    return run
 
 
 def ispc(profile, img):
@@ -69,7 +42,7 @@ def ispc(profile, img):
 
 def measure(img):
     h, w = img.shape[:2]
-    rows = [(f"mipkit effort {e}", mipkit(e, img)) for e in (0, 25, 50, 100)]
+    rows = [(f"mipkit effort {e}", mipkit(WORK, "bc6h", e, img)) for e in (0, 25, 50, 100)]
     rows += [(f"ispc {p}", ispc(p, img)) for p in ("veryfast", "fast", "basic", "slow", "veryslow")]
     bits = img.view(np.uint16).astype(np.float64)
     out = []
@@ -94,7 +67,7 @@ def main():
     total = None
     for path in sys.argv[2:]:
         rows = measure(load(path))
-        table(os.path.basename(os.path.dirname(os.path.dirname(os.path.dirname(path)))), rows)
+        table(image_name(path), rows)
         total = rows if total is None else [(a[0], a[1] + b[1], a[2] + b[2], a[3] + b[3], a[4] + b[4])
                                             for a, b in zip(total, rows)]
     table(f"all {len(sys.argv) - 2}", total)

@@ -11,57 +11,26 @@ bench/bc_vs_peers.sh."""
 
 import ctypes
 import os
-import subprocess
 import sys
-import time
 
 import bc7enc
 import imagecodecs
 import ispc_texcomp
 import numpy as np
 
-RUNS = int(os.environ.get("RUNS", "3"))
+from peers import centre_crop, image_name, median_time, mipkit as mipkit_run, wall
+
 WORK = sys.argv[1]
-ENCODER = os.path.join(WORK, "encode_image")
 
 
 def load(path):
-    a = imagecodecs.imread(path)[..., :3]
-    h, w = a.shape[:2]
-    side = min(1024, h // 4 * 4, w // 4 * 4)
-    y, x = (h - side) // 2, (w - side) // 2
-    rgb = a[y:y + side, x:x + side]
+    rgb = centre_crop(path)
+    side = rgb.shape[0]
     return np.ascontiguousarray(np.concatenate([rgb, np.full((side, side, 1), 255, np.uint8)], axis=-1))
 
 
-def median_time(run):
-    times, out = [], None
-    for _ in range(RUNS):
-        seconds, out = run()
-        times.append(seconds)
-    return sorted(times)[len(times) // 2], out
-
-
-def wall(f):
-    def run():
-        t = time.perf_counter()
-        out = f()
-        return time.perf_counter() - t, out
-    return run
-
-
 def mipkit(fmt, effort, img):
-    h, w = img.shape[:2]
-    raw, out = os.path.join(WORK, "bench.rgba"), os.path.join(WORK, "bench.blocks")
-    with open(raw, "wb") as f:
-        f.write(img.tobytes())
-
-    def run():
-        seconds = float(subprocess.run([ENCODER, fmt, str(effort), raw, str(w), str(h), out], check=True,
-                                       capture_output=True, text=True).stdout)
-        with open(out, "rb") as f:
-            return seconds, f.read()
-    return run
+    return mipkit_run(WORK, fmt, effort, img)
 
 
 def ispc(fmt, profile, img):
@@ -164,8 +133,7 @@ def main():
     for path in sys.argv[2:]:
         img = load(path)
         rows = measure(img)
-        table(f"{os.path.basename(os.path.dirname(os.path.dirname(os.path.dirname(path))))} "
-              f"({img.shape[1]}x{img.shape[0]} centre crop)", rows)
+        table(f"{image_name(path)} ({img.shape[1]}x{img.shape[0]} centre crop)", rows)
         for fmt, name, sse, seconds, below, texels in rows:
             t = total.setdefault((fmt, name), [0.0, 0.0, 0.0, 0])
             t[0] += sse
