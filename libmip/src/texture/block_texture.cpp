@@ -79,6 +79,19 @@ uint32_t fourcc(const char* code)
            uint32_t(uint8_t(code[3])) << 24;
 }
 
+// The row whose container code (DXGI's or Vulkan's: its UNORM and sRGB
+// columns) is `code`, into t's format and sRGB-ness; false when none is.
+bool find_format(uint32_t code, uint32_t BlockFormatInfo::*unorm, uint32_t BlockFormatInfo::*srgb, BlockTexture& t)
+{
+    for (const BlockFormatInfo& f : block_format_table)
+        if (f.block_bytes && code != 0 && (code == f.*unorm || code == f.*srgb)) {
+            t.format = f.format;
+            t.srgb = code == f.*srgb;
+            return true;
+        }
+    return false;
+}
+
 BlockTexture read_dds(const Bytes& b)
 {
     BlockTexture t;
@@ -91,13 +104,7 @@ BlockTexture read_dds(const Bytes& b)
     if (code == fourcc("DX10")) {
         const uint32_t dxgi = b.u32(128);
         data = 148;
-        for (const BlockFormatInfo& f : block_format_table)
-            if (f.dxgi_unorm && (dxgi == f.dxgi_unorm || (f.dxgi_srgb && dxgi == f.dxgi_srgb))) {
-                t.format = f.format;
-                t.srgb = dxgi == f.dxgi_srgb;
-                found = true;
-            }
-        if (!found)
+        if (!find_format(dxgi, &BlockFormatInfo::dxgi_unorm, &BlockFormatInfo::dxgi_srgb, t))
             b.fail("DXGI format " + std::to_string(dxgi) + " is not a block format mipkit reads");
         t.premultiplied = b.u32(144) == 2;
     } else {
@@ -151,14 +158,7 @@ BlockTexture read_ktx2(const Bytes& b)
     BlockTexture t;
     t.container = FileFormat::Ktx2;
     const uint32_t vk = b.u32(12);
-    bool found = false;
-    for (const BlockFormatInfo& f : block_format_table)
-        if (f.block_bytes && (vk == f.vk_unorm || (f.vk_srgb && vk == f.vk_srgb))) {
-            t.format = f.format;
-            t.srgb = vk == f.vk_srgb;
-            found = true;
-        }
-    if (!found)
+    if (!find_format(vk, &BlockFormatInfo::vk_unorm, &BlockFormatInfo::vk_srgb, t))
         b.fail("VkFormat " + std::to_string(vk) + " is not a block format mipkit reads");
     if (b.u32(28) > 1 || b.u32(32) > 0 || b.u32(36) != 1)
         b.fail("not a 2D texture (a 3D texture, an array or a cube map)");
