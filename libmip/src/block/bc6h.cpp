@@ -518,6 +518,23 @@ void spread_ranking(const uint16_t* texels, std::array<std::pair<double, int>, 3
     }
 }
 
+// The 32 partitions, each with the error of its regions' principal ends in
+// the untransformed two-region mode (6 bits an endpoint, no deltas).
+void untransformed_ranking(const uint16_t* texels, std::array<std::pair<double, int>, 32>& ranked)
+{
+    constexpr int untransformed = 9;  // modes[9]: value 30, 6666
+    static_assert(!modes[untransformed].transformed && modes[untransformed].regions == 2);
+    for (int p = 0; p < 32; ++p) {
+        Ends ends;
+        for (int r = 0; r < 2; ++r) {
+            double u[16][3];
+            principal_ends(u, region_texels(texels, 2, p, r, u), ends.e[2 * r], ends.e[2 * r + 1]);
+        }
+        orient(texels, 2, p, ends);
+        ranked[size_t(p)] = {double(evaluate(texels, untransformed, p, ends).error), p};
+    }
+}
+
 void pack(const Encoding& e, uint8_t block[16])
 {
     const Bc6Mode& mode = modes[size_t(e.mode)];
@@ -562,14 +579,28 @@ void encode_bc6h(const uint16_t rgb[48], uint8_t block[16], int effort)
     effort = std::clamp(effort, 0, 100);
     const int rounds = effort >= 75 ? 2 : 1;
     Encoding best = best_for(texels, 1, 0, rounds);
-    // The partitions whose regions lie nearest their lines, the best few tried.
+    // The partitions whose regions lie nearest their lines, the best few
+    // tried; from effort 25 also the few whose regions the untransformed
+    // 6-bit mode fits best (where the deltas of the others are what limits
+    // them: smooth gradients over a wide range).
     std::array<std::pair<double, int>, 32> ranked;
     spread_ranking(texels, ranked);
     const int tried = 1 + effort / 12;
     std::partial_sort(ranked.begin(), ranked.begin() + tried, ranked.end());
-    for (int i = 0; i < tried && best.error > 0; ++i)
-        if (Encoding two = best_for(texels, 2, ranked[size_t(i)].second, rounds); two.error < best.error)
-            best = two;
+    uint32_t chosen = 0;
+    for (int i = 0; i < tried; ++i)
+        chosen |= 1u << ranked[size_t(i)].second;
+    if (effort >= 25) {
+        untransformed_ranking(texels, ranked);
+        const int more = effort / 25;
+        std::partial_sort(ranked.begin(), ranked.begin() + more, ranked.end());
+        for (int i = 0; i < more; ++i)
+            chosen |= 1u << ranked[size_t(i)].second;
+    }
+    for (int p = 0; p < 32 && best.error > 0; ++p)
+        if ((chosen >> p) & 1)
+            if (Encoding two = best_for(texels, 2, p, rounds); two.error < best.error)
+                best = two;
     pack(best, block);
 }
 
