@@ -9,6 +9,7 @@
 // (6, 5 with each rotation, 1 and 3, then 0, 2 and 4; 7 with alpha) and the
 // one of least squared error kept. Opaque blocks decode opaque.
 #include "block/bc7_bits.h"
+#include "block/bc7_ranking.h"
 #include "mip/block/bc.h"
 
 #include <algorithm>
@@ -48,17 +49,12 @@ struct Subset {
     float v[16][4] = {};
 };
 
-int bits_of(const SubsetSpec& s, int c) { return c < 3 ? s.colour_bits : s.alpha_bits; }
-
-int expand(const SubsetSpec& s, int c, int code, int p)
-{
-    return detail::bc7_expand(code, p, bits_of(s, c), s.pbits != 0);
-}
-
 // The nearest code to each 8-bit value, for every width and p-bit: one
-// table of 256 per (bits 4..8, p-bit kind), built once.
+// table of 256 per (bits 4..8, p-bit kind), built once; and for each index
+// width, the last palette entry whose weight is at most each 0..64.
 struct QuantiseTables {
     uint8_t code[9][3][256];  // [bits][0: no p-bit, 1: p = 0, 2: p = 1][value]
+    uint8_t below[5][65];     // [index bits][weight]
     QuantiseTables()
     {
         for (int bits = 4; bits <= 8; ++bits)  // BC7's widths: 4 (mode 0) to 8
@@ -74,28 +70,60 @@ struct QuantiseTables {
                     }
                     code[bits][kind][v] = uint8_t(best);
                 }
+        for (int bits = 2; bits <= 4; ++bits)
+            for (int weight = 0, k = 0; weight <= 64; ++weight) {
+                while (k + 1 < (1 << bits) && detail::bc7_weights(bits)[k + 1] <= weight)
+                    ++k;
+                below[bits][weight] = uint8_t(k);
+            }
     }
 };
 
-int quantise(const SubsetSpec& s, int c, float value, int p)
+const QuantiseTables& quantise_tables()
 {
     static const QuantiseTables tables;
-    const int v = int(std::clamp(value, 0.0f, 255.0f) + 0.5f);
-    return tables.code[bits_of(s, c)][s.pbits ? 1 + p : 0][v];
+    return tables;
 }
+
+// A subset's channels [First, Last) as the mode stores them: each value's
+// nearest code under a p-bit, and a code widened back to 8 bits.
+template <int First, int Last>
+struct Codes {
+    const uint8_t* nearest[2][4] = {};  // [p][channel]
+    int bits[4] = {};
+    bool pbit = false;
+
+    explicit Codes(const SubsetSpec& s)
+    {
+        const QuantiseTables& t = quantise_tables();
+        pbit = s.pbits != 0;
+        for (int c = First; c < Last; ++c) {
+            bits[c] = c < 3 ? s.colour_bits : s.alpha_bits;
+            for (int p = 0; p < 2; ++p)
+                nearest[p][c] = t.code[bits[c]][pbit ? 1 + p : 0];
+        }
+    }
+    int quantise(int c, float value, int p) const
+    {
+        return nearest[p][c][int(std::clamp(value, 0.0f, 255.0f) + 0.5f)];
+    }
+    int expand(int c, int code, int p) const { return detail::bc7_expand(code, p, bits[c], pbit); }
+};
 
 // Indices and error of quantised endpoints: each texel's nearest palette
 // entry, looked for around its projection onto the endpoints' line (the
 // entries are monotone along it, so the nearest is within one of it).
-void evaluate(const Subset& sub, const SubsetSpec& s, SubsetFit& f)
+template <int First, int Last>
+void evaluate(const Subset& sub, const SubsetSpec& s, const Codes<First, Last>& codes, SubsetFit& f)
 {
     const int window = s.every_pbit ? 1 : 0;
     const int n = 1 << s.index_bits;
     const uint8_t* w = detail::bc7_weights(s.index_bits);
+    const uint8_t* below = quantise_tables().below[s.index_bits];
     int pal[16][4];
     float a[4] = {}, d[4] = {}, dd = 0;
-    for (int c = s.first; c < s.last; ++c) {
-        const int lo = expand(s, c, f.q[0][c], f.p[0]), hi = expand(s, c, f.q[1][c], f.p[1]);
+    for (int c = First; c < Last; ++c) {
+        const int lo = codes.expand(c, f.q[0][c], f.p[0]), hi = codes.expand(c, f.q[1][c], f.p[1]);
         for (int k = 0; k < n; ++k)
             pal[k][c] = detail::bc7_interpolate(lo, hi, w[k]);
         a[c] = float(lo);
@@ -106,16 +134,13 @@ void evaluate(const Subset& sub, const SubsetSpec& s, SubsetFit& f)
     f.error = 0;
     for (int i = 0; i < sub.count; ++i) {
         float t = 0;
-        for (int c = s.first; c < s.last; ++c)
+        for (int c = First; c < Last; ++c)
             t += (sub.v[i][c] - a[c]) * d[c];
-        const float weight = std::clamp(t * scale, 0.0f, 64.0f);
-        int k0 = 0;
-        while (k0 + 1 < n && w[k0 + 1] <= weight)
-            ++k0;
+        const int k0 = below[int(std::clamp(t * scale, 0.0f, 64.0f))];
         int best = k0, best_err = 1 << 30;
         for (int k = std::max(0, k0 - 1); k <= std::min(n - 1, k0 + 1 + window); ++k) {
             int e = 0;
-            for (int c = s.first; c < s.last; ++c) {
+            for (int c = First; c < Last; ++c) {
                 const int diff = pal[k][c] - int(sub.v[i][c]);
                 e += diff * diff;
             }
@@ -153,11 +178,12 @@ int pbit_choices(const SubsetSpec& s, int out[4][2])
 }
 
 // How far an endpoint lands from where it was asked to under p-bit p.
-float quantisation_error(const SubsetSpec& s, const float e[4], int p)
+template <int First, int Last>
+float quantisation_error(const Codes<First, Last>& codes, const float e[4], int p)
 {
     float err = 0;
-    for (int c = s.first; c < s.last; ++c) {
-        const float d = float(expand(s, c, quantise(s, c, e[c], p), p)) - e[c];
+    for (int c = First; c < Last; ++c) {
+        const float d = float(codes.expand(c, codes.quantise(c, e[c], p), p)) - e[c];
         err += d * d;
     }
     return err;
@@ -165,27 +191,31 @@ float quantisation_error(const SubsetSpec& s, const float e[4], int p)
 
 // Quantises float endpoints under each p-bit choice (or only the one that
 // lands each endpoint nearest); keeps the best in f.
-void try_endpoints(const Subset& sub, const SubsetSpec& s, const float e[2][4], SubsetFit& f)
+template <int First, int Last>
+void try_endpoints(const Subset& sub, const SubsetSpec& s, const Codes<First, Last>& codes, const float e[2][4],
+                   SubsetFit& f)
 {
     int choices[4][2];
     int n = pbit_choices(s, choices);
     if (!s.every_pbit && n > 1) {
+        float err[2][2];  // [endpoint][p]
         for (int j = 0; j < 2; ++j)
-            choices[0][j] = quantisation_error(s, e[j], 1) < quantisation_error(s, e[j], 0);
+            for (int p = 0; p < 2; ++p)
+                err[j][p] = quantisation_error(codes, e[j], p);
+        for (int j = 0; j < 2; ++j)
+            choices[0][j] = err[j][1] < err[j][0];
         if (s.pbits == 1)  // shared: one bit for both
-            choices[0][0] = choices[0][1] =
-                quantisation_error(s, e[0], 1) + quantisation_error(s, e[1], 1) <
-                quantisation_error(s, e[0], 0) + quantisation_error(s, e[1], 0);
+            choices[0][0] = choices[0][1] = err[0][1] + err[1][1] < err[0][0] + err[1][0];
         n = 1;
     }
     for (int k = 0; k < n; ++k) {
         SubsetFit t;
         for (int j = 0; j < 2; ++j) {
             t.p[j] = choices[k][j];
-            for (int c = s.first; c < s.last; ++c)
-                t.q[j][c] = quantise(s, c, e[j][c], t.p[j]);
+            for (int c = First; c < Last; ++c)
+                t.q[j][c] = codes.quantise(c, e[j][c], t.p[j]);
         }
-        evaluate(sub, s, t);
+        evaluate(sub, s, codes, t);
         if (t.error < f.error)
             f = t;
     }
@@ -193,43 +223,44 @@ void try_endpoints(const Subset& sub, const SubsetSpec& s, const float e[2][4], 
 
 // The texels' extent along their principal axis (power iteration on the
 // scatter matrix from the axis of the largest spread).
-void principal_endpoints(const Subset& sub, const SubsetSpec& s, float e[2][4])
+template <int First, int Last>
+void principal_endpoints(const Subset& sub, float e[2][4])
 {
     float mean[4] = {};
     for (int i = 0; i < sub.count; ++i)
-        for (int c = s.first; c < s.last; ++c)
+        for (int c = First; c < Last; ++c)
             mean[c] += sub.v[i][c] / float(sub.count);
     float cov[4][4] = {};
     for (int i = 0; i < sub.count; ++i)
-        for (int a = s.first; a < s.last; ++a)
-            for (int b = s.first; b < s.last; ++b)
+        for (int a = First; a < Last; ++a)
+            for (int b = First; b < Last; ++b)
                 cov[a][b] += (sub.v[i][a] - mean[a]) * (sub.v[i][b] - mean[b]);
     float axis[4] = {};
-    for (int c = s.first; c < s.last; ++c)
+    for (int c = First; c < Last; ++c)
         axis[c] = cov[c][c];
     for (int iteration = 0; iteration < 6; ++iteration) {
         float next[4] = {}, norm = 0;
-        for (int a = s.first; a < s.last; ++a) {
-            for (int b = s.first; b < s.last; ++b)
+        for (int a = First; a < Last; ++a) {
+            for (int b = First; b < Last; ++b)
                 next[a] += cov[a][b] * axis[b];
             norm = std::max(norm, std::abs(next[a]));
         }
         if (norm <= 0)
             break;
-        for (int c = s.first; c < s.last; ++c)
+        for (int c = First; c < Last; ++c)
             axis[c] = next[c] / norm;
     }
     float lo = 0, hi = 0, len = 0;
-    for (int c = s.first; c < s.last; ++c)
+    for (int c = First; c < Last; ++c)
         len += axis[c] * axis[c];
     for (int i = 0; i < sub.count && len > 0; ++i) {
         float t = 0;
-        for (int c = s.first; c < s.last; ++c)
+        for (int c = First; c < Last; ++c)
             t += (sub.v[i][c] - mean[c]) * axis[c];
         lo = std::min(lo, t / len);
         hi = std::max(hi, t / len);
     }
-    for (int c = s.first; c < s.last; ++c) {
+    for (int c = First; c < Last; ++c) {
         e[0][c] = mean[c] + lo * axis[c];
         e[1][c] = mean[c] + hi * axis[c];
     }
@@ -237,6 +268,7 @@ void principal_endpoints(const Subset& sub, const SubsetSpec& s, float e[2][4])
 
 // Least-squares endpoints for the fit's indices; false when every texel has
 // the same weight (the system is singular).
+template <int First, int Last>
 bool least_squares(const Subset& sub, const SubsetSpec& s, const SubsetFit& f, float e[2][4])
 {
     const uint8_t* w = detail::bc7_weights(s.index_bits);
@@ -246,7 +278,7 @@ bool least_squares(const Subset& sub, const SubsetSpec& s, const SubsetFit& f, f
         aa += u * u;
         ab += u * t;
         bb += t * t;
-        for (int c = s.first; c < s.last; ++c) {
+        for (int c = First; c < Last; ++c) {
             ax[c] += u * sub.v[i][c];
             bx[c] += t * sub.v[i][c];
         }
@@ -254,28 +286,49 @@ bool least_squares(const Subset& sub, const SubsetSpec& s, const SubsetFit& f, f
     const float det = aa * bb - ab * ab;
     if (std::abs(det) < 1e-6f)
         return false;
-    for (int c = s.first; c < s.last; ++c) {
+    for (int c = First; c < Last; ++c) {
         e[0][c] = (bb * ax[c] - ab * bx[c]) / det;
         e[1][c] = (aa * bx[c] - ab * ax[c]) / det;
     }
     return true;
 }
 
-SubsetFit fit_subset(const Subset& sub, const SubsetSpec& s, int rounds)
+template <int First, int Last>
+SubsetFit fit_channels(const Subset& sub, const SubsetSpec& s, int rounds)
 {
+    const Codes<First, Last> codes(s);
     SubsetFit best;
     float e[2][4];
-    principal_endpoints(sub, s, e);
-    try_endpoints(sub, s, e, best);
+    principal_endpoints<First, Last>(sub, e);
+    try_endpoints(sub, s, codes, e, best);
     for (int r = 0; r < rounds && best.error > 0; ++r) {
         const int before = best.error;
-        if (!least_squares(sub, s, best, e))
+        if (!least_squares<First, Last>(sub, s, best, e))
             break;
-        try_endpoints(sub, s, e, best);
+        try_endpoints(sub, s, codes, e, best);
         if (best.error >= before)
             break;
     }
     return best;
+}
+
+// A subset's fit, by its channels: colour (0-3), colour and alpha (0-4), or
+// alpha alone (3-4, modes 4 and 5). An opaque mode 6 fits colour alone:
+// its alpha, 255 throughout, takes code 127 under p-bit 1 and adds nothing
+// to any texel's projection or error.
+SubsetFit fit_subset(const Subset& sub, const SubsetSpec& s, int rounds)
+{
+    if (s.first == 3)
+        return fit_channels<3, 4>(sub, s, rounds);
+    if (s.last == 3)
+        return fit_channels<0, 3>(sub, s, rounds);
+    if (!s.opaque)
+        return fit_channels<0, 4>(sub, s, rounds);
+    SubsetSpec colour = s;
+    colour.last = 3;
+    SubsetFit fit = fit_channels<0, 3>(sub, colour, rounds);
+    fit.q[0][3] = fit.q[1][3] = 127;
+    return fit;
 }
 
 // The subsets of a partition, texels as given (RGBA, 0..255).
@@ -386,172 +439,18 @@ Candidate encode_separate(const float texels[16][4], int mode, int rotation, int
     return c;
 }
 
-// How far a set of texels lies off its best line: the scatter's trace less
-// its largest eigenvalue, from sums of the texels and of their products.
-struct Moments {
-    float n = 0, s[4] = {}, ss[10] = {};  // ss: the upper triangle, row by row
-
-    void add(const Moments& m)
-    {
-        n += m.n;
-        for (int i = 0; i < 4; ++i)
-            s[i] += m.s[i];
-        for (int i = 0; i < 10; ++i)
-            ss[i] += m.ss[i];
-    }
-    static Moments of(const float* v)
-    {
-        Moments m;
-        m.n = 1;
-        for (int a = 0, k = 0; a < 4; ++a) {
-            m.s[a] = v[a];
-            for (int b = a; b < 4; ++b)
-                m.ss[k++] = v[a] * v[b];
-        }
-        return m;
-    }
-    Moments minus(const Moments& m) const
-    {
-        Moments r = *this;
-        r.n -= m.n;
-        for (int i = 0; i < 4; ++i)
-            r.s[i] -= m.s[i];
-        for (int i = 0; i < 10; ++i)
-            r.ss[i] -= m.ss[i];
-        return r;
-    }
-    float off_line(int channels) const
-    {
-        if (n < 2)
-            return 0;
-        float c[4][4];
-        float trace = 0;
-        for (int a = 0, k = 0; a < 4; ++a)
-            for (int b = a; b < 4; ++b, ++k) {
-                c[a][b] = c[b][a] = ss[k] - s[a] * s[b] / n;
-                if (a == b && a < channels)
-                    trace += c[a][a];
-            }
-        int start = 0;
-        for (int a = 1; a < channels; ++a)
-            if (c[a][a] > c[start][start])
-                start = a;
-        float axis[4] = {c[start][0], c[start][1], c[start][2], c[start][3]}, lambda = 0;
-        for (int it = 0; it < 3; ++it) {
-            float next[4] = {}, norm = 0;
-            for (int a = 0; a < channels; ++a) {
-                for (int b = 0; b < channels; ++b)
-                    next[a] += c[a][b] * axis[b];
-                norm += next[a] * next[a];
-            }
-            if (norm <= 0)
-                return trace;
-            norm = std::sqrt(norm);
-            float rayleigh = 0, len = 0;
-            for (int a = 0; a < channels; ++a) {
-                rayleigh += axis[a] * next[a];
-                len += axis[a] * axis[a];
-                axis[a] = next[a] / norm;
-            }
-            lambda = len > 0 ? rayleigh / len : 0;
-        }
-        return std::max(0.0f, trace - lambda);
-    }
-};
-
-// The scatter's trace of each partition's subsets, summed: how spread out
-// its subsets are, from the texels' sums and squared norms alone.
-std::array<float, 64> spread(const float texels[16][4], int subsets, int available, int channels)
-{
-    float v[16][5], all[5] = {};
-    for (int t = 0; t < 16; ++t) {
-        v[t][4] = 0;
-        for (int c = 0; c < 4; ++c) {
-            v[t][c] = c < channels ? texels[t][c] : 0.0f;
-            v[t][4] += v[t][c] * v[t][c];
-        }
-        for (int i = 0; i < 5; ++i)
-            all[i] += v[t][i];
-    }
-    // Each partition's texels of subsets 1 and 2, one bit each.
-    static const auto masks = [] {
-        std::array<std::array<uint16_t, 3>, 128> m{};  // [subsets == 3][partition][subset]
-        for (int three = 0; three < 2; ++three)
-            for (int p = 0; p < 64; ++p)
-                for (int t = 0; t < 16; ++t)
-                    m[size_t(three * 64 + p)][size_t(detail::bc7_subset(three ? 3 : 2, p, t))] |= uint16_t(1u << t);
-        return m;
-    }();
-    std::array<float, 64> out{};
-    for (int p = 0; p < available; ++p) {
-        float sum[3][5] = {}, n[3] = {};
-        for (int k = 1; k < subsets; ++k)
-            for (unsigned bits = masks[size_t((subsets == 3) * 64 + p)][size_t(k)]; bits; bits &= bits - 1) {
-                const int t = __builtin_ctz(bits);
-                n[k] += 1;
-                for (int i = 0; i < 5; ++i)
-                    sum[k][i] += v[t][i];
-            }
-        n[0] = 16 - n[1] - n[2];
-        for (int i = 0; i < 5; ++i)
-            sum[0][i] = all[i] - sum[1][i] - sum[2][i];
-        for (int k = 0; k < subsets; ++k)
-            if (n[k] > 0)
-                out[size_t(p)] += sum[k][4] - (sum[k][0] * sum[k][0] + sum[k][1] * sum[k][1] +
-                                               sum[k][2] * sum[k][2] + sum[k][3] * sum[k][3]) / n[k];
-    }
-    return out;
-}
-
-// The `count` partitions of `subsets` subsets (of the first `available`)
-// whose subsets lie closest to lines, best first: the least spread-out few
-// ranked again by how far they lie off their principal axes.
-int rank_partitions(const float texels[16][4], int subsets, int available, int channels, int count, int* out)
-{
-    const std::array<float, 64> first = spread(texels, subsets, available, channels);
-    std::array<int, 64> order{};
-    std::iota(order.begin(), order.begin() + available, 0);
-    const auto by = [](const std::array<float, 64>& score) {
-        return [&score](int a, int b) {
-            return score[size_t(a)] != score[size_t(b)] ? score[size_t(a)] < score[size_t(b)] : a < b;
-        };
-    };
-    count = std::min(count, available);
-    const int shortlist = std::min(available, 2 * count + 4);
-    std::partial_sort(order.begin(), order.begin() + shortlist, order.begin() + available, by(first));
-    Moments texel[16], all;
-    for (int t = 0; t < 16; ++t) {
-        texel[t] = Moments::of(texels[t]);
-        all.add(texel[t]);
-    }
-    std::array<float, 64> score{};
-    for (int i = 0; i < shortlist; ++i) {
-        const int p = order[size_t(i)];
-        Moments m[3];
-        for (int t = 0; t < 16; ++t)
-            if (const int k = detail::bc7_subset(subsets, p, t))
-                m[k].add(texel[t]);
-        m[0] = all.minus(m[1]).minus(m[2]);
-        for (int k = 0; k < subsets; ++k)
-            score[size_t(p)] += m[k].off_line(channels);
-    }
-    std::partial_sort(order.begin(), order.begin() + count, order.begin() + shortlist, by(score));
-    std::copy_n(order.begin(), count, out);
-    return count;
-}
-
 void keep(Candidate& best, const Candidate& c)
 {
     if (c.error < best.error)
         best = c;
 }
 
-void try_partitioned(Candidate& best, const float texels[16][4], int mode, int count, int channels, bool opaque,
-                     int effort)
+void try_partitioned(Candidate& best, detail::Bc7PartitionRanking& ranking, const float texels[16][4], int mode, int count,
+                     bool opaque, int effort)
 {
     const Bc7Mode& m = bc7_modes[mode];
     int order[64];
-    const int n = rank_partitions(texels, m.subsets, 1 << m.partition_bits, channels, count, order);
+    const int n = ranking.rank(m.subsets, 1 << m.partition_bits, count, order);
     for (int i = 0; i < n && best.error > 0; ++i)
         keep(best, encode_partitioned(texels, mode, order[i], opaque, effort));
 }
@@ -574,13 +473,14 @@ void encode_bc7(const uint8_t rgba[64], uint8_t block[16], int effort)
     // colour, so there both p-bits are 1 (alpha 255); the other modes keep
     // alpha at 255 or fit it.
     Candidate best = encode_partitioned(texels, 6, 0, opaque, effort);
+    detail::Bc7PartitionRanking ranking(texels, opaque ? 3 : 4);
     if (opaque) {
-        try_partitioned(best, texels, 1, two, 3, true, effort);
+        try_partitioned(best, ranking, texels, 1, two, true, effort);
         if (effort >= 10)
-            try_partitioned(best, texels, 3, two, 3, true, effort);
+            try_partitioned(best, ranking, texels, 3, two, true, effort);
         if (three > 0) {
-            try_partitioned(best, texels, 0, three, 3, true, effort);
-            try_partitioned(best, texels, 2, three, 3, true, effort);
+            try_partitioned(best, ranking, texels, 0, three, true, effort);
+            try_partitioned(best, ranking, texels, 2, three, true, effort);
         }
     }
     // Modes 4 and 5 (alpha, or one colour channel rotated into its place,
@@ -593,7 +493,7 @@ void encode_bc7(const uint8_t rgba[64], uint8_t block[16], int effort)
                 keep(best, encode_separate(texels, 4, rotation, selection, effort));
     }
     if (!opaque)
-        try_partitioned(best, texels, 7, two, 4, false, effort);
+        try_partitioned(best, ranking, texels, 7, two, false, effort);
     detail::pack_bc7(best.fields, block);
 }
 

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright the mipkit authors
+#pragma once
+
+// A BC7 block's partitions ranked for the partitioned modes, each score
+// worked out once per block for every mode that asks (modes 1 and 3 share
+// the 2-subset partitions, 0 and 2 the 3-subset ones): first by how spread
+// out their subsets are, then the least spread few by how far they lie off
+// their principal axes. Both scores come from exact integer sums of the
+// texels and of their products, summed by table for any subset.
+
+#include <array>
+#include <cstdint>
+
+namespace mip::detail {
+
+// The sums of a set of texels' channels and of their products, exact and
+// packed: the four sums 16 bits each (16 x 255 fits), the ten products
+// (the upper triangle, row by row) three to a word, 21 bits each. Sums of
+// disjoint sets add field by field, and a subset's come off its set's.
+struct Bc7Moments {
+    uint64_t w[5] = {};  // w[0]: the sums; w[1..4]: the products
+
+    static Bc7Moments of(const float v[4]);
+    Bc7Moments operator+(const Bc7Moments& m) const
+    {
+        Bc7Moments r;
+        for (int i = 0; i < 5; ++i)
+            r.w[i] = w[i] + m.w[i];
+        return r;
+    }
+    Bc7Moments operator-(const Bc7Moments& m) const
+    {
+        Bc7Moments r;
+        for (int i = 0; i < 5; ++i)
+            r.w[i] = w[i] - m.w[i];
+        return r;
+    }
+    int64_t sum(int c) const { return int64_t((w[0] >> (16 * c)) & 0xffff); }
+    int64_t product(int k) const { return int64_t((w[1 + k / 3] >> (21 * (k % 3))) & 0x1fffff); }
+};
+
+class Bc7PartitionRanking {
+public:
+    // texels: RGBA, 0..255 integers; channels: 3 (opaque: RGB) or 4.
+    Bc7PartitionRanking(const float texels[16][4], int channels);
+
+    // The `count` best partitions of `subsets` (2 or 3) subsets among the
+    // first `available`, best first, into out; returns how many.
+    int rank(int subsets, int available, int count, int* out);
+
+private:
+    Bc7Moments moments(unsigned mask) const;
+    uint64_t sums(unsigned mask) const;  // moments(mask).w[0]
+    void spread(int subsets);
+    float off_line_score(int subsets, int p);
+
+    Bc7Moments table_[4][16];  // the moments of each nibble's texel subsets
+    Bc7Moments all_;
+    int channels_;
+    bool have_spread_[2] = {};
+    std::array<uint64_t, 64> spread_[2] = {};
+    std::array<float, 64> off_line_[2];  // -1: not yet worked out
+};
+
+}  // namespace mip::detail
