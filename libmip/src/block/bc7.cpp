@@ -6,8 +6,9 @@
 // nearest (every choice from effort 50); partitions ranked by how spread out
 // their subsets are, the least spread ranked again by how far they lie off
 // their principal axes, the best few encoded in full; modes tried by effort
-// (6, 5 with each rotation, 1 and 3, then 0, 2 and 4; 7 with alpha) and the
-// one of least squared error kept. Opaque blocks decode opaque.
+// (6, 1, 3, 0 and 2, 5 with each rotation, 4; 7 with alpha) and the one of
+// least squared error kept, a candidate left as soon as its error reaches
+// the best one's. Opaque blocks decode opaque.
 #include "block/bc7_bits.h"
 #include "block/bc7_ranking.h"
 #include "mip/block/bc.h"
@@ -113,8 +114,9 @@ struct Codes {
 // Indices and error of quantised endpoints: each texel's nearest palette
 // entry, looked for around its projection onto the endpoints' line (the
 // entries are monotone along it, so the nearest is within one of it).
+// Stops once the error reaches `cutoff`: such a fit is not kept.
 template <int First, int Last>
-void evaluate(const Subset& sub, const SubsetSpec& s, const Codes<First, Last>& codes, SubsetFit& f)
+void evaluate(const Subset& sub, const SubsetSpec& s, const Codes<First, Last>& codes, SubsetFit& f, int cutoff)
 {
     const int window = s.every_pbit ? 1 : 0;
     const int n = 1 << s.index_bits;
@@ -151,6 +153,8 @@ void evaluate(const Subset& sub, const SubsetSpec& s, const Codes<First, Last>& 
         }
         f.index[i] = uint8_t(best);
         f.error += best_err;
+        if (f.error >= cutoff)
+            return;
     }
 }
 
@@ -215,7 +219,7 @@ void try_endpoints(const Subset& sub, const SubsetSpec& s, const Codes<First, La
             for (int c = First; c < Last; ++c)
                 t.q[j][c] = codes.quantise(c, e[j][c], t.p[j]);
         }
-        evaluate(sub, s, codes, t);
+        evaluate(sub, s, codes, t, f.error);
         if (t.error < f.error)
             f = t;
     }
@@ -229,7 +233,9 @@ void principal_endpoints(const Subset& sub, float e[2][4])
     float mean[4] = {};
     for (int i = 0; i < sub.count; ++i)
         for (int c = First; c < Last; ++c)
-            mean[c] += sub.v[i][c] / float(sub.count);
+            mean[c] += sub.v[i][c];
+    for (int c = First; c < Last; ++c)
+        mean[c] *= 1.0f / float(sub.count);
     float cov[4][4] = {};
     for (int i = 0; i < sub.count; ++i)
         for (int a = First; a < Last; ++a)
@@ -238,7 +244,7 @@ void principal_endpoints(const Subset& sub, float e[2][4])
     float axis[4] = {};
     for (int c = First; c < Last; ++c)
         axis[c] = cov[c][c];
-    for (int iteration = 0; iteration < 6; ++iteration) {
+    for (int iteration = 0; iteration < 3; ++iteration) {
         float next[4] = {}, norm = 0;
         for (int a = First; a < Last; ++a) {
             for (int b = First; b < Last; ++b)
@@ -248,7 +254,7 @@ void principal_endpoints(const Subset& sub, float e[2][4])
         if (norm <= 0)
             break;
         for (int c = First; c < Last; ++c)
-            axis[c] = next[c] / norm;
+            axis[c] = next[c] * (1.0f / norm);
     }
     float lo = 0, hi = 0, len = 0;
     for (int c = First; c < Last; ++c)
@@ -257,8 +263,12 @@ void principal_endpoints(const Subset& sub, float e[2][4])
         float t = 0;
         for (int c = First; c < Last; ++c)
             t += (sub.v[i][c] - mean[c]) * axis[c];
-        lo = std::min(lo, t / len);
-        hi = std::max(hi, t / len);
+        lo = std::min(lo, t);
+        hi = std::max(hi, t);
+    }
+    if (len > 0) {
+        lo /= len;
+        hi /= len;
     }
     for (int c = First; c < Last; ++c) {
         e[0][c] = mean[c] + lo * axis[c];
@@ -388,8 +398,10 @@ SubsetSpec spec_of(int mode, bool opaque, int effort)
     return s;
 }
 
-// One of modes 0, 1, 2, 3, 6, 7 at a partition.
-Candidate encode_partitioned(const float texels[16][4], int mode, int partition, bool opaque, int effort)
+// One of modes 0, 1, 2, 3, 6, 7 at a partition; left unfinished, its error
+// a lower bound, once that reaches `bound` (the best candidate's so far).
+Candidate encode_partitioned(const float texels[16][4], int mode, int partition, bool opaque, int effort,
+                             int bound = 1 << 30)
 {
     const Bc7Mode& m = bc7_modes[mode];
     const SubsetSpec s = spec_of(mode, opaque, effort);
@@ -402,6 +414,8 @@ Candidate encode_partitioned(const float texels[16][4], int mode, int partition,
     for (int k = 0; k < m.subsets; ++k) {
         const SubsetFit fit = fit_subset(subs[size_t(k)], s, rounds);
         c.error += fit.error;
+        if (c.error >= bound)
+            return c;
         place(c.fields, subs[size_t(k)], s, fit, k, false);
     }
     if (m.shared_pbits)  // pack writes each subset's first bit
@@ -411,8 +425,8 @@ Candidate encode_partitioned(const float texels[16][4], int mode, int partition,
 }
 
 // Mode 4 or 5: colour and alpha with index sets of their own, one channel
-// rotated into alpha's place.
-Candidate encode_separate(const float texels[16][4], int mode, int rotation, int selection, int effort)
+// rotated into alpha's place; left unfinished as encode_partitioned is.
+Candidate encode_separate(const float texels[16][4], int mode, int rotation, int selection, int effort, int bound)
 {
     const int rounds = 1 + effort / 40;
     const Bc7Mode& m = bc7_modes[mode];
@@ -432,8 +446,12 @@ Candidate encode_separate(const float texels[16][4], int mode, int rotation, int
     c.fields.mode = mode;
     c.fields.rotation = rotation;
     c.fields.index_selection = selection;
-    const SubsetFit fc = fit_subset(subs[0], colour, rounds), fa = fit_subset(subs[0], alpha, rounds);
-    c.error = fc.error + fa.error;
+    const SubsetFit fa = fit_subset(subs[0], alpha, rounds);  // the cheaper one first
+    c.error = fa.error;
+    if (c.error >= bound)
+        return c;
+    const SubsetFit fc = fit_subset(subs[0], colour, rounds);
+    c.error += fc.error;
     place(c.fields, subs[0], colour, fc, 0, selection != 0);
     place(c.fields, subs[0], alpha, fa, 0, selection == 0);
     return c;
@@ -452,7 +470,7 @@ void try_partitioned(Candidate& best, detail::Bc7PartitionRanking& ranking, cons
     int order[64];
     const int n = ranking.rank(m.subsets, 1 << m.partition_bits, count, order);
     for (int i = 0; i < n && best.error > 0; ++i)
-        keep(best, encode_partitioned(texels, mode, order[i], opaque, effort));
+        keep(best, encode_partitioned(texels, mode, order[i], opaque, effort, best.error));
 }
 
 }  // namespace
@@ -467,17 +485,19 @@ void encode_bc7(const uint8_t rgba[64], uint8_t block[16], int effort)
             texels[t][c] = float(rgba[4 * t + c]);
         opaque = opaque && rgba[4 * t + 3] == 255;
     }
-    // How many partitions each partitioned mode tries, by effort.
-    const int two = 1 + effort / 8, three = effort / 25;
+    // How many partitions each partitioned mode tries, by effort: mode 1's
+    // buy the most error per unit of time, then 3-subset modes 0 and 2's
+    // (one each from effort 20), then mode 3's.
+    const int mode1 = 1 + effort / 5, mode3 = (effort + 10) / 20, three = (effort + 5) / 25, mode7 = 1 + effort / 8;
     // An opaque block stays opaque: mode 6's alpha shares its p-bit with the
     // colour, so there both p-bits are 1 (alpha 255); the other modes keep
     // alpha at 255 or fit it.
     Candidate best = encode_partitioned(texels, 6, 0, opaque, effort);
     detail::Bc7PartitionRanking ranking(texels, opaque ? 3 : 4);
     if (opaque) {
-        try_partitioned(best, ranking, texels, 1, two, true, effort);
-        if (effort >= 10)
-            try_partitioned(best, ranking, texels, 3, two, true, effort);
+        try_partitioned(best, ranking, texels, 1, mode1, true, effort);
+        if (mode3 > 0)
+            try_partitioned(best, ranking, texels, 3, mode3, true, effort);
         if (three > 0) {
             try_partitioned(best, ranking, texels, 0, three, true, effort);
             try_partitioned(best, ranking, texels, 2, three, true, effort);
@@ -487,13 +507,13 @@ void encode_bc7(const uint8_t rgba[64], uint8_t block[16], int effort)
     // with indices of its own) keep an opaque block opaque too.
     const int rotations = opaque ? 4 : (effort >= 30 ? 4 : 1);
     for (int rotation = opaque ? 1 : 0; rotation < rotations && best.error > 0; ++rotation) {
-        keep(best, encode_separate(texels, 5, rotation, 0, effort));
+        keep(best, encode_separate(texels, 5, rotation, 0, effort, best.error));
         if (effort >= 40)
             for (int selection = 0; selection < 2; ++selection)
-                keep(best, encode_separate(texels, 4, rotation, selection, effort));
+                keep(best, encode_separate(texels, 4, rotation, selection, effort, best.error));
     }
     if (!opaque)
-        try_partitioned(best, ranking, texels, 7, two, false, effort);
+        try_partitioned(best, ranking, texels, 7, mode7, false, effort);
     detail::pack_bc7(best.fields, block);
 }
 

@@ -47,7 +47,7 @@ float off_line(const Bc7Moments& m, int n)
         if (c[a][a] > c[start][start])
             start = a;
     float axis[4] = {c[start][0], c[start][1], c[start][2], c[start][3]}, lambda = 0;
-    for (int it = 0; it < 3; ++it) {
+    for (int it = 0; it < 2; ++it) {
         float next[4] = {}, norm = 0;
         for (int a = 0; a < channels; ++a) {
             for (int b = 0; b < channels; ++b)
@@ -89,9 +89,13 @@ Bc7Moments Bc7Moments::of(const float v[4])
 
 Bc7PartitionRanking::Bc7PartitionRanking(const float texels[16][4], int channels) : channels_(channels)
 {
-    for (int nib = 0; nib < 4; ++nib)
-        for (int b = 1; b < 16; ++b)
-            table_[nib][b] = table_[nib][b & (b - 1)] + Bc7Moments::of(texels[4 * nib + __builtin_ctz(unsigned(b))]);
+    for (int nib = 0; nib < 4; ++nib) {
+        for (int bit = 0; bit < 4; ++bit)
+            table_[nib][1 << bit] = Bc7Moments::of(texels[4 * nib + bit]);
+        for (int b = 3; b < 16; ++b)
+            if (b & (b - 1))
+                table_[nib][b] = table_[nib][b & (b - 1)] + table_[nib][b & -b];
+    }
     all_ = moments(0xffff);
     for (auto& scores : off_line_)
         scores.fill(-1.0f);
@@ -114,7 +118,7 @@ int Bc7PartitionRanking::rank(int subsets, int available, int count, int* out)
     if (!have_spread_[three])
         spread(subsets);
     count = std::min(count, available);
-    const int shortlist = std::min(available, 2 * count + 4);
+    const int shortlist = std::min(available, subsets == 3 ? count + 2 : 2 * count + 4);
     std::array<uint64_t, 64> key{};
     for (int p = 0; p < available; ++p)
         key[size_t(p)] = spread_[three][size_t(p)] << 6 | unsigned(p);
@@ -146,9 +150,11 @@ void Bc7PartitionRanking::spread(int subsets)
     int64_t norms = 0;
     for (int c = 0; c < channels_; ++c)
         norms += all_.product(c == 0 ? 0 : c == 1 ? 4 : c == 2 ? 7 : 9);
-    const auto norm = [this](uint64_t sum) {
+    const uint64_t kept = channels_ == 4 ? ~uint64_t(0) : (uint64_t(1) << (16 * channels_)) - 1;
+    const auto norm = [kept](uint64_t sum) {
+        sum &= kept;
         int64_t n = 0;
-        for (int c = 0; c < channels_; ++c) {
+        for (int c = 0; c < 4; ++c) {
             const int64_t v = int64_t((sum >> (16 * c)) & 0xffff);
             n += v * v;
         }
