@@ -6,7 +6,9 @@
 // partition, each subset's line in its own direction and far from the
 // others', lie on lines under that partition alone (any other puts texels
 // of two lines in one subset), so it must come first: among all 64 and, for
-// 3 subsets, among mode 0's first 16.
+// 3 subsets, among mode 0's first 16; and subsets on parallel lines, which
+// the spread alone would lose to partitions that group texels by value,
+// come first by the second score, how far subsets lie off their axes.
 #include "block/bc7_ranking.h"
 #include "block/bc7_tables.h"
 
@@ -86,4 +88,27 @@ TEST(BlockBc7Ranking, AskingForAllGivesEachOnce)
         for (int s : seen)
             EXPECT_EQ(s, 1);
     }
+}
+
+// Where spread alone would choose wrong: each subset of partition p on its
+// own line, the lines parallel (along R, 60 codes a step) and 30 codes
+// apart in G, so a partition that groups texels by R has less spread than
+// p but mixes two lines in a subset. Ranked among all 64 by how far their
+// subsets lie off their axes, p alone lies on lines and comes first.
+TEST(BlockBc7Ranking, SubsetsOnParallelLinesWinOverLessSpreadOnes)
+{
+    for (int subsets : {2, 3})
+        for (int p = 0; p < 64; ++p) {
+            float texels[16][4];
+            int count[3] = {};
+            for (int t = 0; t < 16; ++t) {
+                const int k = bc7_subset(subsets, p, t);
+                const float v[4] = {20.0f + 60.0f * float(count[k]++ % 4), 100.0f + 30.0f * float(k), 100, 255};
+                std::copy_n(v, 4, texels[t]);
+            }
+            Bc7PartitionRanking ranking(texels, 3);
+            int order[64];
+            ASSERT_EQ(ranking.rank(subsets, 64, 64, order), 64);
+            EXPECT_EQ(order[0], p) << subsets << " subsets";
+        }
 }
