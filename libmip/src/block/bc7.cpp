@@ -486,7 +486,7 @@ void encode_bc7(const uint8_t rgba[64], uint8_t block[16], int effort)
         opaque = opaque && rgba[4 * t + 3] == 255;
     }
     // How many partitions each partitioned mode tries, by effort: mode 1's
-    // buy the most error per unit of time, then 3-subset modes 0 and 2's
+    // take off the most error for their time, then 3-subset modes 0 and 2's
     // (one each from effort 20), then mode 3's.
     const int mode1 = 1 + effort / 5, mode3 = (effort + 10) / 20, three = (effort + 5) / 25, mode7 = 1 + effort / 8;
     // An opaque block stays opaque: mode 6's alpha shares its p-bit with the
