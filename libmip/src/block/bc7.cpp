@@ -113,12 +113,12 @@ struct Codes {
 
 // Indices and error of quantised endpoints: each texel's nearest palette
 // entry, looked for around its projection onto the endpoints' line (the
-// entries are monotone along it, so the nearest is within one of it).
-// Stops once the error reaches `cutoff`: such a fit is not kept.
-template <int First, int Last>
-void evaluate(const Subset& sub, const SubsetSpec& s, const Codes<First, Last>& codes, SubsetFit& f, int cutoff)
+// entries are monotone along it, so the nearest is within one of it; from
+// effort 50, within two above it). Stops once the error reaches `cutoff`:
+// such a fit is not kept.
+template <int First, int Last, int Window>
+void evaluate_near(const Subset& sub, const SubsetSpec& s, const Codes<First, Last>& codes, SubsetFit& f, int cutoff)
 {
-    const int window = s.every_pbit ? 1 : 0;
     const int n = 1 << s.index_bits;
     const uint8_t* w = detail::bc7_weights(s.index_bits);
     const uint8_t* below = quantise_tables().below[s.index_bits];
@@ -136,26 +136,41 @@ void evaluate(const Subset& sub, const SubsetSpec& s, const Codes<First, Last>& 
     f.error = 0;
     for (int i = 0; i < sub.count; ++i) {
         float t = 0;
-        for (int c = First; c < Last; ++c)
+        int v[4];
+        for (int c = First; c < Last; ++c) {
             t += (sub.v[i][c] - a[c]) * d[c];
+            v[c] = int(sub.v[i][c]);
+        }
         const int k0 = below[int(std::clamp(t * scale, 0.0f, 64.0f))];
-        int best = k0, best_err = 1 << 30;
-        for (int k = std::max(0, k0 - 1); k <= std::min(n - 1, k0 + 1 + window); ++k) {
+        // The candidates k0 - 1 .. k0 + 1 + Window, clamped to the palette:
+        // ascending, so a repeated one never replaces the first.
+        // Error and index as one key (the error above the index's 4 bits):
+        // the least is the least error at the lowest index, taken without a
+        // branch.
+        int best = 1 << 30;
+        for (int j = -1; j <= 1 + Window; ++j) {
+            const int k = std::clamp(k0 + j, 0, n - 1);
             int e = 0;
             for (int c = First; c < Last; ++c) {
-                const int diff = pal[k][c] - int(sub.v[i][c]);
+                const int diff = pal[k][c] - v[c];
                 e += diff * diff;
             }
-            if (e < best_err) {
-                best_err = e;
-                best = k;
-            }
+            best = std::min(best, e << 4 | k);
         }
-        f.index[i] = uint8_t(best);
-        f.error += best_err;
+        f.index[i] = uint8_t(best & 15);
+        f.error += best >> 4;
         if (f.error >= cutoff)
             return;
     }
+}
+
+template <int First, int Last>
+void evaluate(const Subset& sub, const SubsetSpec& s, const Codes<First, Last>& codes, SubsetFit& f, int cutoff)
+{
+    if (s.every_pbit)
+        evaluate_near<First, Last, 1>(sub, s, codes, f, cutoff);
+    else
+        evaluate_near<First, Last, 0>(sub, s, codes, f, cutoff);
 }
 
 // The p-bit pairs a subset may take.

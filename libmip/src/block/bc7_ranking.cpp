@@ -5,6 +5,7 @@
 #include "block/bc7_tables.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
@@ -12,15 +13,25 @@ namespace mip::detail {
 
 namespace {
 
-// Each partition's texels of subsets 1 and 2, one bit each.
-const std::array<std::array<uint16_t, 3>, 128>& subset_masks()
+// Each partition's texels of subsets 1 and 2, one bit each, and how many
+// texels each subset holds.
+struct SubsetMasks {
+    uint16_t mask[3];
+    int8_t count[3];
+};
+
+const std::array<SubsetMasks, 128>& subset_masks()
 {
     static const auto masks = [] {
-        std::array<std::array<uint16_t, 3>, 128> m{};  // [subsets == 3][partition][subset]
+        std::array<SubsetMasks, 128> m{};  // [subsets == 3][partition]
         for (int three = 0; three < 2; ++three)
             for (int p = 0; p < 64; ++p)
-                for (int t = 0; t < 16; ++t)
-                    m[size_t(three * 64 + p)][size_t(bc7_subset(three ? 3 : 2, p, t))] |= uint16_t(1u << t);
+                for (int t = 0; t < 16; ++t) {
+                    SubsetMasks& sm = m[size_t(three * 64 + p)];
+                    const int k = bc7_subset(three ? 3 : 2, p, t);
+                    sm.mask[k] = uint16_t(sm.mask[k] | 1u << t);
+                    ++sm.count[k];
+                }
         return m;
     }();
     return masks;
@@ -68,12 +79,6 @@ float off_line(const Bc7Moments& m, int n)
     return std::max(0.0f, trace - lambda) / float(n);
 }
 
-int popcount16(unsigned m)
-{
-    static constexpr uint8_t nibble[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
-    return nibble[m & 15] + nibble[(m >> 4) & 15] + nibble[(m >> 8) & 15] + nibble[m >> 12];
-}
-
 }  // namespace
 
 Bc7Moments Bc7Moments::of(const float v[4])
@@ -95,21 +100,12 @@ Bc7PartitionRanking::Bc7PartitionRanking(const float texels[16][4], int channels
         for (int b = 3; b < 16; ++b)
             if (b & (b - 1))
                 table_[nib][b] = table_[nib][b & (b - 1)] + table_[nib][b & -b];
+        for (int b = 0; b < 16; ++b)
+            sums_[nib][b] = table_[nib][b].w[0];
     }
     all_ = moments(0xffff);
     for (auto& scores : off_line_)
         scores.fill(-1.0f);
-}
-
-Bc7Moments Bc7PartitionRanking::moments(unsigned mask) const
-{
-    return table_[0][mask & 15] + table_[1][(mask >> 4) & 15] + table_[2][(mask >> 8) & 15] + table_[3][mask >> 12];
-}
-
-uint64_t Bc7PartitionRanking::sums(unsigned mask) const
-{
-    return table_[0][mask & 15].w[0] + table_[1][(mask >> 4) & 15].w[0] + table_[2][(mask >> 8) & 15].w[0] +
-           table_[3][mask >> 12].w[0];
 }
 
 int Bc7PartitionRanking::rank(int subsets, int available, int count, int* out)
@@ -120,16 +116,14 @@ int Bc7PartitionRanking::rank(int subsets, int available, int count, int* out)
     count = std::min(count, available);
     const int shortlist = std::min(available, subsets == 3 ? count + 2 : 2 * count + 4);
     std::array<uint64_t, 64> key{};
-    for (int p = 0; p < available; ++p)
-        key[size_t(p)] = spread_[three][size_t(p)] << 6 | unsigned(p);
-    std::nth_element(key.begin(), key.begin() + shortlist - 1, key.begin() + available);
-    std::sort(key.begin(), key.begin() + shortlist);
-    for (int i = 0; i < shortlist; ++i) {
-        const int p = int(key[size_t(i)] & 63);
+    for (int i = 0, n = 0; n < shortlist; ++i) {
+        const int p = order_[three][size_t(i)];
+        if (p >= available)
+            continue;
         uint32_t bits;
         const float score = off_line_score(subsets, p);
         std::memcpy(&bits, &score, 4);  // non-negative: the bits order as the values
-        key[size_t(i)] = uint64_t(bits) << 6 | unsigned(p);
+        key[size_t(n++)] = uint64_t(bits) << 6 | unsigned(p);
     }
     std::sort(key.begin(), key.begin() + shortlist);
     for (int i = 0; i < count; ++i)
@@ -139,7 +133,10 @@ int Bc7PartitionRanking::rank(int subsets, int available, int count, int* out)
 
 // The subsets' scatter traces summed, times 720720 (the least common
 // multiple of 1 to 16) less a constant: the total of the texels'
-// squared norms less the sum over subsets of |sum|² / n, exact.
+// squared norms less the sum over subsets of |sum|² / n, exact. The
+// partitions are put in order by counting, for each, the keys below its
+// own (no branch on the data): keys of 31 bits, the score's top 25 bits
+// (of the block's largest; exact where it fits) above the partition's 6.
 void Bc7PartitionRanking::spread(int subsets)
 {
     static constexpr int64_t lcm = 720720;
@@ -160,19 +157,28 @@ void Bc7PartitionRanking::spread(int subsets)
         }
         return n;
     };
+    uint64_t score[64], largest = 0;
     for (int p = 0; p < 64; ++p) {
-        const auto& mask = subset_masks()[size_t(three * 64 + p)];
+        const SubsetMasks& sm = subset_masks()[size_t(three * 64 + p)];
         uint64_t sum0 = all_.w[0];
-        int n0 = 16;
-        int64_t score = norms * lcm;
+        int64_t s = norms * lcm;
         for (int k = 1; k < subsets; ++k) {
-            const uint64_t sum = sums(mask[size_t(k)]);
-            const int n = popcount16(mask[size_t(k)]);
-            score -= norm(sum) * share[n];
+            const uint64_t sum = sums(sm.mask[k]);
+            s -= norm(sum) * share[sm.count[k]];
             sum0 -= sum;
-            n0 -= n;
         }
-        spread_[three][size_t(p)] = uint64_t(score - norm(sum0) * share[n0]);
+        score[p] = uint64_t(s - norm(sum0) * share[sm.count[0]]);
+        largest = std::max(largest, score[p]);
+    }
+    const int shift = std::max(0, int(std::bit_width(largest)) - 25);
+    int32_t key[64];
+    for (int p = 0; p < 64; ++p)
+        key[p] = int32_t((score[p] >> shift) << 6 | unsigned(p));
+    for (int p = 0; p < 64; ++p) {
+        int below = 0;
+        for (int q = 0; q < 64; ++q)
+            below += key[q] < key[p];
+        order_[three][size_t(below)] = uint8_t(p);
     }
     have_spread_[three] = true;
 }
@@ -183,18 +189,15 @@ float Bc7PartitionRanking::off_line_score(int subsets, int p)
     float& score = off_line_[three][size_t(p)];
     if (score >= 0)
         return score;
-    const auto& mask = subset_masks()[size_t(three * 64 + p)];
+    const SubsetMasks& sm = subset_masks()[size_t(three * 64 + p)];
     Bc7Moments m[3] = {all_};
-    int n[3] = {16, 0, 0};
     for (int k = 1; k < subsets; ++k) {
-        m[k] = moments(mask[size_t(k)]);
-        n[k] = popcount16(mask[size_t(k)]);
+        m[k] = moments(sm.mask[k]);
         m[0] = m[0] - m[k];
-        n[0] -= n[k];
     }
     score = 0;
     for (int k = 0; k < subsets; ++k)
-        score += channels_ == 3 ? off_line<3>(m[k], n[k]) : off_line<4>(m[k], n[k]);
+        score += channels_ == 3 ? off_line<3>(m[k], sm.count[k]) : off_line<4>(m[k], sm.count[k]);
     return score;
 }
 

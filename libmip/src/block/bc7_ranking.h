@@ -50,16 +50,24 @@ public:
     int rank(int subsets, int available, int count, int* out);
 
 private:
-    Bc7Moments moments(unsigned mask) const;
-    uint64_t sums(unsigned mask) const;  // moments(mask).w[0]
+    Bc7Moments moments(unsigned mask) const
+    {
+        return table_[0][mask & 15] + table_[1][(mask >> 4) & 15] + table_[2][(mask >> 8) & 15] +
+               table_[3][mask >> 12];
+    }
+    uint64_t sums(unsigned mask) const  // moments(mask).w[0]
+    {
+        return sums_[0][mask & 15] + sums_[1][(mask >> 4) & 15] + sums_[2][(mask >> 8) & 15] + sums_[3][mask >> 12];
+    }
     void spread(int subsets);
     float off_line_score(int subsets, int p);
 
     Bc7Moments table_[4][16];  // the moments of each nibble's texel subsets
+    uint64_t sums_[4][16];     // their w[0]
     Bc7Moments all_;
     int channels_;
     bool have_spread_[2] = {};
-    std::array<uint64_t, 64> spread_[2] = {};
+    std::array<uint8_t, 64> order_[2] = {};  // the partitions by spread, least first
     std::array<float, 64> off_line_[2];  // -1: not yet worked out
 };
 
