@@ -44,10 +44,10 @@ struct SubsetFit {
     int error = 1 << 30;
 };
 
-struct Subset {
+struct Subset {  // only the first `count` texels are set
     int count = 0;
-    int texel[16] = {};
-    float v[16][4] = {};
+    int texel[16];
+    float v[16][4];
 };
 
 // The nearest code to each 8-bit value, for every width and p-bit: one
@@ -359,7 +359,7 @@ SubsetFit fit_subset(const Subset& sub, const SubsetSpec& s, int rounds)
 // The subsets of a partition, texels as given (RGBA, 0..255).
 std::array<Subset, 3> split(const float texels[16][4], int subsets, int partition)
 {
-    std::array<Subset, 3> out{};
+    std::array<Subset, 3> out;
     for (int t = 0; t < 16; ++t) {
         Subset& s = out[size_t(detail::bc7_subset(subsets, partition, t))];
         s.texel[s.count] = t;

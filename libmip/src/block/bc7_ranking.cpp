@@ -3,6 +3,7 @@
 #include "block/bc7_ranking.h"
 
 #include "block/bc7_tables.h"
+#include "core/cpu_dispatch.h"
 
 #include <algorithm>
 #include <bit>
@@ -45,14 +46,15 @@ float off_line(const Bc7Moments& m, int n)
 {
     if (n < 2)
         return 0;
-    float c[4][4];
+    float c[4][4] = {};
     float trace = 0;
     for (int a = 0, k = 0; a < 4; ++a)
-        for (int b = a; b < 4; ++b, ++k) {
-            c[a][b] = c[b][a] = float(n * m.product(k) - m.sum(a) * m.sum(b));
-            if (a == b && a < channels)
-                trace += c[a][a];
-        }
+        for (int b = a; b < 4; ++b, ++k)
+            if (b < channels) {
+                c[a][b] = c[b][a] = float(n * m.product(k) - m.sum(a) * m.sum(b));
+                if (a == b)
+                    trace += c[a][a];
+            }
     int start = 0;
     for (int a = 1; a < channels; ++a)
         if (c[a][a] > c[start][start])
@@ -125,9 +127,14 @@ int Bc7PartitionRanking::rank(int subsets, int available, int count, int* out)
         std::memcpy(&bits, &score, 4);  // non-negative: the bits order as the values
         key[size_t(n++)] = uint64_t(bits) << 6 | unsigned(p);
     }
-    std::sort(key.begin(), key.begin() + shortlist);
-    for (int i = 0; i < count; ++i)
-        out[i] = int(key[size_t(i)] & 63);
+    int ordered[64];
+    for (int i = 0; i < shortlist; ++i) {  // in order by counting, as in spread
+        int below = 0;
+        for (int j = 0; j < shortlist; ++j)
+            below += key[size_t(j)] < key[size_t(i)];
+        ordered[below] = int(key[size_t(i)] & 63);
+    }
+    std::copy_n(ordered, count, out);
     return count;
 }
 
@@ -137,7 +144,7 @@ int Bc7PartitionRanking::rank(int subsets, int available, int count, int* out)
 // partitions are put in order by counting, for each, the keys below its
 // own (no branch on the data): keys of 31 bits, the score's top 25 bits
 // (of the block's largest; exact where it fits) above the partition's 6.
-void Bc7PartitionRanking::spread(int subsets)
+MIP_ROW_CLONES void Bc7PartitionRanking::spread(int subsets)
 {
     static constexpr int64_t lcm = 720720;
     static constexpr int64_t share[17] = {0,        lcm,      lcm / 2,  lcm / 3,  lcm / 4,  lcm / 5,
