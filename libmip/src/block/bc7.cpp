@@ -113,9 +113,9 @@ struct Codes {
 
 // Indices and error of quantised endpoints: each texel's nearest palette
 // entry, looked for around its projection onto the endpoints' line (the
-// entries are monotone along it, so the nearest is within one of it; from
-// effort 50, within two above it). Stops once the error reaches `cutoff`:
-// such a fit is not kept.
+// entries are monotone along it): the two either side of it, from effort
+// 50 the next ones out too (rounding moves the palette off the line).
+// Stops once the error reaches `cutoff`: such a fit is not kept.
 template <int First, int Last, int Window>
 void evaluate_near(const Subset& sub, const SubsetSpec& s, const Codes<First, Last>& codes, SubsetFit& f, int cutoff)
 {
@@ -142,13 +142,12 @@ void evaluate_near(const Subset& sub, const SubsetSpec& s, const Codes<First, La
             v[c] = int(sub.v[i][c]);
         }
         const int k0 = below[int(std::clamp(t * scale, 0.0f, 64.0f))];
-        // The candidates k0 - 1 .. k0 + 1 + Window, clamped to the palette:
-        // ascending, so a repeated one never replaces the first.
-        // Error and index as one key (the error above the index's 4 bits):
-        // the least is the least error at the lowest index, taken without a
-        // branch.
+        // The candidates k0 - Window .. k0 + 1 + Window, clamped to the
+        // palette; error and index as one key (the error above the index's
+        // 4 bits): the least is the least error at the lowest index, taken
+        // without a branch.
         int best = 1 << 30;
-        for (int j = -1; j <= 1 + Window; ++j) {
+        for (int j = -Window; j <= 1 + Window; ++j) {
             const int k = std::clamp(k0 + j, 0, n - 1);
             int e = 0;
             for (int c = First; c < Last; ++c) {
