@@ -10,33 +10,64 @@ namespace mip::detail {
 
 namespace {
 
+// A block's 128 bits as two little-endian words, a field at a time (fields
+// are at most 8 bits, so none reaches past the second word).
 class BitWriter {
 public:
-    explicit BitWriter(uint8_t* out) : m_out(out) { std::fill(out, out + 16, uint8_t(0)); }
+    explicit BitWriter(uint8_t* out) : m_out(out) {}
+    ~BitWriter()
+    {
+        for (int i = 0; i < 8; ++i) {
+            m_out[i] = uint8_t(m_word[0] >> (8 * i));
+            m_out[8 + i] = uint8_t(m_word[1] >> (8 * i));
+        }
+    }
+    BitWriter(const BitWriter&) = delete;
+    BitWriter& operator=(const BitWriter&) = delete;
     void put(uint32_t value, int bits)
     {
-        for (int i = 0; i < bits; ++i, ++m_pos)
-            m_out[m_pos >> 3] = uint8_t(m_out[m_pos >> 3] | (((value >> i) & 1u) << (m_pos & 7)));
+        const uint64_t v = uint64_t(value) & ((uint64_t(1) << bits) - 1);
+        if (m_pos < 64) {
+            m_word[0] |= v << m_pos;
+            if (m_pos + bits > 64)
+                m_word[1] |= v >> (64 - m_pos);
+        } else {
+            m_word[1] |= v << (m_pos - 64);
+        }
+        m_pos += bits;
     }
 
 private:
     uint8_t* m_out;
+    uint64_t m_word[2] = {};
     int m_pos = 0;
 };
 
 class BitReader {
 public:
-    explicit BitReader(const uint8_t* in) : m_in(in) {}
+    explicit BitReader(const uint8_t* in)
+    {
+        for (int i = 0; i < 8; ++i) {
+            m_word[0] |= uint64_t(in[i]) << (8 * i);
+            m_word[1] |= uint64_t(in[8 + i]) << (8 * i);
+        }
+    }
     uint32_t get(int bits)
     {
-        uint32_t v = 0;
-        for (int i = 0; i < bits; ++i, ++m_pos)
-            v |= uint32_t((m_in[m_pos >> 3] >> (m_pos & 7)) & 1) << i;
-        return v;
+        uint64_t v;
+        if (m_pos < 64) {
+            v = m_word[0] >> m_pos;
+            if (m_pos + bits > 64)
+                v |= m_word[1] << (64 - m_pos);
+        } else {
+            v = m_word[1] >> (m_pos - 64);
+        }
+        m_pos += bits;
+        return uint32_t(v & ((uint64_t(1) << bits) - 1));
     }
 
 private:
-    const uint8_t* m_in;
+    uint64_t m_word[2] = {};
     int m_pos = 0;
 };
 
@@ -71,7 +102,7 @@ void each_field(const Bc7Mode& m, int partition, Bits&& bits, Field&& field)
 void pack_bc7(const Bc7Fields& f, uint8_t block[16])
 {
     const Bc7Mode& m = bc7_modes[f.mode];
-    BitWriter w(block);
+    BitWriter w(block);  // writes the block when it goes
     w.put(1u << f.mode, f.mode + 1);
     w.put(uint32_t(f.partition), m.partition_bits);
     w.put(uint32_t(f.rotation), m.rotation_bits);
