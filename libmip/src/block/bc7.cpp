@@ -106,7 +106,7 @@ struct Codes {
     }
     int quantise(int c, float value, int p) const
     {
-        return nearest[p][c][int(std::clamp(value, 0.0f, 255.0f) + 0.5f)];
+        return nearest[p][c][int(std::min(std::max(value, 0.0f), 255.0f) + 0.5f)];  // min/max: no branch
     }
     int expand(int c, int code, int p) const { return detail::bc7_expand(code, p, bits[c], pbit); }
 };
@@ -141,14 +141,14 @@ void evaluate_near(const Subset& sub, const SubsetSpec& s, const Codes<First, La
             t += (sub.v[i][c] - a[c]) * d[c];
             v[c] = int(sub.v[i][c]);
         }
-        const int k0 = below[int(std::clamp(t * scale, 0.0f, 64.0f))];
+        const int k0 = below[int(std::min(std::max(t * scale, 0.0f), 64.0f))];
         // The candidates k0 - Window .. k0 + 1 + Window, clamped to the
         // palette; error and index as one key (the error above the index's
         // 4 bits): the least is the least error at the lowest index, taken
         // without a branch.
         int best = 1 << 30;
         for (int j = -Window; j <= 1 + Window; ++j) {
-            const int k = std::clamp(k0 + j, 0, n - 1);
+            const int k = std::min(std::max(k0 + j, 0), n - 1);
             int e = 0;
             for (int c = First; c < Last; ++c) {
                 const int diff = pal[k][c] - v[c];
