@@ -122,12 +122,12 @@ void evaluate_near(const Subset& sub, const SubsetSpec& s, const Codes<First, La
     const int n = 1 << s.index_bits;
     const uint8_t* w = detail::bc7_weights(s.index_bits);
     const uint8_t* below = quantise_tables().below[s.index_bits];
-    int pal[16][4];
+    int pal[4][16];  // [channel][entry]: each channel's loop runs over contiguous entries
     float a[4] = {}, d[4] = {}, dd = 0;
     for (int c = First; c < Last; ++c) {
         const int lo = codes.expand(c, f.q[0][c], f.p[0]), hi = codes.expand(c, f.q[1][c], f.p[1]);
         for (int k = 0; k < n; ++k)
-            pal[k][c] = detail::bc7_interpolate(lo, hi, w[k]);
+            pal[c][k] = detail::bc7_interpolate(lo, hi, w[k]);
         a[c] = float(lo);
         d[c] = float(hi - lo);
         dd += d[c] * d[c];
@@ -151,7 +151,7 @@ void evaluate_near(const Subset& sub, const SubsetSpec& s, const Codes<First, La
             const int k = std::min(std::max(k0 + j, 0), n - 1);
             int e = 0;
             for (int c = First; c < Last; ++c) {
-                const int diff = pal[k][c] - v[c];
+                const int diff = pal[c][k] - v[c];
                 e += diff * diff;
             }
             best = std::min(best, e << 4 | k);

@@ -38,6 +38,24 @@ const std::array<SubsetMasks, 128>& subset_masks()
     return masks;
 }
 
+// 720720 (the least common multiple of 1 to 16) over each subset's count,
+// by partition: [subsets == 3][subset][partition].
+constexpr int64_t lcm = 720720;
+
+const std::array<std::array<std::array<uint32_t, 64>, 3>, 2>& subset_shares()
+{
+    static const auto shares = [] {
+        std::array<std::array<std::array<uint32_t, 64>, 3>, 2> s{};
+        for (int three = 0; three < 2; ++three)
+            for (int p = 0; p < 64; ++p)
+                for (int k = 0; k < 2 + three; ++k)
+                    s[size_t(three)][size_t(k)][size_t(p)] =
+                        uint32_t(lcm / subset_masks()[size_t(three * 64 + p)].count[k]);
+        return s;
+    }();
+    return shares;
+}
+
 // How far n texels lie off their best line: their scatter's trace less its
 // largest eigenvalue (power iteration from the axis of the largest spread),
 // worked out on n times the scatter, whose entries are exact integers.
@@ -146,37 +164,42 @@ int Bc7PartitionRanking::rank(int subsets, int available, int count, int* out)
 // (of the block's largest; exact where it fits) above the partition's 6.
 MIP_ROW_CLONES void Bc7PartitionRanking::spread(int subsets)
 {
-    static constexpr int64_t lcm = 720720;
-    static constexpr int64_t share[17] = {0,        lcm,      lcm / 2,  lcm / 3,  lcm / 4,  lcm / 5,
-                                          lcm / 6,  lcm / 7,  lcm / 8,  lcm / 9,  lcm / 10, lcm / 11,
-                                          lcm / 12, lcm / 13, lcm / 14, lcm / 15, lcm / 16};
     const int three = subsets == 3;
     int64_t norms = 0;
     for (int c = 0; c < channels_; ++c)
         norms += all_.product(c == 0 ? 0 : c == 1 ? 4 : c == 2 ? 7 : 9);
     const uint64_t kept = channels_ == 4 ? ~uint64_t(0) : (uint64_t(1) << (16 * channels_)) - 1;
-    const auto norm = [kept](uint64_t sum) {
-        sum &= kept;
-        int64_t n = 0;
-        for (int c = 0; c < 4; ++c) {
-            const int64_t v = int64_t((sum >> (16 * c)) & 0xffff);
-            n += v * v;
-        }
-        return n;
-    };
-    uint64_t score[64], largest = 0;
+    // The subsets' sums, gathered by table; then their squared norms and
+    // the scores in loops over the partitions, several to an instruction
+    // (the norms are below 2^27 and the shares 2^20: 32-bit products).
+    uint64_t sum[3][64];
     for (int p = 0; p < 64; ++p) {
         const SubsetMasks& sm = subset_masks()[size_t(three * 64 + p)];
-        uint64_t sum0 = all_.w[0];
-        int64_t s = norms * lcm;
+        uint64_t rest = all_.w[0] & kept;
         for (int k = 1; k < subsets; ++k) {
-            const uint64_t sum = sums(sm.mask[k]);
-            s -= norm(sum) * share[sm.count[k]];
-            sum0 -= sum;
+            sum[k][p] = sums(sm.mask[k]) & kept;
+            rest -= sum[k][p];  // field by field: no field borrows
         }
-        score[p] = uint64_t(s - norm(sum0) * share[sm.count[0]]);
-        largest = std::max(largest, score[p]);
+        sum[0][p] = rest;
     }
+    uint64_t score[64];
+    for (int p = 0; p < 64; ++p)
+        score[p] = uint64_t(norms * lcm);
+    for (int k = 0; k < subsets; ++k) {
+        const uint32_t* share = subset_shares()[size_t(three)][size_t(k)].data();
+        for (int p = 0; p < 64; ++p) {
+            const uint64_t x = sum[k][p];
+            uint64_t n = 0;
+            for (int c = 0; c < 4; ++c) {
+                const uint64_t v = (x >> (16 * c)) & 0xffff;
+                n += v * v;
+            }
+            score[p] -= uint64_t(uint32_t(n)) * uint64_t(share[p]);
+        }
+    }
+    uint64_t largest = 0;
+    for (int p = 0; p < 64; ++p)
+        largest = std::max(largest, score[p]);
     const int shift = std::max(0, int(std::bit_width(largest)) - 25);
     int32_t key[64];
     for (int p = 0; p < 64; ++p)
