@@ -77,25 +77,28 @@ float off_line(const Bc7Moments& m, int n)
     for (int a = 1; a < channels; ++a)
         if (c[a][a] > c[start][start])
             start = a;
-    float axis[4] = {c[start][0], c[start][1], c[start][2], c[start][3]}, lambda = 0;
-    for (int it = 0; it < 2; ++it) {
-        float next[4] = {}, norm = 0;
-        for (int a = 0; a < channels; ++a) {
-            for (int b = 0; b < channels; ++b)
-                next[a] += c[a][b] * axis[b];
-            norm += next[a] * next[a];
-        }
-        if (norm <= 0)
-            return trace / float(n);
-        norm = std::sqrt(norm);
-        float rayleigh = 0, len = 0;
-        for (int a = 0; a < channels; ++a) {
-            rayleigh += axis[a] * next[a];
-            len += axis[a] * axis[a];
-            axis[a] = next[a] / norm;
-        }
-        lambda = len > 0 ? rayleigh / len : 0;
+    if (c[start][start] <= 0)  // every texel alike
+        return 0;
+    // Two steps from that row (scaled to at most 1: no step overflows),
+    // the eigenvalue as the Rayleigh quotient at the first: x1.x2 / x1.x1.
+    const float scale = 1.0f / c[start][start];
+    float x0[4], x1[4] = {}, x2[4] = {};
+    for (int a = 0; a < channels; ++a)
+        x0[a] = c[start][a] * scale;
+    for (int a = 0; a < channels; ++a)
+        for (int b = 0; b < channels; ++b)
+            x1[a] += c[a][b] * x0[b];
+    for (int a = 0; a < channels; ++a)
+        for (int b = 0; b < channels; ++b)
+            x2[a] += c[a][b] * x1[b];
+    float num = 0, den = 0;
+    for (int a = 0; a < channels; ++a) {
+        num += x1[a] * x2[a];
+        den += x1[a] * x1[a];
     }
+    // den > 0: x1's entry at start is the sum of that row's squares over
+    // c[start][start], at least c[start][start].
+    const float lambda = num / den;
     return std::max(0.0f, trace - lambda) / float(n);
 }
 
