@@ -208,10 +208,11 @@ float quantisation_error(const Codes<First, Last>& codes, const float e[4], int 
 }
 
 // Quantises float endpoints under each p-bit choice (or only the one that
-// lands each endpoint nearest); keeps the best in f.
+// lands each endpoint nearest); keeps the best in f, and of those whose
+// error reaches `budget` none (their candidate is lost already).
 template <int First, int Last>
 void try_endpoints(const Subset& sub, const SubsetSpec& s, const Codes<First, Last>& codes, const float e[2][4],
-                   SubsetFit& f)
+                   SubsetFit& f, int budget = 1 << 30)
 {
     int choices[4][2];
     int n = pbit_choices(s, choices);
@@ -233,8 +234,9 @@ void try_endpoints(const Subset& sub, const SubsetSpec& s, const Codes<First, La
             for (int c = First; c < Last; ++c)
                 t.q[j][c] = codes.quantise(c, e[j][c], t.p[j]);
         }
-        evaluate(sub, s, codes, t, f.error);
-        if (t.error < f.error)
+        const int cutoff = std::min(f.error, budget);
+        evaluate(sub, s, codes, t, cutoff);
+        if (t.error < cutoff)  // finished, and better
             f = t;
     }
 }
@@ -318,7 +320,7 @@ bool least_squares(const Subset& sub, const SubsetSpec& s, const SubsetFit& f, f
 }
 
 template <int First, int Last>
-SubsetFit fit_channels(const Subset& sub, const SubsetSpec& s, int rounds)
+SubsetFit fit_channels(const Subset& sub, const SubsetSpec& s, int rounds, int budget)
 {
     const Codes<First, Last> codes(s);
     SubsetFit best;
@@ -329,7 +331,7 @@ SubsetFit fit_channels(const Subset& sub, const SubsetSpec& s, int rounds)
         const int before = best.error;
         if (!least_squares<First, Last>(sub, s, best, e))
             break;
-        try_endpoints(sub, s, codes, e, best);
+        try_endpoints(sub, s, codes, e, best, r + 1 == rounds ? budget : 1 << 30);
         if (best.error >= before)
             break;
     }
@@ -339,18 +341,21 @@ SubsetFit fit_channels(const Subset& sub, const SubsetSpec& s, int rounds)
 // A subset's fit, by its channels: colour (0-3), colour and alpha (0-4), or
 // alpha alone (3-4, modes 4 and 5). An opaque mode 6 fits colour alone:
 // its alpha, 255 throughout, takes code 127 under p-bit 1 and adds nothing
-// to any texel's projection or error.
-SubsetFit fit_subset(const Subset& sub, const SubsetSpec& s, int rounds)
+// to any texel's projection or error. Only the last round's fits are left
+// once their error reaches `budget`, what the candidate can still take
+// before it loses: each round before starts from the indices of a
+// finished fit (and may yet come under the budget).
+SubsetFit fit_subset(const Subset& sub, const SubsetSpec& s, int rounds, int budget)
 {
     if (s.first == 3)
-        return fit_channels<3, 4>(sub, s, rounds);
+        return fit_channels<3, 4>(sub, s, rounds, budget);
     if (s.last == 3)
-        return fit_channels<0, 3>(sub, s, rounds);
+        return fit_channels<0, 3>(sub, s, rounds, budget);
     if (!s.opaque)
-        return fit_channels<0, 4>(sub, s, rounds);
+        return fit_channels<0, 4>(sub, s, rounds, budget);
     SubsetSpec colour = s;
     colour.last = 3;
-    SubsetFit fit = fit_channels<0, 3>(sub, colour, rounds);
+    SubsetFit fit = fit_channels<0, 3>(sub, colour, rounds, budget);
     fit.q[0][3] = fit.q[1][3] = 127;
     return fit;
 }
@@ -426,7 +431,7 @@ Candidate encode_partitioned(const float texels[16][4], int mode, int partition,
     c.error = 0;
     const std::array<Subset, 3> subs = split(texels, m.subsets, partition);
     for (int k = 0; k < m.subsets; ++k) {
-        const SubsetFit fit = fit_subset(subs[size_t(k)], s, rounds);
+        const SubsetFit fit = fit_subset(subs[size_t(k)], s, rounds, bound - c.error);
         c.error += fit.error;
         if (c.error >= bound)
             return c;
@@ -460,11 +465,11 @@ Candidate encode_separate(const float texels[16][4], int mode, int rotation, int
     c.fields.mode = mode;
     c.fields.rotation = rotation;
     c.fields.index_selection = selection;
-    const SubsetFit fa = fit_subset(subs[0], alpha, rounds);  // the cheaper one first
+    const SubsetFit fa = fit_subset(subs[0], alpha, rounds, bound);  // the cheaper one first
     c.error = fa.error;
     if (c.error >= bound)
         return c;
-    const SubsetFit fc = fit_subset(subs[0], colour, rounds);
+    const SubsetFit fc = fit_subset(subs[0], colour, rounds, bound - c.error);
     c.error += fc.error;
     place(c.fields, subs[0], colour, fc, 0, selection != 0);
     place(c.fields, subs[0], alpha, fa, 0, selection == 0);
