@@ -255,8 +255,11 @@ void principal_endpoints(const Subset& sub, float e[2][4])
     float cov[4][4] = {};
     for (int i = 0; i < sub.count; ++i)
         for (int a = First; a < Last; ++a)
-            for (int b = First; b < Last; ++b)
+            for (int b = a; b < Last; ++b)
                 cov[a][b] += (sub.v[i][a] - mean[a]) * (sub.v[i][b] - mean[b]);
+    for (int a = First; a < Last; ++a)  // symmetric
+        for (int b = First; b < a; ++b)
+            cov[a][b] = cov[b][a];
     float axis[4] = {};
     for (int c = First; c < Last; ++c)
         axis[c] = cov[c][c];
