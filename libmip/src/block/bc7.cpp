@@ -54,12 +54,15 @@ struct Subset {  // only the first `count` texels are set
 // table of 256 per (bits 4..8, p-bit kind), built once; and for each index
 // width, the last palette entry whose weight is at most each 0..64.
 struct QuantiseTables {
-    uint8_t code[9][3][256];  // [bits][0: no p-bit, 1: p = 0, 2: p = 1][value]
-    uint8_t below[5][65];     // [index bits][weight]
+    uint8_t code[9][3][256];   // [bits][0: no p-bit, 1: p = 0, 2: p = 1][value]
+    uint8_t value[9][3][256];  // [bits][kind][code]: the code widened to 8 bits
+    uint8_t below[5][65];      // [index bits][weight]
     QuantiseTables()
     {
         for (int bits = 4; bits <= 8; ++bits)  // BC7's widths: 4 (mode 0) to 8
-            for (int kind = 0; kind < 3; ++kind)
+            for (int kind = 0; kind < 3; ++kind) {
+                for (int q = 0; q < (1 << bits); ++q)
+                    value[bits][kind][q] = uint8_t(detail::bc7_expand(q, kind == 2, bits, kind != 0));
                 for (int v = 0; v < 256; ++v) {
                     int best = 0, err = 1 << 30;
                     for (int q = 0; q < (1 << bits); ++q) {
@@ -71,6 +74,7 @@ struct QuantiseTables {
                     }
                     code[bits][kind][v] = uint8_t(best);
                 }
+            }
         for (int bits = 2; bits <= 4; ++bits)
             for (int weight = 0, k = 0; weight <= 64; ++weight) {
                 while (k + 1 < (1 << bits) && detail::bc7_weights(bits)[k + 1] <= weight)
@@ -87,28 +91,29 @@ const QuantiseTables& quantise_tables()
 }
 
 // A subset's channels [First, Last) as the mode stores them: each value's
-// nearest code under a p-bit, and a code widened back to 8 bits.
+// nearest code under a p-bit, and a code widened back to 8 bits, by table.
 template <int First, int Last>
 struct Codes {
     const uint8_t* nearest[2][4] = {};  // [p][channel]
-    int bits[4] = {};
-    bool pbit = false;
+    const uint8_t* widened[2][4] = {};
 
     explicit Codes(const SubsetSpec& s)
     {
         const QuantiseTables& t = quantise_tables();
-        pbit = s.pbits != 0;
+        const bool pbit = s.pbits != 0;
         for (int c = First; c < Last; ++c) {
-            bits[c] = c < 3 ? s.colour_bits : s.alpha_bits;
-            for (int p = 0; p < 2; ++p)
-                nearest[p][c] = t.code[bits[c]][pbit ? 1 + p : 0];
+            const int bits = c < 3 ? s.colour_bits : s.alpha_bits;
+            for (int p = 0; p < 2; ++p) {
+                nearest[p][c] = t.code[bits][pbit ? 1 + p : 0];
+                widened[p][c] = t.value[bits][pbit ? 1 + p : 0];
+            }
         }
     }
     int quantise(int c, float value, int p) const
     {
         return nearest[p][c][int(std::min(std::max(value, 0.0f), 255.0f) + 0.5f)];  // min/max: no branch
     }
-    int expand(int c, int code, int p) const { return detail::bc7_expand(code, p, bits[c], pbit); }
+    int expand(int c, int code, int p) const { return widened[p][c][code]; }
 };
 
 // Indices and error of quantised endpoints: each texel's nearest palette
