@@ -192,12 +192,12 @@ MIP_ROW_CLONES void Bc7PartitionRanking::spread(int subsets)
         const uint32_t* share = subset_shares()[size_t(three)][size_t(k)].data();
         for (int p = 0; p < 64; ++p) {
             const uint64_t x = sum[k][p];
-            uint64_t n = 0;
+            uint32_t n = 0;
             for (int c = 0; c < 4; ++c) {
-                const uint64_t v = (x >> (16 * c)) & 0xffff;
+                const uint32_t v = uint32_t(x >> (16 * c)) & 0xffff;
                 n += v * v;
             }
-            score[p] -= uint64_t(uint32_t(n)) * uint64_t(share[p]);
+            score[p] -= uint64_t(n) * uint64_t(share[p]);
         }
     }
     uint64_t largest = 0;
