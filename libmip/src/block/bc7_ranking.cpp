@@ -137,7 +137,10 @@ int Bc7PartitionRanking::rank(int subsets, int available, int count, int* out)
     if (!have_spread_[three])
         spread(subsets);
     count = std::min(count, available);
-    const int shortlist = std::min(available, subsets == 3 ? count + 2 : 2 * count + 4);
+    // The least spread 3 count + 3 of 2-subset partitions (count + 2 of 3)
+    // ranked again: the second score takes off more error per unit of time
+    // than another partition fitted (bench/README.md).
+    const int shortlist = std::min(available, subsets == 3 ? count + 2 : 3 * count + 3);
     std::array<uint64_t, 64> key{};
     for (int i = 0, n = 0; n < shortlist; ++i) {
         const int p = order_[three][size_t(i)];
