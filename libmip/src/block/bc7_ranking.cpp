@@ -107,10 +107,11 @@ float off_line(const Bc7Moments& m, int n)
 Bc7Moments Bc7Moments::of(const float v[4])
 {
     Bc7Moments m;
+    const uint64_t x[4] = {uint64_t(v[0]), uint64_t(v[1]), uint64_t(v[2]), uint64_t(v[3])};
     for (int a = 0, k = 0; a < 4; ++a) {
-        m.w[0] |= uint64_t(v[a]) << (16 * a);
+        m.w[0] |= x[a] << (16 * a);
         for (int b = a; b < 4; ++b, ++k)
-            m.w[1 + k / 3] |= uint64_t(v[a] * v[b]) << (21 * (k % 3));
+            m.w[1 + k / 3] |= x[a] * x[b] << (21 * (k % 3));
     }
     return m;
 }
