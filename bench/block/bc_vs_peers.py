@@ -58,7 +58,7 @@ def bc7enc_bc7(uber, img):
 
 
 def encoders(img):
-    rows = [("bc7", f"mipkit effort {e}", mipkit("bc7", e, img)) for e in (0, 10, 20, 25, 50, 75)]
+    rows = [("bc7", f"mipkit effort {e}", mipkit("bc7", e, img)) for e in (0, 10, 15, 20, 25, 50, 75)]
     rows += [("bc7", f"ispc {p}", ispc("bc7", p, img)) for p in ("ultrafast", "veryfast", "fast", "basic")]
     rows += [("bc7", f"bc7enc uber {u}", bc7enc_bc7(u, img)) for u in (0, 1)]
     rows += [("bc1", f"mipkit effort {e}", mipkit("bc1", e, img)) for e in (0, 50, 100)]
