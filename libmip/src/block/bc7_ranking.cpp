@@ -57,8 +57,9 @@ const std::array<std::array<std::array<uint32_t, 64>, 3>, 2>& subset_shares()
 }
 
 // How far n texels lie off their best line: their scatter's trace less its
-// largest eigenvalue (power iteration from the axis of the largest spread),
-// worked out on n times the scatter, whose entries are exact integers.
+// largest eigenvalue (two steps of power iteration from the row of the
+// largest variance), worked out on n times the scatter, whose entries are
+// exact integers.
 template <int channels>
 float off_line(const Bc7Moments& m, int n)
 {
