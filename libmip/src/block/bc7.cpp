@@ -513,9 +513,11 @@ void encode_bc7(const uint8_t rgba[64], uint8_t block[16], int effort)
         opaque = opaque && rgba[4 * t + 3] == 255;
     }
     // How many partitions each partitioned mode tries, by effort: mode 1's
-    // take off the most error for their time, then 3-subset modes 0 and 2's
-    // (one each from effort 20), then mode 3's.
-    const int mode1 = 1 + effort / 5, mode3 = (effort + 10) / 20, three = (effort + 5) / 25, mode7 = 1 + effort / 8;
+    // take off the most error for their time, then mode 0's (from effort 20;
+    // its 16 partitions are all the 3-subset ones ranked until mode 2's
+    // come in at 30), then mode 3's.
+    const int mode1 = 1 + effort / 5, mode3 = (effort + 10) / 20, mode0 = (effort + 5) / 25,
+              mode2 = std::max(0, effort - 5) / 25, mode7 = 1 + effort / 8;
     // An opaque block stays opaque: mode 6's alpha shares its p-bit with the
     // colour, so there both p-bits are 1 (alpha 255); the other modes keep
     // alpha at 255 or fit it.
@@ -525,10 +527,12 @@ void encode_bc7(const uint8_t rgba[64], uint8_t block[16], int effort)
         try_partitioned(best, ranking, texels, 1, mode1, true, effort);
         if (mode3 > 0)
             try_partitioned(best, ranking, texels, 3, mode3, true, effort);
-        if (three > 0) {
-            try_partitioned(best, ranking, texels, 0, three, true, effort);
-            try_partitioned(best, ranking, texels, 2, three, true, effort);
-        }
+        if (mode2 > 0)
+            ranking.score(3, 64);  // mode 2 ranks all 64 below: mode 0 takes its first 16 from them
+        if (mode0 > 0)
+            try_partitioned(best, ranking, texels, 0, mode0, true, effort);
+        if (mode2 > 0)
+            try_partitioned(best, ranking, texels, 2, mode2, true, effort);
     }
     // Modes 4 and 5 (alpha, or one colour channel rotated into its place,
     // with indices of its own) keep an opaque block opaque too.

@@ -136,8 +136,7 @@ Bc7PartitionRanking::Bc7PartitionRanking(const float texels[16][4], int channels
 int Bc7PartitionRanking::rank(int subsets, int available, int count, int* out)
 {
     const int three = subsets == 3;
-    if (!have_spread_[three])
-        spread(subsets);
+    score(subsets, available <= 16 ? 16 : 64);
     count = std::min(count, available);
     // The least spread 3 count + 3 of 2-subset partitions (count + 2 of 3)
     // ranked again: the second score takes off more error per unit of time
@@ -170,7 +169,8 @@ int Bc7PartitionRanking::rank(int subsets, int available, int count, int* out)
 // partitions are put in order by counting, for each, the keys below its
 // own (no branch on the data): keys of 31 bits, the score's top 25 bits
 // (of the block's largest; exact where it fits) above the partition's 6.
-MIP_ROW_CLONES void Bc7PartitionRanking::spread(int subsets)
+// Only the first `partitions` (16: all mode 0 has, or 64) are scored.
+MIP_ROW_CLONES void Bc7PartitionRanking::spread(int subsets, int partitions)
 {
     const int three = subsets == 3;
     int64_t norms = 0;
@@ -181,7 +181,7 @@ MIP_ROW_CLONES void Bc7PartitionRanking::spread(int subsets)
     // the scores in loops over the partitions, several to an instruction
     // (the norms are below 2^27 and the shares 2^20: 32-bit products).
     uint64_t sum[3][64];
-    for (int p = 0; p < 64; ++p) {
+    for (int p = 0; p < partitions; ++p) {
         const SubsetMasks& sm = subset_masks()[size_t(three * 64 + p)];
         uint64_t rest = all_.w[0] & kept;
         for (int k = 1; k < subsets; ++k) {
@@ -191,11 +191,11 @@ MIP_ROW_CLONES void Bc7PartitionRanking::spread(int subsets)
         sum[0][p] = rest;
     }
     uint64_t score[64];
-    for (int p = 0; p < 64; ++p)
+    for (int p = 0; p < partitions; ++p)
         score[p] = uint64_t(norms * lcm);
     for (int k = 0; k < subsets; ++k) {
         const uint32_t* share = subset_shares()[size_t(three)][size_t(k)].data();
-        for (int p = 0; p < 64; ++p) {
+        for (int p = 0; p < partitions; ++p) {
             const uint64_t x = sum[k][p];
             uint32_t n = 0;
             for (int c = 0; c < 4; ++c) {
@@ -206,19 +206,19 @@ MIP_ROW_CLONES void Bc7PartitionRanking::spread(int subsets)
         }
     }
     uint64_t largest = 0;
-    for (int p = 0; p < 64; ++p)
+    for (int p = 0; p < partitions; ++p)
         largest = std::max(largest, score[p]);
     const int shift = std::max(0, int(std::bit_width(largest)) - 25);
     int32_t key[64];
-    for (int p = 0; p < 64; ++p)
+    for (int p = 0; p < partitions; ++p)
         key[p] = int32_t((score[p] >> shift) << 6 | unsigned(p));
-    for (int p = 0; p < 64; ++p) {
+    for (int p = 0; p < partitions; ++p) {
         int below = 0;
-        for (int q = 0; q < 64; ++q)
+        for (int q = 0; q < partitions; ++q)
             below += key[q] < key[p];
         order_[three][size_t(below)] = uint8_t(p);
     }
-    have_spread_[three] = true;
+    spread_count_[three] = partitions;
 }
 
 float Bc7PartitionRanking::off_line_score(int subsets, int p)

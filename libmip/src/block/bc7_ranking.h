@@ -49,6 +49,15 @@ public:
     // first `available`, best first, into out; returns how many.
     int rank(int subsets, int available, int count, int* out);
 
+    // Scores the first `partitions` (16 or 64) of `subsets` subsets now, if
+    // not yet: rank scores only the first 16 when asked for no more, and a
+    // caller that will ask for 64 later saves scoring 16 twice.
+    void score(int subsets, int partitions)
+    {
+        if (spread_count_[subsets == 3] < partitions)
+            spread(subsets, partitions);
+    }
+
 private:
     Bc7Moments moments(unsigned mask) const
     {
@@ -59,14 +68,14 @@ private:
     {
         return sums_[0][mask & 15] + sums_[1][(mask >> 4) & 15] + sums_[2][(mask >> 8) & 15] + sums_[3][mask >> 12];
     }
-    void spread(int subsets);
+    void spread(int subsets, int partitions);
     float off_line_score(int subsets, int p);
 
     Bc7Moments table_[4][16];  // the moments of each nibble's texel subsets
     uint64_t sums_[4][16];     // their w[0]
     Bc7Moments all_;
     int channels_;
-    bool have_spread_[2] = {};
+    int spread_count_[2] = {};  // how many partitions order_ holds
     std::array<uint8_t, 64> order_[2] = {};  // the partitions by spread, least first
     std::array<float, 64> off_line_[2];  // -1: not yet worked out
 };
