@@ -63,6 +63,10 @@ TEST(BlockBc7Ranking, EachPartitionOfSubsetsOnLinesRanksFirst)
                     if (subsets == 3 && p < 16) {  // mode 0's partitions, from the same scores
                         ASSERT_EQ(ranking.rank(3, 16, 1, order), 1);
                         EXPECT_EQ(order[0], p);
+                        // and from mode 0's 16 scored alone (mode 0 without mode 2)
+                        Bc7PartitionRanking alone(texels, with_alpha ? 4 : 3);
+                        ASSERT_EQ(alone.rank(3, 16, 1, order), 1);
+                        EXPECT_EQ(order[0], p) << "16 scored alone, noise " << noise << ", alpha " << with_alpha;
                     }
                 }
 }
