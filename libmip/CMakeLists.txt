@@ -100,6 +100,7 @@ add_library(mip
   src/block/bc6h.cpp
   src/block/bc7.cpp
   src/block/bc7_bits.cpp
+  src/block/bc7_fit.cpp
   src/block/bc7_ranking.cpp
   src/block/astc.cpp
   src/strip/sampler.cpp
