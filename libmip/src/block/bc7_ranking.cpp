@@ -55,51 +55,91 @@ const std::array<std::array<std::array<uint32_t, 64>, 3>, 2>& subset_shares()
     return shares;
 }
 
-// How far n texels lie off their best line: their scatter's trace less its
-// largest eigenvalue (two steps of power iteration from the row of the
-// largest variance), worked out on n times the scatter, whose entries are
-// exact integers.
-template <int channels>
-float off_line(const Bc7Moments& m, int n)
+// Eight lanes; all inlined into the clones of off_line_scores, so the
+// note that passing 32-byte vectors without AVX changes the ABI does not
+// apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+using i32x8 = int32_t __attribute__((vector_size(32)));
+using f32x8 = float __attribute__((vector_size(32)));
+
+inline i32x8 lanes(const int32_t* p)
 {
-    if (n < 2)
-        return 0;
-    float c[4][4] = {};
-    float trace = 0;
+    i32x8 x;
+    std::memcpy(&x, p, sizeof x);
+    return x;
+}
+
+// The moments of eight sets of texels, one to a lane, unpacked.
+struct MomentLanes {
+    alignas(32) int32_t sum[4][8];
+    alignas(32) int32_t product[10][8];
+    alignas(32) int32_t n[8];
+
+    void set(int lane, const Bc7Moments& m, int count)
+    {
+        for (int c = 0; c < 4; ++c)
+            sum[c][lane] = int32_t(m.sum(c));
+        for (int k = 0; k < 10; ++k)
+            product[k][lane] = int32_t(m.product(k));
+        n[lane] = count;
+    }
+};
+
+// How far each lane's n texels lie off their best line: their scatter's
+// trace less its largest eigenvalue (two steps of power iteration from the
+// row of the largest variance), worked out on n times the scatter, whose
+// entries are exact integers (below 2^24). Each lane's arithmetic is what
+// one set's alone would be.
+template <int channels>
+f32x8 off_line(const MomentLanes& m)
+{
+    const i32x8 n = lanes(m.n);
+    i32x8 s[4];
+    for (int a = 0; a < channels; ++a)
+        s[a] = lanes(m.sum[a]);
+    f32x8 c[4][4];
+    f32x8 trace = {};
     for (int a = 0, k = 0; a < 4; ++a)
         for (int b = a; b < 4; ++b, ++k)
             if (b < channels) {
-                c[a][b] = c[b][a] = float(n * m.product(k) - m.sum(a) * m.sum(b));
+                c[a][b] = c[b][a] = __builtin_convertvector(n * lanes(m.product[k]) - s[a] * s[b], f32x8);
                 if (a == b)
                     trace += c[a][a];
             }
-    int start = 0;
-    for (int a = 1; a < channels; ++a)
-        if (c[a][a] > c[start][start])
-            start = a;
-    if (c[start][start] <= 0)  // every texel alike
-        return 0;
+    f32x8 diag = c[0][0];  // the largest variance, at the first row of it
+    i32x8 start = {};
+    for (int a = 1; a < channels; ++a) {
+        const i32x8 more = c[a][a] > diag;
+        diag = more ? c[a][a] : diag;
+        start = more ? a : start;
+    }
     // Two steps from that row (scaled to at most 1: no step overflows),
     // the eigenvalue as the Rayleigh quotient at the first: x1.x2 / x1.x1.
-    const float scale = 1.0f / c[start][start];
-    float x0[4], x1[4] = {}, x2[4] = {};
-    for (int a = 0; a < channels; ++a)
-        x0[a] = c[start][a] * scale;
+    // x1's entry at start is the sum of that row's squares over the
+    // variance, at least the variance: den > 0 where the variance is.
+    const f32x8 scale = 1.0f / diag;
+    f32x8 x0[4], x1[4] = {}, x2[4] = {};
+    for (int a = 0; a < channels; ++a) {
+        f32x8 row = c[0][a];
+        for (int r = 1; r < channels; ++r)
+            row = start == r ? c[r][a] : row;
+        x0[a] = row * scale;
+    }
     for (int a = 0; a < channels; ++a)
         for (int b = 0; b < channels; ++b)
             x1[a] += c[a][b] * x0[b];
     for (int a = 0; a < channels; ++a)
         for (int b = 0; b < channels; ++b)
             x2[a] += c[a][b] * x1[b];
-    float num = 0, den = 0;
+    f32x8 num = {}, den = {};
     for (int a = 0; a < channels; ++a) {
         num += x1[a] * x2[a];
         den += x1[a] * x1[a];
     }
-    // den > 0: x1's entry at start is the sum of that row's squares over
-    // c[start][start], at least c[start][start].
-    const float lambda = num / den;
-    return std::max(0.0f, trace - lambda) / float(n);
+    f32x8 off = trace - num / den;
+    off = off > 0.0f ? off : 0.0f;
+    off = off / __builtin_convertvector(n, f32x8);
+    return (n >= 2) & (diag > 0.0f) ? off : 0.0f;  // else every texel alike
 }
 
 }  // namespace
@@ -141,15 +181,21 @@ int Bc7PartitionRanking::rank(int subsets, int available, int count, int* out)
     // ranked again: the second score takes off more error per unit of time
     // than another partition fitted (bench/README.md).
     const int shortlist = std::min(available, subsets == 3 ? count + 2 : 3 * count + 3);
-    std::array<uint64_t, 64> key{};
+    int listed[64], unscored[64] = {}, fresh = 0;
     for (int i = 0, n = 0; n < shortlist; ++i) {
         const int p = order_[three][size_t(i)];
         if (p >= available)
             continue;
+        listed[n++] = p;
+        if (off_line_[three][size_t(p)] < 0)
+            unscored[fresh++] = p;
+    }
+    off_line_scores(subsets, unscored, fresh);
+    std::array<uint64_t, 64> key{};
+    for (int i = 0; i < shortlist; ++i) {
         uint32_t bits;
-        const float score = off_line_score(subsets, p);
-        std::memcpy(&bits, &score, 4);  // non-negative: the bits order as the values
-        key[size_t(n++)] = uint64_t(bits) << 6 | unsigned(p);
+        std::memcpy(&bits, &off_line_[three][size_t(listed[i])], 4);  // non-negative: the bits order as the values
+        key[size_t(i)] = uint64_t(bits) << 6 | unsigned(listed[i]);
     }
     int ordered[64];
     for (int i = 0; i < shortlist; ++i) {  // in order by counting, as in spread
@@ -220,22 +266,30 @@ MIP_ROW_CLONES void Bc7PartitionRanking::spread(int subsets, int partitions)
     spread_count_[three] = partitions;
 }
 
-float Bc7PartitionRanking::off_line_score(int subsets, int p)
+// The off-line scores of the listed partitions, eight at a time: each the
+// sum of its subsets' in order.
+MIP_ROW_CLONES __attribute__((flatten)) void Bc7PartitionRanking::off_line_scores(int subsets, const int* partitions, int count)
 {
     const int three = subsets == 3;
-    float& score = off_line_[three][size_t(p)];
-    if (score >= 0)
-        return score;
-    const SubsetMasks& sm = subset_masks()[size_t(three * 64 + p)];
-    Bc7Moments m[3] = {all_};
-    for (int k = 1; k < subsets; ++k) {
-        m[k] = moments(sm.mask[k]);
-        m[0] = m[0] - m[k];
+    for (int first = 0; first < count; first += 8) {
+        const int n = std::min(8, count - first);
+        MomentLanes m[3] = {};  // lanes past n: no texels, score 0
+        for (int l = 0; l < n; ++l) {
+            const SubsetMasks& sm = subset_masks()[size_t(three * 64 + partitions[first + l])];
+            Bc7Moments rest = all_;
+            for (int k = 1; k < subsets; ++k) {
+                const Bc7Moments mk = moments(sm.mask[k]);
+                m[k].set(l, mk, sm.count[k]);
+                rest = rest - mk;
+            }
+            m[0].set(l, rest, sm.count[0]);
+        }
+        f32x8 score = {};
+        for (int k = 0; k < subsets; ++k)
+            score += channels_ == 3 ? off_line<3>(m[k]) : off_line<4>(m[k]);
+        for (int l = 0; l < n; ++l)
+            off_line_[three][size_t(partitions[first + l])] = score[l];
     }
-    score = 0;
-    for (int k = 0; k < subsets; ++k)
-        score += channels_ == 3 ? off_line<3>(m[k], sm.count[k]) : off_line<4>(m[k], sm.count[k]);
-    return score;
 }
 
 }  // namespace mip::detail

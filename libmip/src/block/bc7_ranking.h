@@ -69,7 +69,7 @@ private:
         return sums_[0][mask & 15] + sums_[1][(mask >> 4) & 15] + sums_[2][(mask >> 8) & 15] + sums_[3][mask >> 12];
     }
     void spread(int subsets, int partitions);
-    float off_line_score(int subsets, int p);
+    void off_line_scores(int subsets, const int* partitions, int count);
 
     Bc7Moments table_[4][16];  // the moments of each nibble's texel subsets
     uint64_t sums_[4][16];     // their w[0]
