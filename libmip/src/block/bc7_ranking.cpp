@@ -172,7 +172,7 @@ Bc7PartitionRanking::Bc7PartitionRanking(const float texels[16][4], int channels
         scores.fill(-1.0f);
 }
 
-int Bc7PartitionRanking::rank(int subsets, int available, int count, int* out)
+MIP_ROW_CLONES int Bc7PartitionRanking::rank(int subsets, int available, int count, int* out)
 {
     const int three = subsets == 3;
     score(subsets, available <= 16 ? 16 : 64);
@@ -191,18 +191,18 @@ int Bc7PartitionRanking::rank(int subsets, int available, int count, int* out)
             unscored[fresh++] = p;
     }
     off_line_scores(subsets, unscored, fresh);
-    std::array<uint64_t, 64> key{};
+    int64_t key[64];  // signed: AVX2 compares those four to an instruction
     for (int i = 0; i < shortlist; ++i) {
         uint32_t bits;
         std::memcpy(&bits, &off_line_[three][size_t(listed[i])], 4);  // non-negative: the bits order as the values
-        key[size_t(i)] = uint64_t(bits) << 6 | unsigned(listed[i]);
+        key[i] = int64_t(bits) << 6 | listed[i];
     }
     int ordered[64];
     for (int i = 0; i < shortlist; ++i) {  // in order by counting, as in spread
         int below = 0;
         for (int j = 0; j < shortlist; ++j)
-            below += key[size_t(j)] < key[size_t(i)];
-        ordered[below] = int(key[size_t(i)] & 63);
+            below += key[j] < key[i];
+        ordered[below] = int(key[i] & 63);
     }
     std::copy_n(ordered, count, out);
     return count;
