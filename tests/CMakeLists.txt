@@ -44,6 +44,7 @@ add_executable(mip_tests
   strip/test_sample_pattern.cpp
   block/test_bc.cpp
   block/test_bc6h.cpp
+  block/test_bc7_fit.cpp
   block/test_bc7_ranking.cpp)
 target_compile_definitions(mip_tests PRIVATE
   MIP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
