@@ -12,12 +12,16 @@
 #include "mip/texture/block_texture.h"
 #include "test_util.h"
 
+#include <Imath/half.h>
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 using namespace mip;
 namespace fs = std::filesystem;
@@ -223,4 +227,55 @@ TEST(BlockContainers, HdrGoesToBc6hWhichOpenImageIOReadsBitForBit)
     }
     EXPECT_EQ(levels, t.levels.size());
     EXPECT_EQ(levels, r.level_sizes.size());
+}
+
+// An HDR RGBA input whose alpha is 1 throughout: bc3 by default (bc6h holds
+// no alpha), its colour clamped to uint8; found opaque (--opaque-detect) or
+// cut to three channels (--nchannels 3), it is HDR RGB and goes to bc6h,
+// its values above 1 kept.
+TEST(BlockContainers, HdrRgbaFoundOpaqueGoesToBc6h)
+{
+    const std::string in = jobtest::scratch("hdr_rgba_in.exr");
+    const int w = 64, h = 48;
+    {
+        std::vector<float> px(size_t(w * h * 4));
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                for (int c = 0; c < 4; ++c)
+                    px[size_t((y * w + x) * 4 + c)] = c == 3 ? 1.0f : std::exp2(-2.0f + 8.0f * float(x + c) / w);
+        auto o = OIIO::ImageOutput::create(in);
+        ASSERT_TRUE(o);
+        ASSERT_TRUE(o->open(in, OIIO::ImageSpec(w, h, 4, OIIO::TypeDesc::HALF)));
+        ASSERT_TRUE(o->write_image(OIIO::TypeDesc::FLOAT, px.data()));
+        ASSERT_TRUE(o->close());
+    }
+    const auto run = [&](const std::string& name, bool opaque_detect, int nchannels) {
+        MakeTextureOptions o;
+        o.input = in;
+        o.output = jobtest::scratch(name);
+        o.opaque_detect = opaque_detect;
+        if (nchannels)
+            o.nchannels = nchannels;
+        return make_texture(o);
+    };
+    const MakeTextureResult kept = run("hdr_rgba.ktx2", false, 0);
+    EXPECT_EQ(kept.block_format, "bc3");
+    EXPECT_EQ(kept.data_type, PixelType::UInt8);
+    for (const auto& [name, opaque, nchannels] : {std::tuple{"hdr_opaque.ktx2", true, 0}, {"hdr_rgb.ktx2", false, 3}}) {
+        const MakeTextureResult r = run(name, opaque, nchannels);
+        EXPECT_EQ(r.block_format, "bc6h") << name;
+        EXPECT_EQ(r.data_type, PixelType::Half) << name;
+        const BlockTexture t = read_block_texture(jobtest::scratch(name));
+        ASSERT_EQ(t.format, BlockFormat::BC6H) << name;
+        const std::vector<uint8_t> level0 = decode_level(t, 0);
+        float largest = 0;
+        for (size_t i = 0; i + 1 < level0.size(); i += 2) {
+            uint16_t bits;
+            std::memcpy(&bits, &level0[i], 2);
+            Imath::half v;
+            v.setBits(bits);
+            largest = std::max(largest, float(v));
+        }
+        EXPECT_GT(largest, 40.0f) << name;  // 2^6 at the right edge, not 1
+    }
 }

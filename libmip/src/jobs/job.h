@@ -56,6 +56,12 @@ struct Job {
 
 // The options as the job runs them (an environment's wraps).
 MakeTextureOptions resolved(const MakeTextureOptions& options);
+// The type the output stores (make_texture.cpp): the asked one, float for
+// slopes and depth, a block format's values (bc6h: half, else uint8; the
+// default format by the channels written), or the nearest the file format
+// stores to the input's.
+PixelType output_type(const MakeTextureOptions& options, FileFormat format, int channels, int alpha,
+                      PixelType stored);
 // Reads the input (make_texture.cpp): the file, its colour space, type and key.
 Job open_job(const MakeTextureOptions& options, const JobTuning& tuning);
 // Update mode: the output records the job's hash.

@@ -55,6 +55,17 @@ bool streams(const Job& job)
 // memory) and decides the colour space, the type and the key. A PNG a pass
 // may start on is decoded on its own thread, and a strip TIFF read as the
 // pass asks for its rows; their hash comes at the end.
+PixelType output_type(const MakeTextureOptions& options, FileFormat format, int channels, int alpha,
+                      PixelType stored)
+{
+    return options.data_type.value_or(
+        options.bump_slopes || options.shadow ? PixelType::Float
+        : info(format).blocks
+            ? block_value_type(options.block_format.value_or(
+                  default_block_format(channels, alpha, options.normal_map, stored)))
+            : storable_type(format, stored));
+}
+
 Job open_job(const MakeTextureOptions& options, const JobTuning& tuning)
 {
     Job job{options, tuning, ColorConfig::load(options.colorconfig), Clock::now(), *format_for_path(options.output),
@@ -77,12 +88,7 @@ Job open_job(const MakeTextureOptions& options, const JobTuning& tuning)
                     std::to_string(job.file.channels));
     const bool data = options.normal_map || options.bump_slopes || options.shadow;  // vectors, slopes, depth
     job.space = data ? job.colors.resolve("raw") : choose_colorspace(job.file, job.colors, options.colorspace);
-    job.type = options.data_type.value_or(
-        options.bump_slopes || options.shadow ? PixelType::Float
-        : info(job.format).blocks
-            ? block_value_type(options.block_format.value_or(default_block_format(
-                  job.file.channels, job.file.alpha_channel, options.normal_map, job.file.stored_type)))
-            : storable_type(job.format, job.file.stored_type));
+    job.type = output_type(options, job.format, job.file.channels, job.file.alpha_channel, job.file.stored_type);
     job.premultiplied = job.file.alpha_channel >= 0 && job.space.kind != TransferKind::Raw;
     result.colorspace = options.normal_map ? "normal" : job.space.name;
     result.data_type = job.type;

@@ -266,6 +266,12 @@ Level0Plan prepare_whole(Job& job)
         to_latlong(options, d);
     reshape(options, d);
     detect(options, d, result);
+    // The channels may be fewer now (an alpha dropped): a block container's
+    // default format follows them, and with it its values' type (an HDR
+    // RGBA image found opaque goes to bc6h, not bc3). The key keeps the
+    // type open_job gave it, as up_to_date read it.
+    job.type = result.data_type =
+        output_type(options, job.format, d.image.pixels.channels(), d.alpha, d.image.stored_type);
     Image& level0 = d.image.pixels;
     if (options.normal_map) {
         decode_normals(level0.view(), info(d.image.stored_type).is_integer, options.threads);

@@ -139,9 +139,9 @@ void add_layout(std::vector<TextureOption>& t)
 
 std::string block_format_help()
 {
-    std::string text = "DDS and KTX2: the block format (default: bc6h for half or float input of one or three "
-                       "channels without alpha; else bc4 for one channel, bc5 for two or a normal map, bc3 with "
-                       "alpha, bc1):";
+    std::string text = "DDS and KTX2: the block format (default, by the channels written: bc6h for half or float "
+                       "input of one or three channels without alpha; else bc4 for one channel, bc5 for two or a "
+                       "normal map, bc3 with alpha, bc1):";
     for (const BlockFormatInfo& f : block_format_table)
         if (f.encoded)
             text += "\n  " + std::string(f.name) + ": " + std::string(f.description);

@@ -84,7 +84,8 @@ struct MakeTextureOptions {
     // colour space; the levels after them are filtered from the last.
     std::vector<std::string> mipimages;
     // DDS and KTX2: the block format (default: default_block_format, by the
-    // texture's channels) and the encoders' effort, 0 to 100 (default 50).
+    // channels written, after nchannels and opaque or monochrome detection)
+    // and the encoders' effort, 0 to 100 (default 50).
     std::optional<BlockFormat> block_format;
     std::optional<int> block_quality;
     // Instead of one quality: each tile the lowest of efforts 0, 10, 25, 50,
