@@ -4,6 +4,7 @@
 
 #include "block/bc7_bits.h"
 #include "block/bc7_tables.h"
+#include "block/lanes.h"
 #include "core/cpu_dispatch.h"
 
 #include <algorithm>
@@ -14,79 +15,11 @@ namespace mip::detail {
 
 namespace {
 
-// Eight texels to an instruction: AVX2 registers in the AVX2 clone, pairs
-// of SSE2 ones in the baseline. Sums across lanes are of integers, and each
-// lane's float arithmetic is what one texel's alone would be, so both give
-// the same values. Everything below is inlined into bc7_fit_subset's clones
-// (flatten), so the note that passing 32-byte vectors without AVX changes
-// the ABI does not apply.
+// Eight texels to an instruction (lanes.h).
 #pragma GCC diagnostic ignored "-Wpsabi"
-using i32x8 = int32_t __attribute__((vector_size(32)));
-using f32x8 = float __attribute__((vector_size(32)));
-using u8x8 = uint8_t __attribute__((vector_size(8)));
-using i32x4 = int32_t __attribute__((vector_size(16)));
-
-constexpr i32x8 lane_ids = {0, 1, 2, 3, 4, 5, 6, 7};
-
-inline i32x8 lanes(const int32_t* p)
-{
-    i32x8 x;
-    std::memcpy(&x, p, sizeof x);
-    return x;
-}
-
-inline int sum_lanes(i32x8 x)
-{
-    i32x4 s = __builtin_shufflevector(x, x, 0, 1, 2, 3) + __builtin_shufflevector(x, x, 4, 5, 6, 7);
-    s += __builtin_shufflevector(s, s, 2, 3, 0, 1);
-    s += __builtin_shufflevector(s, s, 1, 0, 3, 2);
-    return s[0];
-}
-
-// The low byte of each lane.
-inline u8x8 low_bytes(i32x8 x)
-{
-    using u8x32 = uint8_t __attribute__((vector_size(32)));
-    u8x32 b;
-    std::memcpy(&b, &x, sizeof b);
-    return __builtin_shufflevector(b, b, 0, 4, 8, 12, 16, 20, 24, 28);
-}
 
 // -1 in the lanes of texels h.. that are the subset's, 0 in the rest.
 inline i32x8 inside(const Bc7Subset& sub, int h) { return lane_ids < sub.count - h; }
-
-// The palette weights and, for each weight 0..64, the last entry at or
-// below it, as arithmetic: weight(k) = (a k + b) >> 3, below(x) =
-// ((n - 1) x + n / 2 - 1) >> 6 for n entries, checked against BC7's tables.
-struct WeightRule {
-    int a, b;
-};
-
-constexpr WeightRule weight_rule(int bits)
-{
-    return bits == 2 ? WeightRule{169, 6} : bits == 3 ? WeightRule{73, 4} : WeightRule{34, 4};
-}
-
-constexpr int below(int bits, int x) { return (((1 << bits) - 1) * x + (1 << (bits - 1)) - 1) >> 6; }
-
-constexpr bool rules_hold()
-{
-    for (int bits = 2; bits <= 4; ++bits) {
-        const uint8_t* w = bits == 2 ? bc7_weights2 : bits == 3 ? bc7_weights3 : bc7_weights4;
-        const int n = 1 << bits;
-        for (int k = 0; k < n; ++k)
-            if ((weight_rule(bits).a * k + weight_rule(bits).b) >> 3 != w[k])
-                return false;
-        for (int x = 0, k = 0; x <= 64; ++x) {
-            while (k + 1 < n && w[k + 1] <= x)
-                ++k;
-            if (below(bits, x) != k)
-                return false;
-        }
-    }
-    return true;
-}
-static_assert(rules_hold(), "the weight rules must give BC7's tables");
 
 // The nearest code to each 8-bit value, for every width and p-bit: one
 // table of 256 per (bits 4..8, p-bit kind), built once.
@@ -156,7 +89,7 @@ template <int First, int Last, int Window>
 void evaluate_near(const Bc7Subset& sub, const Bc7SubsetSpec& s, const Codes<First, Last>& codes, Bc7SubsetFit& f)
 {
     const int n = 1 << s.index_bits;
-    const WeightRule rule = weight_rule(s.index_bits);
+    const Bc7WeightRule rule = bc7_weight_rule(s.index_bits);
     int lo[4] = {}, d[4] = {}, dd = 0;
     for (int c = First; c < Last; ++c) {
         lo[c] = codes.expand(c, f.q[0][c], f.p[0]);
@@ -175,7 +108,7 @@ void evaluate_near(const Bc7Subset& sub, const Bc7SubsetSpec& s, const Codes<Fir
         f32x8 x = __builtin_convertvector(t, f32x8) * scale;
         x = x > 0.0f ? x : 0.0f;
         x = x < 64.0f ? x : 64.0f;
-        const i32x8 k0 = (__builtin_convertvector(x, i32x8) * (n - 1) + (n / 2 - 1)) >> 6;  // below(bits, x)
+        const i32x8 k0 = (__builtin_convertvector(x, i32x8) * (n - 1) + (n / 2 - 1)) >> 6;  // bc7_below(bits, x)
         // The candidates k0 - Window .. k0 + 1 + Window, clamped to the
         // palette; error and index as one key (the error above the index's
         // 4 bits): the least is the least error at the lowest index.
@@ -350,7 +283,7 @@ void principal_endpoints(const Bc7Subset& sub, float e[2][4])
 template <int First, int Last>
 bool least_squares(const Bc7Subset& sub, const Bc7SubsetSpec& s, const Bc7SubsetFit& f, float e[2][4])
 {
-    const WeightRule rule = weight_rule(s.index_bits);
+    const Bc7WeightRule rule = bc7_weight_rule(s.index_bits);
     i32x8 aa = {}, ab = {}, bb = {}, ax[4] = {}, bx[4] = {};
     for (int h = 0; h < sub.count; h += 8) {
         u8x8 index;

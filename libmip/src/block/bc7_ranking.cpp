@@ -3,6 +3,7 @@
 #include "block/bc7_ranking.h"
 
 #include "block/bc7_tables.h"
+#include "block/lanes.h"
 #include "core/cpu_dispatch.h"
 
 #include <algorithm>
@@ -55,19 +56,8 @@ const std::array<std::array<std::array<uint32_t, 64>, 3>, 2>& subset_shares()
     return shares;
 }
 
-// Eight lanes; all inlined into the clones of off_line_scores, so the
-// note that passing 32-byte vectors without AVX changes the ABI does not
-// apply.
+// Eight partitions to an instruction (lanes.h).
 #pragma GCC diagnostic ignored "-Wpsabi"
-using i32x8 = int32_t __attribute__((vector_size(32)));
-using f32x8 = float __attribute__((vector_size(32)));
-
-inline i32x8 lanes(const int32_t* p)
-{
-    i32x8 x;
-    std::memcpy(&x, p, sizeof x);
-    return x;
-}
 
 // The moments of eight sets of texels, one to a lane, unpacked.
 struct MomentLanes {

@@ -35,6 +35,40 @@ inline const uint8_t* bc7_weights(int bits)
     return bits == 2 ? bc7_weights2 : bits == 3 ? bc7_weights3 : bc7_weights4;
 }
 
+// The weights as arithmetic, for loops over several texels at once: weight
+// k of n = 2^bits is (a k + b) >> 3, and the last entry at or below a
+// weight x (0..64) is ((n - 1) x + n / 2 - 1) >> 6; checked against the
+// tables below.
+struct Bc7WeightRule {
+    int a, b;
+};
+
+constexpr Bc7WeightRule bc7_weight_rule(int bits)
+{
+    return bits == 2 ? Bc7WeightRule{169, 6} : bits == 3 ? Bc7WeightRule{73, 4} : Bc7WeightRule{34, 4};
+}
+
+constexpr int bc7_below(int bits, int x) { return (((1 << bits) - 1) * x + (1 << (bits - 1)) - 1) >> 6; }
+
+constexpr bool bc7_weight_rules_hold()
+{
+    for (int bits = 2; bits <= 4; ++bits) {
+        const uint8_t* w = bits == 2 ? bc7_weights2 : bits == 3 ? bc7_weights3 : bc7_weights4;
+        const int n = 1 << bits;
+        for (int k = 0; k < n; ++k)
+            if ((bc7_weight_rule(bits).a * k + bc7_weight_rule(bits).b) >> 3 != w[k])
+                return false;
+        for (int x = 0, k = 0; x <= 64; ++x) {
+            while (k + 1 < n && w[k + 1] <= x)
+                ++k;
+            if (bc7_below(bits, x) != k)
+                return false;
+        }
+    }
+    return true;
+}
+static_assert(bc7_weight_rules_hold(), "the weight rules must give BC7's tables");
+
 inline constexpr uint16_t bc7_partitions2[64] = {
     0xcccc, 0x8888, 0xeeee, 0xecc8, 0xc880, 0xfeec, 0xfec8, 0xec80, 0xc800, 0xffec, 0xfe80, 0xe800, 0xffe8,
     0xff00, 0xfff0, 0xf000, 0xf710, 0x008e, 0x7100, 0x08ce, 0x008c, 0x7310, 0x3100, 0x8cce, 0x088c, 0x3110,
