@@ -15,6 +15,8 @@
 #include "mip/block/bc.h"
 
 #include "block/bc7_tables.h"
+#include "block/lanes.h"
+#include "core/cpu_dispatch.h"
 #include "mip/core/error.h"
 
 #include <algorithm>
@@ -27,7 +29,20 @@ namespace mip {
 
 namespace {
 
+// Eight texels to an instruction in evaluate (lanes.h).
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 using detail::bc7_anchor2;
+using detail::bc7_weight_rule;
+using detail::Bc7WeightRule;
+using detail::f64x8;
+using detail::i32x8;
+using detail::i64x8;
+using detail::lane_ids;
+using detail::lanes;
+using detail::low_bytes;
+using detail::u32x8;
+using detail::u8x8;
 using detail::bc7_partitions2;
 using detail::bc7_weights;
 
@@ -193,64 +208,12 @@ int sign_extend(int v, int bits) { return (v & (1 << (bits - 1))) ? v - (1 << bi
 // The decoded half bits of weight w between unquantised endpoints a and b.
 int interpolate(int a, int b, int w) { return (((a * (64 - w) + b * w + 32) >> 6) * 31) >> 6; }
 
-// A region's palette, the decoder's exact values: entries x channels, and
-// the line from its first entry to its last, on which they all lie (to a
-// code's rounding) at nearly even steps.
-struct Palette {
-    int entries = 0;
-    int value[16][3] = {};
-    double direction[3] = {}, scale = 0;  // scale: (entries - 1) / |direction|^2
-};
-
-Palette palette(const int a[3], const int b[3], int index_bits)
-{
-    Palette p;
-    p.entries = 1 << index_bits;
-    const uint8_t* w = bc7_weights(index_bits);
-    for (int k = 0; k < p.entries; ++k)
-        for (int c = 0; c < 3; ++c)
-            p.value[k][c] = interpolate(a[c], b[c], w[k]);
-    double length2 = 0;
-    for (int c = 0; c < 3; ++c) {
-        p.direction[c] = p.value[p.entries - 1][c] - p.value[0][c];
-        length2 += p.direction[c] * p.direction[c];
-    }
-    p.scale = length2 > 0 ? (p.entries - 1) / length2 : 0;
-    return p;
-}
-
 int region_of(int regions, int partition, int texel)
 {
     return regions == 2 ? (bc7_partitions2[partition] >> texel) & 1 : 0;
 }
 
 int anchor_of(int region, int partition) { return region == 0 ? 0 : bc7_anchor2[partition]; }
-
-// The best entry for a texel (among the first half for an anchor), and its
-// squared error: the entry nearest its projection on the palette's line, or
-// either neighbour of that one (the steps' unevenness and rounding).
-std::pair<int, int64_t> nearest(const Palette& p, const uint16_t* t, bool anchor)
-{
-    const int limit = anchor ? p.entries / 2 : p.entries;
-    double along = 0;
-    for (int c = 0; c < 3; ++c)
-        along += (t[c] - p.value[0][c]) * p.direction[c];
-    const int guess = std::clamp(int(std::floor(along * p.scale + 0.5)), 0, limit - 1);
-    int best = 0;
-    int64_t error = INT64_MAX;
-    for (int k = std::max(0, guess - 1); k <= std::min(limit - 1, guess + 1); ++k) {
-        int64_t e = 0;
-        for (int c = 0; c < 3; ++c) {
-            const int64_t d = p.value[k][c] - t[c];
-            e += d * d;
-        }
-        if (e < error) {
-            error = e;
-            best = k;
-        }
-    }
-    return {best, error};
-}
 
 // An encoding of a block: a mode, a partition, the stored endpoint values
 // (after the first as deltas when transformed) and indices.
@@ -266,6 +229,13 @@ struct Ends {
     double e[4][3] = {};
 };
 
+// A block's texels: as stored (RGB half bits, none negative or infinite)
+// and channel by channel, for evaluate's lanes.
+struct Texels {
+    uint16_t rgb[48];
+    alignas(32) int32_t channel[3][16];
+};
+
 int quantise(double u, int bits)
 {
     const int top = (1 << bits) - 1;
@@ -276,7 +246,7 @@ int quantise(double u, int bits)
 // Mode m's best encoding of the texels from endpoints `ends` (whose anchors
 // already sit nearer A): quantised to the mode's bits, deltas clamped to
 // theirs, each texel's nearest entry.
-Encoding evaluate(const uint16_t* texels, int m, int partition, const Ends& ends)
+MIP_ROW_CLONES __attribute__((flatten)) Encoding evaluate(const Texels& texels, int m, int partition, const Ends& ends)
 {
     const Bc6Mode& mode = modes[size_t(m)];
     Encoding out;
@@ -300,22 +270,70 @@ Encoding evaluate(const uint16_t* texels, int m, int partition, const Ends& ends
             out.stored[k][c] = (q[k][c] - q[0][c]) & ((1 << mode.delta[size_t(c)]) - 1);
         }
     }
-    const int index_bits = mode.regions == 2 ? 3 : 4;
-    Palette p[2];
+    // Each texel's entry nearest its projection on the line from its
+    // region's first entry to its last, or either neighbour of that one
+    // (the steps' unevenness and rounding), among the first half for an
+    // anchor; eight texels at a time (lanes.h), each lane with its region's
+    // ends. The squared differences of half bits (each below 2^30) sum in
+    // unsigned 32 bits, compared biased by 2^31 as signed.
+    const int index_bits = mode.regions == 2 ? 3 : 4, entries = 1 << index_bits;
+    const Bc7WeightRule rule = bc7_weight_rule(index_bits);
+    int a[2][3] = {}, b[2][3] = {}, first[2][3] = {};
+    double direction[2][3] = {}, scale[2] = {};
     for (int r = 0; r < mode.regions; ++r) {
-        int a[3], b[3];
+        double length2 = 0;
         for (int c = 0; c < 3; ++c) {
-            a[c] = unquantise(q[2 * r][c], mode.precision);
-            b[c] = unquantise(q[2 * r + 1][c], mode.precision);
+            a[r][c] = unquantise(q[2 * r][c], mode.precision);
+            b[r][c] = unquantise(q[2 * r + 1][c], mode.precision);
+            first[r][c] = interpolate(a[r][c], b[r][c], 0);
+            direction[r][c] = interpolate(a[r][c], b[r][c], 64) - first[r][c];
+            length2 += direction[r][c] * direction[r][c];
         }
-        p[r] = palette(a, b, index_bits);
+        scale[r] = length2 > 0 ? (entries - 1) / length2 : 0;
     }
+    const int regions = mode.regions == 2 ? bc7_partitions2[partition] : 0;  // a bit per texel in region 1
+    const int anchor = mode.regions == 2 ? bc7_anchor2[partition] : 0;
     out.error = 0;
-    for (int t = 0; t < 16; ++t) {
-        const int r = region_of(mode.regions, partition, t);
-        const auto [k, e] = nearest(p[r], texels + 3 * t, t == anchor_of(r, partition));
-        out.index[t] = uint8_t(k);
-        out.error += e;
+    for (int h = 0; h < 16; h += 8) {
+        const i32x8 texel = lane_ids + h;
+        const i32x8 second = ((i32x8{} + regions) >> texel & 1) != 0;
+        const i64x8 second64 = __builtin_convertvector(second, i64x8);
+        const i32x8 limit = (texel == 0) | (second & (texel == anchor)) ? i32x8{} + entries / 2 : i32x8{} + entries;
+        i32x8 t[3], lo[3], hi[3];
+        f64x8 along = {};
+        for (int c = 0; c < 3; ++c) {
+            t[c] = lanes(texels.channel[c] + h);
+            lo[c] = second ? i32x8{} + a[1][c] : i32x8{} + a[0][c];
+            hi[c] = second ? i32x8{} + b[1][c] : i32x8{} + b[0][c];
+            const i32x8 from = t[c] - (second ? i32x8{} + first[1][c] : i32x8{} + first[0][c]);
+            along += __builtin_convertvector(from, f64x8) *
+                     (second64 ? f64x8{} + direction[1][c] : f64x8{} + direction[0][c]);
+        }
+        // Truncated, not floored: the two differ below 0 only, where both
+        // are clamped to 0.
+        const f64x8 x = along * (second64 ? f64x8{} + scale[1] : f64x8{} + scale[0]) + 0.5;
+        i32x8 guess = __builtin_convertvector(x, i32x8);
+        guess = guess > 0 ? guess : 0;
+        guess = guess < limit - 1 ? guess : limit - 1;
+        i32x8 best = i32x8{} + INT32_MAX, best_k = {};
+        for (int j = -1; j <= 1; ++j) {
+            i32x8 k = guess + j;
+            k = k > 0 ? k : 0;
+            k = k < limit - 1 ? k : limit - 1;
+            const i32x8 w = (k * rule.a + rule.b) >> 3;
+            u32x8 e = {};
+            for (int c = 0; c < 3; ++c) {
+                const i32x8 d = ((((lo[c] * (64 - w) + hi[c] * w + 32) >> 6) * 31) >> 6) - t[c];
+                e += u32x8(d * d);
+            }
+            const i32x8 biased = i32x8(e ^ 0x80000000u), less = biased < best;
+            best = less ? biased : best;
+            best_k = less ? k : best_k;
+        }
+        for (int l = 0; l < 8; ++l)
+            out.error += int64_t(uint32_t(best[l]) ^ 0x80000000u);
+        const u8x8 index = low_bytes(best_k);
+        std::memcpy(out.index + h, &index, sizeof index);
     }
     return out;
 }
@@ -433,8 +451,9 @@ bool refit(const uint16_t* texels, const Encoding& e, Ends& ends)
 
 // The best of the modes of `regions` regions for one partition, its ends
 // refined by `rounds` of least squares in that mode.
-Encoding best_for(const uint16_t* texels, int regions, int partition, int rounds)
+Encoding best_for(const Texels& block, int regions, int partition, int rounds)
 {
+    const uint16_t* texels = block.rgb;
     Ends ends;
     for (int r = 0; r < regions; ++r) {
         double u[16][3];
@@ -445,14 +464,14 @@ Encoding best_for(const uint16_t* texels, int regions, int partition, int rounds
     Encoding best;
     for (size_t m = 0; m < modes.size(); ++m)
         if (modes[m].regions == regions)
-            if (Encoding next = evaluate(texels, int(m), partition, ends); next.error < best.error)
+            if (Encoding next = evaluate(block, int(m), partition, ends); next.error < best.error)
                 best = next;
     for (int round = 0; round < rounds && best.error > 0; ++round) {
         Ends refined;
         if (!refit(texels, best, refined))
             break;
         orient(texels, regions, partition, refined);
-        Encoding next = evaluate(texels, best.mode, partition, refined);
+        Encoding next = evaluate(block, best.mode, partition, refined);
         if (next.error >= best.error)
             break;
         best = next;
@@ -520,8 +539,9 @@ void spread_ranking(const uint16_t* texels, std::array<std::pair<double, int>, 3
 
 // The 32 partitions, each with the error of its regions' principal ends in
 // the untransformed two-region mode (6 bits an endpoint, no deltas).
-void untransformed_ranking(const uint16_t* texels, std::array<std::pair<double, int>, 32>& ranked)
+void untransformed_ranking(const Texels& block, std::array<std::pair<double, int>, 32>& ranked)
 {
+    const uint16_t* texels = block.rgb;
     constexpr int untransformed = 9;  // modes[9]: value 30, 6666
     static_assert(!modes[untransformed].transformed && modes[untransformed].regions == 2);
     for (int p = 0; p < 32; ++p) {
@@ -531,7 +551,7 @@ void untransformed_ranking(const uint16_t* texels, std::array<std::pair<double, 
             principal_ends(u, region_texels(texels, 2, p, r, u), ends.e[2 * r], ends.e[2 * r + 1]);
         }
         orient(texels, 2, p, ends);
-        ranked[size_t(p)] = {double(evaluate(texels, untransformed, p, ends).error), p};
+        ranked[size_t(p)] = {double(evaluate(block, untransformed, p, ends).error), p};
     }
 }
 
@@ -573,12 +593,15 @@ uint16_t storable(uint16_t h)
 
 void encode_bc6h(const uint16_t rgb[48], uint8_t block[16], int effort)
 {
-    uint16_t texels[48];
-    for (int i = 0; i < 48; ++i)
-        texels[i] = storable(rgb[i]);
+    Texels in;
+    for (int i = 0; i < 48; ++i) {
+        in.rgb[i] = storable(rgb[i]);
+        in.channel[i % 3][i / 3] = in.rgb[i];
+    }
+    const uint16_t* texels = in.rgb;
     effort = std::clamp(effort, 0, 100);
     const int rounds = effort >= 75 ? 2 : 1;
-    Encoding best = best_for(texels, 1, 0, rounds);
+    Encoding best = best_for(in, 1, 0, rounds);
     // The partitions whose regions lie nearest their lines, the best few
     // tried; from effort 25 also the few whose regions the untransformed
     // 6-bit mode fits best (where the deltas of the others are what limits
@@ -591,7 +614,7 @@ void encode_bc6h(const uint16_t rgb[48], uint8_t block[16], int effort)
     for (int i = 0; i < tried; ++i)
         chosen |= 1u << ranked[size_t(i)].second;
     if (effort >= 25) {
-        untransformed_ranking(texels, ranked);
+        untransformed_ranking(in, ranked);
         const int more = effort / 25;
         std::partial_sort(ranked.begin(), ranked.begin() + more, ranked.end());
         for (int i = 0; i < more; ++i)
@@ -599,7 +622,7 @@ void encode_bc6h(const uint16_t rgb[48], uint8_t block[16], int effort)
     }
     for (int p = 0; p < 32 && best.error > 0; ++p)
         if ((chosen >> p) & 1)
-            if (Encoding two = best_for(texels, 2, p, rounds); two.error < best.error)
+            if (Encoding two = best_for(in, 2, p, rounds); two.error < best.error)
                 best = two;
     pack(best, block);
 }
