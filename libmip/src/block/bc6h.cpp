@@ -243,39 +243,15 @@ int quantise(double u, int bits)
     return std::clamp(int(std::floor(q + 0.5)), 0, top);
 }
 
-// Mode m's best encoding of the texels from endpoints `ends` (whose anchors
-// already sit nearer A): quantised to the mode's bits, deltas clamped to
-// theirs, each texel's nearest entry.
-MIP_ROW_CLONES __attribute__((flatten)) Encoding evaluate(const Texels& texels, int m, int partition, const Ends& ends)
+// Each texel's entry nearest its projection on the line from its region's
+// first entry to its last, or either neighbour of that one (the steps'
+// unevenness and rounding), among the first half for an anchor, for the
+// quantised ends q; eight texels at a time (lanes.h), each lane with its
+// region's ends. The squared differences of half bits (each below 2^30) sum
+// in unsigned 32 bits, compared biased by 2^31 as signed.
+void index_texels(const Texels& texels, const Bc6Mode& mode, const int q[4][3], Encoding& out)
 {
-    const Bc6Mode& mode = modes[size_t(m)];
-    Encoding out;
-    out.mode = m;
-    out.partition = partition;
-    const int ends_count = 2 * mode.regions, top = (1 << mode.precision) - 1;
-    int q[4][3] = {};
-    for (int k = 0; k < ends_count; ++k)
-        for (int c = 0; c < 3; ++c)
-            q[k][c] = quantise(ends.e[k][c], mode.precision);
-    for (int c = 0; c < 3; ++c) {
-        out.stored[0][c] = q[0][c];
-        for (int k = 1; k < ends_count; ++k) {
-            if (!mode.transformed) {
-                out.stored[k][c] = q[k][c];
-                continue;
-            }
-            const int limit = 1 << (mode.delta[size_t(c)] - 1);
-            const int d = std::clamp(q[k][c] - q[0][c], -limit, limit - 1);
-            q[k][c] = std::clamp(q[0][c] + d, 0, top);
-            out.stored[k][c] = (q[k][c] - q[0][c]) & ((1 << mode.delta[size_t(c)]) - 1);
-        }
-    }
-    // Each texel's entry nearest its projection on the line from its
-    // region's first entry to its last, or either neighbour of that one
-    // (the steps' unevenness and rounding), among the first half for an
-    // anchor; eight texels at a time (lanes.h), each lane with its region's
-    // ends. The squared differences of half bits (each below 2^30) sum in
-    // unsigned 32 bits, compared biased by 2^31 as signed.
+    const int partition = out.partition;
     const int index_bits = mode.regions == 2 ? 3 : 4, entries = 1 << index_bits;
     const Bc7WeightRule rule = bc7_weight_rule(index_bits);
     int a[2][3] = {}, b[2][3] = {}, first[2][3] = {};
@@ -335,6 +311,36 @@ MIP_ROW_CLONES __attribute__((flatten)) Encoding evaluate(const Texels& texels, 
         const u8x8 index = low_bytes(best_k);
         std::memcpy(out.index + h, &index, sizeof index);
     }
+}
+
+// Mode m's best encoding of the texels from endpoints `ends` (whose anchors
+// already sit nearer A): quantised to the mode's bits, deltas clamped to
+// theirs, each texel's nearest entry.
+MIP_ROW_CLONES __attribute__((flatten)) Encoding evaluate(const Texels& texels, int m, int partition, const Ends& ends)
+{
+    const Bc6Mode& mode = modes[size_t(m)];
+    Encoding out;
+    out.mode = m;
+    out.partition = partition;
+    const int ends_count = 2 * mode.regions, top = (1 << mode.precision) - 1;
+    int q[4][3] = {};
+    for (int k = 0; k < ends_count; ++k)
+        for (int c = 0; c < 3; ++c)
+            q[k][c] = quantise(ends.e[k][c], mode.precision);
+    for (int c = 0; c < 3; ++c) {
+        out.stored[0][c] = q[0][c];
+        for (int k = 1; k < ends_count; ++k) {
+            if (!mode.transformed) {
+                out.stored[k][c] = q[k][c];
+                continue;
+            }
+            const int limit = 1 << (mode.delta[size_t(c)] - 1);
+            const int d = std::clamp(q[k][c] - q[0][c], -limit, limit - 1);
+            q[k][c] = std::clamp(q[0][c] + d, 0, top);
+            out.stored[k][c] = (q[k][c] - q[0][c]) & ((1 << mode.delta[size_t(c)]) - 1);
+        }
+    }
+    index_texels(texels, mode, q, out);
     return out;
 }
 
