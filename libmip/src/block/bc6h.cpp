@@ -33,7 +33,9 @@ namespace {
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 using detail::bc7_anchor2;
+using detail::bc7_partitions2;
 using detail::bc7_weight_rule;
+using detail::bc7_weights;
 using detail::Bc7WeightRule;
 using detail::f64x8;
 using detail::i32x8;
@@ -43,8 +45,6 @@ using detail::lanes;
 using detail::low_bytes;
 using detail::u32x8;
 using detail::u8x8;
-using detail::bc7_partitions2;
-using detail::bc7_weights;
 
 // A mode: its mode bits and their value, regions, whether the endpoints after
 // the first are deltas, the bits of the first endpoint and of the deltas (of

@@ -51,10 +51,6 @@ bool streams(const Job& job)
            float_bytes > double(job.tuning.stream_above_bytes);
 }
 
-// Reads the input keeping its stored values (a quarter to a half of float's
-// memory) and decides the colour space, the type and the key. A PNG a pass
-// may start on is decoded on its own thread, and a strip TIFF read as the
-// pass asks for its rows; their hash comes at the end.
 PixelType output_type(const MakeTextureOptions& options, FileFormat format, int channels, int alpha,
                       PixelType stored)
 {
@@ -66,6 +62,10 @@ PixelType output_type(const MakeTextureOptions& options, FileFormat format, int 
             : storable_type(format, stored));
 }
 
+// Reads the input keeping its stored values (a quarter to a half of float's
+// memory) and decides the colour space, the type and the key. A PNG a pass
+// may start on is decoded on its own thread, and a strip TIFF read as the
+// pass asks for its rows; their hash comes at the end.
 Job open_job(const MakeTextureOptions& options, const JobTuning& tuning)
 {
     Job job{options, tuning, ColorConfig::load(options.colorconfig), Clock::now(), *format_for_path(options.output),
