@@ -47,9 +47,9 @@ pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET GLOBAL libdeflate)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET GLOBAL libxxhash)
 # oiio:SHA-1, the key OpenImageIO's TextureSystem shares identical textures by.
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET GLOBAL nettle)
-# JPEG, Targa, BMP and Radiance HDR read directly (io/jpeg_reader.h, io/stb_reader.h).
+# JPEG read directly (io/jpeg_reader.h; Targa, BMP, PSD and Radiance HDR by
+# mipkit's own decoders, io/raster_readers.h).
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET GLOBAL libturbojpeg)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET GLOBAL libzstd)
 find_package(astcenc REQUIRED)
 # mip/json.h: machine-readable outputs (ordered_json keeps key order).

@@ -17,7 +17,7 @@ build=${BUILD_DIR:-build}
 
 packages=(cmake ninja-build g++ make pkg-config
           libopenimageio-dev libopencolorio-dev libopenexr-dev libimath-dev
-          libcli11-dev nlohmann-json3-dev libgtest-dev libtiff-dev libdeflate-dev libxxhash-dev nettle-dev libturbojpeg0-dev libstb-dev libzstd-dev libastcenc-dev openimageio-tools groff-base python3
+          libcli11-dev nlohmann-json3-dev libgtest-dev libtiff-dev libdeflate-dev libxxhash-dev nettle-dev libturbojpeg0-dev libzstd-dev libastcenc-dev openimageio-tools groff-base python3
           python3-dev python3-venv python3-openimageio python3-numpy fonts-dejavu-core)
 
 install_packages() {

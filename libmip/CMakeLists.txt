@@ -53,7 +53,10 @@ add_library(mip
   src/io/tiff_reader.cpp
   src/io/png_reader.cpp
   src/io/jpeg_reader.cpp
-  src/io/stb_reader.cpp
+  src/io/tga_reader.cpp
+  src/io/bmp_reader.cpp
+  src/io/psd_reader.cpp
+  src/io/hdr_reader.cpp
   src/io/png_writer.cpp
   src/io/exr_image_writer.cpp
   src/io/exr_header_check.cpp
@@ -119,7 +122,7 @@ target_include_directories(mip PUBLIC
 target_include_directories(mip PRIVATE src)
 # Not even OpenImageIO_Util: its static initialisers cost a process 20 ms and
 # 6,000 page faults (content digests are xxHash's XXH3).
-target_link_libraries(mip PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::XXHASH PkgConfig::NETTLE PkgConfig::TURBOJPEG PkgConfig::STB PkgConfig::ZSTD astcenc::astcenc OpenColorIO::OpenColorIO
+target_link_libraries(mip PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::XXHASH PkgConfig::NETTLE PkgConfig::TURBOJPEG PkgConfig::ZSTD astcenc::astcenc OpenColorIO::OpenColorIO
                       TIFF::TIFF PNG::PNG PkgConfig::DEFLATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore Threads::Threads ${CMAKE_DL_LIBS}
                       $<BUILD_INTERFACE:mip_warnings>)
 # Its headers are C++20: so must be every user's compilation.

@@ -16,6 +16,7 @@ add_executable(mip_tests
   color/test_color.cpp
   io/test_direct_read.cpp
   io/test_memory_cap.cpp
+  io/test_raster_readers.cpp
   io/test_stderr_untouched.cpp
   texture/test_alpha.cpp
   texture/test_detect.cpp

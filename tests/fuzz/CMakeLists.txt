@@ -5,7 +5,7 @@
 # MIP_FUZZ (clang) each is a libFuzzer binary; without, each is linked with
 # replay_main.cpp, and ctest replays the committed corpus and regression inputs
 # through it on every build.
-set(MIP_FUZZ_TARGETS png tiff exr jpeg stb oiio texture json job resample)
+set(MIP_FUZZ_TARGETS png tiff exr jpeg raster oiio texture json job resample)
 
 add_library(mip_fuzz_util STATIC fuzz_util.cpp read_every_way.cpp)
 # The readers and jobs are fuzzed through their internal entry points too

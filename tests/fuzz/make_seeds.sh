@@ -13,7 +13,7 @@
 set -euo pipefail
 build=$(cd "$1" && pwd); out=$2
 here=$(cd "$(dirname "$0")" && pwd); data=$here/../../data
-mkdir -p "$out"/{png,tiff,exr,jpeg,stb,oiio,texture,json,job,resample}
+mkdir -p "$out"/{png,tiff,exr,jpeg,raster,oiio,texture,json,job,resample}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 src=$data/cutout_301x203.png   # RGBA, straight alpha
 photo=$data/photo_500.png       # RGB
@@ -63,8 +63,8 @@ for ext in jpg bmp hdr tga pnm gif; do
   i=$((i + 1))
 done
 
-# The direct JPEG reader: baseline, grey, another quality; and the stb reader,
-# whose first byte picks the format (fuzz_stb.cpp: tga bmp hdr psd).
+# The direct JPEG reader: baseline, grey, another quality; and the raster readers,
+# whose first byte picks the format (fuzz_raster.cpp: tga bmp hdr psd).
 oiiotool "$photo" --resize 16x12 -o "$out/jpeg/a.jpg"
 oiiotool "$photo" --resize 9x7 --ch R -o "$out/jpeg/grey.jpg"
 oiiotool "$photo" --resize 17x9 --attrib Compression jpeg:50 -o "$out/jpeg/q50.jpg"
@@ -75,7 +75,7 @@ oiiotool "$photo" --resize 12x9 -o "$tmp/a.bmp"
 oiiotool "$photo" --resize 12x9 -d float -o "$tmp/a.hdr"
 convert "$photo" -resize 12x9 "$tmp/a.psd"
 for f in a.tga:0 rle.tga:0 grey.tga:0 a.bmp:1 a.hdr:2 a.psd:3; do
-  { printf "\\x0${f##*:}"; cat "$tmp/${f%%:*}"; } >"$out/stb/${f%%:*}"
+  { printf "\\x0${f##*:}"; cat "$tmp/${f%%:*}"; } >"$out/raster/${f%%:*}"
 done
 
 # Textures: mkmip's tiled MIP-mapped TIFF and OpenEXR files.

@@ -51,7 +51,7 @@ inline Magic sniff_format(const std::string& path)
 }
 
 // The file through the direct reader its first bytes name (tiff_reader.h,
-// png_reader.h, exr_reader.h, jpeg_reader.h, stb_reader.h); nullopt when none takes it (then OIIO reads it).
+// png_reader.h, exr_reader.h, jpeg_reader.h, raster_readers.h); nullopt when none takes it (then OIIO reads it).
 std::optional<LoadedImage> read_direct(const std::string& path, const LoadOptions& options);
 
 }  // namespace mip::detail

@@ -2,7 +2,7 @@
 // Copyright the mipkit authors
 //
 // Reading an image: a file, or standard input copied to one, through the
-// direct readers (TIFF, PNG, OpenEXR, JPEG, stb's formats) or else the
+// direct readers (TIFF, PNG, OpenEXR, JPEG, Targa, BMP, PSD, HDR) or else the
 // OpenImageIO module; every failure one line naming the input. Codecs report
 // through their own handlers, per call: the process's streams are left alone.
 
@@ -17,7 +17,7 @@
 #include "io/oiio_backend.h"
 #include "io/pending_rows.h"
 #include "io/png_reader.h"
-#include "io/stb_reader.h"
+#include "io/raster_readers.h"
 #include "io/tiff_reader.h"
 #include "mip/core/error.h"
 #include "mip/core/parallel.h"
@@ -143,10 +143,10 @@ std::optional<LoadedImage> detail::read_direct(const std::string& path, const Lo
     case Magic::Png: return read_png(path, options);
     case Magic::OpenExr: return read_exr(path, options);
     case Magic::Jpeg: return read_jpeg(path, options);
-    case Magic::Bmp: return read_stb(path, StbFormat::Bmp, options);
-    case Magic::Psd: return read_stb(path, StbFormat::Psd, options);
-    case Magic::Hdr: return read_stb(path, StbFormat::Hdr, options);
-    case Magic::Targa: return read_stb(path, StbFormat::Targa, options);
+    case Magic::Bmp: return read_bmp(path, options);
+    case Magic::Psd: return read_psd(path, options);
+    case Magic::Hdr: return read_hdr(path, options);
+    case Magic::Targa: return read_targa(path, options);
     case Magic::Other: break;
     }
     return std::nullopt;

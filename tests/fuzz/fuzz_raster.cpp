@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
-// mipkit's Targa, BMP, Photoshop and Radiance HDR reader (stb_image called
-// directly, and what it declines to OpenImageIO). The first byte picks the
+// mipkit's own Targa, BMP, Photoshop and Radiance HDR decoders
+// (io/raster_readers.h), and what they decline to OpenImageIO. The first byte picks the
 // format; BMP, PSD and HDR files get their signature, a Targa (which has
 // none) its extension.
 #include "read_every_way.h"
