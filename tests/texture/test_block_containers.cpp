@@ -17,10 +17,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <tuple>
 
 using namespace mip;
@@ -176,13 +178,71 @@ TEST(BlockContainers, BrokenFilesAreRefusedInOneLine)
     };
     const std::string cut = jobtest::scratch("cut.ktx2");
     std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() - 100);
-    EXPECT_EQ(message(cut), cut + ": truncated (" + std::to_string(bytes.size() - 100) + " bytes)");
+    // KTX2 stores the smallest level first: the cut is in level 0.
+    EXPECT_EQ(message(cut), cut + ": truncated: the file has " + std::to_string(bytes.size() - 100) +
+                                " bytes, level 0's blocks end at byte " + std::to_string(bytes.size()));
     std::string other = bytes;
     other[12] = char(37);  // VK_FORMAT_R8G8B8A8_UNORM
     const std::string unknown = jobtest::scratch("rgba8.ktx2");
     std::ofstream(unknown, std::ios::binary) << other;
     EXPECT_EQ(message(unknown), unknown + ": VkFormat 37 is not a block format mipkit reads");
     EXPECT_EQ(message(photo()), photo() + ": neither DDS nor KTX2");
+}
+
+// A level is placed and checked from the header before it is read: a zstd
+// frame header that claims another size, or a level 0 over the memory cap
+// (at float, as for images), is refused with nothing allocated; the header
+// alone (what mipmem reads) is read past the cap.
+TEST(BlockContainers, LevelsAreCheckedBeforeTheyAreRead)
+{
+    const std::string good = jobtest::scratch("zstd.ktx2");
+    MakeTextureOptions o = job(photo(), good, BlockFormat::BC7);
+    o.compression = "zstd";
+    make_texture(o);
+    const BlockTexture header = read_block_header(good);
+    ASSERT_TRUE(header.zstd);
+    ASSERT_GT(header.levels.size(), 1u);
+    for (const StoredBlockLevel& level : header.levels) {
+        EXPECT_TRUE(level.blocks.empty());
+        EXPECT_EQ(level.bytes, uint64_t((level.width + 3) / 4 * ((level.height + 3) / 4) * 16));
+        EXPECT_GT(level.length, 0u);
+    }
+    const auto message = [](const std::function<void()>& read) {
+        try {
+            read();
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    // 4x4 texels at float is 256 bytes: level 0 is over a cap of 255.
+    const StoredBlockLevel& level0 = header.levels[0];
+    const std::string capped = message([&] { read_block_texture(good, 255); });
+    EXPECT_EQ(capped.rfind(good + ": " + std::to_string(level0.width) + "x" + std::to_string(level0.height) +
+                               " with 4 channels is ", 0), 0u) << capped;
+    EXPECT_NE(capped.find("more than the memory cap of 255 bytes"), std::string::npos) << capped;
+    // The frame header's content size one too many (RFC 8878 3.1.1.1: after
+    // the magic and the descriptor, the window byte unless single-segment,
+    // then a 1-, 2-, 4- or 8-byte size; 2 bytes store size - 256).
+    std::string bytes = testutil::read_file(good);
+    const uint8_t descriptor = uint8_t(bytes[level0.offset + 4]);
+    ASSERT_EQ(descriptor & 3, 0) << "no dictionary";
+    const bool single = descriptor & 0x20;
+    const int fcs_bytes = std::array<int, 4>{single ? 1 : 0, 2, 4, 8}[descriptor >> 6];
+    ASSERT_GE(fcs_bytes, 2);
+    const size_t at = level0.offset + 5 + (single ? 0 : 1);
+    uint64_t size = 0;
+    for (int i = 0; i < fcs_bytes; ++i)
+        size |= uint64_t(uint8_t(bytes[at + size_t(i)])) << (8 * i);
+    ASSERT_EQ(size + (fcs_bytes == 2 ? 256 : 0), level0.bytes);
+    ++size;
+    for (int i = 0; i < fcs_bytes; ++i)
+        bytes[at + size_t(i)] = char(size >> (8 * i));
+    const std::string forged = jobtest::scratch("forged.ktx2");
+    std::ofstream(forged, std::ios::binary) << bytes;
+    EXPECT_EQ(message([&] { read_block_header(forged); }),
+              forged + ": level 0's zstd frame holds " + std::to_string(level0.bytes + 1) + " bytes, not " +
+                  std::to_string(level0.bytes));
 }
 
 // An HDR input (half RGB, values from 2^-4 to 2^8 across it) goes to bc6h by

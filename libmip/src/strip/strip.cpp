@@ -184,7 +184,7 @@ int fitted_side(const StripOptions& o, const ColorConfig& colors, const PlaneVie
     using Clock = std::chrono::steady_clock;
     const Clock::time_point start = Clock::now();
     {
-        TileCache cache(o.texture, colors, o.cache_bytes);
+        TileCache cache(o.texture, colors, o.cache_bytes, o.max_memory);
         const SamplerOptions sampler{o.wrap.value_or(cache.wrap_s()), o.wrap.value_or(cache.wrap_t()), o.lod};
         detail::render_band("probe", view.width(), view.rows(), o.threads, [&](int64_t py, float* out) {
             return PlaneRender<TileCache>{view, cache, sampler}.pattern_row({SamplePattern::Grid, 4}, 0, py, out);

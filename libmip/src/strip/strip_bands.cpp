@@ -247,7 +247,7 @@ void texture_bands(const StripOptions& o, const ColorConfig& colors, int64_t wid
     const auto cached_band = [&](const CachedBand& b, std::vector<bool>& read) {
         if (b.oiio)
             return oiio_band(b);
-        TileCache cache(o.texture, colors, o.cache_bytes);
+        TileCache cache(o.texture, colors, o.cache_bytes, o.max_memory);
         const SamplerOptions sampler{o.wrap.value_or(cache.wrap_s()), o.wrap.value_or(cache.wrap_t()), o.lod};
         if (&b == &reference)
             warn_of_edges(o, sampler, result);

@@ -64,9 +64,9 @@ struct TileCache::Reader {
 // Blocks are decoded in tiles of this size (whole blocks of every format).
 constexpr int64_t block_tile = 64;
 
-void TileCache::open_blocks(const std::string& path)
+void TileCache::open_blocks(const std::string& path, int64_t max_memory)
 {
-    m_reader->blocks = read_block_texture(path);
+    m_reader->blocks = read_block_texture(path, max_memory);
     const BlockTexture& t = *m_reader->blocks;
     const BlockFormatInfo& f = info(t.format);
     m_channels = f.channels;
@@ -149,14 +149,14 @@ bool TileCache::decode_block_tile(int l, int x, int xend, int y, int yend, void*
     return true;
 }
 
-TileCache::TileCache(const std::string& path, const ColorConfig& colors, uint64_t max_bytes)
+TileCache::TileCache(const std::string& path, const ColorConfig& colors, uint64_t max_bytes, int64_t max_memory)
     : m_path(path), m_colors(colors), m_max_bytes(max_bytes), m_reader(std::make_unique<Reader>())
 {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         throw Error(path + ": no such file");
     if (const auto format = format_for_path(path); format && info(*format).blocks) {
-        open_blocks(path);
+        open_blocks(path, max_memory);
         return;
     }
     detail::check_exr_headers(path);

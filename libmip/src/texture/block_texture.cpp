@@ -3,57 +3,64 @@
 #include "mip/texture/block_texture.h"
 
 #include "mip/core/error.h"
+#include "mip/io/memory_cap.h"
 #include "mip/texture/pyramid.h"
 
 #include <zstd.h>
 
 #include <algorithm>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
-#include <iterator>
 
 namespace mip {
 
 namespace {
 
+// The file read where asked, never past its end: the header a few bytes at a
+// time, then each level once its place has been checked.
 class Bytes {
 public:
-    Bytes(const std::string& path, std::vector<uint8_t> data) : m_path(path), m_data(std::move(data)) {}
-    uint32_t u32(uint64_t at) const
+    explicit Bytes(const std::string& path) : m_path(path), m_in(path, std::ios::binary)
     {
-        need(at, 4);
-        return uint32_t(m_data[at]) | uint32_t(m_data[at + 1]) << 8 | uint32_t(m_data[at + 2]) << 16 |
-               uint32_t(m_data[at + 3]) << 24;
+        if (!m_in)
+            fail("cannot open for reading");
+        m_in.seekg(0, std::ios::end);
+        m_size = uint64_t(m_in.tellg());
     }
-    uint64_t u64(uint64_t at) const { return uint64_t(u32(at)) | uint64_t(u32(at + 4)) << 32; }
-    const uint8_t* at(uint64_t offset, uint64_t size) const
+    uint64_t size() const { return m_size; }
+    // size bytes at offset; truncated unless the file holds them.
+    std::vector<uint8_t> read(uint64_t offset, uint64_t size)
     {
-        need(offset, size);
-        return m_data.data() + offset;
+        need(offset, size, "the header");
+        std::vector<uint8_t> out(size);
+        m_in.seekg(std::streamoff(offset));
+        if (!m_in.read(reinterpret_cast<char*>(out.data()), std::streamsize(size)))
+            fail("cannot read " + std::to_string(size) + " bytes at byte " + std::to_string(offset));
+        return out;
+    }
+    uint32_t u32(uint64_t at)
+    {
+        const std::vector<uint8_t> b = read(at, 4);
+        return uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24;
+    }
+    uint64_t u64(uint64_t at) { return uint64_t(u32(at)) | uint64_t(u32(at + 4)) << 32; }
+    void need(uint64_t offset, uint64_t size, const std::string& what) const
+    {
+        if (offset > m_size || size > m_size - offset)
+            fail("truncated: the file has " + std::to_string(m_size) + " bytes, " + what + " end at byte " +
+                 (offset + size < offset ? std::string("past 2^64") : std::to_string(offset + size)));
     }
     [[noreturn]] void fail(const std::string& what) const { throw Error(m_path + ": " + what); }
-    size_t size() const { return m_data.size(); }
 
 private:
-    void need(uint64_t offset, uint64_t size) const
-    {
-        if (offset > m_data.size() || size > m_data.size() - offset)
-            fail("truncated (" + std::to_string(m_data.size()) + " bytes)");
-    }
     std::string m_path;
-    std::vector<uint8_t> m_data;
+    std::ifstream m_in;
+    uint64_t m_size = 0;
 };
 
-std::vector<uint8_t> whole_file(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw Error(path + ": cannot open");
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string level_name(size_t l) { return "level " + std::to_string(l); }
 
-// The level sizes from level 0 down, and each level's expected bytes.
+// The level sizes from level 0 down, and each level's bytes as blocks.
 void add_levels(BlockTexture& t, int64_t width, int64_t height, uint32_t count, const Bytes& b)
 {
     if (width <= 0 || height <= 0)
@@ -68,6 +75,7 @@ void add_levels(BlockTexture& t, int64_t width, int64_t height, uint32_t count, 
         StoredBlockLevel& level = t.levels.emplace_back();
         level.width = width;
         level.height = height;
+        level.bytes = uint64_t(block_level_bytes(t.format, width, height));
         width = next_level_size(width);
         height = next_level_size(height);
     }
@@ -92,7 +100,7 @@ bool find_format(uint32_t code, uint32_t BlockFormatInfo::*unorm, uint32_t Block
     return false;
 }
 
-BlockTexture read_dds(const Bytes& b)
+BlockTexture read_dds(Bytes& b)
 {
     BlockTexture t;
     t.container = FileFormat::Dds;
@@ -123,22 +131,25 @@ BlockTexture read_dds(const Bytes& b)
     }
     const uint32_t flags = b.u32(8);
     add_levels(t, b.u32(16), b.u32(12), (flags & 0x20000) ? b.u32(28) : 1, b);
-    for (StoredBlockLevel& level : t.levels) {
-        const uint64_t n = uint64_t(block_level_bytes(t.format, level.width, level.height));
-        const uint8_t* p = b.at(data, n);
-        level.blocks.assign(p, p + n);
-        data += n;
+    for (size_t l = 0; l < t.levels.size(); ++l) {
+        StoredBlockLevel& level = t.levels[l];
+        level.offset = data;
+        level.length = level.bytes;
+        b.need(data, level.length, level_name(l) + "'s blocks");
+        data += level.length;
     }
     return t;
 }
 
 constexpr uint8_t ktx2_identifier[12] = {0xAB, 'K', 'T', 'X', ' ', '2', '0', 0xBB, '\r', '\n', 0x1A, '\n'};
 
-void read_key_values(BlockTexture& t, const Bytes& b, uint64_t offset, uint64_t length)
+void read_key_values(BlockTexture& t, Bytes& b, uint64_t offset, uint64_t length)
 {
-    const uint8_t* kvd = b.at(offset, length);
+    const std::vector<uint8_t> bytes = b.read(offset, length);
+    const uint8_t* kvd = bytes.data();
     for (uint64_t at = 0; at + 4 <= length;) {
-        const uint32_t n = b.u32(offset + at);
+        const uint32_t n = uint32_t(kvd[at]) | uint32_t(kvd[at + 1]) << 8 | uint32_t(kvd[at + 2]) << 16 |
+                           uint32_t(kvd[at + 3]) << 24;
         if (n > length - at - 4)
             b.fail("a key/value entry runs past the key/value data");
         const std::string entry(reinterpret_cast<const char*>(kvd + at + 4), n);
@@ -153,7 +164,22 @@ void read_key_values(BlockTexture& t, const Bytes& b, uint64_t offset, uint64_t 
     }
 }
 
-BlockTexture read_ktx2(const Bytes& b)
+// A zstd level's frame header: the size it says it decompresses to must be
+// the level's (a frame that does not say is checked as it is decompressed).
+void check_zstd_frame(Bytes& b, const StoredBlockLevel& level, size_t l)
+{
+    // A frame header is at most 18 bytes: magic, descriptor, window, a 4-byte
+    // dictionary ID and an 8-byte content size (RFC 8878, 3.1.1.1).
+    const std::vector<uint8_t> head = b.read(level.offset, std::min<uint64_t>(level.length, 18));
+    const unsigned long long size = ZSTD_getFrameContentSize(head.data(), head.size());
+    if (size == ZSTD_CONTENTSIZE_ERROR)
+        b.fail(level_name(l) + " is not a zstd frame");
+    if (size != ZSTD_CONTENTSIZE_UNKNOWN && size != level.bytes)
+        b.fail(level_name(l) + "'s zstd frame holds " + std::to_string(size) + " bytes, not " +
+               std::to_string(level.bytes));
+}
+
+BlockTexture read_ktx2(Bytes& b)
 {
     BlockTexture t;
     t.container = FileFormat::Ktx2;
@@ -165,43 +191,68 @@ BlockTexture read_ktx2(const Bytes& b)
     const uint32_t scheme = b.u32(44);
     if (scheme != 0 && scheme != 2)
         b.fail("supercompression scheme " + std::to_string(scheme) + " (mipkit reads none and zstd)");
+    t.zstd = scheme == 2;
     add_levels(t, b.u32(20), b.u32(24), b.u32(40), b);
     const uint32_t dfd = b.u32(48);
     if (b.u32(52) >= 28)
-        t.premultiplied = (b.u32(dfd + 12) >> 24) & 1;
+        t.premultiplied = (b.u32(uint64_t(dfd) + 12) >> 24) & 1;
     read_key_values(t, b, b.u32(56), b.u32(60));
     for (size_t l = 0; l < t.levels.size(); ++l) {
         StoredBlockLevel& level = t.levels[l];
-        const uint64_t offset = b.u64(80 + 24 * l), length = b.u64(88 + 24 * l), raw = b.u64(96 + 24 * l);
-        const uint64_t n = uint64_t(block_level_bytes(t.format, level.width, level.height));
-        if (raw != n)
-            b.fail("level " + std::to_string(l) + " holds " + std::to_string(raw) + " bytes, not " +
-                   std::to_string(n));
-        const uint8_t* p = b.at(offset, length);
-        if (scheme == 0) {
-            if (length != n)
-                b.fail("level " + std::to_string(l) + "'s byteLength is not its size");
-            level.blocks.assign(p, p + n);
-            continue;
-        }
-        level.blocks.resize(n);
-        const size_t got = ZSTD_decompress(level.blocks.data(), n, p, length);
-        if (ZSTD_isError(got) || got != n)
-            b.fail("level " + std::to_string(l) + ": zstd data does not decompress to its size");
+        level.offset = b.u64(80 + 24 * l);
+        level.length = b.u64(88 + 24 * l);
+        const uint64_t raw = b.u64(96 + 24 * l);
+        if (raw != level.bytes)
+            b.fail(level_name(l) + " holds " + std::to_string(raw) + " bytes, not " + std::to_string(level.bytes));
+        if (!t.zstd && level.length != level.bytes)
+            b.fail(level_name(l) + "'s byteLength is not its size");
+        b.need(level.offset, level.length, level_name(l) + "'s blocks");
+        if (t.zstd)
+            check_zstd_frame(b, level, l);
     }
+    return t;
+}
+
+BlockTexture read_header(Bytes& b)
+{
+    const std::vector<uint8_t> magic = b.read(0, std::min<uint64_t>(b.size(), 12));
+    BlockTexture t;
+    if (magic.size() == 12 && std::memcmp(magic.data(), ktx2_identifier, 12) == 0)
+        t = read_ktx2(b);
+    else if (magic.size() >= 4 && std::memcmp(magic.data(), "DDS ", 4) == 0)
+        t = read_dds(b);
+    else
+        b.fail("neither DDS nor KTX2");
+    t.file_bytes = b.size();
     return t;
 }
 
 }  // namespace
 
-BlockTexture read_block_texture(const std::string& path)
+BlockTexture read_block_header(const std::string& path)
 {
-    const Bytes b(path, whole_file(path));
-    if (b.size() >= 12 && std::memcmp(b.at(0, 12), ktx2_identifier, 12) == 0)
-        return read_ktx2(b);
-    if (b.size() >= 4 && std::memcmp(b.at(0, 4), "DDS ", 4) == 0)
-        return read_dds(b);
-    b.fail("neither DDS nor KTX2");
+    Bytes b(path);
+    return read_header(b);
+}
+
+BlockTexture read_block_texture(const std::string& path, int64_t max_bytes)
+{
+    Bytes b(path);
+    BlockTexture t = read_header(b);
+    check_memory_cap(path, t.levels[0].width, t.levels[0].height, info(t.format).channels, memory_cap(max_bytes));
+    for (size_t l = 0; l < t.levels.size(); ++l) {
+        StoredBlockLevel& level = t.levels[l];
+        const std::vector<uint8_t> stored = b.read(level.offset, level.length);
+        if (!t.zstd) {
+            level.blocks = stored;
+            continue;
+        }
+        level.blocks.resize(level.bytes);
+        const size_t got = ZSTD_decompress(level.blocks.data(), level.bytes, stored.data(), stored.size());
+        if (ZSTD_isError(got) || got != level.bytes)
+            b.fail(level_name(l) + ": zstd data does not decompress to its size");
+    }
+    return t;
 }
 
 std::optional<TextureHeader> block_texture_header(const std::string& path, BlockFormat* format)
@@ -209,7 +260,7 @@ std::optional<TextureHeader> block_texture_header(const std::string& path, Block
     const std::optional<FileFormat> f = format_for_path(path);
     if (!f || !info(*f).blocks)
         return std::nullopt;
-    const BlockTexture t = read_block_texture(path);
+    const BlockTexture t = read_block_header(path);
     const BlockFormatInfo& b = info(t.format);
     TextureHeader h;
     h.format_name = std::string(info(t.container).name) + " " + std::string(b.name) + (t.srgb ? " srgb" : "");
@@ -217,8 +268,7 @@ std::optional<TextureHeader> block_texture_header(const std::string& path, Block
     h.data_type = std::string(b.name);
     for (const StoredBlockLevel& level : t.levels)
         h.level_sizes.emplace_back(uint64_t(level.width), uint64_t(level.height));
-    std::error_code ec;
-    h.file_bytes = std::filesystem::file_size(path, ec);
+    h.file_bytes = t.file_bytes;
     if (format)
         *format = t.format;
     return h;

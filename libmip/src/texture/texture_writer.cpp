@@ -128,7 +128,7 @@ std::string read_recorded(const std::string& path, const std::string& key)
     std::optional<std::string> value;
     if (format_for_path(path) == FileFormat::Ktx2) {
         try {
-            for (const auto& [name, text] : read_block_texture(path).metadata)
+            for (const auto& [name, text] : read_block_header(path).metadata)
                 if (name == key)
                     return text;
         } catch (const Error&) {

@@ -102,7 +102,9 @@ struct StripOptions {
     StripScene scene = StripScene::Plane;
     std::string texture;   // plane: a texture file; empty for the checkerboard
     std::string footprints;  // plane: a footprints file (mip/strip/footprints.h) instead of the camera
-    int64_t max_memory = 0;  // the footprints file's cap at float, bytes (0: none)
+    // The cap at float of the footprints file (0: none) and of a DDS or KTX2
+    // texture's level 0 (0: the default, memory_cap()), bytes.
+    int64_t max_memory = 0;
     PlaneCamera camera;    // camera.width x camera.rows is the band size (both scenes)
     LodFormula lod = LodFormula::Max;
     // A texture file: the wrap mode of both axes instead of the file's "wrapmodes".

@@ -50,9 +50,12 @@ struct LevelTiles {
 
 class TileCache {
 public:
-    // Opens `path` (headers only). Throws mip::Error("PATH: ...") for a file that
-    // is not a tiled image OIIO can read, or whose colour space is unknown.
-    TileCache(const std::string& path, const ColorConfig& colors, uint64_t max_bytes);
+    // Opens `path` (headers only; a DDS or KTX2 file's blocks are read whole,
+    // refused first when its level 0 at float is over max_memory, 0 for the
+    // default cap). Throws mip::Error("PATH: ...") for a file that is not a
+    // tiled image OIIO can read, or whose colour space is unknown. max_bytes
+    // bounds the decoded tiles kept.
+    TileCache(const std::string& path, const ColorConfig& colors, uint64_t max_bytes, int64_t max_memory = 0);
     ~TileCache();
     TileCache(const TileCache&) = delete;
     TileCache& operator=(const TileCache&) = delete;
@@ -115,7 +118,7 @@ private:
     struct Reader;
 
     const float* load(int l, int64_t tx, int64_t ty) const;
-    void open_blocks(const std::string& path);
+    void open_blocks(const std::string& path, int64_t max_memory);
     void add_level(int64_t width, int64_t height);
     void set_wraps(const std::string& path, const std::string& wraps);
     bool decode_block_tile(int l, int x, int xend, int y, int yend, void* out) const;
