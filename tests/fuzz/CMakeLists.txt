@@ -5,9 +5,9 @@
 # MIP_FUZZ (clang) each is a libFuzzer binary; without, each is linked with
 # replay_main.cpp, and ctest replays the committed corpus and regression inputs
 # through it on every build.
-set(MIP_FUZZ_TARGETS png tiff exr jpeg raster oiio texture json job resample)
+set(MIP_FUZZ_TARGETS png tiff exr jpeg raster dds ktx2 truncation oiio texture json job resample)
 
-add_library(mip_fuzz_util STATIC fuzz_util.cpp read_every_way.cpp)
+add_library(mip_fuzz_util STATIC fuzz_util.cpp read_every_way.cpp read_blocks.cpp)
 # The readers and jobs are fuzzed through their internal entry points too
 # (stored, lazy and background reads): libmip/src holds their headers.
 target_include_directories(mip_fuzz_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/libmip/src)

@@ -13,7 +13,7 @@
 set -euo pipefail
 build=$(cd "$1" && pwd); out=$2
 here=$(cd "$(dirname "$0")" && pwd); data=$here/../../data
-mkdir -p "$out"/{png,tiff,exr,jpeg,raster,oiio,texture,json,job,resample}
+mkdir -p "$out"/{png,tiff,exr,jpeg,raster,dds,ktx2,truncation,oiio,texture,json,job,resample}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 src=$data/cutout_301x203.png   # RGBA, straight alpha
 photo=$data/photo_500.png       # RGB
@@ -85,6 +85,39 @@ oiiotool "$src" --resize 37x21 -o "$tmp/small.png"
 "$mkmip" "$tmp/small.png" -o "$out/texture/b.tx" --tile 16 32 -d uint16 --wrap periodic
 "$mkmip" "$tmp/small.png" -o "$out/texture/c.exr" --tile 16 16 -d half
 "$mkmip" "$tmp/small.png" -o "$out/texture/d.tx" --tile 32 32 -d float --compression none
+
+# Block textures: every format in DDS, KTX2 with and without zstd (and ASTC).
+oiiotool "$src" --resize 13x9 -o "$tmp/blocks.png"
+oiiotool "$src" --resize 13x9 --ch R,G,B -d half -o "$tmp/blocks_hdr.exr"
+for f in bc1:3 bc3:4 bc4:1 bc5:2 bc7:4; do
+  "$mkmip" "$tmp/blocks.png" -o "$out/dds/${f%:*}.dds" --block-format ${f%:*} --nchannels ${f#*:}
+  "$mkmip" "$tmp/blocks.png" -o "$out/ktx2/${f%:*}.ktx2" --block-format ${f%:*} --nchannels ${f#*:}
+done
+"$mkmip" "$tmp/blocks_hdr.exr" -o "$out/dds/bc6h.dds"
+"$mkmip" "$tmp/blocks_hdr.exr" -o "$out/ktx2/bc6h_zstd.ktx2" --compression zstd
+"$mkmip" "$tmp/blocks.png" -o "$out/ktx2/bc7_zstd.ktx2" --block-format bc7 --compression zstd
+"$mkmip" "$tmp/blocks.png" -o "$out/ktx2/astc.ktx2" --block-format astc4x4 --compression zstd
+
+# The truncation target: one small file of every format, its first byte the
+# format's place in fuzz_truncation.cpp's list, its second where to cut.
+oiiotool "$src" --resize 11x7 -o "$tmp/t.png"
+oiiotool "$tmp/t.png" --compression none -o "$tmp/t.tga"
+oiiotool "$tmp/t.png" -o "$tmp/trle.tga"
+oiiotool "$tmp/t.png" --ch R,G,B -o "$tmp/t.bmp"
+convert "$tmp/t.png" -alpha off "$tmp/t.psd"
+oiiotool "$tmp/t.png" --resize 19x5 --ch R,G,B -d float -o "$tmp/t.hdr"
+oiiotool "$tmp/t.png" --compression zip -o "$tmp/t.tif"
+oiiotool "$tmp/t.png" -d half -o "$tmp/t.exr"
+oiiotool "$tmp/t.png" --ch R,G,B -o "$tmp/t.jpg"
+oiiotool "$tmp/t.png" -o "$tmp/t.gif"
+oiiotool "$tmp/t.png" --ch R,G,B -o "$tmp/t.ppm"
+"$mkmip" "$tmp/t.png" -o "$tmp/t.dds" --block-format bc7
+"$mkmip" "$tmp/t.png" -o "$tmp/t.ktx2" --block-format bc1 --nchannels 3 --compression zstd
+i=0
+for f in t.tga:0 trle.tga:0 t.bmp:1 t.psd:2 t.hdr:3 t.png:4 t.tif:5 t.exr:6 t.jpg:7 t.gif:8 t.ppm:9 t.dds:10 t.ktx2:11; do
+  { printf "\\x$(printf %02x "${f##*:}")\\x$(printf %02x $((i * 37 % 256)))"; cat "$tmp/${f%%:*}"; } >"$out/truncation/${f%%:*}"
+  i=$((i + 1))
+done
 
 # Reports for mipmem --touched.
 cp "$here/../data/strip_report.json" "$out/json/report.json"
