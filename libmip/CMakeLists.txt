@@ -61,6 +61,7 @@ add_library(mip
   src/io/exr_image_writer.cpp
   src/io/exr_header_check.cpp
   src/io/exr_reader.cpp
+  src/io/stored_extent.cpp
   src/texture/pyramid.cpp
   src/texture/channel_sums.cpp
   src/texture/texture_writer.cpp

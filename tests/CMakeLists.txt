@@ -89,6 +89,10 @@ if(MIP_BUILD_TOOLS)
            ${CMAKE_CURRENT_SOURCE_DIR}/fuzz ${CMAKE_CURRENT_BINARY_DIR}/corpus_cli $<TARGET_FILE:mkmip>
            $<TARGET_FILE:resample> $<TARGET_FILE:mipmem> $<TARGET_FILE:texstrip>)
   set_tests_properties(corpus_cli PROPERTIES TIMEOUT 1800)
+  add_test(NAME truncation_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/truncation_cli_test.sh
+           ${CMAKE_CURRENT_BINARY_DIR}/truncation_cli $<TARGET_FILE:mkmip> $<TARGET_FILE:resample>
+           $<TARGET_FILE:mipmem> $<TARGET_FILE:texstrip>)
+  set_tests_properties(truncation_cli PROPERTIES TIMEOUT 1200)
 endif()
 
 # An installed mipkit, used as a user's project uses it.

@@ -18,9 +18,11 @@
 #include "io/pending_rows.h"
 #include "io/png_reader.h"
 #include "io/raster_readers.h"
+#include "io/stored_extent.h"
 #include "io/tiff_reader.h"
 #include "mip/core/error.h"
 #include "mip/core/parallel.h"
+#include "mip/io/memory_cap.h"
 
 #include <cerrno>
 #include <cstring>
@@ -129,6 +131,9 @@ LoadedImage read_file(const std::string& path, const LoadOptions& options)
 {
     check_readable(path);
     return one_line_errors(path, [&] {
+        // A TIFF or OpenEXR cut after the level or directory read here is
+        // refused all the same.
+        detail::check_stored_extent(path);
         std::optional<LoadedImage> direct = detail::read_direct(path, options);
         return direct ? std::move(*direct) : detail::oiio_backend().read_image(path, options);
     });
@@ -198,19 +203,35 @@ void finish_loading(LoadedImage& file, int threads)
     file.arrival.reset();
 }
 
-TextureHeader read_texture_header(const std::string& path)
+TextureHeader read_texture_header(const std::string& path, int64_t max_bytes)
 {
     check_readable(path);
     return one_line_errors(path, [&] {
         detail::check_exr_headers(path);
+        TextureHeader h;
         // libpng through OIIO prints its complaints; mipkit's reader keeps them.
+        std::optional<TextureHeader> png;
         if (detail::sniff_format(path) == detail::Magic::Png)
-            if (std::optional<TextureHeader> h = detail::read_png_header(path)) {
-                std::error_code ec;
-                h->file_bytes = std::filesystem::file_size(path, ec);
-                return *h;
-            }
-        return detail::oiio_backend().read_texture_header(path);
+            png = detail::read_png_header(path);
+        if (png) {
+            std::error_code ec;
+            png->file_bytes = std::filesystem::file_size(path, ec);
+            h = *png;
+        } else {
+            h = detail::oiio_backend().read_texture_header(path);
+        }
+        // The header is trusted only for a file that holds its pixels: a
+        // texture's tiles are checked against its length, any other image is
+        // read whole, as mkmip would read it.
+        if (h.tile_width > 0) {
+            detail::check_stored_extent(path);
+        } else {
+            LoadOptions o;
+            o.max_bytes = memory_cap(max_bytes);
+            o.threads = 1;
+            (void)read_file(path, o);
+        }
+        return h;
     });
 }
 

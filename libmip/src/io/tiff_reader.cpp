@@ -27,7 +27,9 @@ namespace {
 
 int quiet_handler(TIFF*, void*, const char*, const char*, va_list) { return 1; }
 
-TIFF* open_quietly(const std::string& path)
+}  // namespace
+
+TIFF* open_tiff_quietly(const std::string& path)
 {
     TIFFOpenOptions* options = TIFFOpenOptionsAlloc();
     TIFFOpenOptionsSetErrorHandlerExtR(options, quiet_handler, nullptr);
@@ -36,6 +38,8 @@ TIFF* open_quietly(const std::string& path)
     TIFFOpenOptionsFree(options);
     return tif;
 }
+
+namespace {
 
 struct Closer {
     TIFF* tif;
@@ -176,7 +180,7 @@ void read_strips(const std::string& path, const Layout& l, unsigned char* dst, i
     std::atomic<int64_t> next{0};
     const int64_t workers = std::min<int64_t>(resolve_threads(threads), strips);
     parallel_for(workers, int(workers), [&](int64_t, int64_t) {
-        TIFF* tif = open_quietly(path);
+        TIFF* tif = open_tiff_quietly(path);
         if (!tif)
             throw Error(path + ": cannot open it again to read its strips");
         const Closer close{tif};
@@ -245,7 +249,7 @@ private:
         for (Reader& r : m_readers)
             if (r.thread == me)
                 return r;
-        TIFF* tif = open_quietly(m_path);
+        TIFF* tif = open_tiff_quietly(m_path);
         if (!tif)
             throw Error(m_path + ": cannot open it again to read its strips");
         m_readers.push_back(Reader{me, tif, -1, {}});
@@ -265,7 +269,7 @@ std::optional<LoadedImage> read_tiff(const std::string& path, const LoadOptions&
 {
     std::optional<Layout> layout;
     {
-        TIFF* tif = open_quietly(path);
+        TIFF* tif = open_tiff_quietly(path);
         if (!tif)
             return std::nullopt;
         const Closer close{tif};
@@ -310,7 +314,7 @@ std::optional<LoadedImage> read_tiff(const std::string& path, const LoadOptions&
 
 std::optional<std::string> read_tiff_description(const std::string& path)
 {
-    TIFF* tif = open_quietly(path);
+    TIFF* tif = open_tiff_quietly(path);
     if (!tif)
         return std::nullopt;
     const Closer close{tif};

@@ -18,10 +18,16 @@
 
 #include "io/loaded_image.h"
 
+#include <tiffio.h>
+
 #include <optional>
 #include <string>
 
 namespace mip::detail {
+
+// TIFFOpen for reading with libtiff's errors and warnings dropped (the
+// caller says what is wrong); null when it cannot open the file.
+TIFF* open_tiff_quietly(const std::string& path);
 
 // Integer and half files keep their stored values.
 std::optional<LoadedImage> read_tiff(const std::string& path, const LoadOptions& options);

@@ -10,6 +10,7 @@
 #include "io/exr_header_check.h"
 #include "io/error_text.h"
 #include "io/oiio_type.h"
+#include "io/stored_extent.h"
 #include "mip/core/pixel_type.h"
 
 #include <Imath/half.h>
@@ -160,6 +161,7 @@ TileCache::TileCache(const std::string& path, const ColorConfig& colors, uint64_
         return;
     }
     detail::check_exr_headers(path);
+    detail::check_stored_extent(path);
     m_reader->file = std::make_unique<CountingFile>(path);
     if (!m_reader->file->opened())
         throw Error(path + ": cannot open for reading");

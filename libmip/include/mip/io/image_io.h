@@ -158,8 +158,11 @@ struct TextureHeader {
     uint64_t file_bytes = 0;
 };
 
-// Through the OpenImageIO module. Throws mip::Error("PATH: ...") for a file it
-// cannot read as an image.
-TextureHeader read_texture_header(const std::string& path);
+// Through the OpenImageIO module (PNG's by libpng). Throws mip::Error("PATH:
+// ...") for a file it cannot read as an image, or that does not hold its
+// pixels: a tiled file's tiles are checked against its length from its
+// tables; any other image is read whole (refused over max_bytes at float, 0
+// for the default cap) and its pixels dropped.
+TextureHeader read_texture_header(const std::string& path, int64_t max_bytes = 0);
 
 }  // namespace mip
