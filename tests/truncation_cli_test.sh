@@ -12,7 +12,8 @@
 # "tool: FILE: ..." on stderr, nothing on stdout, an existing output left as
 # it was and no temporary file behind, within 30 s. Then each file with
 # bytes changed at random (MUTATIONS per file, seeded): each run ends within
-# 30 s, and either succeeds or fails in that one line. Last, the zstd bomb
+# 30 s, and either succeeds (stderr, if anything, the tool's own warnings) or
+# fails in that one line. Last, the zstd bomb
 # (a 130 KB KTX2 declaring one 65536^2 BC7 level of zeros): mipmem gives its
 # sizes in under 100 MB of memory; texstrip refuses it in one line under
 # the default cap and under --max-memory 1G.
@@ -102,7 +103,12 @@ one() {
   status=$?
   lines=$(wc -l <"$d/stderr")
   case $status in
-    0) [ "$expect" = any ] || echo "FAIL $tool $file: exit 0 on a cut file" ;;
+    0)
+      if [ "$expect" != any ]; then
+        echo "FAIL $tool $file: exit 0 on a cut file"
+      elif grep -qv "^$tool: " "$d/stderr"; then  # warnings are the tool's own lines
+        echo "FAIL $tool $file: exit 0 with another voice on stderr: $(grep -v "^$tool: " "$d/stderr" | head -c 200)"
+      fi ;;
     1)
       if [ "$lines" != 1 ] || ! grep -q "^$tool: $file: ." "$d/stderr"; then
         echo "FAIL $tool $file: exit 1 with $lines line(s): $(head -c 300 "$d/stderr" | tr '\n' '|')"

@@ -594,11 +594,36 @@ TEST(DirectRead, LazyTiffRowsAreTheStoredRows)
         expect_same_image(lazy, whole, f.name);
     }
 
-    const std::string path = write_with_oiio({"d_lazy_cut.tif", 256, 256, 3, T::UINT8, "none", -1, false, "", 8, false});
-    std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
+    // A file cut short is refused before any row is read: its strip table
+    // names bytes past the end.
+    const std::string cut_path = write_with_oiio({"d_lazy_cut.tif", 256, 256, 3, T::UINT8, "none", -1, false, "", 8, false});
+    const uint64_t cut_size = std::filesystem::file_size(cut_path) / 2;
+    std::filesystem::resize_file(cut_path, cut_size);
     LoadOptions o;
     o.lazy = true;
-    const LoadedImage cut = read_image(path, o);  // the header is whole
+    try {
+        (void)read_image(cut_path, o);
+        ADD_FAILURE() << "a cut strip TIFF loaded";
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(what.rfind(cut_path + ": truncated: the file has " + std::to_string(cut_size) + " bytes, strip or tile ", 0),
+                  0u) << what;
+    }
+    // A strip whose zip data is garbled (the file whole) fails when it is asked for.
+    const std::string path = write_with_oiio({"d_lazy_bad.tif", 256, 256, 3, T::UINT8, "zip", -1, false, "", 8, false});
+    {
+        TIFF* tif = TIFFOpen(path.c_str(), "r");
+        ASSERT_TRUE(tif);
+        uint64_t* offsets = nullptr;
+        ASSERT_TRUE(TIFFGetField(tif, TIFFTAG_STRIPOFFSETS, &offsets));
+        const uint64_t last = offsets[TIFFNumberOfStrips(tif) - 1];
+        TIFFClose(tif);
+        std::fstream f(path, std::ios::binary | std::ios::in | std::ios::out);
+        f.seekp(std::streamoff(last + 2));
+        const std::string junk(16, char(0xa5));
+        f.write(junk.data(), std::streamsize(junk.size()));
+    }
+    const LoadedImage cut = read_image(path, o);  // the tables are whole
     ASSERT_TRUE(cut.lazy);
     const ColorConfig none = ColorConfig::load("");
     const RowDecoder d(cut, none, choose_colorspace(cut, none, ""), false, false);

@@ -163,17 +163,22 @@ private:
 
 namespace {
 
-// The file opened and its header read, or nullptr when it is no PNG. Throws
-// mip::Error("PATH: ...") for one libpng cannot read.
+// The file opened and its header read, or nullptr when it cannot be opened.
+// Throws mip::Error("PATH: ...") for a file that starts as a PNG does (the
+// only ones asked) and that libpng cannot read.
 std::unique_ptr<Reader> open_png(const std::string& path, PngHeader& h)
 {
     auto r = std::make_unique<Reader>();
     r->file = std::fopen(path.c_str(), "rb");
     if (!r->file)
         return nullptr;
+    // A file that starts as a PNG does and is not one stays mipkit's to
+    // refuse: OpenImageIO's plugins would let libpng print its complaint.
     png_byte signature[8];
-    if (std::fread(signature, 1, 8, r->file) != 8 || png_sig_cmp(signature, 0, 8) != 0)
-        return nullptr;
+    if (std::fread(signature, 1, 8, r->file) != 8)
+        throw Error(path + ": truncated: the file ends in its PNG signature");
+    if (png_sig_cmp(signature, 0, 8) != 0)
+        throw Error(path + ": not a PNG file: bytes 4-7 of its signature are altered (as by a text-mode copy)");
     r->png = png_create_read_struct(PNG_LIBPNG_VER_STRING, r->error, png_jump_on_error, png_ignore_warning);
     if (!r->png)
         return nullptr;
