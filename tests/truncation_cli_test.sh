@@ -3,7 +3,7 @@
 # Copyright the mipkit authors
 #
 # No tool takes a file that is not whole. One small file of every format the
-# tools read (PNG, strip and tiled TIFF, scanline and tiled OpenEXR, JPEG,
+# tools read (PNG plain and with gAMA, strip and tiled TIFF, scanline and tiled OpenEXR, JPEG,
 # Targa raw, RLE, grey and colour-mapped, BMP, PSD raw and RLE, Radiance HDR
 # flat and RLE, GIF and PPM through OpenImageIO, DDS, KTX2 with and without
 # zstd) is cut at 16 points through its length, (2k+1)/32 of it, and each cut
@@ -73,6 +73,11 @@ def psd(rle):
     return out + struct.pack('>H', 1) + b''.join(struct.pack('>H', len(r)) for r in rows) + b''.join(rows)
 open(f'{d}/raw.psd', 'wb').write(psd(False))
 open(f'{d}/rle.psd', 'wb').write(psd(True))
+# A PNG with a gAMA chunk: decoded by mipkit, then read by OpenImageIO.
+import zlib
+b = open(f'{d}/a.png', 'rb').read()
+gama = b'gAMA' + struct.pack('>I', 45455)
+open(f'{d}/gamma.png', 'wb').write(b[:33] + struct.pack('>I', 4) + gama + struct.pack('>I', zlib.crc32(gama)) + b[33:])
 # OpenImageIO's Targas end in a TGA 2.0 extension area and footer, after the
 # pixels: metadata no reader needs, dropped so that every cut is in pixels.
 for name in ('raw.tga', 'rle.tga', 'grey.tga'):
@@ -83,7 +88,7 @@ for name in ('raw.tga', 'rle.tga', 'grey.tga'):
 PY
 rm -f "$f/base.tif" "$f/base_rgba.tif"
 files=$(ls "$f")
-[ "$(echo "$files" | wc -l)" = 20 ] || { echo "expected 20 sample files, made: $files"; exit 1; }
+[ "$(echo "$files" | wc -l)" = 21 ] || { echo "expected 21 sample files, made: $files"; exit 1; }
 
 # one TOOL FILE N EXPECT: one run in its own directory; EXPECT is "fail"
 # (exit 1, one line) or "any" (exit 0, or exit 1 in one line); prints nothing

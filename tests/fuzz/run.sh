@@ -10,7 +10,10 @@
 # the seeds in $SEEDS/TARGET (make_seeds.sh), keeps what it finds in
 # $WORK/TARGET (default /tmp/mipkit-fuzz), writes crashes there as
 # crash-*/leak-*/timeout-*/oom-*, and logs to $WORK/TARGET.log: its last
-# line gives the executions and the coverage (edges) reached.
+# line gives the executions and the coverage (edges) reached. TIMEOUT (20 s)
+# is how long one input may take: OpenImageIO's PSD layer loader takes 26 s
+# on some 600-byte files under AddressSanitizer's slow unwinder (0.5 s in a
+# release build).
 set -euo pipefail
 build=$(cd "$1" && pwd); what=$2; shift 2
 here=$(cd "$(dirname "$0")" && pwd)
@@ -37,7 +40,7 @@ for target in "$@"; do
     rm -rf "$corpus"; mv "$work/$target.min" "$corpus"
     echo "$target: $(ls "$corpus" | wc -l) inputs, $(du -sk "$corpus" | cut -f1) KB"
   else
-    ( cd "$work" && "$bin" -max_total_time="$what" -timeout=20 -rss_limit_mb=4096 -max_len=65536 \
+    ( cd "$work" && "$bin" -max_total_time="$what" -timeout="${TIMEOUT:-20}" -rss_limit_mb=4096 -max_len=65536 \
         -artifact_prefix="$work/$target-" -print_final_stats=1 "$work/$target" "${dirs[@]}" ) >"$work/$target.log" 2>&1 || true
     echo "$target: $(grep -E '^#[0-9]+' "$work/$target.log" | tail -1)"
     ls "$work" | grep -E "^$target-(crash|leak|timeout|oom|slow-unit)-" || true

@@ -67,6 +67,35 @@ TEST(Update, HashesAndUpdateDecisions)
     EXPECT_EQ(attribute(job.output, "mipkit:options"), exr.options);
 }
 
+// An output cut after its header (a copy interrupted) still records its
+// key in the header, but is made again: the key of a file that does not
+// hold what it declares is not read.
+TEST(Update, AnOutputCutShortIsMadeAgain)
+{
+    const std::string input = scratch("u_cut.png");
+    fs::copy_file(testutil::data_dir() + "/photo_500.png", input, fs::copy_options::overwrite_existing);
+    for (const char* name : {"u_cut.tx", "u_cut.exr", "u_cut.ktx2"}) {
+        SCOPED_TRACE(name);
+        MakeTextureOptions job;
+        job.input = input;
+        job.output = scratch(name);
+        job.update = true;
+        fs::remove(job.output);
+        const MakeTextureResult first = make_texture(job);
+        ASSERT_EQ(read_recorded(job.output, "mipkit:hash"), first.hash);
+        // KTX2 stores level 0 last, TIFF and OpenEXR (mkmip's) first: cut a
+        // tenth at the end and a byte at the end, both past the header.
+        const uint64_t size = fs::file_size(job.output);
+        for (const uint64_t cut : {size - size / 10, size - 1}) {
+            fs::resize_file(job.output, cut);
+            EXPECT_EQ(read_recorded(job.output, "mipkit:hash"), "") << "cut to " << cut;
+            EXPECT_FALSE(make_texture(job).skipped) << "cut to " << cut;
+            EXPECT_EQ(fs::file_size(job.output), size);
+            EXPECT_TRUE(make_texture(job).skipped);
+        }
+    }
+}
+
 TEST(Update, DepfileAndBatch)
 {
     const std::string dir = scratch("batch");

@@ -7,6 +7,7 @@
 #include "io/exr_reader.h"
 #include "io/file_magic.h"
 #include "io/oiio_backend.h"
+#include "io/stored_extent.h"
 #include "io/tiff_reader.h"
 #include "mip/core/error.h"
 #include "mip/texture/block_texture.h"
@@ -124,6 +125,13 @@ BlockFormat default_block_format(int channels, int alpha_channel, bool normal_ma
 
 std::string read_recorded(const std::string& path, const std::string& key)
 {
+    // A file cut after its header (a copy interrupted) records nothing: -u
+    // makes it again. KTX2's header read checks its levels the same way.
+    try {
+        detail::check_stored_extent(path);
+    } catch (const Error&) {
+        return "";
+    }
     // mipkit's own files are read without OIIO; others (maketx's, say) through it.
     std::optional<std::string> value;
     if (format_for_path(path) == FileFormat::Ktx2) {

@@ -174,7 +174,8 @@ TextureWriteStats write_encoded_texture(const std::string& path, const std::vect
                                         const std::vector<double>& level0_mean_linear);
 
 // The value of a mipkit metadata key recorded in an existing texture (either
-// storage), or empty when absent or the file is not readable.
+// storage), or empty when absent, the file is not readable, or it does not
+// hold every tile or level its tables declare (cut after its header).
 std::string read_recorded(const std::string& path, const std::string& key);
 
 }  // namespace mip
