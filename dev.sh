@@ -93,7 +93,10 @@ case "${1:-}" in
     # The tools under the sanitizers take about 3 s a run: corpus_cli takes
     # every 32nd corpus file (and every regression file) here, all of them in
     # ./dev.sh test.
-    CORPUS_CLI_STRIDE=32 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -E '^(consumer|layers|.*_man)$'
+    # truncation_cli likewise takes one cut of each file (a different point
+    # for each) and one mutation, the bomb as in ./dev.sh test.
+    CORPUS_CLI_STRIDE=32 TRUNCATION_STRIDE=16 MUTATIONS=1 \
+      ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -E '^(consumer|layers|.*_man)$'
     ;;
   *)
     echo "usage: ./dev.sh demo|test|build|sanitize" >&2

@@ -23,55 +23,23 @@ fuzz=$1 dir=$2
 export MKMIP=$3 RESAMPLE=$4 MIPMEM=$5 TEXSTRIP=$6
 rm -rf "$dir" && mkdir -p "$dir"
 
-# one TOOL FILE N: run one tool on one file in its own directory, print
-# nothing when the contract holds, else one FAIL line.
-one() {
-  local tool=$1 f=$2 d="$dir/$3" exe out args status lines
-  mkdir -p "$d"
-  case $tool in
-    mkmip) exe=$MKMIP out=$d/out.tx; args=("$f" -o "$out" --threads 1) ;;
-    resample) exe=$RESAMPLE out=$d/out.png; args=("$f" -o "$out" --size 16x16 --threads 1) ;;
-    texstrip) exe=$TEXSTRIP out=$d/out.png
-      args=("$f" -o "$out" --size 32x8 --methods point,trilinear --reference-spp 1 -q --threads 1) ;;
-    mipmem) exe=$MIPMEM out=; args=("$f") ;;
-    touched) exe=$MIPMEM out=; args=(--touched "$f"); tool=mipmem ;;
-  esac
-  [ -n "$out" ] && echo keep >"$out"
-  timeout 60 "$exe" "${args[@]}" >"$d/stdout" 2>"$d/stderr"
-  status=$?
-  lines=$(wc -l <"$d/stderr")
-  case $status in
-    0) ;;
-    1)
-      if [ "$lines" != 1 ] || ! grep -q "^$tool: $f: ." "$d/stderr"; then
-        echo "FAIL $tool $f: exit 1 with $lines line(s): $(head -c 300 "$d/stderr" | tr '\n' '|')"
-      elif [ -s "$d/stdout" ]; then
-        echo "FAIL $tool $f: exit 1 with output on stdout"
-      elif [ -n "$out" ] && [ "$(cat "$out")" != keep ]; then
-        echo "FAIL $tool $f: a failed run replaced the existing output"
-      fi ;;
-    *) echo "FAIL $tool $f: exit $status: $(head -c 300 "$d/stderr" | tr '\n' '|')" ;;
-  esac
-  ls -a "$d" | grep -q '\.mipkit-.*\.tmp$' && echo "FAIL $tool $f: a temporary file left"
-  rm -rf "$d"
-}
-export -f one
-export dir
+export dir RUN_TIMEOUT=60
+. "$(dirname "$0")/file_contract.sh"
 
 list=$dir/runs.txt
 : >"$list"
 n=0
-for target in png tiff exr oiio texture json; do
+for target in png tiff exr jpeg oiio texture json; do
   i=0
   for f in "$fuzz"/corpus/$target/* "$fuzz"/regressions/$target/*; do
     [ -f "$f" ] || continue
     i=$((i+1))
     case $f in "$fuzz"/corpus/*) [ $((i % stride)) = 0 ] || continue ;; esac
     if [ $target = json ]; then tools_for=touched; else tools_for="mkmip resample mipmem texstrip"; fi
-    for t in $tools_for; do n=$((n+1)); printf '%s\t%s\t%s\n' "$t" "$f" "$n" >>"$list"; done
+    for t in $tools_for; do n=$((n+1)); printf '%s\t%s\t%s\t%s\n' "$t" "$f" "$n" any >>"$list"; done
   done
 done
-fails=$(tr '\t' '\n' <"$list" | xargs -d '\n' -n 3 -P "$(nproc)" bash -c 'one "$0" "$1" "$2"')
+fails=$(tr '\t' '\n' <"$list" | xargs -d '\n' -n 4 -P "$(nproc)" bash -c 'one "$0" "$1" "$2" "$3"')
 if [ -n "$fails" ]; then
   echo "$fails" | head -40
   echo "$(echo "$fails" | wc -l) of $n runs broke the contract"

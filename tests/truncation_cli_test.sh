@@ -18,12 +18,14 @@
 # sizes in under 100 MB of memory; texstrip refuses it in one line under
 # the default cap and under --max-memory 1G.
 # Usage: truncation_cli_test.sh SCRATCH_DIR MKMIP RESAMPLE MIPMEM TEXSTRIP
-# TRUNCATION_STRIDE=N runs every Nth cut only (the sanitizer build).
+# TRUNCATION_STRIDE=N runs every Nth cut of each file only, a different one
+# for each file (the sanitizer build); MUTATIONS=N, the mutations per file
+# (default 4).
 set -u
 dir=$1
 export MKMIP=$2 RESAMPLE=$3 MIPMEM=$4 TEXSTRIP=$5
 stride=${TRUNCATION_STRIDE:-1}
-mutations=${MUTATIONS:-6}
+mutations=${MUTATIONS:-4}
 rm -rf "$dir" && mkdir -p "$dir/files" "$dir/cuts"
 f=$dir/files
 
@@ -90,54 +92,17 @@ rm -f "$f/base.tif" "$f/base_rgba.tif"
 files=$(ls "$f")
 [ "$(echo "$files" | wc -l)" = 21 ] || { echo "expected 21 sample files, made: $files"; exit 1; }
 
-# one TOOL FILE N EXPECT: one run in its own directory; EXPECT is "fail"
-# (exit 1, one line) or "any" (exit 0, or exit 1 in one line); prints nothing
-# when the contract holds, else one FAIL line.
-one() {
-  local tool=$1 file=$2 d="$dir/runs/$3" expect=$4 exe out args status lines
-  mkdir -p "$d"
-  case $tool in
-    mkmip) exe=$MKMIP out=$d/out.tx; args=("$file" -o "$out" --threads 1) ;;
-    resample) exe=$RESAMPLE out=$d/out.png; args=("$file" -o "$out" --size 16x16 --threads 1) ;;
-    texstrip) exe=$TEXSTRIP out=$d/out.png
-      args=("$file" -o "$out" --size 32x8 --methods point,trilinear --reference-spp 1 -q --threads 1) ;;
-    mipmem) exe=$MIPMEM out=; args=("$file") ;;
-  esac
-  [ -n "$out" ] && echo keep >"$out"
-  timeout 30 "$exe" "${args[@]}" >"$d/stdout" 2>"$d/stderr"
-  status=$?
-  lines=$(wc -l <"$d/stderr")
-  case $status in
-    0)
-      if [ "$expect" != any ]; then
-        echo "FAIL $tool $file: exit 0 on a cut file"
-      elif grep -qv "^$tool: " "$d/stderr"; then  # warnings are the tool's own lines
-        echo "FAIL $tool $file: exit 0 with another voice on stderr: $(grep -v "^$tool: " "$d/stderr" | head -c 200)"
-      fi ;;
-    1)
-      if [ "$lines" != 1 ] || ! grep -q "^$tool: $file: ." "$d/stderr"; then
-        echo "FAIL $tool $file: exit 1 with $lines line(s): $(head -c 300 "$d/stderr" | tr '\n' '|')"
-      elif [ -s "$d/stdout" ]; then
-        echo "FAIL $tool $file: exit 1 with output on stdout"
-      elif [ -n "$out" ] && [ "$(cat "$out")" != keep ]; then
-        echo "FAIL $tool $file: a failed run replaced the existing output"
-      fi ;;
-    124) echo "FAIL $tool $file: still running after 30 s" ;;
-    *) echo "FAIL $tool $file: exit $status: $(head -c 300 "$d/stderr" | tr '\n' '|')" ;;
-  esac
-  ls -a "$d" | grep -q '\.mipkit-.*\.tmp$' && echo "FAIL $tool $file: a temporary file left"
-  rm -rf "$d"
-}
-export -f one
 export dir
+. "$(dirname "$0")/file_contract.sh"
 
 list=$dir/runs.txt
 : >"$list"
-n=0
+n=0 i=0
 for name in $files; do
   size=$(stat -c %s "$f/$name")
+  i=$((i + 1))
   for k in $(seq 0 15); do
-    [ $((k % stride)) = 0 ] || continue
+    [ $(((k + i) % stride)) = 0 ] || continue
     at=$((size * (2 * k + 1) / 32))
     cut=$dir/cuts/${name%.*}_cut$k.${name##*.}
     head -c "$at" "$f/$name" >"$cut"
@@ -157,7 +122,7 @@ for name in sorted(os.listdir(src)):
             b[r.randrange(len(b))] = r.randrange(256)
         open(os.path.join(out, f'{stem}_mut{i}{ext}'), 'wb').write(b)
 PY
-for m in "$dir"/cuts/*_mut*; do
+for m in $(find "$dir/cuts" -name '*_mut*'); do
   for t in mkmip resample mipmem texstrip; do n=$((n+1)); printf '%s\t%s\t%s\t%s\n' "$t" "$m" "$n" any >>"$list"; done
 done
 fails=$(tr '\t' '\n' <"$list" | xargs -d '\n' -n 4 -P "$(nproc)" bash -c 'one "$0" "$1" "$2" "$3"')

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright the mipkit authors
 // mipkit's own Targa, BMP, Photoshop and Radiance HDR decoders
-// (io/raster_readers.h), and what they decline to OpenImageIO. The first byte picks the
+// (io/raster_readers.h), alone: what they decline goes to OpenImageIO in the
+// tools, whose PSD layer loader takes 26 s on some 600-byte files under
+// AddressSanitizer's slow unwinder; the oiio target fuzzes that hand-over. The first byte picks the
 // format; BMP, PSD and HDR files get their signature, a Targa (which has
 // none) its extension.
 #include "read_every_way.h"
@@ -33,6 +35,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
             bytes.resize(10);
         std::memcpy(bytes.data(), signature, 10);
     }
-    fuzz::read_every_way(names[size_t(pick)], bytes.data(), bytes.size(), pick == 2);
+    fuzz::read_direct_only(names[size_t(pick)], bytes.data(), bytes.size());
     return 0;
 }

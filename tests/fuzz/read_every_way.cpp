@@ -6,10 +6,12 @@
 
 #include "mip/color/color.h"
 #include "mip/core/image.h"
+#include "io/file_magic.h"
 #include "io/loaded_image.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace fuzz {
 
@@ -50,6 +52,21 @@ void decode_all(const mip::LoadedImage& f, const std::string& how)
 }
 
 }  // namespace
+
+void read_direct_only(const std::string& name, const uint8_t* data, size_t size)
+{
+    const std::string path = put(name, data, size);
+    clean(path, [&] {
+        mip::LoadOptions o;
+        o.threads = 1;
+        o.max_bytes = max_bytes;
+        std::optional<mip::LoadedImage> f = mip::detail::read_direct(path, o);
+        if (!f)
+            return;
+        check_shape(*f, "direct read");
+        decode_all(*f, "direct read");
+    });
+}
 
 void read_every_way(const std::string& name, const uint8_t* data, size_t size, bool float_read)
 {

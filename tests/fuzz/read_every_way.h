@@ -17,4 +17,8 @@ namespace fuzz {
 // decoded values are finite where non-finite ones are replaced.
 void read_every_way(const std::string& name, const uint8_t* data, size_t size, bool float_read = true);
 
+// The same for mipkit's own decoders alone (detail::read_direct): what they
+// decline is not read (OpenImageIO's readers are the oiio target's).
+void read_direct_only(const std::string& name, const uint8_t* data, size_t size);
+
 }  // namespace fuzz

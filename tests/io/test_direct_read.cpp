@@ -398,6 +398,39 @@ TEST(DirectRead, JpegTargaBmpPsdHdrSameAsOpenImageIO)
     EXPECT_FALSE(detail::read_direct(cut, o));
 }
 
+// A JPEG left to OpenImageIO (here for libjpeg's warning about bytes before
+// a marker) has its APP13 IPTC block checked against its segment first:
+// OpenImageIO 2.4 reads the block by the size it claims (a heap over-read
+// found by fuzzing). A block that fits goes on to OpenImageIO as before.
+TEST(DirectRead, JpegIptcThatClaimsMoreThanItsSegmentIsRefused)
+{
+    const std::string whole = testutil::read_file(write_turbojpeg("d_iptc_base.jpg", 40, 30, 3, TJSAMP_444, 0));
+    const auto with_app13 = [&](const std::string& name, unsigned claimed) {
+        // "Photoshop 3.0\0", "8BIM", resource 0x0404, a 4-byte pad, the size, 14 bytes.
+        std::string data("Photoshop 3.0", 14);
+        data += "8BIM";
+        data += std::string{char(0x04), char(0x04), 0, 0, 0, 0, char(claimed >> 8), char(claimed & 255)};
+        data += std::string(14, 'x');
+        const size_t length = data.size() + 2;
+        std::string file = whole.substr(0, 2) + std::string{char(0xff), char(0xed), char(length >> 8), char(length & 255)} +
+                           data + whole.substr(2);
+        const size_t dqt = file.find("\xff\xdb");
+        file.insert(dqt, 5, '\0');  // libjpeg warns: 5 extraneous bytes before marker 0xdb
+        const std::string path = testutil::scratch(name);
+        std::ofstream(path, std::ios::binary) << file;
+        return path;
+    };
+    const std::string lying = with_app13("d_iptc_lying.jpg", 98);
+    LoadOptions o;
+    try {
+        (void)detail::read_direct(lying, o);
+        ADD_FAILURE() << "the lying IPTC block went on";
+    } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()), lying + ": corrupt: its IPTC metadata claims 98 bytes in an APP13 segment of 40");
+    }
+    EXPECT_FALSE(detail::read_direct(with_app13("d_iptc_fits.jpg", 14), o).has_value());  // OpenImageIO's, as before
+}
+
 TEST(DirectRead, OpenExrSameAsOpenImageIO)
 {
     using T = OIIO::TypeDesc;

@@ -350,3 +350,54 @@ TEST(RasterReaders, RunLengthDataThatDoesNotDecodeIsRefused)
     tga.back() = char(230);  // past the map's 200 entries
     expect_refused(put("raster_bad_index.tga", Bytes(tga.begin(), tga.end())), "index outside the map");
 }
+
+TEST(RasterReaders, PhotoshopLayersAreBoundedBeforeOpenImageIOReadsThem)
+{
+    // A grey PSD is OpenImageIO's to read; its layer records are checked
+    // first (OpenImageIO allocates each layer channel by its rectangle: a
+    // 483-byte file claiming 16 GB took 16 GB and 87 s).
+    const auto grey_psd = [](const std::string& name, uint32_t side, uint32_t compression) {
+        Bytes b{'8', 'B', 'P', 'S'};
+        be(b, 1, 2);
+        be(b, 0, 4);
+        be(b, 0, 2);
+        be(b, 1, 2);  // one channel
+        be(b, 4, 4);
+        be(b, 4, 4);
+        be(b, 8, 2);
+        be(b, 1, 2);  // grey
+        be(b, 0, 4);
+        be(b, 0, 4);
+        Bytes layers;
+        be(layers, 1, 2);  // one layer
+        for (const uint32_t v : {0u, 0u, side, side})
+            be(layers, v, 4);
+        be(layers, 1, 2);  // one channel: ID 0, 2 bytes of data
+        be(layers, 0, 2);
+        be(layers, 2, 4);
+        layers.insert(layers.end(), {'8', 'B', 'I', 'M', 'n', 'o', 'r', 'm', 255, 0, 0, 0});
+        be(layers, 0, 4);  // no extra data
+        be(layers, 0, 2);  // the channel's data: raw, nothing else
+        Bytes section;
+        be(section, uint32_t(layers.size()), 4);
+        section.insert(section.end(), layers.begin(), layers.end());
+        be(b, uint32_t(section.size()), 4);
+        b.insert(b.end(), section.begin(), section.end());
+        be(b, compression, 2);
+        b.insert(b.end(), 16, 0x80);
+        return put(name, b);
+    };
+    const std::string huge = grey_psd("raster_huge_layer.psd", 100000, 0);
+    try {
+        detail::read_direct(huge, ReadOptions{});
+        ADD_FAILURE() << "a 100000^2 layer passed";
+    } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(huge + ": layer 0 is 100000x100000 with 1 channels, more than the memory cap", 0), 0u)
+            << e.what();
+    }
+    // A layer of the image's own size is left to OpenImageIO, and a
+    // compression word none of Photoshop's is refused.
+    ReadOptions o;
+    EXPECT_FALSE(detail::read_direct(grey_psd("raster_small_layer.psd", 4, 0), o).has_value());
+    expect_refused(grey_psd("raster_bad_compression.psd", 4, 20521), "compression 20521");
+}

@@ -234,7 +234,7 @@ int run(const Options& o, bool reference_spp_given)
     // The texture's header first, with codec messages silenced: a file that is
     // no image fails in one line (the tile cache opens it through OIIO unsilenced).
     if (!o.texture.empty() && !mip::block_texture_header(o.texture))
-        mip::read_texture_header(o.texture);
+        mip::read_texture_header(o.texture, s.max_memory);
     if (!o.write_footprints.empty())
         mip::write_footprints(o.write_footprints, mip::FootprintMap::of_plane(mip::PlaneView(s.camera)));
     const mip::ColorConfig colors;

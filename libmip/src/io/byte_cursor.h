@@ -54,17 +54,17 @@ public:
         return p;
     }
     uint8_t u8(const char* where = "the header") { return *take(1, where); }
-    uint32_t le(int bytes)
+    uint32_t le(int bytes, const char* where = "the header")
     {
-        const uint8_t* p = take(size_t(bytes));
+        const uint8_t* p = take(size_t(bytes), where);
         uint32_t v = 0;
         for (int i = bytes - 1; i >= 0; --i)
             v = v << 8 | p[i];
         return v;
     }
-    uint32_t be(int bytes)
+    uint32_t be(int bytes, const char* where = "the header")
     {
-        const uint8_t* p = take(size_t(bytes));
+        const uint8_t* p = take(size_t(bytes), where);
         uint32_t v = 0;
         for (int i = 0; i < bytes; ++i)
             v = v << 8 | p[i];

@@ -165,7 +165,7 @@ void footprint_scene(const StripOptions& o, const ColorConfig& colors, StripResu
     int64_t width0 = checkerboard_size, height0 = checkerboard_size;
     if (!o.texture.empty()) {
         const std::optional<TextureHeader> blocks = block_texture_header(o.texture);
-        const TextureHeader h = blocks ? *blocks : read_texture_header(o.texture);
+        const TextureHeader h = blocks ? *blocks : read_texture_header(o.texture, o.max_memory);
         if (h.level_sizes.empty())
             throw Error(o.texture + ": has no image");
         width0 = int64_t(h.level_sizes[0].first);

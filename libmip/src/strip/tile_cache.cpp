@@ -70,6 +70,8 @@ void TileCache::open_blocks(const std::string& path, int64_t max_memory)
     m_reader->blocks = read_block_texture(path, max_memory);
     const BlockTexture& t = *m_reader->blocks;
     const BlockFormatInfo& f = info(t.format);
+    if (!f.encoded)  // BC2 (DXT2/DXT3): read, but no decoder to sample it
+        throw Error(path + ": " + std::string(f.name) + " blocks: mipkit has no decoder for them");
     m_channels = f.channels;
     m_alpha_channel = f.channels == 4 ? 3 : -1;
     m_tile_width = m_tile_height = block_tile;
