@@ -65,6 +65,11 @@ void add_levels(BlockTexture& t, int64_t width, int64_t height, uint32_t count, 
 {
     if (width <= 0 || height <= 0)
         b.fail("empty image (" + std::to_string(width) + "x" + std::to_string(height) + ")");
+    // So that every level's bytes are counted without overflow (2^48 at most).
+    constexpr int64_t most_side = int64_t(1) << 24;
+    if (width > most_side || height > most_side)
+        b.fail(std::to_string(width) + "x" + std::to_string(height) + ": larger than mipkit reads (" +
+               std::to_string(most_side) + " a side at most)");
     const uint32_t most = uint32_t(level_sizes(width, height).size());
     if (count == 0)
         count = 1;
