@@ -36,20 +36,39 @@ std::vector<unsigned char> file_bytes(const std::string& path)
 
 // A file left to OpenImageIO (CMYK, or one libjpeg warns about) has its APP13
 // segments checked first: OpenImageIO 2.4 reads the IPTC block of a
-// "Photoshop 3.0" APP13 by the size the block gives, past the segment's end
-// when it lies (a heap over-read in decode_iptc_iim, a fuzz finding). The
-// markers are walked from SOI to SOS by their lengths.
+// "Photoshop 3.0" APP13 by the size the block gives, and each dataset in it
+// by its own length, past the end when they lie (heap over-reads in
+// decode_iptc_iim, two fuzz findings). The markers are walked from SOI to SOS
+// by their lengths, as libjpeg finds them.
+// The datasets of an IPTC block as OpenImageIO reads them (while bytes
+// are left and the next starts 1C 01 or 1C 02: a 5-byte header whose last two
+// bytes give the data's length, then the data): each must lie in the block.
+void check_iptc_datasets(const std::string& path, const unsigned char* p, size_t left)
+{
+    while (left > 0 && p[0] == 0x1c && (left < 2 || p[1] == 0x01 || p[1] == 0x02)) {
+        const size_t size = left >= 5 ? (size_t(p[3]) << 8 | p[4]) : 0;
+        if (left < 5 || 5 + size > left)
+            throw Error(path + ": corrupt: an IPTC dataset runs past its block");
+        p += 5 + size;
+        left -= 5 + size;
+    }
+}
+
 void check_iptc(const std::string& path, const std::vector<unsigned char>& b)
 {
     static const char photoshop[] = "Photoshop 3.0";  // then NUL, "8BIM", 0x0404, 4 bytes, the size
     for (size_t at = 2; at + 4 <= b.size();) {
-        if (b[at] != 0xff)
-            return;  // not a marker: libjpeg's to judge
+        // As libjpeg's next_marker: bytes before a marker are skipped (with a
+        // warning), as are fill bytes FF and a stray FF 00.
+        if (b[at] != 0xff || b[at + 1] == 0xff || b[at + 1] == 0x00) {
+            at += b[at] == 0xff && b[at + 1] == 0x00 ? 2 : 1;
+            continue;
+        }
         const unsigned marker = b[at + 1];
         if (marker == 0xda || marker == 0xd9)
             return;
-        if (marker == 0xff || marker == 0x01 || (marker >= 0xd0 && marker <= 0xd7)) {
-            at += marker == 0xff ? 1 : 2;
+        if (marker == 0x01 || (marker >= 0xd0 && marker <= 0xd7)) {  // no length
+            at += 2;
             continue;
         }
         const size_t length = size_t(b[at + 2]) << 8 | b[at + 3];
@@ -63,6 +82,7 @@ void check_iptc(const std::string& path, const std::vector<unsigned char>& b)
             if (26 + block > n)
                 throw Error(path + ": corrupt: its IPTC metadata claims " + std::to_string(block) +
                             " bytes in an APP13 segment of " + std::to_string(n));
+            check_iptc_datasets(path, data + 26, block);
         }
         at += 2 + length;
     }

@@ -15,7 +15,9 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <mutex>
 #include <string_view>
@@ -37,6 +39,19 @@ int alpha_of(const OIIO::ImageSpec& spec)
     return -1;
 }
 
+// OpenImageIO's GIF reader allocates the whole logical screen (up to 65535^2
+// RGBA) when it opens the file, before mipkit can check the header it
+// reports: a 1 KB file had it allocate 2 GB (a fuzz finding). The screen's
+// size, bytes 6 to 9, is checked against the memory cap first.
+void check_gif_screen(const std::string& path, int64_t max_bytes)
+{
+    unsigned char b[10] = {};
+    std::ifstream in(path, std::ios::binary);
+    in.read(reinterpret_cast<char*>(b), sizeof b);
+    if (in.gcount() == 10 && std::memcmp(b, "GIF8", 4) == 0)
+        check_memory_cap(path, b[6] | b[7] << 8, b[8] | b[9] << 8, 4, memory_cap(max_bytes));
+}
+
 class Backend final : public OiioBackend {
 public:
     LoadedImage read_image(const std::string& path, const ReadOptions& options) const override;
@@ -56,6 +71,7 @@ LoadedImage Backend::read_image(const std::string& path, const ReadOptions& opti
     // which its PNG reader calls, double-frees when two threads open files with
     // ICC profiles at once (found by AddressSanitizer in batch mode). Pixel
     // reading, the expensive part, still runs concurrently.
+    check_gif_screen(path, options.max_bytes);
     std::unique_ptr<OIIO::ImageInput> in;
     {
         static std::mutex open_mutex;
@@ -111,6 +127,7 @@ LoadedImage Backend::read_image(const std::string& path, const ReadOptions& opti
 
 TextureHeader Backend::read_texture_header(const std::string& path) const
 {
+    check_gif_screen(path, 0);
     auto in = OIIO::ImageInput::open(path);
     if (!in)
         throw Error(path + ": not an image or texture OIIO can read: " + first_line(OIIO::geterror()));
