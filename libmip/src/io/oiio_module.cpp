@@ -48,7 +48,7 @@ void check_gif_screen(const std::string& path, int64_t max_bytes)
     unsigned char b[10] = {};
     std::ifstream in(path, std::ios::binary);
     in.read(reinterpret_cast<char*>(b), sizeof b);
-    if (in.gcount() == 10 && std::memcmp(b, "GIF8", 4) == 0)
+    if (in.gcount() == 10 && std::memcmp(b, "GIF", 3) == 0)  // all giflib checks
         check_memory_cap(path, b[6] | b[7] << 8, b[8] | b[9] << 8, 4, memory_cap(max_bytes));
 }
 

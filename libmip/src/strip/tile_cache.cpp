@@ -83,10 +83,15 @@ void TileCache::open_blocks(const std::string& path, int64_t max_memory)
         if (key == "oiio:ColorSpace" && t.srgb == (value == "sRGB"))
             tag = value;
     }
-    if (auto space = m_colors.from_tag(tag))
+    if (auto space = m_colors.from_tag(tag)) {
         m_space = *space;
-    else
-        m_space = m_colors.resolve(tag);
+    } else {
+        try {  // a name of the configuration's
+            m_space = m_colors.resolve(tag);
+        } catch (const UsageError&) {  // the file's, not the user's, and printed as it may be
+            throw Error(path + ": unknown colour space '" + detail::printable(tag) + "'");
+        }
+    }
     if (!wraps.empty())
         set_wraps(path, wraps);
     for (const StoredBlockLevel& s : t.levels)
