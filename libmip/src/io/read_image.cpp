@@ -208,10 +208,22 @@ TextureHeader read_texture_header(const std::string& path, int64_t max_bytes)
     check_readable(path);
     return one_line_errors(path, [&] {
         detail::check_exr_headers(path);
+        // The header is trusted only for a file that holds its pixels: a
+        // texture's tiles are checked against its length, any other image is
+        // read whole, as mkmip would read it. A file that cannot be a tiled
+        // texture is read first, so that mipkit's readers' checks come before
+        // OpenImageIO opens it (its JPEG reader over-reads a hostile IPTC block).
+        const detail::Magic kind = detail::sniff_format(path);
+        const bool may_be_tiled = kind == detail::Magic::Tiff || kind == detail::Magic::OpenExr;
+        LoadOptions whole;
+        whole.max_bytes = memory_cap(max_bytes);
+        whole.threads = 1;
+        if (!may_be_tiled)
+            (void)read_file(path, whole);
         TextureHeader h;
         // libpng through OIIO prints its complaints; mipkit's reader keeps them.
         std::optional<TextureHeader> png;
-        if (detail::sniff_format(path) == detail::Magic::Png)
+        if (kind == detail::Magic::Png)
             png = detail::read_png_header(path);
         if (png) {
             std::error_code ec;
@@ -220,17 +232,10 @@ TextureHeader read_texture_header(const std::string& path, int64_t max_bytes)
         } else {
             h = detail::oiio_backend().read_texture_header(path);
         }
-        // The header is trusted only for a file that holds its pixels: a
-        // texture's tiles are checked against its length, any other image is
-        // read whole, as mkmip would read it.
-        if (h.tile_width > 0) {
+        if (h.tile_width > 0)
             detail::check_stored_extent(path);
-        } else {
-            LoadOptions o;
-            o.max_bytes = memory_cap(max_bytes);
-            o.threads = 1;
-            (void)read_file(path, o);
-        }
+        else if (may_be_tiled)
+            (void)read_file(path, whole);
         return h;
     });
 }
